@@ -1,0 +1,111 @@
+// The quad-edge kernel (Guibas and Stolfi, "Primitives for the manipulation of
+// general subdivisions and the computation of Voronoi diagrams", ACM TOG 4(2), 1985).
+//
+// Index-based: an edge record holds four quarter-edges, and a quarter-edge is named by
+// the integer 4*edge + r (r = 0..3). r = 0 and 2 are the primal halves (they carry a
+// vertex: their origin); r = 1 and 3 are the dual halves (they carry a face: the face
+// they start in, i.e. the Right face of the primal edge they rotate from). So
+//   Rot(e) = (e & ~3) | ((e + 1) & 3),  Sym(e) = e ^ 2,  InvRot(e) = (e & ~3) | ((e + 3) & 3)
+// and the only stored topology is Onext (one array) plus one origin per quarter-edge.
+// The dual mesh (dual node, Voronoi of a Delaunay triangulation) is a change of view.
+//
+// Surfaces with boundary: every boundary loop is a face flagged as a hole (not drawn,
+// not a facet), so every edge always has two faces and the algebra stays closed.
+// Attributes live in separate arrays beside the topology (structure of arrays).
+//
+// This header is the contract every mesh node builds on: keep it stable; add, don't change.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+namespace slv::qe {
+
+using QEdge = uint32_t;  // a quarter-edge: 4 * edge + r
+using Index = uint32_t;  // a vertex, face or edge index
+inline constexpr uint32_t kNone = 0xffffffffu;
+
+inline constexpr QEdge rot(QEdge e) { return (e & ~3u) | ((e + 1u) & 3u); }
+inline constexpr QEdge sym(QEdge e) { return e ^ 2u; }
+inline constexpr QEdge invrot(QEdge e) { return (e & ~3u) | ((e + 3u) & 3u); }
+inline constexpr Index edge_of(QEdge e) { return e >> 2; }
+inline constexpr bool is_primal(QEdge e) { return (e & 1u) == 0; }
+inline constexpr QEdge primal(Index edge) { return edge << 2; }
+
+class Mesh {
+ public:
+  // ---- traversal (all O(1)) --------------------------------------------------------
+  QEdge onext(QEdge e) const { return onext_[e]; }
+  QEdge oprev(QEdge e) const { return rot(onext(rot(e))); }
+  QEdge lnext(QEdge e) const { return rot(onext(invrot(e))); }
+  QEdge lprev(QEdge e) const { return sym(onext(e)); }
+  QEdge rnext(QEdge e) const { return invrot(onext(rot(e))); }
+  QEdge rprev(QEdge e) const { return onext(sym(e)); }
+  QEdge dnext(QEdge e) const { return sym(onext(sym(e))); }
+  QEdge dprev(QEdge e) const { return invrot(onext(invrot(e))); }
+
+  // Origin vertex of a primal quarter-edge; for a dual one, its origin face.
+  Index org(QEdge e) const { return org_[e]; }
+  Index dest(QEdge e) const { return org_[sym(e)]; }
+  Index left(QEdge e) const { return org_[invrot(e)]; }   // face on the left
+  Index right(QEdge e) const { return org_[rot(e)]; }     // face on the right
+  void set_org(QEdge e, Index v);                          // also updates vertex_edge
+  void set_dest(QEdge e, Index v) { set_org(sym(e), v); }
+  void set_left(QEdge e, Index f);                         // also updates face_edge
+  void set_right(QEdge e, Index f) { set_left(sym(e), f); }
+
+  // ---- the Guibas-Stolfi operators ---------------------------------------------------
+  QEdge make_edge();                 // a new isolated edge; reuses deleted records
+  void splice(QEdge a, QEdge b);     // its own inverse
+  QEdge connect(QEdge a, QEdge b);   // new edge from dest(a) to org(b), left faces as a
+  void delete_edge(QEdge e);         // detaches and frees the record
+  void swap(QEdge e);                // flips the diagonal of the two triangles at e
+
+  // ---- elements ------------------------------------------------------------------------
+  Index add_vertex(const glm::dvec3& p);
+  Index add_face(bool hole = false);
+  void reserve(size_t vertices, size_t edges, size_t faces);
+  void clear();
+
+  size_t vertex_count() const { return position.size(); }
+  size_t face_count() const { return face_hole.size(); }    // facets and holes
+  size_t facet_count() const;                                // faces that are not holes
+  size_t edge_count() const;                                 // live edges
+  size_t edge_capacity() const { return onext_.size() / 4; } // including freed records
+  bool edge_alive(Index edge) const { return alive_[edge] != 0; }
+
+  QEdge vertex_edge(Index v) const { return vertex_edge_[v]; }  // an edge leaving v, or kNone
+  QEdge face_edge(Index f) const { return face_edge_[f]; }      // an edge with left(e) == f
+  bool is_hole(Index f) const { return face_hole[f] != 0; }
+  bool is_boundary_edge(Index edge) const;  // one of its two faces is a hole
+
+  // Assigns a fresh face to every Lnext orbit of primal edges (after an algorithm such
+  // as Delaunay or Quickhull has built the edges only). Orbits for which is_hole_orbit
+  // returns true become holes (e.g. the outer face of a triangulation).
+  template <class IsHoleOrbit>
+  void rebuild_faces(IsHoleOrbit&& is_hole_orbit);
+
+  // ---- attributes (structure of arrays; indexed by vertex, edge or face) -------------
+  std::vector<glm::dvec3> position;        // per vertex
+  std::vector<glm::dvec3> normal;          // per vertex; empty when not given
+  std::vector<glm::dvec3> texcoord;        // per vertex; empty when not given
+  std::vector<uint8_t> vertex_corner;      // per vertex: 1 = SLF_VERTEX_CORNER
+  std::vector<float> vertex_sharpness;     // per vertex (0 = smooth, >= 10 infinite)
+  std::vector<float> edge_sharpness;       // per edge record (0 = smooth, >= 10 infinite)
+  std::vector<int32_t> face_surface;       // per face: a surface id of the scene, -1 = inherit
+  std::vector<uint8_t> face_hole;          // per face: 1 = boundary loop, not a facet
+
+ private:
+  std::vector<QEdge> onext_;       // per quarter-edge
+  std::vector<Index> org_;         // per quarter-edge: vertex (primal) or face (dual)
+  std::vector<uint8_t> alive_;     // per edge record
+  std::vector<Index> free_edges_;  // deleted records for reuse
+  std::vector<QEdge> vertex_edge_; // per vertex
+  std::vector<QEdge> face_edge_;   // per face
+};
+
+}  // namespace slv::qe
+
+#include "quadedge/mesh_inl.h"  // rebuild_faces

@@ -1,0 +1,2 @@
+add_library(slv_util STATIC diagnostics.cpp)
+target_include_directories(slv_util PUBLIC ${PROJECT_SOURCE_DIR}/core)

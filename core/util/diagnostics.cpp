@@ -1,0 +1,76 @@
+#include "util/diagnostics.h"
+
+namespace slv {
+
+int SourceFiles::add(std::string path, SourceLoc included_from) {
+  paths_.push_back(std::move(path));
+  from_.push_back(included_from);
+  return static_cast<int>(paths_.size()) - 1;
+}
+
+const std::string& SourceFiles::path(int file) const {
+  static const std::string none = "<tcl>";
+  if (file < 0 || file >= count()) return none;
+  return paths_[static_cast<size_t>(file)];
+}
+
+SourceLoc SourceFiles::included_from(int file) const {
+  if (file < 0 || file >= count()) return {};
+  return from_[static_cast<size_t>(file)];
+}
+
+void Diagnostics::error(SourceLoc loc, std::string message) {
+  add({Severity::Error, loc, std::move(message)});
+}
+void Diagnostics::warning(SourceLoc loc, std::string message) {
+  add({Severity::Warning, loc, std::move(message)});
+}
+void Diagnostics::note(SourceLoc loc, std::string message) {
+  add({Severity::Note, loc, std::move(message)});
+}
+
+void Diagnostics::add(Diagnostic d) {
+  if (d.severity == Severity::Error) ++errors_;
+  if (d.severity == Severity::Warning) ++warnings_;
+  if (list_.size() >= kMaxKept) {
+    ++dropped_;
+    return;
+  }
+  list_.push_back(std::move(d));
+}
+
+bool Diagnostics::once(std::string_view key) { return seen_.emplace(key).second; }
+
+std::string Diagnostics::format_location(SourceLoc loc) const {
+  std::string s = files_ ? files_->path(loc.file) : std::string("<input>");
+  if (loc.line > 0) {
+    s += ':' + std::to_string(loc.line);
+    if (loc.col > 0) s += ':' + std::to_string(loc.col);
+  }
+  return s;
+}
+
+std::string Diagnostics::format(const Diagnostic& d) const {
+  static const char* names[] = {"note", "warning", "error"};
+  std::string s = format_location(d.loc) + ": " + names[static_cast<int>(d.severity)] +
+                  ": " + d.message;
+  if (files_) {
+    // Walk the include chain; bounded, since include cycles are rejected earlier.
+    SourceLoc from = files_->included_from(d.loc.file);
+    for (int depth = 0; from.file >= 0 && depth < 64; ++depth) {
+      s += "\n  included from " + format_location(from);
+      from = files_->included_from(from.file);
+    }
+  }
+  return s;
+}
+
+std::string Diagnostics::format_all() const {
+  std::string out;
+  for (const Diagnostic& d : list_) out += format(d) + '\n';
+  if (dropped_ > 0)
+    out += std::to_string(dropped_) + " more diagnostics not shown\n";
+  return out;
+}
+
+}  // namespace slv
