@@ -1,0 +1,30 @@
+#include "scene/node.h"
+
+#include "scene/scene.h"
+
+namespace slv::scene {
+
+void GeometryNode::collect_slots(SlotTable& t) {
+  t.add(&common.solid);
+  t.add(&common.surface);
+  t.add(&common.shading);
+  t.add(&common.lod);
+  for (Slot& s : common.texture) t.add(&s);
+}
+
+void RefreshContext::refresh(GeometryNode& node) {
+  if (node.refreshed_frame == frame_) return;
+  if (node.refreshing) {
+    if (diags_.once("cycle:" + node.id()))
+      diags_.error(node.loc(), node.keyword() + " " + node.id() +
+                                   ": instances itself (a cycle in the scene graph); "
+                                   "the cycle is cut here");
+    return;
+  }
+  node.refreshing = true;
+  node.refresh(*this);
+  node.refreshing = false;
+  node.refreshed_frame = frame_;
+}
+
+}  // namespace slv::scene

@@ -1,0 +1,150 @@
+#include "scene/group_node.h"
+
+#include <algorithm>
+
+#include <glm/matrix.hpp>
+
+#include "scene/fields.h"
+#include "scene/object_node.h"
+#include "scene/scene.h"
+
+namespace slv::scene {
+
+uint64_t Instance::transform_version() const {
+  uint64_t h = 7;
+  for (const TransformOp& op : ops)
+    for (const Slot& s : op.v) h = mix(h, s.version);
+  return h;
+}
+
+static TransformOp op_from_field(const slf::Field& f) {
+  TransformOp op;
+  if (f.name == "translate") op.kind = TransformOp::Kind::Translate;
+  else if (f.name == "scale") op.kind = TransformOp::Kind::Scale;
+  else op.kind = TransformOp::Kind::Rotate;
+  op.v = field_slots(f);
+  size_t want = op.kind == TransformOp::Kind::Rotate ? 4 : 3;
+  while (op.v.size() < want) op.v.push_back(make_number_slot(0.0));
+  return op;
+}
+
+static TransformOp op_from_lookat(const slf::Statement& st) {
+  TransformOp op;
+  op.kind = TransformOp::Kind::LookAt;
+  for (const char* name : {"eye", "target", "up"}) {
+    std::vector<double> def = std::string(name) == "up" ? std::vector<double>{0, 1, 0}
+                              : std::string(name) == "target" ? std::vector<double>{0, 0, -1}
+                                                              : std::vector<double>{0, 0, 0};
+    std::vector<Slot> v = read_vec(st, name, 3, {def[0], def[1], def[2]});
+    op.v.insert(op.v.end(), v.begin(), v.end());
+  }
+  return op;
+}
+
+Instance read_instance(const slf::Statement& st, Diagnostics&) {
+  Instance in;
+  in.loc = st.loc;
+  if (!st.positional.empty() && !st.positional[0].elems.empty())
+    in.target_id = st.positional[0].elems.front().text;
+  else
+    in.target_id = st.id;
+  in.id = read_word(st, "id");
+  if (in.id.empty()) in.id = in.target_id;
+  in.surface = read_word_slot(st, "surface");
+  in.shading = read_scalar(st, "shading", 0.0);
+  in.lod = read_scalar(st, "lod", 3.0);
+  // Transforms (fields) and lookat blocks (children) in written order.
+  struct Item { int seq; TransformOp op; };
+  std::vector<Item> items;
+  for (const slf::Field& f : st.fields)
+    if (f.name == "translate" || f.name == "rotate" || f.name == "scale")
+      items.push_back({f.seq, op_from_field(f)});
+  for (const slf::Statement& c : st.children)
+    if (c.keyword == "lookat") items.push_back({c.seq, op_from_lookat(c)});
+  std::stable_sort(items.begin(), items.end(), [](const Item& a, const Item& b) { return a.seq < b.seq; });
+  for (Item& it : items) in.ops.push_back(std::move(it.op));
+  return in;
+}
+
+void InstanceList::read_children(const slf::Statement& st, Diagnostics& d) {
+  for (const slf::Statement& c : st.children)
+    if (c.keyword == "instance") items.push_back(read_instance(c, d));
+}
+
+void InstanceList::collect_slots(SlotTable& t) {
+  for (Instance& in : items) {
+    t.add(&in.surface);
+    t.add(&in.shading);
+    t.add(&in.lod);
+    for (TransformOp& op : in.ops)
+      for (Slot& s : op.v) t.add(&s);
+  }
+}
+
+void InstanceList::resolve(Scene& s, const std::string& owner, Diagnostics& d) {
+  for (Instance& in : items) {
+    in.target = s.find_node(in.target_id);
+    if (!in.target)
+      d.error(in.loc, owner + ": instance of unknown node '" + in.target_id + "'");
+  }
+}
+
+const Instance* InstanceList::find(const std::string& instance_id) const {
+  for (const Instance& in : items)
+    if (in.id == instance_id) return &in;
+  return nullptr;
+}
+
+GroupNode::GroupNode(const slf::Statement& st, Diagnostics& d)
+    : GeometryNode(NodeKind::Group, st.keyword, st.id, st.loc) {
+  read_common_fields(st, common);
+  instances.read_children(st, d);
+}
+void GroupNode::collect_slots(SlotTable& t) {
+  GeometryNode::collect_slots(t);
+  instances.collect_slots(t);
+}
+void GroupNode::resolve(Scene& s, Diagnostics& d) { instances.resolve(s, keyword() + " " + id(), d); }
+void GroupNode::refresh(RefreshContext& ctx) {
+  for (Instance& in : instances.items)
+    if (in.target && in.target->is_geometry()) ctx.refresh(static_cast<GeometryNode&>(*in.target));
+}
+
+static void gather(RefreshContext& ctx, const InstanceList& list, const glm::dmat4& parent,
+                   const std::string& prefix, int depth, std::vector<MergeInputPiece>& out,
+                   uint64_t& tsig, uint64_t& gsig) {
+  if (depth > 64) return;  // cycles are reported by RefreshContext
+  for (const Instance& in : list.items) {
+    if (!in.target || !in.target->is_geometry()) continue;
+    auto& g = static_cast<GeometryNode&>(*in.target);
+    ctx.refresh(g);
+    glm::dmat4 m = parent * in.matrix();
+    // A mirrored placement reverses the facets it contributes: that is a topology change.
+    tsig = mix(tsig, glm::determinant(m) < 0.0 ? 1 : 2);
+    std::string path = prefix.empty() ? in.id : prefix + "." + in.id;
+    gsig = mix(gsig, in.transform_version());
+    if (g.kind() == NodeKind::Group) {
+      tsig = mix(tsig, reinterpret_cast<uintptr_t>(&g));
+      gather(ctx, static_cast<GroupNode&>(g).instances, m, path, depth + 1, out, tsig, gsig);
+      continue;
+    }
+    MergeInputPiece p;
+    p.node = &g;
+    p.transform = m;
+    p.origin = path;
+    if (!in.surface.text.empty()) p.surface = ctx.scene().surface_index(in.surface.text);
+    out.push_back(p);
+    tsig = mix(mix(tsig, reinterpret_cast<uintptr_t>(&g)), g.output().topology_version);
+    gsig = mix(gsig, g.output().geometry_version);
+  }
+}
+
+void gather_pieces(RefreshContext& ctx, const InstanceList& list, std::vector<MergeInputPiece>& out,
+                   uint64_t& topology_sig, uint64_t& geometry_sig) {
+  out.clear();
+  topology_sig = 11;
+  geometry_sig = 13;
+  gather(ctx, list, glm::dmat4(1.0), "", 0, out, topology_sig, geometry_sig);
+}
+
+}  // namespace slv::scene

@@ -1,0 +1,29 @@
+#include "scene/mesh_nodes.h"
+
+namespace slv::scene {
+
+namespace {
+template <class T>
+std::unique_ptr<Node> make(const slf::Statement& st, Diagnostics& d) {
+  return std::make_unique<T>(st, d);
+}
+struct Entry {
+  std::string_view keyword;
+  NodeFactory factory;
+};
+// Filled in as each node family lands.
+constexpr Entry kMeshFactories[] = {
+    {"mesh", make<UnsupportedNode>},        {"convexhull", make<UnsupportedNode>},
+    {"terrain", make<UnsupportedNode>},     {"generalface", make<UnsupportedNode>},
+    {"subdivision", make<UnsupportedNode>}, {"offset", make<UnsupportedNode>},
+    {"dual", make<UnsupportedNode>},        {"mirror", make<UnsupportedNode>},
+};
+}  // namespace
+
+NodeFactory find_mesh_node_factory(std::string_view keyword) {
+  for (const Entry& e : kMeshFactories)
+    if (e.keyword == keyword) return e.factory;
+  return nullptr;
+}
+
+}  // namespace slv::scene

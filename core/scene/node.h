@@ -1,0 +1,143 @@
+// The scene's nodes. Every statement kind becomes one Node subclass; nodes that can be
+// instanced and drawn are GeometryNodes and publish a GeometryOutput in their own
+// frame, which the frame builder draws and container nodes (subdivision, offset, dual,
+// mirror) merge.
+//
+// Dirty tracking: each frame every node is refreshed once (children first, through
+// RefreshContext::refresh). A node compares the versions of its inputs (its slots'
+// versions, its children's output versions) with those of its last evaluation and
+// does no work when nothing changed; otherwise it rebuilds topology or only
+// positions, and bumps its output's topology_version / geometry_version.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "scene/draw_list.h"
+#include "scene/slot.h"
+#include "util/diagnostics.h"
+
+namespace slv::scene {
+
+class Scene;
+class InstanceList;
+
+enum class NodeKind {
+  Surface, Point, Face, Object, Group, Camera, Light, Window, Viewport, Render,
+  Mesh, ConvexHull, Terrain, GeneralFace, Subdivision, Offset, Dual, Mirror,
+  Unsupported,  // parsed statements whose node kind is not implemented yet
+};
+
+// Combines versions into one signature (order-sensitive).
+inline uint64_t mix(uint64_t h, uint64_t v) {
+  return (h ^ (v + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2))) * 0xff51afd7ed558ccdull;
+}
+
+class Node {
+ public:
+  Node(NodeKind kind, std::string keyword, std::string id, SourceLoc loc)
+      : kind_(kind), keyword_(std::move(keyword)), id_(std::move(id)), loc_(loc) {}
+  virtual ~Node() = default;
+  Node(const Node&) = delete;
+  Node& operator=(const Node&) = delete;
+
+  NodeKind kind() const { return kind_; }
+  const std::string& keyword() const { return keyword_; }
+  const std::string& id() const { return id_; }
+  SourceLoc loc() const { return loc_; }
+
+  // Hands every scripted slot to the table (called after creation).
+  virtual void collect_slots(SlotTable&) {}
+  // Resolves names to nodes (after every tclinit block ran). Unresolved names are
+  // diagnostics naming this statement.
+  virtual void resolve(Scene&, Diagnostics&) {}
+  virtual bool is_geometry() const { return false; }
+
+ private:
+  NodeKind kind_;
+  std::string keyword_, id_;
+  SourceLoc loc_;
+};
+
+// Facets in a node's own frame, as containers merge them.
+struct FacetSet {
+  std::vector<glm::dvec3> positions;
+  std::vector<uint32_t> facet_start{0};  // F + 1 offsets into facet_vertices
+  std::vector<uint32_t> facet_vertices;
+  std::vector<int32_t> facet_surface;    // per facet; -1 = inherit
+  struct SharpEdge { uint32_t a, b; float sharpness; };
+  std::vector<SharpEdge> sharp_edges;    // vertex index pairs
+  std::vector<uint8_t> vertex_corner;    // per vertex, or empty
+  size_t facet_count() const { return facet_start.empty() ? 0 : facet_start.size() - 1; }
+  void clear() { *this = FacetSet(); }
+};
+
+struct NodeStats {
+  size_t vertices = 0, edges = 0, facets = 0, boundary_edges = 0;
+  long genus = -1;  // -1 where not defined
+  uint64_t topology_builds = 0, geometry_updates = 0;
+  double eval_ms = 0.0;  // last evaluation
+  glm::dvec3 bbox_min{0.0}, bbox_max{0.0};
+};
+
+struct GeometryOutput {
+  FacetSet facets;              // for containers
+  MeshBuffers buffers;          // for drawing
+  std::vector<Overlay> overlays;  // control mesh, boundary, Voronoi, ... (node frame)
+  uint64_t topology_version = 0;  // bumps when facets' connectivity changed
+  uint64_t geometry_version = 0;  // bumps when positions changed
+};
+
+class RefreshContext {
+ public:
+  RefreshContext(Scene& scene, Diagnostics& diags, uint64_t frame)
+      : scene_(scene), diags_(diags), frame_(frame) {}
+  Scene& scene() { return scene_; }
+  Diagnostics& diags() { return diags_; }
+  uint64_t frame() const { return frame_; }
+  // Refreshes `node` if it was not refreshed this frame (cycles are cut and reported).
+  void refresh(class GeometryNode& node);
+
+ private:
+  Scene& scene_;
+  Diagnostics& diags_;
+  uint64_t frame_;
+};
+
+// Common geometry fields: solid, surface, shading, lod, ribbegin, ribend, texture.
+struct CommonFields {
+  Slot solid, surface, shading, lod;
+  std::string ribbegin, ribend;
+  std::vector<Slot> texture;  // kept; used by parametric primitives later
+};
+
+class GeometryNode : public Node {
+ public:
+  using Node::Node;
+  bool is_geometry() const override { return true; }
+
+  CommonFields common;
+  const GeometryOutput& output() const { return out_; }
+  const NodeStats& stats() const { return stats_; }
+  // Warnings and errors this node raised in its last evaluation, for the overlay.
+  uint64_t refreshed_frame = 0;
+  bool refreshing = false;
+
+  // Brings output() up to date; called once per frame through RefreshContext.
+  virtual void refresh(RefreshContext& ctx) = 0;
+  // Group-like nodes (group, subdivision, offset, dual, mirror) have instances.
+  virtual const InstanceList* instance_list() const { return nullptr; }
+  // Containers draw their own output, not their instances; groups draw through.
+  virtual bool draws_instances() const { return false; }
+  void collect_slots(SlotTable& t) override;
+
+ protected:
+  GeometryOutput out_;
+  NodeStats stats_;
+};
+
+}  // namespace slv::scene
