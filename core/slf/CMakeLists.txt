@@ -1,0 +1,9 @@
+# slv_slf: the SLIDE language front end (lexer, statement table, parser, and the
+# `slide create` command form). No Tcl library: the Tcl side calls into this.
+add_library(slv_slf STATIC
+  ast.cpp
+  lexer.cpp
+  schema.cpp
+  parser.cpp
+)
+target_link_libraries(slv_slf PUBLIC slv_util)
