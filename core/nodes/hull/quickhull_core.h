@@ -1,0 +1,324 @@
+// Randomized Quickhull in 3D (Barber, Dobkin, Huhdanpaa 1996, with Clarkson-Shor
+// style conflict lists): the generic core shared by the convexhull node (points in
+// space) and the CONVEX_HULL Delaunay type (points lifted to the paraboloid).
+//
+// The geometry is a policy, so the same code serves both uses:
+//   size()                    number of input points
+//   pos(i)                    double coordinates, used ONLY for heuristics (the
+//                             farthest point of a conflict list, the initial simplex)
+//   orient(a, b, c, d)        exact sign: > 0 when d is beyond the plane of the
+//                             outward-oriented triangle (a, b, c)
+//   collinear(a, b, c)        exact
+// Every topological decision is a sign of orient(), so with exact signs the result is
+// the exact hull; with FloatNaive signs the loop still terminates (each iteration
+// consumes one conflict point) and a horizon that is not a simple cycle is reported.
+//
+// Points on the hull boundary that are not vertices (in a facet or on an edge) and
+// duplicates are dropped; coplanar adjacent facets are kept as separate triangles.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include <glm/geometric.hpp>
+#include <glm/vec3.hpp>
+
+namespace slv::nodes::quickhull {
+
+inline constexpr uint32_t kNo = 0xffffffffu;
+
+enum class Shape { Empty, Point, Segment, Polygon, Polyhedron };
+
+struct Triangles {
+  // Outward-oriented triangles (counter-clockwise seen from outside); nbr[t][i] is the
+  // triangle across the edge v[t][i] -> v[t][(i+1)%3].
+  std::vector<std::array<uint32_t, 3>> v;
+  std::vector<std::array<uint32_t, 3>> nbr;
+};
+
+struct Result {
+  Shape shape = Shape::Empty;
+  Triangles tris;                   // Shape::Polyhedron only
+  std::array<uint32_t, 4> simplex{kNo, kNo, kNo, kNo};  // a, b (segment), c (polygon)
+  size_t iterations = 0;            // points added after the initial simplex
+  size_t orient_tests = 0;
+  bool inconsistent = false;        // a non-simple horizon was met (FloatNaive only)
+};
+
+template <class Geo>
+class Quickhull {
+ public:
+  Quickhull(const Geo& geo, uint64_t seed) : g_(geo), seed_(seed) {}
+
+  Result run() {
+    Result r;
+    const uint32_t n = static_cast<uint32_t>(g_.size());
+    if (n == 0) return r;
+    if (!initial_simplex(r)) return r;
+    r.shape = Shape::Polyhedron;
+    assign_initial(n);
+    loop(r);
+    collect(r);
+    r.orient_tests = tests_;
+    return r;
+  }
+
+ private:
+  struct Face {
+    std::array<uint32_t, 3> v;
+    std::array<uint32_t, 3> n;
+    glm::dvec3 normal;  // heuristic only
+    double offset;
+    uint32_t far = kNo;
+    double fardist = 0;
+    uint32_t stamp = 0;
+    int8_t visible = 0;
+    bool alive = true;
+    std::vector<uint32_t> out;
+  };
+
+  int orient(const Face& f, uint32_t p) {
+    ++tests_;
+    return g_.orient(f.v[0], f.v[1], f.v[2], p);
+  }
+
+  uint32_t new_face(uint32_t a, uint32_t b, uint32_t c) {
+    uint32_t id;
+    if (!free_.empty()) {
+      id = free_.back();
+      free_.pop_back();
+    } else {
+      id = static_cast<uint32_t>(faces_.size());
+      faces_.emplace_back();
+    }
+    Face& f = faces_[id];
+    f.v = {a, b, c};
+    f.n = {kNo, kNo, kNo};
+    const glm::dvec3 pa = g_.pos(a);
+    f.normal = glm::cross(g_.pos(b) - pa, g_.pos(c) - pa);
+    f.offset = glm::dot(f.normal, pa);
+    f.far = kNo;
+    f.fardist = -1;
+    f.alive = true;
+    f.out.clear();
+    return id;
+  }
+
+  void add_conflict(uint32_t fi, uint32_t p) {
+    Face& f = faces_[fi];
+    const double d = glm::dot(f.normal, g_.pos(p)) - f.offset;
+    if (f.out.empty() || d > f.fardist) {
+      f.far = p;
+      f.fardist = d;
+    }
+    f.out.push_back(p);
+  }
+
+  // Extreme points in x, then the farthest from their line, then from their plane.
+  // Distances are heuristics; each degeneracy is confirmed by an exact test.
+  bool initial_simplex(Result& r) {
+    const uint32_t n = static_cast<uint32_t>(g_.size());
+    uint32_t a = 0, b = 0;
+    for (uint32_t i = 1; i < n; ++i) {
+      const glm::dvec3 p = g_.pos(i);
+      const glm::dvec3 pa = g_.pos(a), pb = g_.pos(b);
+      if (p.x < pa.x || (p.x == pa.x && (p.y < pa.y || (p.y == pa.y && p.z < pa.z)))) a = i;
+      if (p.x > pb.x || (p.x == pb.x && (p.y > pb.y || (p.y == pb.y && p.z > pb.z)))) b = i;
+    }
+    r.simplex[0] = a;
+    if (g_.pos(a) == g_.pos(b)) {
+      r.shape = Shape::Point;
+      return false;
+    }
+    r.simplex[1] = b;
+    const glm::dvec3 pa = g_.pos(a), ab = g_.pos(b) - pa;
+    uint32_t c = kNo;
+    double best = -1;
+    for (uint32_t i = 0; i < n; ++i) {
+      const double d = glm::dot(glm::cross(ab, g_.pos(i) - pa), glm::cross(ab, g_.pos(i) - pa));
+      if (d > best) { best = d; c = i; }
+    }
+    if (g_.collinear(a, b, c)) {
+      c = kNo;
+      for (uint32_t i = 0; i < n && c == kNo; ++i)
+        if (!g_.collinear(a, b, i)) c = i;
+    }
+    if (c == kNo) {
+      r.shape = Shape::Segment;
+      return false;
+    }
+    r.simplex[2] = c;
+    const glm::dvec3 nrm = glm::cross(ab, g_.pos(c) - pa);
+    uint32_t d = kNo;
+    best = -1;
+    for (uint32_t i = 0; i < n; ++i) {
+      const double h = std::abs(glm::dot(nrm, g_.pos(i) - pa));
+      if (h > best) { best = h; d = i; }
+    }
+    int o = g_.orient(a, b, c, d);
+    if (o == 0) {
+      d = kNo;
+      for (uint32_t i = 0; i < n && d == kNo; ++i)
+        if ((o = g_.orient(a, b, c, i)) != 0) d = i;
+    }
+    if (d == kNo) {
+      r.shape = Shape::Polygon;
+      return false;
+    }
+    r.simplex[3] = d;
+    if (o > 0) std::swap(b, c);  // now d is below (a, b, c)
+    const uint32_t f0 = new_face(a, b, c), f1 = new_face(a, d, b), f2 = new_face(b, d, c),
+                   f3 = new_face(c, d, a);
+    // Edge i of each face runs v[i] -> v[i+1]; wire the six shared edges.
+    faces_[f0].n = {f1, f2, f3};   // ab|ad b, bc|bd c, ca|cd a
+    faces_[f1].n = {f3, f2, f0};   // ad|da, db|bd, ba|ab
+    faces_[f2].n = {f1, f3, f0};   // bd|db, dc|cd, cb|bc
+    faces_[f3].n = {f2, f1, f0};   // cd|dc, da|ad, ac|ca
+    return true;
+  }
+
+  void assign_initial(uint32_t n) {
+    // Random order (fixed seed): decides which facet each point is filed under and
+    // so the insertion order, which is what gives Quickhull its expected bounds.
+    std::vector<uint32_t> order(n);
+    for (uint32_t i = 0; i < n; ++i) order[i] = i;
+    std::mt19937_64 rng(seed_);
+    std::shuffle(order.begin(), order.end(), rng);
+    for (uint32_t p : order) {
+      for (uint32_t f = 0; f < 4; ++f) {
+        if (orient(faces_[f], p) > 0) {
+          add_conflict(f, p);
+          break;
+        }
+      }
+    }
+    for (uint32_t f = 0; f < 4; ++f)
+      if (!faces_[f].out.empty()) stack_.push_back(f);
+    start_.assign(n, kNo);
+    end_.assign(n, kNo);
+  }
+
+  void loop(Result& r) {
+    std::vector<uint32_t> visible, fresh, pool;
+    std::vector<std::pair<uint32_t, int>> horizon;
+    while (!stack_.empty()) {
+      const uint32_t f0 = stack_.back();
+      stack_.pop_back();
+      if (!faces_[f0].alive || faces_[f0].out.empty()) continue;
+      const uint32_t eye = faces_[f0].far;
+      ++stamp_;
+      visible.clear();
+      horizon.clear();
+      visible.push_back(f0);
+      faces_[f0].stamp = stamp_;
+      faces_[f0].visible = 1;
+      // Depth-first search: visiting the edges of each visible face in order makes the
+      // horizon come out as a cycle; it is still checked below.
+      for (size_t k = 0; k < visible.size(); ++k) {
+        const uint32_t fi = visible[k];
+        for (int i = 0; i < 3; ++i) {
+          const uint32_t h = faces_[fi].n[i];
+          Face& fh = faces_[h];
+          if (fh.stamp != stamp_) {
+            fh.stamp = stamp_;
+            fh.visible = orient(fh, eye) > 0 ? 1 : 0;
+            if (fh.visible) visible.push_back(h);
+          }
+          if (!fh.visible) horizon.emplace_back(fi, i);
+        }
+      }
+      // The horizon must be one simple cycle: every vertex starts exactly one horizon
+      // edge and ends exactly one. Exact signs guarantee it; naive ones may not, and
+      // then we stop here, leaving the (consistent) hull built so far.
+      bool simple = !horizon.empty();
+      for (auto [fi, i] : horizon) {
+        const uint32_t u = faces_[fi].v[i], w = faces_[fi].v[(i + 1) % 3];
+        if (start_[u] != kNo || end_[w] != kNo) simple = false;
+        start_[u] = 0;
+        end_[w] = 0;
+      }
+      for (auto [fi, i] : horizon)
+        if (end_[faces_[fi].v[i]] == kNo) simple = false;
+      if (!simple) {
+        for (auto [fi, i] : horizon) {
+          start_[faces_[fi].v[i]] = kNo;
+          end_[faces_[fi].v[(i + 1) % 3]] = kNo;
+        }
+        r.inconsistent = true;
+        stack_.clear();
+        return;
+      }
+      // One new face per horizon edge u -> w, apex eye.
+      fresh.clear();
+      for (auto [fi, i] : horizon) {
+        const uint32_t u = faces_[fi].v[i], w = faces_[fi].v[(i + 1) % 3];
+        const uint32_t h = faces_[fi].n[i];
+        const uint32_t nf = new_face(u, w, eye);
+        faces_[nf].n[0] = h;
+        Face& fh = faces_[h];
+        for (int j = 0; j < 3; ++j)
+          if (fh.n[j] == fi && fh.v[j] == w) fh.n[j] = nf;
+        start_[u] = nf;
+        end_[w] = nf;
+        fresh.push_back(nf);
+      }
+      for (uint32_t nf : fresh) {
+        Face& f = faces_[nf];
+        f.n[1] = start_[f.v[1]];
+        f.n[2] = end_[f.v[0]];
+      }
+      for (uint32_t nf : fresh) {
+        start_[faces_[nf].v[0]] = kNo;
+        end_[faces_[nf].v[1]] = kNo;
+      }
+      // Gather the conflict points of the faces that disappear.
+      pool.clear();
+      for (uint32_t fi : visible) {
+        Face& f = faces_[fi];
+        for (uint32_t p : f.out)
+          if (p != eye) pool.push_back(p);
+        f.out.clear();
+        f.alive = false;
+        free_.push_back(fi);
+      }
+      ++r.iterations;
+      for (uint32_t p : pool) {
+        for (uint32_t nf : fresh) {
+          if (orient(faces_[nf], p) > 0) {
+            add_conflict(nf, p);
+            break;
+          }
+        }
+      }
+      for (uint32_t nf : fresh)
+        if (!faces_[nf].out.empty()) stack_.push_back(nf);
+    }
+  }
+
+  void collect(Result& r) {
+    std::vector<uint32_t> remap(faces_.size(), kNo);
+    uint32_t k = 0;
+    for (uint32_t i = 0; i < faces_.size(); ++i)
+      if (faces_[i].alive) remap[i] = k++;
+    r.tris.v.reserve(k);
+    r.tris.nbr.reserve(k);
+    for (uint32_t i = 0; i < faces_.size(); ++i) {
+      const Face& f = faces_[i];
+      if (!f.alive) continue;
+      r.tris.v.push_back(f.v);
+      r.tris.nbr.push_back({remap[f.n[0]], remap[f.n[1]], remap[f.n[2]]});
+    }
+  }
+
+  const Geo& g_;
+  uint64_t seed_;
+  std::vector<Face> faces_;
+  std::vector<uint32_t> free_, stack_, start_, end_;
+  uint32_t stamp_ = 0;
+  size_t tests_ = 0;
+};
+
+}  // namespace slv::nodes::quickhull

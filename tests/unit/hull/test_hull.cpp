@@ -1,0 +1,217 @@
+// Convex hull properties: a closed consistent mesh (check_mesh, Euler 2), every facet
+// a supporting plane of the input (exact orient3d of each facet against every point,
+// evaluated by CGAL, not by our predicates), and the vertex set equal to CGAL's
+// convex_hull_3 on general input. Degenerate inputs give the documented shapes.
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polyhedron_3.h>
+#include <CGAL/convex_hull_3.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <set>
+
+#include "nodes/hull/hull.h"
+#include "quadedge/checks.h"
+
+using slv::geom::Accuracy;
+using slv::nodes::convex_hull;
+using slv::nodes::HullResult;
+using slv::nodes::HullShape;
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+
+namespace {
+
+std::vector<glm::dvec3> cube(size_t n, uint32_t seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::vector<glm::dvec3> p(n);
+  for (auto& q : p) q = {u(rng), u(rng), u(rng)};
+  return p;
+}
+
+std::vector<glm::dvec3> sphere(size_t n, uint32_t seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> g;
+  std::vector<glm::dvec3> p(n);
+  for (auto& q : p) {
+    glm::dvec3 v{g(rng), g(rng), g(rng)};
+    q = v / std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z);
+  }
+  return p;
+}
+
+int cgal_orient(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c,
+                const glm::dvec3& d) {
+  auto s = CGAL::orientation(K::Point_3(a.x, a.y, a.z), K::Point_3(b.x, b.y, b.z),
+                             K::Point_3(c.x, c.y, c.z), K::Point_3(d.x, d.y, d.z));
+  return s == CGAL::POSITIVE ? 1 : (s == CGAL::NEGATIVE ? -1 : 0);
+}
+
+std::set<std::tuple<double, double, double>> cgal_hull_vertices(const std::vector<glm::dvec3>& p) {
+  std::vector<K::Point_3> q;
+  for (auto& v : p) q.emplace_back(v.x, v.y, v.z);
+  CGAL::Polyhedron_3<K> poly;
+  CGAL::convex_hull_3(q.begin(), q.end(), poly);
+  std::set<std::tuple<double, double, double>> s;
+  for (auto v = poly.vertices_begin(); v != poly.vertices_end(); ++v)
+    s.insert({v->point().x(), v->point().y(), v->point().z()});
+  return s;
+}
+
+// Closed, outward, convex, contains every input point.
+void expect_valid_polyhedron(const std::vector<glm::dvec3>& pts, const slv::qe::Mesh& m) {
+  const auto problems = slv::qe::check_mesh(m);
+  ASSERT_TRUE(problems.empty()) << problems.front();
+  EXPECT_EQ(slv::qe::euler_characteristic(m), 2);
+  const size_t F = m.facet_count();
+  EXPECT_EQ(m.face_count(), F) << "a closed hull has no holes";
+  EXPECT_EQ(3 * F, 2 * m.edge_count()) << "all facets are triangles";
+  size_t violations = 0;
+  for (size_t f = 0; f < m.face_count(); ++f) {
+    const slv::qe::QEdge e = m.face_edge(f);
+    const glm::dvec3& a = m.position[m.org(e)];
+    const glm::dvec3& b = m.position[m.org(m.lnext(e))];
+    const glm::dvec3& c = m.position[m.org(m.lnext(m.lnext(e)))];
+    for (const auto& p : pts) violations += cgal_orient(a, b, c, p) > 0;
+  }
+  EXPECT_EQ(violations, 0u) << "points outside a facet plane";
+}
+
+}  // namespace
+
+class HullGeneral : public ::testing::TestWithParam<Accuracy> {};
+
+TEST_P(HullGeneral, RandomCubeMatchesCgal) {
+  const auto pts = cube(3000, 7);
+  slv::qe::Mesh m;
+  HullResult r = convex_hull(pts, GetParam(), m);
+  ASSERT_TRUE(r.ok);
+  EXPECT_EQ(r.shape, HullShape::Polyhedron);
+  EXPECT_TRUE(r.warnings.empty());
+  expect_valid_polyhedron(pts, m);
+  std::set<std::tuple<double, double, double>> ours;
+  for (auto& p : m.position) ours.insert({p.x, p.y, p.z});
+  EXPECT_EQ(ours, cgal_hull_vertices(pts));
+  for (size_t i = 0; i < m.vertex_count(); ++i)
+    EXPECT_EQ(m.position[i], pts[r.vertex_input[i]]);
+}
+
+TEST_P(HullGeneral, SphereEveryPointIsAVertex) {
+  const auto pts = sphere(2000, 3);
+  slv::qe::Mesh m;
+  HullResult r = convex_hull(pts, GetParam(), m);
+  ASSERT_TRUE(r.ok);
+  expect_valid_polyhedron(pts, m);
+  EXPECT_EQ(m.position.size(), cgal_hull_vertices(pts).size());
+  EXPECT_EQ(m.facet_count(), 2 * m.vertex_count() - 4);
+}
+
+INSTANTIATE_TEST_SUITE_P(Accuracies, HullGeneral,
+                         ::testing::Values(Accuracy::Float, Accuracy::Exact,
+                                           Accuracy::FloatNaive));
+
+TEST(Hull, DuplicatesAreMerged) {
+  auto pts = cube(500, 11);
+  const size_t n = pts.size();
+  for (size_t i = 0; i < n; ++i) { pts.push_back(pts[i]); pts.push_back(pts[i]); }
+  slv::qe::Mesh m;
+  HullResult r = convex_hull(pts, Accuracy::Float, m);
+  expect_valid_polyhedron(pts, m);
+  EXPECT_EQ(m.position.size(), cgal_hull_vertices(pts).size());
+}
+
+TEST(Hull, CubeWithPointsOnFacesAndEdgesHasEightVertices) {
+  // A 5x5x5 integer grid: 98 points on the boundary, only 8 are vertices; every facet
+  // of the answer is coplanar with its neighbours (maximally degenerate for orient3d).
+  std::vector<glm::dvec3> pts;
+  for (int x = 0; x < 5; ++x)
+    for (int y = 0; y < 5; ++y)
+      for (int z = 0; z < 5; ++z) pts.push_back({x * 0.1, y * 0.1, z * 0.1});
+  slv::qe::Mesh m;
+  HullResult r = convex_hull(pts, Accuracy::Float, m);
+  expect_valid_polyhedron(pts, m);
+  EXPECT_EQ(m.vertex_count(), 8u);
+  EXPECT_EQ(m.facet_count(), 12u);
+}
+
+TEST(Hull, CoplanarIsATwoSidedPolygon) {
+  // Exactly coplanar (z = x + 2y on small integers), tilted, with interior points.
+  std::vector<glm::dvec3> pts;
+  for (int x = -3; x <= 3; ++x)
+    for (int y = -3; y <= 3; ++y)
+      if (x * x + y * y <= 10) pts.push_back({double(x), double(y), double(x + 2 * y)});
+  slv::qe::Mesh m;
+  HullResult r = convex_hull(pts, Accuracy::Float, m);
+  ASSERT_TRUE(r.ok);
+  EXPECT_EQ(r.shape, HullShape::Polygon);
+  ASSERT_EQ(r.warnings.size(), 1u);
+  EXPECT_TRUE(slv::qe::check_mesh(m).empty());
+  // The integer points of the disc x^2 + y^2 <= 10: the hull corners are
+  // (+-3,+-1) and (+-1,+-3); (+-3,0) and (0,+-3) lie on hull edges and are dropped.
+  EXPECT_EQ(m.facet_count(), 2u);
+  EXPECT_EQ(m.edge_count(), m.vertex_count());
+  EXPECT_EQ(slv::qe::euler_characteristic(m), 2);
+  EXPECT_EQ(m.vertex_count(), 8u);  // (+-3,+-1), (+-1,+-3)
+}
+
+TEST(Hull, CollinearIsASegment) {
+  std::vector<glm::dvec3> pts;
+  for (int i = 0; i < 20; ++i) pts.push_back({1 + 0.5 * i, 2 - 0.25 * i, 3 + i * 2.0});
+  std::swap(pts[3], pts[19]);
+  slv::qe::Mesh m;
+  HullResult r = convex_hull(pts, Accuracy::Float, m);
+  EXPECT_EQ(r.shape, HullShape::Segment);
+  EXPECT_EQ(r.warnings.size(), 1u);
+  EXPECT_EQ(m.vertex_count(), 2u);
+  EXPECT_EQ(m.edge_count(), 1u);
+  EXPECT_EQ(m.facet_count(), 0u);
+  std::set<uint32_t> ends(r.vertex_input.begin(), r.vertex_input.end());
+  EXPECT_EQ(ends, (std::set<uint32_t>{0, 3}));  // the extremes (index 19 moved to 3)
+}
+
+TEST(Hull, TinyInputs) {
+  slv::qe::Mesh m;
+  auto r0 = convex_hull({}, Accuracy::Float, m);
+  EXPECT_EQ(r0.shape, HullShape::Empty);
+  EXPECT_EQ(m.vertex_count(), 0u);
+  auto r1 = convex_hull({{1, 2, 3}, {1, 2, 3}}, Accuracy::Float, m);
+  EXPECT_EQ(r1.shape, HullShape::Point);
+  EXPECT_EQ(m.vertex_count(), 1u);
+  auto r2 = convex_hull({{0, 0, 0}, {1, 0, 0}}, Accuracy::Float, m);
+  EXPECT_EQ(r2.shape, HullShape::Segment);
+  auto r3 = convex_hull({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, Accuracy::Float, m);
+  EXPECT_EQ(r3.shape, HullShape::Polygon);
+  EXPECT_EQ(m.facet_count(), 2u);
+  const std::vector<glm::dvec3> tet{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  auto r4 = convex_hull(tet, Accuracy::Float, m);
+  EXPECT_EQ(r4.shape, HullShape::Polyhedron);
+  expect_valid_polyhedron(tet, m);
+  EXPECT_EQ(m.facet_count(), 4u);
+}
+
+TEST(Hull, NonFiniteIsAnError) {
+  slv::qe::Mesh m;
+  auto r = convex_hull({{0, 0, 0}, {NAN, 0, 0}, {0, 1, 0}, {0, 0, 1}}, Accuracy::Float, m);
+  EXPECT_FALSE(r.ok);
+  EXPECT_FALSE(r.errors.empty());
+  EXPECT_EQ(m.vertex_count(), 0u);
+}
+
+TEST(Hull, NaiveOnNearlyCoplanarTerminates) {
+  // Points within a few ulps of a plane: naive orient3d contradicts itself; the
+  // algorithm must finish and give a consistent (if imperfect) closed mesh.
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::vector<glm::dvec3> pts{{0, 0, -1}, {10, 0, 0}, {0, 10, 0}, {-10, -10, 0}};
+  for (int i = 0; i < 2000; ++i) {
+    const double x = u(rng) * 4 - 2, y = u(rng) * 4 - 2;
+    pts.push_back({x, y, 1e-17 * (u(rng) - 0.5)});
+  }
+  slv::qe::Mesh m;
+  auto r = convex_hull(pts, Accuracy::FloatNaive, m);
+  EXPECT_TRUE(r.ok);
+  EXPECT_TRUE(slv::qe::check_mesh(m).empty());
+  auto rf = convex_hull(pts, Accuracy::Float, m);
+  expect_valid_polyhedron(pts, m);
+}
