@@ -81,6 +81,13 @@ class Mesh {
   bool is_hole(Index f) const { return face_hole[f] != 0; }
   bool is_boundary_edge(Index edge) const;  // one of its two faces is a hole
 
+  // ---- additions (owner: kernel) -----------------------------------------------------
+  // Drops freed edge records and renumbers the live ones densely (order kept), so
+  // edge_capacity() == edge_count(); per-edge attributes move with their edges.
+  void compact_edges();
+  // Vertices with no edge (vertex_edge == kNone) are legal: an unused `vertex` of a
+  // mesh node, or one that a builder dropped with its degenerate facets.
+
   // Assigns a fresh face to every Lnext orbit of primal edges (after an algorithm such
   // as Delaunay or Quickhull has built the edges only). Orbits for which is_hole_orbit
   // returns true become holes (e.g. the outer face of a triangulation).
@@ -98,6 +105,10 @@ class Mesh {
   std::vector<uint8_t> face_hole;          // per face: 1 = boundary loop, not a facet
 
  private:
+  // Bulk builders (builder.cpp, dual.cpp) write onext/org directly and then restore
+  // the invariants themselves; nothing else should.
+  friend struct MeshAccess;
+  size_t live_edges_ = 0;
   std::vector<QEdge> onext_;       // per quarter-edge
   std::vector<Index> org_;         // per quarter-edge: vertex (primal) or face (dual)
   std::vector<uint8_t> alive_;     // per edge record

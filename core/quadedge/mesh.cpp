@@ -1,0 +1,238 @@
+// The Guibas-Stolfi operators on the index encoding of mesh.h.
+#include "quadedge/mesh.h"
+
+#include <utility>
+
+namespace slv::qe {
+
+
+Index Mesh::add_vertex(const glm::dvec3& p) {
+  const Index v = static_cast<Index>(position.size());
+  position.push_back(p);
+  vertex_edge_.push_back(kNone);
+  vertex_corner.resize(position.size(), 0);
+  vertex_sharpness.resize(position.size(), 0.0f);
+  if (!normal.empty()) normal.resize(position.size(), glm::dvec3(0.0));
+  if (!texcoord.empty()) texcoord.resize(position.size(), glm::dvec3(0.0));
+  return v;
+}
+
+Index Mesh::add_face(bool hole) {
+  const Index f = static_cast<Index>(face_hole.size());
+  face_hole.push_back(hole ? 1 : 0);
+  face_surface.push_back(-1);
+  face_edge_.push_back(kNone);
+  return f;
+}
+
+void Mesh::reserve(size_t vertices, size_t edges, size_t faces) {
+  position.reserve(vertices);
+  vertex_edge_.reserve(vertices);
+  vertex_corner.reserve(vertices);
+  vertex_sharpness.reserve(vertices);
+  onext_.reserve(4 * edges);
+  org_.reserve(4 * edges);
+  alive_.reserve(edges);
+  edge_sharpness.reserve(edges);
+  face_hole.reserve(faces);
+  face_surface.reserve(faces);
+  face_edge_.reserve(faces);
+}
+
+void Mesh::clear() {
+  position.clear();
+  normal.clear();
+  texcoord.clear();
+  vertex_corner.clear();
+  vertex_sharpness.clear();
+  edge_sharpness.clear();
+  face_surface.clear();
+  face_hole.clear();
+  onext_.clear();
+  org_.clear();
+  alive_.clear();
+  free_edges_.clear();
+  vertex_edge_.clear();
+  face_edge_.clear();
+  live_edges_ = 0;
+}
+
+size_t Mesh::facet_count() const {
+  size_t n = 0;
+  for (uint8_t h : face_hole) n += h == 0;
+  return n;
+}
+
+size_t Mesh::edge_count() const { return live_edges_; }
+
+bool Mesh::is_boundary_edge(Index edge) const {
+  const QEdge e = primal(edge);
+  const Index l = left(e), r = right(e);
+  return (l != kNone && is_hole(l)) || (r != kNone && is_hole(r));
+}
+
+// MakeEdge: e[0].next = e[0], e[1].next = e[3], e[2].next = e[2], e[3].next = e[1]:
+// an edge that is not a loop, on a sphere with one face.
+QEdge Mesh::make_edge() {
+  Index ed;
+  if (!free_edges_.empty()) {
+    ed = free_edges_.back();
+    free_edges_.pop_back();
+  } else {
+    ed = static_cast<Index>(alive_.size());
+    alive_.push_back(0);
+    edge_sharpness.push_back(0.0f);
+    onext_.resize(onext_.size() + 4);
+    org_.resize(org_.size() + 4);
+  }
+  const QEdge e = primal(ed);
+  onext_[e + 0] = e + 0;
+  onext_[e + 1] = e + 3;
+  onext_[e + 2] = e + 2;
+  onext_[e + 3] = e + 1;
+  for (int r = 0; r < 4; ++r) org_[e + r] = kNone;
+  alive_[ed] = 1;
+  edge_sharpness[ed] = 0.0f;
+  ++live_edges_;
+  return e;
+}
+
+// Splice exchanges a.Onext with b.Onext and alpha.Onext with beta.Onext, where
+// alpha = a.Onext.Rot and beta = b.Onext.Rot (Guibas-Stolfi section 6.2).
+void Mesh::splice(QEdge a, QEdge b) {
+  const QEdge alpha = rot(onext_[a]);
+  const QEdge beta = rot(onext_[b]);
+  std::swap(onext_[a], onext_[b]);
+  std::swap(onext_[alpha], onext_[beta]);
+}
+
+QEdge Mesh::connect(QEdge a, QEdge b) {
+  const QEdge e = make_edge();
+  splice(e, lnext(a));
+  splice(sym(e), b);
+  set_org(e, dest(a));
+  set_dest(e, org(b));
+  // The new edge lies inside left(a) (the face it splits); both sides carry that face
+  // until the caller gives the cut-off part a face of its own.
+  const Index f = left(a);
+  if (f != kNone) {
+    org_[invrot(e)] = f;
+    org_[rot(e)] = f;
+  }
+  return e;
+}
+
+// A quarter-edge of e's orbit (Onext for primal e, giving vertices; via Lnext for
+// faces) that can stand for the same element once e is gone, or kNone.
+static QEdge other_in_orbit(const Mesh& m, QEdge e) {
+  for (QEdge q = m.onext(e); q != e; q = m.onext(q))
+    if (edge_of(q) != edge_of(e)) return q;
+  return kNone;
+}
+
+void Mesh::set_org(QEdge e, Index v) {
+  const Index old = org_[e];
+  org_[e] = v;
+  if (old != kNone && old != v && old < vertex_edge_.size() && vertex_edge_[old] == e) {
+    QEdge repl = kNone;
+    for (QEdge q = onext_[e]; q != e; q = onext_[q])
+      if (org_[q] == old) { repl = q; break; }
+    vertex_edge_[old] = repl;
+  }
+  if (v != kNone) vertex_edge_[v] = e;
+}
+
+void Mesh::set_left(QEdge e, Index f) {
+  const QEdge d = invrot(e);
+  const Index old = org_[d];
+  org_[d] = f;
+  if (old != kNone && old != f && old < face_edge_.size() && face_edge_[old] == e) {
+    QEdge repl = kNone;
+    for (QEdge q = lnext(e); q != e; q = lnext(q))
+      if (left(q) == old) { repl = q; break; }
+    face_edge_[old] = repl;
+  }
+  if (f != kNone) face_edge_[f] = e;
+}
+
+void Mesh::delete_edge(QEdge e) {
+  const Index ed = edge_of(e);
+  if (ed >= alive_.size() || !alive_[ed]) return;
+  const QEdge base = primal(ed);
+  // Vertex and face representatives that point at this record move to a neighbour.
+  for (QEdge q : {base, sym(base)}) {
+    const Index v = org_[q];
+    if (v != kNone && vertex_edge_[v] == q) vertex_edge_[v] = other_in_orbit(*this, q);
+    const Index f = org_[invrot(q)];
+    if (f != kNone && face_edge_[f] == q) {
+      QEdge repl = kNone;
+      for (QEdge p = lnext(q); p != q; p = lnext(p))
+        if (edge_of(p) != ed) { repl = p; break; }
+      face_edge_[f] = repl;
+    }
+  }
+  splice(base, oprev(base));
+  splice(sym(base), oprev(sym(base)));
+  alive_[ed] = 0;
+  for (int r = 0; r < 4; ++r) org_[base + r] = kNone;
+  edge_sharpness[ed] = 0.0f;
+  free_edges_.push_back(ed);
+  --live_edges_;
+}
+
+void Mesh::swap(QEdge e) {
+  const QEdge a = oprev(e);
+  const QEdge b = oprev(sym(e));
+  const Index fl = left(e), fr = right(e);
+  // The old endpoints stop being represented by e.
+  for (QEdge q : {e, sym(e)}) {
+    const Index v = org_[q];
+    if (v != kNone && vertex_edge_[v] == q) vertex_edge_[v] = other_in_orbit(*this, q);
+  }
+  splice(e, a);
+  splice(sym(e), b);
+  splice(e, lnext(a));
+  splice(sym(e), lnext(b));
+  set_org(e, dest(a));
+  set_dest(e, dest(b));
+  // Re-label the two new triangles so every face is one Lnext orbit again.
+  if (fl != kNone) {
+    QEdge q = e;
+    do { org_[invrot(q)] = fl; q = lnext(q); } while (q != e);
+    face_edge_[fl] = e;
+  }
+  if (fr != kNone) {
+    QEdge q = sym(e);
+    do { org_[invrot(q)] = fr; q = lnext(q); } while (q != sym(e));
+    face_edge_[fr] = sym(e);
+  }
+}
+
+void Mesh::compact_edges() {
+  const size_t n = alive_.size();
+  if (live_edges_ == n) return;
+  std::vector<Index> remap(n, kNone);
+  Index next = 0;
+  for (Index ed = 0; ed < n; ++ed)
+    if (alive_[ed]) remap[ed] = next++;
+  auto map_q = [&](QEdge q) { return q == kNone ? kNone : (remap[edge_of(q)] << 2) | (q & 3u); };
+  for (Index ed = 0; ed < n; ++ed) {
+    const Index to = remap[ed];
+    if (to == kNone) continue;
+    for (int r = 0; r < 4; ++r) {
+      onext_[4 * to + r] = map_q(onext_[4 * ed + r]);
+      org_[4 * to + r] = org_[4 * ed + r];
+    }
+    edge_sharpness[to] = edge_sharpness[ed];
+    alive_[to] = 1;
+  }
+  onext_.resize(4 * size_t(next));
+  org_.resize(4 * size_t(next));
+  alive_.resize(next);
+  edge_sharpness.resize(next);
+  free_edges_.clear();
+  for (QEdge& q : vertex_edge_) q = map_q(q);
+  for (QEdge& q : face_edge_) q = map_q(q);
+}
+
+}  // namespace slv::qe

@@ -1,0 +1,46 @@
+// Raw access to qe::Mesh's arrays for the bulk builders of this kernel (builder.cpp,
+// the dual in nodes/container). They write onext/org for every quarter-edge at once
+// and must leave the invariants of checks.h holding; nothing else should use this.
+#pragma once
+
+#include <vector>
+
+#include "quadedge/mesh.h"
+
+namespace slv::qe {
+
+struct MeshAccess {
+  static std::vector<QEdge>& onext(Mesh& m) { return m.onext_; }
+  static std::vector<Index>& org(Mesh& m) { return m.org_; }
+  static std::vector<uint8_t>& alive(Mesh& m) { return m.alive_; }
+  static std::vector<QEdge>& vertex_edge(Mesh& m) { return m.vertex_edge_; }
+  static std::vector<QEdge>& face_edge(Mesh& m) { return m.face_edge_; }
+  static size_t& live_edges(Mesh& m) { return m.live_edges_; }
+
+  // Allocates `edges` live records (onext/org undefined until written) after clear().
+  static void allocate_edges(Mesh& m, size_t edges) {
+    m.onext_.assign(4 * edges, kNone);
+    m.org_.assign(4 * edges, kNone);
+    m.alive_.assign(edges, 1);
+    m.edge_sharpness.assign(edges, 0.0f);
+    m.free_edges_.clear();
+    m.live_edges_ = edges;
+  }
+  // Sizes vertex arrays for n vertices whose positions are already in m.position.
+  static void size_vertices(Mesh& m) {
+    m.vertex_edge_.assign(m.position.size(), kNone);
+    m.vertex_corner.resize(m.position.size(), 0);
+    m.vertex_sharpness.resize(m.position.size(), 0.0f);
+  }
+  // The dual rings follow from the primal ones: Oprev(e) = Rot(Onext(Rot(e))), so for
+  // every primal p with n = Onext(p): Onext(Rot(n)) = InvRot(p).
+  static void derive_dual_onext(Mesh& m) {
+    const size_t q = m.onext_.size();
+    for (QEdge p = 0; p < q; p += 2) {
+      if (!m.alive_[edge_of(p)]) continue;
+      m.onext_[rot(m.onext_[p])] = invrot(p);
+    }
+  }
+};
+
+}  // namespace slv::qe
