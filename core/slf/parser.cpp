@@ -351,7 +351,11 @@ class Parser {
         if (chain_[i].spec->is_end(w)) outer_end = true;
         if (chain_[i].spec->child(w) || chain_[i].spec->field(w)) outer_child = true;
       }
-      if (outer_end || outer_child || is_resync_keyword(w)) {
+      // A file-level statement keyword (`point`, `surface`, ... where they are not
+      // fields) also means the end keyword was forgotten.
+      const StatementSpec* top = find_statement(w);
+      bool starts_statement = is_resync_keyword(w) || (top && top->top_level);
+      if (outer_end || outer_child || starts_statement) {
         diags_.error(t.loc, "expected " + q(spec.end_keyword()) + " to close " +
                                 name_of(chain_.back()) + " (opened at " +
                                 diags_.format_location(st.loc) + ") but found " + describe(t));
