@@ -1,0 +1,181 @@
+# nodes.tcl - CreateSLIDE<Kind>Object NAME and CreateSLIDE<Kind>UI PARENT NAME.
+#
+# CreateSLIDE<Kind>Object NAME makes the global array NAME with one element per field
+# of that node, holding the seed's default (spec 000 "Mesh Nodes", spec 11.1). Scene
+# files then write `type {expr $NAME(type)}`, so every value is the raw number of the
+# SLF_ constant.
+# CreateSLIDE<Kind>UI PARENT NAME builds a labelled frame PARENT.fNAME with widgets
+# bound to those elements (radio buttons for flags, check buttons for on/off, scales
+# for numbers; -resolution 1 for integers) and returns its path, unpacked. Missing
+# elements are filled with defaults first, so the UI also works without the Object
+# call.
+#
+# Kinds: Mesh ConvexHull Terrain GeneralFace Subdivision Offset Dual Mirror Object
+# Group.
+
+namespace eval ::slideui {
+    # Flag families: the SLF_ names a radio group lists (spec 4.1, 11.1).
+    variable lodNames     {SLF_OFF SLF_BOUND SLF_EDGES SLF_FULL}
+    variable shadingNames {SLF_INHERIT SLF_WIRE SLF_FLAT SLF_GOURAUD SLF_PHONG}
+    variable solidNames   {SLF_SOLID SLF_HOLLOW}
+    # The implemented subdivision schemes; the 2015 extras (values >= 100) are
+    # accepted by the viewer but would make the panel unreadably long.
+    variable subdivisionNames {
+        SLF_SUBDIVISION_TRIANGLE_TESSELATE SLF_SUBDIVISION_TRIANGLE_BUTTERFLY
+        SLF_SUBDIVISION_TRIANGLE_ZORIN SLF_SUBDIVISION_TRIANGLE_LOOP
+        SLF_SUBDIVISION_DOO_SABIN SLF_SUBDIVISION_CATMULL_CLARK SLF_SUBDIVISION_SQRT_3
+    }
+    variable errorMetricNames {SLF_ERROR_METRIC_BEST_FIT_PLANE SLF_ERROR_METRIC_LIMIT_DISTANCE}
+    variable offsetNames  {SLF_OFFSET_ANGULAR SLF_OFFSET_ROUNDED SLF_OFFSET_PERFORATED}
+    variable delaunayNames {
+        SLF_TERRAIN_DELAUNAY_INCREMENTAL SLF_TERRAIN_DELAUNAY_INCREMENTAL_SLOW
+        SLF_TERRAIN_DELAUNAY_INCREMENTAL_NO_BOUND SLF_TERRAIN_DELAUNAY_DIVIDE_AND_CONQUER
+        SLF_TERRAIN_DELAUNAY_DIVIDE_AND_CONQUER_ALTERNATING SLF_TERRAIN_DELAUNAY_CONVEX_HULL
+    }
+    variable voronoiNames {
+        SLF_VORONOI_OFF SLF_VORONOI_DELAUNAY SLF_VORONOI_DIVIDE_AND_CONQUER
+        SLF_VORONOI_DIVIDE_AND_CONQUER_ALTERNATING SLF_VORONOI_CONES SLF_VORONOI_PLANES
+    }
+    variable accuracyNames {SLF_FLOAT_NAIVE SLF_FLOAT SLF_EXACT}
+
+    # Field tables. Each entry: field kind default ?details?
+    #   flag  DEFAULT_NAME  NAME_LIST_VARIABLE
+    #   onoff DEFAULT_NAME
+    #   int   DEFAULT MIN MAX ?RESOLUTION?
+    #   float DEFAULT MIN MAX RESOLUTION
+    variable common {
+        {lod     flag SLF_FULL    lodNames}
+        {shading flag SLF_INHERIT shadingNames}
+        {solid   flag SLF_SOLID   solidNames}
+    }
+    variable fields
+    array set fields {}
+    set fields(Mesh)       $common
+    set fields(ConvexHull) $common
+    set fields(Object)     $common
+    set fields(Group) {
+        {lod     flag SLF_FULL    lodNames}
+        {shading flag SLF_INHERIT shadingNames}
+    }
+    set terrainCommon {
+        {type     flag SLF_TERRAIN_DELAUNAY_DIVIDE_AND_CONQUER delaunayNames}
+        {voronoi  flag SLF_VORONOI_OFF voronoiNames}
+        {accuracy flag SLF_FLOAT accuracyNames}
+        {random   onoff SLF_OFF}
+    }
+    set fields(Terrain) [concat $common $terrainCommon {
+        {drawdelaunay onoff SLF_ON}
+        {drawvertices onoff SLF_OFF}
+    }]
+    set fields(GeneralFace) [concat $common $terrainCommon {
+        {offsets      int   0   0 20}
+        {offsetmin    float 0.0 -2.0 2.0 0.01}
+        {offsetmax    float 0.0 -2.0 2.0 0.01}
+        {drawcontours onoff SLF_OFF}
+        {drawvertices onoff SLF_OFF}
+        {drawCDT      onoff SLF_ON}
+        {drawoffset   onoff SLF_OFF}
+    }]
+    set fields(Subdivision) [concat $common {
+        {type          flag SLF_SUBDIVISION_CATMULL_CLARK subdivisionNames}
+        {errormetric   flag SLF_ERROR_METRIC_BEST_FIT_PLANE errorMetricNames}
+        {subdivisions  int   0     0 6}
+        {drawcontrols  onoff SLF_OFF}
+        {drawvertices  onoff SLF_OFF}
+        {drawcurrent   onoff SLF_OFF}
+        {weightededges onoff SLF_OFF}
+        {weight        float 1.0   0.0 10.0 0.05}
+        {tolerance     float 0.01  0.0 1.0  0.001}
+        {facetsmax     int   10000 0 100000 100}
+        {a             float 0.0   0.0 1.0  0.01}
+        {b             float 0.0   0.0 1.0  0.01}
+    }]
+    set fields(Offset) [concat $common {
+        {type         flag SLF_OFFSET_ANGULAR offsetNames}
+        {height       float 0.0 -2.0 2.0 0.01}
+        {width        float 0.0 0.0 2.0 0.01}
+        {drawcontrols onoff SLF_OFF}
+    }]
+    set fields(Dual)   [concat $common {{drawcontrols onoff SLF_OFF}}]
+    set fields(Mirror) [concat $common {{drawcontrols onoff SLF_OFF}}]
+    unset terrainCommon
+}
+
+# The default value of one field-table entry.
+proc ::slideui::defaultOf {entry} {
+    lassign $entry field kind default
+    if {$kind in {flag onoff}} { return [constValue $default] }
+    return $default
+}
+
+# Fill NAME(field) with defaults. With FORCE 0 only missing elements are set.
+proc ::slideui::makeObject {kind name force} {
+    variable fields
+    if {[uplevel #0 [list info exists $name]] && ![uplevel #0 [list array exists $name]]} {
+        return -code error "CreateSLIDE${kind}Object: \"$name\" is a scalar variable, not an array"
+    }
+    upvar #0 $name arr
+    foreach entry $fields($kind) {
+        set field [lindex $entry 0]
+        if {$force || ![info exists arr($field)]} { set arr($field) [defaultOf $entry] }
+    }
+    return $name
+}
+
+# Build the panel: flags side by side in one row, check buttons in a second row,
+# scales stacked under them. Returns the frame, unpacked.
+proc ::slideui::makeUI {kind parent name} {
+    variable fields
+    makeObject $kind $name 0
+    set root [childPath $parent f$name]
+    if {[winfo exists $root]} {
+        return -code error "CreateSLIDE${kind}UI: $root already exists (one panel per array)"
+    }
+    labelframe $root -text "$kind $name" -padx 4 -pady 4
+    frame $root.flags
+    frame $root.checks
+    frame $root.scales
+    set nFlags 0; set nChecks 0; set nScales 0
+    foreach entry $fields($kind) {
+        lassign $entry field type default a b c
+        set var ${name}($field)
+        switch -- $type {
+            flag {
+                variable $a
+                set w [RadioFrame $root.flags $field $var $field [set $a]]
+                pack $w -side left -anchor n -fill y -padx 2
+                incr nFlags
+            }
+            onoff {
+                set w [CheckButton $root.checks $field $var $field]
+                pack $w -side left -anchor w -padx 2
+                incr nChecks
+            }
+            int {
+                set res [expr {$c eq "" ? 1 : $c}]
+                set w [::slideui::CreateScale $root.scales $field $var $field $a $b $res]
+                pack $w -side top -fill x
+                incr nScales
+            }
+            float {
+                set w [::slideui::CreateScale $root.scales $field $var $field $a $b $c]
+                pack $w -side top -fill x
+                incr nScales
+            }
+        }
+    }
+    foreach {f n} [list flags $nFlags checks $nChecks scales $nScales] {
+        if {$n} { pack $root.$f -side top -fill x -anchor w } else { destroy $root.$f }
+    }
+    return $root
+}
+
+# The public procs, two per kind.
+foreach ::slideui::kind {Mesh ConvexHull Terrain GeneralFace Subdivision Offset Dual
+                         Mirror Object Group} {
+    proc ::CreateSLIDE${::slideui::kind}Object {name} \
+        "::slideui::makeObject $::slideui::kind \$name 1"
+    proc ::CreateSLIDE${::slideui::kind}UI {parent name} \
+        "::slideui::makeUI $::slideui::kind \$parent \$name"
+}
+unset ::slideui::kind

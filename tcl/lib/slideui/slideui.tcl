@@ -1,0 +1,29 @@
+# slideui.tcl - the `slideui` package: entry point.
+#
+#   package require slideui
+#   CreateSLIDESubdivisionObject oSubdivision          ;# global array of defaults
+#   pack [CreateSLIDESubdivisionUI .slfWindow.ui oSubdivision]
+#
+# The pieces, one purpose per file:
+#   widgets.tcl     CreateScale and the radio/check button helpers
+#   nodes.tcl       CreateSLIDE<Kind>Object / CreateSLIDE<Kind>UI for every node kind
+#   mesh_build.tcl  pure-Tcl polygon mesh helpers (weld, triangulate, frames, stars)
+#   generators.tcl  CreateSLIDEGrid, CreateSLIDECubeGrid, the frames and stars
+#   polyhedra.tcl   CreateSLIDEPolyhedrons
+# Needs the SLF_ enum globals; when they are missing (plain tclsh or wish) they
+# come from slideview's own SLFCONSTS.tcl.
+
+namespace eval ::slideui {
+    variable dir [file dirname [file normalize [info script]]]
+}
+
+if {![info exists ::SLF_FULL]} {
+    source [file join $::slideui::dir .. legacy SLFCONSTS.tcl]
+}
+
+foreach ::slideui::part {widgets nodes mesh_build generators polyhedra} {
+    source [file join $::slideui::dir $::slideui::part.tcl]
+}
+unset ::slideui::part
+
+package provide slideui 1.0
