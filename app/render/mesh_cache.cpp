@@ -1,0 +1,138 @@
+#include "render/mesh_cache.h"
+
+#include <vector>
+
+namespace slv::render {
+namespace {
+
+template <class T>
+void upload(GLenum target, GLuint buf, const std::vector<T>& data, size_t old_count) {
+  glBindBuffer(target, buf);
+  GLsizeiptr bytes = static_cast<GLsizeiptr>(data.size() * sizeof(T));
+  if (data.size() == old_count && bytes > 0)
+    glBufferSubData(target, 0, bytes, data.data());  // same size: no reallocation
+  else
+    glBufferData(target, bytes, bytes ? data.data() : nullptr, GL_DYNAMIC_DRAW);
+}
+
+// Indices out of range would make the GPU read past the buffers, and a broken mesh
+// must not crash the viewer. Bad triangles become degenerate (all index 0, which
+// rasterises nothing) so that batch ranges keep their meaning; bad edges are dropped.
+std::vector<uint32_t> checked_indices(const std::vector<uint32_t>& idx, size_t per_prim,
+                                      size_t vertex_count, bool keep_slots) {
+  std::vector<uint32_t> out;
+  out.reserve(idx.size());
+  for (size_t i = 0; i + per_prim <= idx.size(); i += per_prim) {
+    bool ok = true;
+    for (size_t k = 0; k < per_prim; ++k) ok = ok && idx[i + k] < vertex_count;
+    if (ok)
+      out.insert(out.end(), idx.begin() + i, idx.begin() + i + per_prim);
+    else if (keep_slots)
+      out.insert(out.end(), per_prim, 0u);
+  }
+  return out;
+}
+
+}  // namespace
+
+MeshCache::~MeshCache() { clear(); }
+
+void MeshCache::release(GpuMesh& g) {
+  if (!glDeleteBuffers) return;  // GL already gone
+  GLuint bufs[] = {g.vbo_pos, g.vbo_nrm, g.vbo_col, g.ebo_tri, g.ebo_edge};
+  glDeleteBuffers(5, bufs);
+  GLuint vaos[] = {g.vao_tri, g.vao_edge};
+  glDeleteVertexArrays(2, vaos);
+  g = GpuMesh{};
+}
+
+void MeshCache::clear() {
+  for (auto& [id, g] : entries_) release(g);
+  entries_.clear();
+}
+
+const GpuMesh& MeshCache::get(const scene::MeshBuffers& m, uint64_t frame) {
+  // id 0 means "not assigned": fall back to the object's address, which is at least
+  // stable for as long as the object lives.
+  uint64_t key = m.id ? m.id : (reinterpret_cast<uintptr_t>(&m) | (uint64_t{1} << 63));
+  auto [it, fresh] = entries_.try_emplace(key);
+  GpuMesh& g = it->second;
+  g.last_used = frame;
+  if (fresh) {
+    glGenVertexArrays(1, &g.vao_tri);
+    glGenVertexArrays(1, &g.vao_edge);
+    GLuint bufs[5];
+    glGenBuffers(5, bufs);
+    g.vbo_pos = bufs[0]; g.vbo_nrm = bufs[1]; g.vbo_col = bufs[2];
+    g.ebo_tri = bufs[3]; g.ebo_edge = bufs[4];
+    glBindVertexArray(g.vao_tri);
+    glBindBuffer(GL_ARRAY_BUFFER, g.vbo_pos);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.ebo_tri);
+    glBindVertexArray(g.vao_edge);
+    glBindBuffer(GL_ARRAY_BUFFER, g.vbo_pos);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.ebo_edge);
+    glBindVertexArray(0);
+  }
+  const size_t n = m.positions.size();
+  const bool vertices_changed = fresh || g.geometry_version != m.geometry_version || g.vertex_count != n;
+  const bool topology_changed = fresh || g.topology_version != m.topology_version || g.vertex_count != n;
+  if (vertices_changed) {
+    const bool normals = m.normals.size() == n && n > 0;
+    const bool colors = m.colors.size() == n && n > 0;
+    upload(GL_ARRAY_BUFFER, g.vbo_pos, m.positions, g.vertex_count);
+    glBindVertexArray(g.vao_tri);
+    if (normals) {
+      upload(GL_ARRAY_BUFFER, g.vbo_nrm, m.normals, g.has_normals ? g.vertex_count : 0);
+      glEnableVertexAttribArray(1);
+      glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
+    } else {
+      glDisableVertexAttribArray(1);
+    }
+    if (colors) {
+      upload(GL_ARRAY_BUFFER, g.vbo_col, m.colors, g.has_colors ? g.vertex_count : 0);
+      glEnableVertexAttribArray(2);
+      glVertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, 0, nullptr);
+    } else {
+      glDisableVertexAttribArray(2);
+    }
+    glBindVertexArray(0);
+    g.has_normals = normals;
+    g.has_colors = colors;
+    g.geometry_version = m.geometry_version;
+    ++stats_.vertex_uploads;
+  }
+  if (topology_changed) {
+    std::vector<uint32_t> tri = checked_indices(m.triangles, 3, n, true);
+    std::vector<uint32_t> edge = checked_indices(m.edges, 2, n, false);
+    // Element buffers are bound through their VAO.
+    glBindVertexArray(g.vao_tri);
+    upload(GL_ELEMENT_ARRAY_BUFFER, g.ebo_tri, tri, g.triangle_index_count);
+    glBindVertexArray(g.vao_edge);
+    upload(GL_ELEMENT_ARRAY_BUFFER, g.ebo_edge, edge, g.edge_index_count);
+    glBindVertexArray(0);
+    g.triangle_index_count = tri.size();
+    g.edge_index_count = edge.size();
+    g.topology_version = m.topology_version;
+    ++stats_.index_uploads;
+  }
+  g.vertex_count = n;
+  return g;
+}
+
+void MeshCache::collect(uint64_t frame, uint64_t max_idle_frames) {
+  for (auto it = entries_.begin(); it != entries_.end();) {
+    if (frame - it->second.last_used > max_idle_frames) {
+      release(it->second);
+      it = entries_.erase(it);
+      ++stats_.evictions;
+    } else {
+      ++it;
+    }
+  }
+}
+
+}  // namespace slv::render

@@ -1,0 +1,4 @@
+// One flat colour: lines and wireframes.
+uniform vec4 u_color;
+out vec4 o_color;
+void main() { o_color = u_color; }
