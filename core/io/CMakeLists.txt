@@ -1,0 +1,4 @@
+# slv_io: mesh import/export (OBJ with OpenSubdiv tags, PLY, OFF, STL).
+add_library(slv_io STATIC mesh_io.cpp obj.cpp off.cpp ply.cpp stl.cpp)
+target_include_directories(slv_io PUBLIC ${PROJECT_SOURCE_DIR}/core)
+target_link_libraries(slv_io PUBLIC slv_quadedge)

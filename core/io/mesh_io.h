@@ -1,0 +1,48 @@
+// Mesh import and export: OBJ, PLY, OFF, STL.
+//
+// Writers take a qe::Mesh (its facets; holes are not written) and write coordinates
+// with round-trip precision (shortest std::to_chars form: reading gives the same
+// double). Readers produce a PolygonSoup; build it with qe::build_mesh (read_mesh does
+// both). Errors never throw: the functions return false with "path:line: message".
+//
+//   OBJ  v / vn / vt / f (v, v/t, v//n, v/t/n, negative = relative), plus the
+//        OpenSubdiv shape tags, with 0-based vertex indices as OpenSubdiv writes them:
+//          t crease 2/1/0 v0 v1 s   edge sharpness s (>= 10: infinitely sharp)
+//          t corner 1/1/0 v s       vertex sharpness s; s >= 10 is a corner vertex
+//        (corner vertices are written with s = 10). Other tags are ignored.
+//   PLY  read: ascii, binary_little_endian, binary_big_endian; vertex x y z (and
+//        nx ny nz), face vertex_indices / vertex_index lists; other elements skipped.
+//        write: binary_little_endian, double coordinates, int index lists.
+//   OFF  read/write (OFF, COFF, NOFF headers; colours after a face are ignored).
+//   STL  read: ascii and binary, identical vertices welded (exact float match);
+//        write: binary, facets fan-triangulated, float32 (the format's precision).
+#pragma once
+
+#include <string>
+#include <string_view>
+
+#include "quadedge/builder.h"
+#include "quadedge/mesh.h"
+
+namespace slv::io {
+
+enum class Format { Unknown, Obj, Ply, Off, Stl };
+Format format_from_path(const std::string& path);  // by extension, case-insensitive
+
+bool write_mesh(const qe::Mesh& mesh, const std::string& path, std::string* error);
+bool write_soup(const qe::PolygonSoup& soup, const std::string& path, std::string* error);
+bool read_soup(const std::string& path, qe::PolygonSoup& soup, std::string* error);
+// read_soup + build_mesh; `report` may be null.
+bool read_mesh(const std::string& path, qe::Mesh& mesh, qe::BuildReport* report, std::string* error);
+
+// The same, in memory. `name` is used in error messages.
+std::string write_obj(const qe::PolygonSoup& soup);
+std::string write_off(const qe::PolygonSoup& soup);
+std::string write_ply(const qe::PolygonSoup& soup);  // binary little-endian
+std::string write_stl(const qe::PolygonSoup& soup);  // binary
+bool read_obj(std::string_view data, qe::PolygonSoup& soup, std::string* error, const std::string& name = "<obj>");
+bool read_off(std::string_view data, qe::PolygonSoup& soup, std::string* error, const std::string& name = "<off>");
+bool read_ply(std::string_view data, qe::PolygonSoup& soup, std::string* error, const std::string& name = "<ply>");
+bool read_stl(std::string_view data, qe::PolygonSoup& soup, std::string* error, const std::string& name = "<stl>");
+
+}  // namespace slv::io
