@@ -5,5 +5,6 @@ add_library(slv_slf STATIC
   lexer.cpp
   schema.cpp
   parser.cpp
+  command.cpp
 )
 target_link_libraries(slv_slf PUBLIC slv_util)
