@@ -117,7 +117,8 @@ proc ::tkstandin::checkNewPath {path} {
     }
     set parent [parentOf $path]
     if {![exists $parent]} {
-        return -code error "bad window path name \"$path\""
+        # Tk names the missing parent
+        return -code error "bad window path name \"$parent\""
     }
     if {[exists $path]} {
         set name [string range $path [expr {[string last . $path] + 1}] end]

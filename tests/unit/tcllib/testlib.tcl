@@ -148,6 +148,13 @@ proc ::fake::euler {obj} {
     return [expr {[array size v] - [array size e] + $F}]
 }
 
+# Number of distinct points the faces of OBJ use.
+proc ::fake::vertexCount {obj} {
+    set used {}
+    foreach loop [objectFaces $obj] { lappend used {*}$loop }
+    return [llength [lsort -unique $used]]
+}
+
 proc ::fake::point {id} {
     variable nodes
     return [lindex $nodes(point,$id) 0]
