@@ -60,6 +60,8 @@ InputTopology extract_topology(const qe::Mesh& mesh) {
     }
     t.loop_start.push_back(static_cast<uint32_t>(t.loop_vertex.size()));
   }
+  t.vertex_used.assign(t.vertex_count, 0);
+  for (qe::Index v : t.facet_vertex) t.vertex_used[v] = 1;
   return t;
 }
 

@@ -17,6 +17,7 @@ struct InputTopology {
   std::vector<uint32_t> facet_start;      // F + 1 offsets into facet_vertex
   std::vector<qe::Index> facet_vertex;    // corners, in the facet's own (Lnext) order
   std::vector<qe::Index> facet_face;      // per facet: the input face index
+  std::vector<uint8_t> vertex_used;       // per input vertex: 1 if on some facet
   // Boundary loops, each listed in the direction of the facets along it (so boundary
   // edge (loop[i], loop[i+1]) is also an edge of a facet in that direction).
   std::vector<uint32_t> loop_start;       // L + 1 offsets into loop_vertex

@@ -110,8 +110,9 @@ bool Offsetter::classify_holes() {
   const size_t nf = topo_.facet_count();
   bool changed = facet_hole_.size() != nf;
   facet_hole_.resize(nf, 0);
+  HoleScratch scratch;
   for (size_t f = 0; f < nf; ++f) {
-    const uint8_t h = hole_fits(input_position_, topo_, f, inset_mitre_, corner_ok_, width_);
+    const uint8_t h = hole_fits(input_position_, topo_, f, inset_mitre_, corner_ok_, width_, scratch);
     if (h != facet_hole_[f]) changed = true;
     facet_hole_[f] = h;
   }

@@ -71,12 +71,10 @@ void vertex_normals(const std::vector<dvec3>& pos, const InputTopology& t,
   }
   // Vertices whose corner normals cancel (or are all degenerate): area-weighted instead.
   std::vector<qe::Index> bad;
-  std::vector<uint8_t> used(t.vertex_count, 0);
-  for (qe::Index v : t.facet_vertex) used[v] = 1;
   for (qe::Index v = 0; v < t.vertex_count; ++v) {
     const double l = glm::length(normal[v]);
     if (l > 1e-12) normal[v] /= l;
-    else if (used[v]) bad.push_back(v);
+    else if (t.vertex_used[v]) bad.push_back(v);
   }
   if (bad.empty()) return;
   std::vector<dvec3> area(t.vertex_count, dvec3(0.0));
@@ -123,13 +121,15 @@ void rim_mitres(const std::vector<dvec3>& pos, const InputTopology& t,
 
 void inset_mitres(const std::vector<dvec3>& pos, const InputTopology& t,
                   std::vector<dvec3>& mitre, std::vector<uint8_t>& ok) {
-  mitre.assign(t.facet_vertex.size(), dvec3(0.0));
-  ok.assign(t.facet_vertex.size(), 0);
+  mitre.resize(t.facet_vertex.size());  // every element is written below
+  ok.resize(t.facet_vertex.size());
   for (size_t f = 0; f < t.facet_count(); ++f) {
     const dvec3 n = safe_normalize(newell_normal(pos, t, f));
-    if (n == dvec3(0.0)) continue;
     const uint32_t s = t.facet_start[f], e = t.facet_start[f + 1];
     for (uint32_t i = s; i < e; ++i) {
+      mitre[i] = dvec3(0.0);
+      ok[i] = 0;
+      if (n == dvec3(0.0)) continue;
       const dvec3& p = pos[t.facet_vertex[i]];
       const dvec3 d1 = p - pos[t.facet_vertex[i > s ? i - 1 : e - 1]];
       const dvec3 d2 = pos[t.facet_vertex[i + 1 < e ? i + 1 : s]] - p;
@@ -147,7 +147,7 @@ void inset_mitres(const std::vector<dvec3>& pos, const InputTopology& t,
 
 bool hole_fits(const std::vector<dvec3>& pos, const InputTopology& t, size_t f,
                const std::vector<dvec3>& mitre, const std::vector<uint8_t>& ok,
-               double width) {
+               double width, HoleScratch& scratch) {
   if (!(width > 0)) return false;
   const uint32_t s = t.facet_start[f], e = t.facet_start[f + 1];
   const size_t k = e - s;
@@ -160,7 +160,10 @@ bool hole_fits(const std::vector<dvec3>& pos, const InputTopology& t, size_t f,
   const dvec3 e1 = glm::normalize(glm::cross(helper, n));
   const dvec3 e2 = glm::cross(n, e1);
   const dvec3 origin = pos[t.facet_vertex[s]];
-  std::vector<dvec2> outer(k), inner(k);
+  std::vector<dvec2>& outer = scratch.outer;
+  std::vector<dvec2>& inner = scratch.inner;
+  outer.resize(k);
+  inner.resize(k);
   double diameter = 0;
   for (size_t i = 0; i < k; ++i) {
     const dvec3 p = pos[t.facet_vertex[s + i]] - origin;

@@ -5,6 +5,7 @@
 
 #include <vector>
 
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 #include "nodes/offset/input_topology.h"
@@ -33,9 +34,13 @@ void inset_mitres(const std::vector<glm::dvec3>& pos, const InputTopology& t,
 // keeps its direction, every inset corner lies strictly inside the facet and the inset
 // polygon has positive area (all in the facet's plane). Otherwise the facet is "too
 // small for the hole" and stays solid.
+// `scratch` is reused between calls (no allocation per facet).
+struct HoleScratch {
+  std::vector<glm::dvec2> outer, inner;
+};
 bool hole_fits(const std::vector<glm::dvec3>& pos, const InputTopology& t, size_t f,
                const std::vector<glm::dvec3>& mitre, const std::vector<uint8_t>& ok,
-               double width);
+               double width, HoleScratch& scratch);
 
 inline constexpr double kMitreLimit = 4.0;
 
