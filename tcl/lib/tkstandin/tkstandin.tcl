@@ -630,11 +630,12 @@ proc ::tkstandin::menuCmd {path sub arglist} {
     if {![info exists state($path,entries)]} { set state($path,entries) {} }
     switch -- $sub {
         add {
-            lappend state($path,entries) [lrange $arglist 1 end]
+            lappend state($path,entries) [concat [list -type [lindex $arglist 0]] [lrange $arglist 1 end]]
             return ""
         }
         insert {
-            set state($path,entries) [linsert $state($path,entries) [lindex $arglist 0] [lrange $arglist 2 end]]
+            set state($path,entries) [linsert $state($path,entries) [lindex $arglist 0] \
+                [concat [list -type [lindex $arglist 1]] [lrange $arglist 2 end]]]
             return ""
         }
         delete { set state($path,entries) {}; return "" }
@@ -656,7 +657,24 @@ proc ::tkstandin::menuCmd {path sub arglist} {
             return ""
         }
         invoke {
+            # radio and check entries set their variable first, as in Tk
             set e [lindex $state($path,entries) [lindex $arglist 0]]
+            if {$e eq ""} { return "" }
+            switch -- [dict get $e -type] {
+                radiobutton {
+                    if {[dict exists $e -variable]} {
+                        varSet [dict get $e -variable] [expr {[dict exists $e -value] ? [dict get $e -value] : [dict get $e -label]}]
+                    }
+                }
+                checkbutton {
+                    if {[dict exists $e -variable]} {
+                        set var [dict get $e -variable]
+                        set on [expr {[dict exists $e -onvalue] ? [dict get $e -onvalue] : 1}]
+                        set off [expr {[dict exists $e -offvalue] ? [dict get $e -offvalue] : 0}]
+                        varSet $var [expr {[varExists $var] && [varGet $var] eq $on ? $off : $on}]
+                    }
+                }
+            }
             if {[dict exists $e -command]} { return [runCommand [dict get $e -command]] }
             return ""
         }
@@ -989,12 +1007,12 @@ proc ::image {sub args} {
                 set name image[incr ::tkstandin::counter]
             }
             set ::tkstandin::state(image,$name) [list $type $rest]
-            proc ::$name {sub args} [list ::tkstandin::imageCmd $name \$sub \$args]
+            interp alias {} ::$name {} ::tkstandin::imageCmd $name
             return $name
         }
         names  { return [lmap k [array names ::tkstandin::state image,*] {string range $k 6 end}] }
         delete {
-            foreach n $args { unset -nocomplain ::tkstandin::state(image,$n); catch {rename ::$n {}} }
+            foreach n $args { unset -nocomplain ::tkstandin::state(image,$n); catch {interp alias {} ::$n {}} }
             return ""
         }
         type   { return [lindex $::tkstandin::state(image,[lindex $args 0]) 0] }
@@ -1004,7 +1022,8 @@ proc ::image {sub args} {
         default { return "" }
     }
 }
-proc ::tkstandin::imageCmd {name sub arglist} {
+proc ::tkstandin::imageCmd {name sub args} {
+    set arglist $args
     switch -- $sub {
         cget {
             set opts [lindex $::tkstandin::state(image,$name) 1]
