@@ -175,6 +175,25 @@ TEST(OffsetUpdate, TypeOrTopologyChangeRebuilds) {
   EXPECT_EQ(o.result().facet_count(), 2 * 4 + 8u * nodes::kRoundedSegments);
 }
 
+// Surface ids of the input facets carry to every facet made from them.
+TEST(OffsetInput, FacetSurfacesCarryOver) {
+  qe::Mesh in = grid_mesh(2, 1);
+  size_t facets = 0;
+  qe::for_each_facet(in, [&](qe::Index f) { in.face_surface[f] = int32_t(10 + facets++); });
+  ASSERT_EQ(facets, 2u);
+  for (OffsetType type : {OffsetType::Angular, OffsetType::Rounded, OffsetType::Perforated}) {
+    Offsetter o;
+    o.rebuild(in, type, 0.1, 0.1);
+    std::vector<size_t> per_surface(2, 0);
+    qe::for_each_facet(o.result(), [&](qe::Index f) {
+      const int32_t s = o.result().face_surface[f];
+      ASSERT_TRUE(s == 10 || s == 11) << s;
+      ++per_surface[s - 10];
+    });
+    EXPECT_EQ(per_surface[0], per_surface[1]);  // the grid is symmetric
+  }
+}
+
 TEST(OffsetInput, BadValuesAreClearErrors) {
   Offsetter o;
   const double nan = std::numeric_limits<double>::quiet_NaN();
