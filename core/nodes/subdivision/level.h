@@ -1,0 +1,62 @@
+// One level of refined topology in compact arrays (the role of OpenSubdiv's
+// Vtr::Level): faces as vertex loops, edges with their one or two faces, sharpness,
+// and vertex incidence lists. The refiners (refine_*.cpp) build level L+1 from level L
+// directly from the split pattern, without hashing; only the control level and the
+// dual/sqrt3 levels pair half-edges by sorting (build_edges).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace slv::nodes::subdiv {
+
+inline constexpr uint32_t kNoIndex = 0xffffffffu;
+inline constexpr float kInfiniteSharpness = 10.0f;  // OpenSubdiv's SHARPNESS_INFINITE
+
+inline bool is_infinite(float s) { return s >= kInfiniteSharpness; }
+// OpenSubdiv's uniform decay: infinite stays, semi-sharp loses one per level.
+inline float decay(float s) { return is_infinite(s) ? s : (s > 1.0f ? s - 1.0f : 0.0f); }
+
+struct Level {
+  uint32_t vertex_count = 0;
+  std::vector<uint32_t> face_begin{0};  // F+1 offsets into face_verts / face_edges
+  std::vector<uint32_t> face_verts;     // counter-clockwise loops
+  std::vector<uint32_t> face_edges;     // corner i: the edge (face_verts[i], face_verts[i+1])
+  std::vector<uint32_t> edge_verts;     // 2 per edge
+  std::vector<uint32_t> edge_faces;     // 2 per edge; the second is kNoIndex on a boundary
+  std::vector<float> edge_sharpness;    // boundary edges are infinite
+  std::vector<float> vertex_sharpness;  // SLF_VERTEX_CORNER is infinite
+  std::vector<uint8_t> face_hole;       // faces dropped from the output (BoundaryInterpolation::None)
+  std::vector<uint8_t> vertex_corner;   // carried to the output mesh
+
+  // Vertex incidence (build_incidence): edges and faces around each vertex, unordered.
+  std::vector<uint32_t> vedge_begin, vedges;
+  std::vector<uint32_t> vface_begin, vfaces;
+
+  uint32_t face_count() const { return static_cast<uint32_t>(face_begin.size() - 1); }
+  uint32_t edge_count() const { return static_cast<uint32_t>(edge_verts.size() / 2); }
+  uint32_t face_size(uint32_t f) const { return face_begin[f + 1] - face_begin[f]; }
+  bool is_boundary_edge(uint32_t e) const { return edge_faces[2 * e + 1] == kNoIndex; }
+  uint32_t other_vertex(uint32_t e, uint32_t v) const {
+    return edge_verts[2 * e] == v ? edge_verts[2 * e + 1] : edge_verts[2 * e];
+  }
+  uint32_t valence(uint32_t v) const { return vedge_begin[v + 1] - vedge_begin[v]; }
+  uint32_t vface_count(uint32_t v) const { return vface_begin[v + 1] - vface_begin[v]; }
+  // Corner index (into face_verts) of edge e in face f, or kNoIndex.
+  uint32_t corner_of_edge(uint32_t f, uint32_t e) const;
+  // The edge between u and w, or kNoIndex (needs incidence).
+  uint32_t find_edge(uint32_t u, uint32_t w) const;
+  size_t memory_bytes() const;
+};
+
+// Fills vedge*/vface* from edge_verts and face_verts (counting sort, O(n)).
+void build_incidence(Level& level);
+
+// Pairs the half-edges of face_verts into edges (sorting), filling face_edges,
+// edge_verts and edge_faces; sharpness arrays are reset to 0. Returns the number of
+// half-edges that could not be paired manifoldly (a third face on an edge, or two
+// faces using it in the same direction); those get edges of their own.
+size_t build_edges(Level& level);
+
+}  // namespace slv::nodes::subdiv

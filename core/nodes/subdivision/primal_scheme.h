@@ -1,0 +1,55 @@
+// The mask rules of one primal scheme over a small neighbourhood (the role of
+// OpenSubdiv's Sdc::Scheme): each function writes the weights of one child vertex in
+// terms of parent vertices, knowing nothing of how the refiner stores topology beyond
+// the parent Level. The refiner (refine_primal.cpp) picks the rule (smooth, crease,
+// corner, or a blend of two for semi-sharp features) and calls these.
+#pragma once
+
+#include <memory>
+
+#include "nodes/subdivision/level.h"
+#include "nodes/subdivision/stencil_table.h"
+
+namespace slv::nodes::subdiv {
+
+enum class Split { Quad, Triangle };  // Catmull-Clark's quad split, or the 1-to-4 split
+
+class PrimalScheme {
+ public:
+  virtual ~PrimalScheme() = default;
+  virtual Split split() const = 0;
+  // Interpolating schemes keep every parent vertex where it is.
+  virtual bool interpolating() const = 0;
+  virtual void face_point(const Level&, uint32_t /*f*/, RowWriter&) const {}
+  virtual void edge_smooth(const Level&, uint32_t e, RowWriter&) const = 0;
+  // Sharp edge: the midpoint for approximating schemes, the 4-point curve rule for
+  // interpolating ones.
+  virtual void edge_crease(const Level&, uint32_t e, RowWriter&) const = 0;
+  virtual void vertex_smooth(const Level&, uint32_t v, RowWriter& w) const { w.add(v, 1.0); }
+  // Crease vertex: e0, e1 are its two sharp edges.
+  virtual void vertex_crease(const Level&, uint32_t v, uint32_t /*e0*/, uint32_t /*e1*/, RowWriter& w) const {
+    w.add(v, 1.0);
+  }
+};
+
+std::unique_ptr<PrimalScheme> make_catmull_clark();
+std::unique_ptr<PrimalScheme> make_loop();
+std::unique_ptr<PrimalScheme> make_linear_triangle();
+std::unique_ptr<PrimalScheme> make_butterfly();
+std::unique_ptr<PrimalScheme> make_zorin();
+
+// The approximating crease rules shared by Catmull-Clark and Loop: midpoint, and
+// 3/4 v + 1/8 (a + b) along the crease.
+void crease_midpoint(const Level&, uint32_t e, RowWriter&);
+void crease_vertex_cubic(const Level&, uint32_t v, uint32_t e0, uint32_t e1, RowWriter&);
+// The interpolating crease rule: the 4-point curve rule -1/16, 9/16, 9/16, -1/16 along
+// the crease polygon; past an end that is not a crease vertex the polygon is extended
+// by reflection (p0 = 2a - b).
+void crease_four_point(const Level&, uint32_t e, RowWriter&);
+
+// One refinement step: child topology from the parent by the scheme's split, and one
+// table row per child vertex. Child vertex order: Quad: parent vertices, face points,
+// edge points; Triangle: parent vertices, edge points. Parent needs incidence.
+void refine_primal(const Level& parent, const PrimalScheme& scheme, Level& child, StencilTable& table);
+
+}  // namespace slv::nodes::subdiv

@@ -1,0 +1,277 @@
+// The primal refiner: Catmull-Clark's quad split and the 1-to-4 triangle split, built
+// directly from the parent arrays (every child edge and face has a fixed place, so
+// no pairing or hashing), plus one table row per child vertex from the scheme.
+#include <array>
+
+#include "nodes/subdivision/crease.h"
+#include "nodes/subdivision/primal_scheme.h"
+
+namespace slv::nodes::subdiv {
+
+namespace {
+
+// The child of parent edge e that ends at parent vertex v.
+inline uint32_t half_at(const Level& p, uint32_t e, uint32_t v) {
+  return 2 * e + (p.edge_verts[2 * e] == v ? 0u : 1u);
+}
+
+void fill_edge_faces(Level& c) {
+  c.edge_faces.assign(2 * size_t(c.edge_count()), kNoIndex);
+  const uint32_t nf = c.face_count();
+  for (uint32_t f = 0; f < nf; ++f)
+    for (uint32_t k = c.face_begin[f]; k < c.face_begin[f + 1]; ++k) {
+      const uint32_t e = c.face_edges[k];
+      c.edge_faces[2 * e + (c.edge_faces[2 * e] == kNoIndex ? 0 : 1)] = f;
+    }
+}
+
+// Sharpness and attributes common to both splits: vertex children inherit the decayed
+// vertex sharpness and the corner flag, the halves of a parent edge its decayed
+// sharpness, and new edges inside a face are smooth.
+void inherit_attributes(const Level& p, Level& c, uint32_t interior_edges) {
+  const uint32_t nv = p.vertex_count, ne = p.edge_count();
+  c.vertex_sharpness.assign(c.vertex_count, 0.0f);
+  c.vertex_corner.assign(c.vertex_count, 0);
+  for (uint32_t v = 0; v < nv; ++v) {
+    c.vertex_sharpness[v] = decay(p.vertex_sharpness[v]);
+    c.vertex_corner[v] = p.vertex_corner[v];
+  }
+  c.edge_sharpness.assign(2 * size_t(ne) + interior_edges, 0.0f);
+  for (uint32_t e = 0; e < ne; ++e) c.edge_sharpness[2 * e] = c.edge_sharpness[2 * e + 1] = decay(p.edge_sharpness[e]);
+}
+
+void split_quads(const Level& p, Level& c) {
+  const uint32_t nv = p.vertex_count, nf = p.face_count(), ne = p.edge_count();
+  const uint32_t nc = static_cast<uint32_t>(p.face_verts.size());
+  const uint32_t F0 = nv, E0 = nv + nf;
+  c.vertex_count = nv + nf + ne;
+  c.face_begin.resize(size_t(nc) + 1);
+  for (uint32_t k = 0; k <= nc; ++k) c.face_begin[k] = 4 * k;
+  c.face_verts.resize(4 * size_t(nc));
+  c.face_edges.resize(4 * size_t(nc));
+  c.edge_verts.resize(2 * (2 * size_t(ne) + nc));
+  for (uint32_t e = 0; e < ne; ++e) {
+    c.edge_verts[4 * e + 0] = p.edge_verts[2 * e];
+    c.edge_verts[4 * e + 1] = E0 + e;
+    c.edge_verts[4 * e + 2] = p.edge_verts[2 * e + 1];
+    c.edge_verts[4 * e + 3] = E0 + e;
+  }
+  c.face_hole.assign(nc, 0);
+  for (uint32_t f = 0; f < nf; ++f) {
+    const uint32_t b = p.face_begin[f], n = p.face_size(f);
+    for (uint32_t i = 0; i < n; ++i) {
+      const uint32_t k = b + i, kp = b + (i + n - 1) % n;
+      const uint32_t v = p.face_verts[k], e = p.face_edges[k], ep = p.face_edges[kp];
+      uint32_t* fv = &c.face_verts[4 * size_t(k)];
+      uint32_t* fe = &c.face_edges[4 * size_t(k)];
+      fv[0] = v;
+      fv[1] = E0 + e;
+      fv[2] = F0 + f;
+      fv[3] = E0 + ep;
+      fe[0] = half_at(p, e, v);
+      fe[1] = 2 * ne + k;
+      fe[2] = 2 * ne + kp;
+      fe[3] = half_at(p, ep, v);
+      c.edge_verts[2 * (2 * size_t(ne) + k)] = E0 + e;
+      c.edge_verts[2 * (2 * size_t(ne) + k) + 1] = F0 + f;
+      if (!p.face_hole.empty()) c.face_hole[k] = p.face_hole[f];
+    }
+  }
+  fill_edge_faces(c);
+  inherit_attributes(p, c, nc);
+}
+
+void split_triangles(const Level& p, Level& c) {
+  const uint32_t nv = p.vertex_count, nf = p.face_count(), ne = p.edge_count();
+  const uint32_t E0 = nv;
+  c.vertex_count = nv + ne;
+  c.face_begin.resize(4 * size_t(nf) + 1);
+  for (uint32_t k = 0; k <= 4 * nf; ++k) c.face_begin[k] = 3 * k;
+  c.face_verts.resize(12 * size_t(nf));
+  c.face_edges.resize(12 * size_t(nf));
+  c.edge_verts.resize(2 * (2 * size_t(ne) + 3 * size_t(nf)));
+  for (uint32_t e = 0; e < ne; ++e) {
+    c.edge_verts[4 * e + 0] = p.edge_verts[2 * e];
+    c.edge_verts[4 * e + 1] = E0 + e;
+    c.edge_verts[4 * e + 2] = p.edge_verts[2 * e + 1];
+    c.edge_verts[4 * e + 3] = E0 + e;
+  }
+  c.face_hole.assign(4 * size_t(nf), 0);
+  const uint32_t I0 = 2 * ne;  // interior edge (f, k) joins the edge points of corner k
+  for (uint32_t f = 0; f < nf; ++f) {
+    const uint32_t b = p.face_begin[f];
+    const uint32_t v[3] = {p.face_verts[b], p.face_verts[b + 1], p.face_verts[b + 2]};
+    const uint32_t e[3] = {p.face_edges[b], p.face_edges[b + 1], p.face_edges[b + 2]};
+    for (uint32_t k = 0; k < 3; ++k) {
+      const uint32_t kp = (k + 2) % 3;
+      uint32_t* fv = &c.face_verts[3 * (4 * size_t(f) + k)];
+      uint32_t* fe = &c.face_edges[3 * (4 * size_t(f) + k)];
+      fv[0] = v[k];
+      fv[1] = E0 + e[k];
+      fv[2] = E0 + e[kp];
+      fe[0] = half_at(p, e[k], v[k]);
+      fe[1] = I0 + 3 * f + k;
+      fe[2] = half_at(p, e[kp], v[k]);
+      c.edge_verts[2 * (size_t(I0) + 3 * f + k)] = E0 + e[k];
+      c.edge_verts[2 * (size_t(I0) + 3 * f + k) + 1] = E0 + e[kp];
+    }
+    uint32_t* fv = &c.face_verts[3 * (4 * size_t(f) + 3)];
+    uint32_t* fe = &c.face_edges[3 * (4 * size_t(f) + 3)];
+    fv[0] = E0 + e[0];
+    fv[1] = E0 + e[1];
+    fv[2] = E0 + e[2];
+    fe[0] = I0 + 3 * f + 1;
+    fe[1] = I0 + 3 * f + 2;
+    fe[2] = I0 + 3 * f + 0;
+    if (!p.face_hole.empty())
+      for (uint32_t k = 0; k < 4; ++k) c.face_hole[4 * f + k] = p.face_hole[f];
+  }
+  fill_edge_faces(c);
+  inherit_attributes(p, c, 3 * nf);
+}
+
+// The vertex rows: the parent rule, and when a semi-sharp feature runs out this level,
+// the blend w * parent rule + (1 - w) * child rule (OpenSubdiv's
+// Scheme::ComputeVertexVertexMask).
+class VertexRows {
+ public:
+  VertexRows(const Level& p, const PrimalScheme& s) : p_(p), s_(s) {}
+
+  void write(uint32_t v, RowWriter& w) {
+    if (s_.interpolating() || p_.vface_count(v) == 0) {
+      w.add(v, 1.0);
+      return;
+    }
+    const uint32_t b = p_.vedge_begin[v], n = p_.valence(v);
+    ps_.resize(n);
+    cs_.resize(n);
+    for (uint32_t i = 0; i < n; ++i) {
+      ps_[i] = p_.edge_sharpness[p_.vedges[b + i]];
+      cs_[i] = decay(ps_[i]);
+    }
+    const float pv = p_.vertex_sharpness[v], cv = decay(pv);
+    const Rule pr = vertex_rule(pv, ps_.data(), int(n));
+    if (pr == Rule::Smooth || pr == Rule::Dart) {
+      s_.vertex_smooth(p_, v, w);
+      return;
+    }
+    const Rule cr = vertex_rule(cv, cs_.data(), int(n));
+    if (cr == pr) {
+      emit(v, pr, ps_, w);
+      return;
+    }
+    const double f = fractional_weight(pv, cv, ps_.data(), cs_.data(), int(n));
+    if (f > 0.0) {
+      w.set_scale(f);
+      emit(v, pr, ps_, w);
+    }
+    if (f < 1.0) {
+      w.set_scale(1.0 - f);
+      emit(v, cr, cs_, w);
+    }
+  }
+
+ private:
+  void emit(uint32_t v, Rule r, const std::vector<float>& sharp, RowWriter& w) {
+    if (r == Rule::Smooth || r == Rule::Dart) {
+      s_.vertex_smooth(p_, v, w);
+    } else if (r == Rule::Crease) {
+      uint32_t ends[2] = {kNoIndex, kNoIndex}, m = 0;
+      const uint32_t b = p_.vedge_begin[v];
+      for (uint32_t i = 0; i < sharp.size() && m < 2; ++i)
+        if (sharp[i] > 0.0f) ends[m++] = p_.vedges[b + i];
+      s_.vertex_crease(p_, v, ends[0], ends[1], w);
+    } else {
+      w.add(v, 1.0);
+    }
+  }
+
+  const Level& p_;
+  const PrimalScheme& s_;
+  std::vector<float> ps_, cs_;
+};
+
+// An edge of sharpness s: smooth if s = 0, the crease rule while s >= 1, and
+// s * crease + (1 - s) * smooth when 0 < s < 1 (its last sharp level).
+void write_edge_row(const Level& p, const PrimalScheme& s, uint32_t e, RowWriter& w) {
+  const float sh = p.edge_sharpness[e];
+  if (p.is_boundary_edge(e) || sh >= 1.0f) {
+    s.edge_crease(p, e, w);
+  } else if (sh <= 0.0f) {
+    s.edge_smooth(p, e, w);
+  } else {
+    w.set_scale(sh);
+    s.edge_crease(p, e, w);
+    w.set_scale(1.0 - sh);
+    s.edge_smooth(p, e, w);
+  }
+}
+
+}  // namespace
+
+void refine_primal(const Level& p, const PrimalScheme& s, Level& c, StencilTable& t) {
+  const uint32_t nv = p.vertex_count, nf = p.face_count(), ne = p.edge_count();
+  const bool quads = s.split() == Split::Quad;
+  if (quads) split_quads(p, c); else split_triangles(p, c);
+
+  t.clear();
+  const size_t expect = quads ? (size_t(nv) * 9 + size_t(nf) * 4 + size_t(ne) * 6) : (size_t(nv) * 7 + size_t(ne) * 4);
+  t.offsets.reserve(size_t(c.vertex_count) + 1);
+  t.indices.reserve(expect);
+  t.weights.reserve(expect);
+  RowWriter w(t);
+  VertexRows vrows(p, s);
+  for (uint32_t v = 0; v < nv; ++v) {
+    vrows.write(v, w);
+    w.end_row();
+  }
+  if (quads)
+    for (uint32_t f = 0; f < nf; ++f) {
+      s.face_point(p, f, w);
+      w.end_row();
+    }
+  for (uint32_t e = 0; e < ne; ++e) {
+    write_edge_row(p, s, e, w);
+    w.end_row();
+  }
+}
+
+void crease_midpoint(const Level& p, uint32_t e, RowWriter& w) {
+  w.add(p.edge_verts[2 * e], 0.5);
+  w.add(p.edge_verts[2 * e + 1], 0.5);
+}
+
+void crease_vertex_cubic(const Level& p, uint32_t v, uint32_t e0, uint32_t e1, RowWriter& w) {
+  w.add(v, 0.75);
+  w.add(p.other_vertex(e0, v), 0.125);
+  w.add(p.other_vertex(e1, v), 0.125);
+}
+
+namespace {
+// The crease neighbour beyond `a` on the sharp polygon through edge e, or kNoIndex
+// when a is not a crease vertex (exactly two sharp edges, smooth vertex).
+uint32_t crease_beyond(const Level& p, uint32_t e, uint32_t a) {
+  if (p.vertex_sharpness[a] > 0.0f) return kNoIndex;
+  uint32_t other = kNoIndex, sharp = 0;
+  for (uint32_t k = p.vedge_begin[a]; k < p.vedge_begin[a + 1]; ++k) {
+    const uint32_t f = p.vedges[k];
+    if (p.edge_sharpness[f] > 0.0f || p.is_boundary_edge(f)) {
+      ++sharp;
+      if (f != e) other = p.other_vertex(f, a);
+    }
+  }
+  return sharp == 2 ? other : kNoIndex;
+}
+}  // namespace
+
+void crease_four_point(const Level& p, uint32_t e, RowWriter& w) {
+  const uint32_t a = p.edge_verts[2 * e], b = p.edge_verts[2 * e + 1];
+  const uint32_t a0 = crease_beyond(p, e, a), b0 = crease_beyond(p, e, b);
+  w.add(a, 9.0 / 16.0);
+  w.add(b, 9.0 / 16.0);
+  // A missing end point is the reflection 2a - b: -1/16 (2a - b).
+  if (a0 != kNoIndex) w.add(a0, -1.0 / 16.0); else { w.add(a, -2.0 / 16.0); w.add(b, 1.0 / 16.0); }
+  if (b0 != kNoIndex) w.add(b0, -1.0 / 16.0); else { w.add(b, -2.0 / 16.0); w.add(a, 1.0 / 16.0); }
+}
+
+}  // namespace slv::nodes::subdiv

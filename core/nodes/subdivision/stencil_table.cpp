@@ -1,0 +1,49 @@
+#include "nodes/subdivision/stencil_table.h"
+
+#include <thread>
+
+namespace slv::nodes::subdiv {
+
+namespace {
+
+// Points are packed xyz (not three arrays): each term then gathers one 24-byte record,
+// one cache line, where split arrays would touch three lines at random places.
+void sweep_rows(const StencilTable& t, const glm::dvec3* src, glm::dvec3* dst, uint32_t r0, uint32_t r1) {
+  const uint32_t* off = t.offsets.data();
+  const uint32_t* idx = t.indices.data();
+  const double* w = t.weights.data();
+  for (uint32_t r = r0; r < r1; ++r) {
+    double x = 0, y = 0, z = 0;
+    for (uint32_t k = off[r], end = off[r + 1]; k < end; ++k) {
+      const glm::dvec3& p = src[idx[k]];
+      const double wk = w[k];
+      x += wk * p.x;
+      y += wk * p.y;
+      z += wk * p.z;
+    }
+    dst[r] = glm::dvec3(x, y, z);
+  }
+}
+
+}  // namespace
+
+void sweep(const StencilTable& t, const glm::dvec3* src, glm::dvec3* dst, int threads) {
+  const uint32_t n = t.rows();
+  constexpr uint32_t kMinRowsPerThread = 1u << 15;  // below this a thread costs more than it saves
+  if (threads < 2 || n < 2 * kMinRowsPerThread) {
+    sweep_rows(t, src, dst, 0, n);
+    return;
+  }
+  // Split by terms, not rows, so both halves do the same work.
+  const uint32_t half_terms = t.offsets[n] / 2;
+  uint32_t lo = 0, hi = n;
+  while (lo < hi) {  // first row whose offset reaches half the terms
+    const uint32_t mid = (lo + hi) / 2;
+    if (t.offsets[mid] < half_terms) lo = mid + 1; else hi = mid;
+  }
+  std::thread other(sweep_rows, std::cref(t), src, dst, lo, n);
+  sweep_rows(t, src, dst, 0, lo);
+  other.join();
+}
+
+}  // namespace slv::nodes::subdiv

@@ -1,0 +1,208 @@
+// The Subdivider: control mesh -> level 0, the scheme's refiner level by level
+// (keeping only the tables), the sweep of the tables, and the last level delivered as
+// a qe::Mesh through the kernel's builder.
+#include <algorithm>
+#include <chrono>
+#include <thread>
+
+#include "nodes/subdivision/control_level.h"
+#include "nodes/subdivision/other_refiners.h"
+#include "nodes/subdivision/primal_scheme.h"
+#include "nodes/subdivision/subdivision.h"
+#include "quadedge/builder.h"
+
+namespace slv::nodes {
+
+using subdiv::Level;
+using subdiv::StencilTable;
+
+struct SubdivisionEngine {
+  SubdivisionOptions options;
+  size_t control_vertices = 0;
+  std::vector<StencilTable> tables;                 // level l -> l + 1
+  std::vector<std::vector<glm::dvec3>> buffers;     // positions of levels 1 .. levels-1
+  std::vector<uint32_t> copy_sources;               // output vertices beyond the last level (bow-tie copies)
+  size_t last_level_vertices = 0;
+  bool passthrough = false;                         // levels == 0: the control mesh itself
+};
+
+bool scheme_from_flag(int flag, Scheme& out) {
+  if (flag < 0 || flag > 6) return false;
+  out = static_cast<Scheme>(flag);
+  return true;
+}
+
+const char* scheme_name(Scheme s) {
+  switch (s) {
+    case Scheme::Triangle: return "TRIANGLE";
+    case Scheme::Butterfly: return "BUTTERFLY";
+    case Scheme::Zorin: return "ZORIN";
+    case Scheme::Loop: return "LOOP";
+    case Scheme::DooSabin: return "DOO_SABIN";
+    case Scheme::CatmullClark: return "CATMULL_CLARK";
+    case Scheme::Sqrt3: return "SQRT_3";
+  }
+  return "?";
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+bool triangle_only(Scheme s) {
+  return s == Scheme::Triangle || s == Scheme::Butterfly || s == Scheme::Zorin || s == Scheme::Loop || s == Scheme::Sqrt3;
+}
+
+std::unique_ptr<subdiv::PrimalScheme> primal_scheme(Scheme s) {
+  switch (s) {
+    case Scheme::Triangle: return subdiv::make_linear_triangle();
+    case Scheme::Butterfly: return subdiv::make_butterfly();
+    case Scheme::Zorin: return subdiv::make_zorin();
+    case Scheme::Loop: return subdiv::make_loop();
+    case Scheme::CatmullClark: return subdiv::make_catmull_clark();
+    default: return nullptr;
+  }
+}
+
+int thread_count(int requested) {
+  if (requested > 0) return std::min(requested, 2);
+  return std::thread::hardware_concurrency() >= 2 ? 2 : 1;
+}
+
+// The last level as a polygon soup for the kernel's builder: facets that are not
+// holes, remaining (decayed) sharpness on interior edges, vertex sharpness and corners.
+qe::PolygonSoup level_soup(const Level& L) {
+  qe::PolygonSoup soup;
+  soup.positions.assign(L.vertex_count, glm::dvec3(0.0));
+  soup.facet_start.reserve(size_t(L.face_count()) + 1);
+  soup.facet_start.push_back(0);
+  soup.facet_vertices.reserve(L.face_verts.size());
+  for (uint32_t f = 0; f < L.face_count(); ++f) {
+    if (!L.face_hole.empty() && L.face_hole[f]) continue;
+    soup.facet_vertices.insert(soup.facet_vertices.end(), L.face_verts.begin() + L.face_begin[f],
+                               L.face_verts.begin() + L.face_begin[f + 1]);
+    soup.facet_start.push_back(static_cast<uint32_t>(soup.facet_vertices.size()));
+  }
+  for (uint32_t e = 0; e < L.edge_count(); ++e)
+    if (L.edge_sharpness[e] > 0.0f && !L.is_boundary_edge(e))
+      soup.edge_tags.push_back({L.edge_verts[2 * e], L.edge_verts[2 * e + 1], L.edge_sharpness[e]});
+  bool any_sharp = false;
+  for (float s : L.vertex_sharpness) any_sharp |= s > 0.0f;
+  if (any_sharp) soup.vertex_sharpness = L.vertex_sharpness;
+  bool any_corner = false;
+  for (uint8_t c : L.vertex_corner) any_corner |= c != 0;
+  if (any_corner) soup.vertex_corner = L.vertex_corner;
+  return soup;
+}
+
+}  // namespace
+
+Subdivider::Subdivider() = default;
+Subdivider::~Subdivider() = default;
+Subdivider::Subdivider(Subdivider&&) noexcept = default;
+Subdivider& Subdivider::operator=(Subdivider&&) noexcept = default;
+
+void Subdivider::rebuild(const qe::Mesh& control, const SubdivisionOptions& options_in) {
+  const auto t0 = Clock::now();
+  warnings_.clear();
+  SubdivisionOptions options = options_in;
+  if (options.levels < 0) {
+    warnings_.push_back("subdivisions " + std::to_string(options.levels) + " is negative; using 0");
+    options.levels = 0;
+  }
+  constexpr int kMaxLevels = 8;
+  if (options.levels > kMaxLevels) {
+    warnings_.push_back("subdivisions " + std::to_string(options.levels) + " is too many; using " +
+                        std::to_string(kMaxLevels));
+    options.levels = kMaxLevels;
+  }
+  engine_ = std::make_unique<SubdivisionEngine>();
+  SubdivisionEngine& E = *engine_;
+  E.options = options;
+  E.control_vertices = control.vertex_count();
+  ++stats_.topology_builds;
+
+  if (options.levels == 0) {
+    E.passthrough = true;
+    result_ = control;
+    stats_.build_ms = ms_since(t0);
+    return;
+  }
+
+  subdiv::ControlLevelReport rep;
+  Level cur = subdiv::control_level(control, options.boundary, triangle_only(options.scheme), rep);
+  if (rep.triangulated_facets)
+    warnings_.push_back("triangulated " + std::to_string(rep.triangulated_facets) + " non-triangle facet" +
+                        (rep.triangulated_facets == 1 ? "" : "s") + " for " + scheme_name(options.scheme));
+  if (rep.broken_faces)
+    warnings_.push_back(std::to_string(rep.broken_faces) + " control faces with an unclosed edge loop were skipped");
+  if (rep.unpaired_edges)
+    warnings_.push_back(std::to_string(rep.unpaired_edges) + " control edges are non-manifold and were cut open");
+
+  const auto primal = primal_scheme(options.scheme);
+  E.tables.resize(options.levels);
+  Level next;
+  for (int l = 0; l < options.levels; ++l) {
+    subdiv::build_incidence(cur);
+    next = Level();
+    if (primal) subdiv::refine_primal(cur, *primal, next, E.tables[l]);
+    else if (options.scheme == Scheme::DooSabin) subdiv::refine_doo_sabin(cur, next, E.tables[l]);
+    else subdiv::refine_sqrt3(cur, next, E.tables[l]);
+    std::swap(cur, next);
+  }
+  E.buffers.resize(options.levels - 1);
+  for (int l = 0; l + 1 < options.levels; ++l) E.buffers[l].resize(E.tables[l].rows());
+  E.last_level_vertices = cur.vertex_count;
+
+  qe::PolygonSoup soup = level_soup(cur);
+  cur = Level();  // free the topology before the mesh is built
+  const qe::BuildReport report = qe::build_mesh(soup, result_);
+  if (!report.ok()) warnings_.push_back("refined mesh: " + report.summary());
+  E.copy_sources = report.vertex_source;
+  run_tables(control.position);
+  stats_.build_ms = ms_since(t0);
+}
+
+void Subdivider::update_positions(const std::vector<glm::dvec3>& control_positions) {
+  const auto t0 = Clock::now();
+  if (!engine_) return;
+  if (control_positions.size() != engine_->control_vertices) {
+    warnings_.push_back("update_positions: " + std::to_string(control_positions.size()) + " positions for " +
+                        std::to_string(engine_->control_vertices) + " control vertices; ignored");
+    return;
+  }
+  ++stats_.geometry_updates;
+  run_tables(control_positions);
+  stats_.update_ms = ms_since(t0);
+}
+
+void Subdivider::run_tables(const std::vector<glm::dvec3>& control_positions) {
+  SubdivisionEngine& E = *engine_;
+  if (E.passthrough) {
+    result_.position = control_positions;
+    return;
+  }
+  const int threads = thread_count(threads_);
+  const glm::dvec3* src = control_positions.data();
+  const size_t L = E.tables.size();
+  for (size_t l = 0; l < L; ++l) {
+    glm::dvec3* dst = l + 1 < L ? E.buffers[l].data() : result_.position.data();
+    subdiv::sweep(E.tables[l], src, dst, threads);
+    src = dst;
+  }
+  for (size_t i = 0; i < E.copy_sources.size(); ++i)
+    result_.position[E.last_level_vertices + i] = result_.position[E.copy_sources[i]];
+}
+
+std::vector<size_t> Subdivider::level_vertex_counts() const {
+  std::vector<size_t> out;
+  if (!engine_) return out;
+  out.push_back(engine_->control_vertices);
+  for (const auto& t : engine_->tables) out.push_back(t.rows());
+  return out;
+}
+
+}  // namespace slv::nodes

@@ -1,0 +1,87 @@
+// The subdivision node's engine: seven schemes over one refiner, with OpenSubdiv's
+// crease semantics and per-level evaluation tables for cheap position updates.
+//
+//   Subdivider s;
+//   s.rebuild(control, {Scheme::CatmullClark, 3, BoundaryInterpolation::EdgeOnly});
+//   draw(s.result());
+//   s.update_positions(moved_control_positions);   // tables only, no topology work
+//
+// rebuild() refines the topology level by level (compact arrays per level, see
+// level.h), asks the scheme for every child vertex's mask (scheme_*.cpp) and stores
+// the masks as one CSR table per level (stencil_table.h). update_positions() runs
+// only those tables. Masks, sharpness and boundary rules: docs/nodes-subdivision.md.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "quadedge/mesh.h"
+
+namespace slv::nodes {
+
+// Values are the SLF_SUBDIVISION_* flag values (spec section 11.1).
+enum class Scheme { Triangle = 0, Butterfly = 1, Zorin = 2, Loop = 3, DooSabin = 4, CatmullClark = 5, Sqrt3 = 6 };
+
+// OpenSubdiv's VtxBoundaryInterpolation. EdgeOnly: boundary edges are infinitely sharp
+// creases. EdgeAndCorner: also pins vertices with a single incident face. None: as
+// EdgeOnly, but faces touching the boundary are dropped (OpenSubdiv makes them holes).
+enum class BoundaryInterpolation { None, EdgeOnly, EdgeAndCorner };
+
+struct SubdivisionOptions {
+  Scheme scheme = Scheme::CatmullClark;
+  int levels = 0;  // 0 = the control mesh itself
+  BoundaryInterpolation boundary = BoundaryInterpolation::EdgeOnly;
+};
+
+// Maps an SLF flag value to a scheme; false for values slideview does not implement.
+bool scheme_from_flag(int flag, Scheme& out);
+const char* scheme_name(Scheme s);
+
+struct SubdivisionEngine;  // refined topology and tables (subdivider.cpp)
+
+class Subdivider {
+ public:
+  Subdivider();
+  ~Subdivider();
+  Subdivider(Subdivider&&) noexcept;
+  Subdivider& operator=(Subdivider&&) noexcept;
+
+  // Topology, type, level count or sharpness changed: rebuild refined topology + tables.
+  void rebuild(const qe::Mesh& control, const SubdivisionOptions& options);
+  // Only control positions changed: run the tables (no topology work). The vector is
+  // indexed like control.position; a size mismatch is reported in warnings() and
+  // ignored.
+  void update_positions(const std::vector<glm::dvec3>& control_positions);
+
+  const qe::Mesh& result() const { return result_; }  // refined mesh at `levels`
+  // Warnings to report once, e.g. "triangulated 6 non-triangle facets for LOOP".
+  const std::vector<std::string>& warnings() const { return warnings_; }
+
+  struct Stats {
+    uint64_t topology_builds = 0, geometry_updates = 0;
+    double build_ms = 0, update_ms = 0;  // last rebuild / last update
+  };
+  const Stats& stats() const { return stats_; }
+
+  // 1 or 2 worker threads for the table sweep of large levels (0 = automatic: up to
+  // two, as the machine allows). Results do not depend on the thread count.
+  void set_threads(int threads) { threads_ = threads; }
+
+  // Child vertex count of every level, 0..levels (level 0 = control vertices).
+  std::vector<size_t> level_vertex_counts() const;
+
+ private:
+  void run_tables(const std::vector<glm::dvec3>& control_positions);
+
+  std::unique_ptr<SubdivisionEngine> engine_;
+  qe::Mesh result_;
+  std::vector<std::string> warnings_;
+  Stats stats_;
+  int threads_ = 0;
+};
+
+}  // namespace slv::nodes

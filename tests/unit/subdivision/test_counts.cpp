@@ -1,0 +1,106 @@
+// Exact V/E/F of the seed's octahedron (V6 E12 F8) for every scheme at 0, 1, 2, 3 and
+// 5 subdivisions, from each split's counting rule, and Euler characteristic 2.
+#include <gtest/gtest.h>
+
+#include "nodes/subdivision/subdivision.h"
+#include "shapes.h"
+
+#include <glm/glm.hpp>
+
+namespace slv {
+namespace {
+
+using nodes::Scheme;
+
+struct Counts {
+  size_t v, e, f;
+};
+
+// Counts after one step, from the counts before (closed meshes). `corners` is the sum
+// of face sizes (2E on a closed mesh), only the dual needs it.
+Counts step(Scheme s, Counts c, bool first_cc) {
+  switch (s) {
+    case Scheme::Triangle:
+    case Scheme::Butterfly:
+    case Scheme::Zorin:
+    case Scheme::Loop:
+      return {c.v + c.e, 2 * c.e + 3 * c.f, 4 * c.f};
+    case Scheme::CatmullClark: {
+      const size_t corners = 2 * c.e;  // every face of size k gives k quads
+      (void)first_cc;
+      return {c.v + c.e + c.f, 2 * c.e + corners, corners};
+    }
+    case Scheme::DooSabin: {
+      const size_t corners = 2 * c.e;  // one vertex per corner, every vertex of valence 4
+      return {corners, 2 * corners, c.f + c.e + c.v};
+    }
+    case Scheme::Sqrt3:
+      return {c.v + c.f, c.e + 3 * c.f, 3 * c.f};
+  }
+  return c;
+}
+
+TEST(SubdivisionCounts, SeedOctahedronAllSchemes) {
+  const qe::Mesh octa = test::to_mesh(test::octahedron());
+  ASSERT_EQ(octa.vertex_count(), 6u);
+  ASSERT_EQ(octa.edge_count(), 12u);
+  ASSERT_EQ(octa.facet_count(), 8u);
+  for (int si = 0; si <= 6; ++si) {
+    const Scheme scheme = static_cast<Scheme>(si);
+    for (int levels : {0, 1, 2, 3, 5}) {
+      SCOPED_TRACE(std::string(nodes::scheme_name(scheme)) + " x" + std::to_string(levels));
+      Counts c{6, 12, 8};
+      for (int l = 0; l < levels; ++l) c = step(scheme, c, l == 0);
+      nodes::Subdivider s;
+      s.rebuild(octa, {scheme, levels, nodes::BoundaryInterpolation::EdgeOnly});
+      const qe::Mesh& m = s.result();
+      EXPECT_EQ(m.vertex_count(), c.v);
+      EXPECT_EQ(m.edge_count(), c.e);
+      EXPECT_EQ(m.facet_count(), c.f);
+      EXPECT_EQ(m.face_count(), m.facet_count()) << "closed input must give no holes";
+      EXPECT_EQ(int64_t(m.vertex_count()) - int64_t(m.edge_count()) + int64_t(m.facet_count()), 2);
+      EXPECT_TRUE(s.warnings().empty()) << s.warnings().front();
+    }
+  }
+}
+
+// Spot values worked by hand, so the counting rules above are themselves checked.
+TEST(SubdivisionCounts, HandCheckedValues) {
+  const qe::Mesh octa = test::to_mesh(test::octahedron());
+  auto counts = [&](Scheme s, int l) {
+    nodes::Subdivider d;
+    d.rebuild(octa, {s, l, nodes::BoundaryInterpolation::EdgeOnly});
+    return Counts{d.result().vertex_count(), d.result().edge_count(), d.result().facet_count()};
+  };
+  const Counts cc1 = counts(Scheme::CatmullClark, 1);
+  EXPECT_EQ(cc1.v, 26u);  // 6 + 12 + 8
+  EXPECT_EQ(cc1.f, 24u);
+  const Counts loop2 = counts(Scheme::Loop, 2);
+  EXPECT_EQ(loop2.v, 66u);  // 6 + 12 = 18, 18 + 48 = 66
+  EXPECT_EQ(loop2.f, 128u);
+  const Counts ds1 = counts(Scheme::DooSabin, 1);
+  EXPECT_EQ(ds1.v, 24u);
+  EXPECT_EQ(ds1.f, 26u);  // 8 + 12 + 6
+  const Counts r3 = counts(Scheme::Sqrt3, 2);
+  EXPECT_EQ(r3.v, 38u);  // 6 + 8 = 14, 14 + 24 = 38
+  EXPECT_EQ(r3.f, 72u);
+}
+
+// Quads through triangle schemes: triangulated first, said once.
+TEST(SubdivisionCounts, TriangleSchemesTriangulateAndWarn) {
+  const qe::Mesh cube = test::to_mesh(test::cube());
+  for (Scheme s : {Scheme::Triangle, Scheme::Butterfly, Scheme::Zorin, Scheme::Loop, Scheme::Sqrt3}) {
+    nodes::Subdivider d;
+    d.rebuild(cube, {s, 1, nodes::BoundaryInterpolation::EdgeOnly});
+    ASSERT_EQ(d.warnings().size(), 1u);
+    EXPECT_NE(d.warnings()[0].find("triangulated 6 non-triangle facets for "), std::string::npos) << d.warnings()[0];
+    EXPECT_EQ(d.result().facet_count(), s == Scheme::Sqrt3 ? 36u : 48u);
+  }
+  nodes::Subdivider cc;
+  cc.rebuild(cube, {Scheme::CatmullClark, 1, nodes::BoundaryInterpolation::EdgeOnly});
+  EXPECT_TRUE(cc.warnings().empty());
+  EXPECT_EQ(cc.result().facet_count(), 24u);
+}
+
+}  // namespace
+}  // namespace slv
