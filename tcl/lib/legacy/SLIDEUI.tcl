@@ -64,8 +64,7 @@ proc ::slfui::LegacyCreateScale {name parent this text default min max resolutio
     set var ${name}_$this
     setDefault $var $default
     set path [childPath $parent [widgetName s $this]]
-    # -command at creation: Tk then runs it once with the initial value when the
-    # panel first shows (scenes such as Instancing.slf rely on that).
+    # Tk (8.6) runs -command only when the scale is moved, not at creation.
     scale $path -label $text -from $min -to $max -resolution $resolution \
         -tickinterval [tickInterval $tick $min $max] -orient $orient \
         -length $::slfui::scaleLength -showvalue 1 -variable $var -command $command

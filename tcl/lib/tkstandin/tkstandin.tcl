@@ -232,13 +232,6 @@ proc ::tkstandin::afterConfigure {path changed} {
     variable state
     switch -- $class($path) {
         Scale {
-            # Tk runs a scale's -command once with its initial value at the first
-            # redraw; a stand-in is never drawn, so do it when the event loop idles.
-            if {"-command" in $changed && $options($path,-command) ne ""
-                    && ![info exists state($path,initCommand)]} {
-                set state($path,initCommand) 1
-                after idle [list ::tkstandin::initialScaleCommand $path]
-            }
             if {"-variable" in $changed || "-from" in $changed || "-to" in $changed
                     || "-resolution" in $changed} {
                 set var $options($path,-variable)
@@ -277,12 +270,6 @@ proc ::tkstandin::afterConfigure {path changed} {
             if {$var ne "" && ![varExists $var]} { varSet $var "" }
         }
     }
-}
-
-proc ::tkstandin::initialScaleCommand {path} {
-    variable options
-    if {![exists $path] || $options($path,-command) eq ""} { return }
-    runCommand $options($path,-command) [scaleCmd $path get {}]
 }
 
 # ---------------------------------------------------------------------------

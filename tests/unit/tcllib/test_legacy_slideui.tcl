@@ -70,14 +70,15 @@ test createscalecmd "CreateScaleCmd runs its command with the value on a change"
     list $bez_dist $::calls
 } -result {0.50 0.50}
 
-test createscalecmd-initial "Tk runs a scale's command once with its initial value when idle (Instancing.slf relies on it)" -body {
+test createscalecmd-not-initial "like Tk 8.6, the command is not run at creation or idle, only on a move" -body {
     set ::stars {}
     proc CreateStar {n} { lappend ::stars $n }
-    CreateScaleCmd star $winName n "number of instances" 4 3 20 1 1 horizontal CreateStar
-    set before $::stars
+    set s [CreateScaleCmd star $winName n "number of instances" 4 3 20 1 1 horizontal CreateStar]
     update
-    list $before $::stars
-} -result {{} 4}
+    set before $::stars
+    $s set 6
+    list $before $::stars $star_n
+} -result {{} 6 6}
 
 test enumlist "CreateSLIDEEnumList reads the globals" -body {
     CreateSLIDEEnumList {SLF_OFF SLF_FULL SLF_PHONG}
