@@ -1,0 +1,89 @@
+// triangulate_general_face: prepare the contours, triangulate, make it constrained
+// Delaunay, hand back a quad-edge mesh.
+#include "nodes/generalface/generalface.h"
+
+#include <chrono>
+#include <cmath>
+
+#include "nodes/generalface/insertion_cdt.h"
+#include "nodes/generalface/monotone.h"
+#include "nodes/generalface/planar_face.h"
+#include "nodes/generalface/tri2.h"
+
+namespace slv::nodes {
+
+GeneralFaceResult triangulate_general_face(const GeneralFaceInput& in, qe::Mesh& out) {
+  const auto t0 = std::chrono::steady_clock::now();
+  GeneralFaceResult r;
+  out.clear();
+  if (in.type < -1 || in.type > 5) {
+    r.errors.push_back("generalface: type " + std::to_string(in.type) +
+                       " is not a Delaunay type (0..5) or -1 (y-monotone)");
+    return r;
+  }
+  const bool monotone = in.type == kGeneralFaceYMonotone;
+  gf::PlanarFace face;
+  gf::PrepareOptions opt;
+  // The insertion path welds coincident points, so contours may touch at a vertex there.
+  opt.allow_shared_vertices = true;
+  if (!gf::prepare_face(in, opt, face, r.warnings, r.errors)) return r;
+
+  gf::Tri2 tri;
+  std::vector<std::array<uint32_t, 2>> constraints;
+  constraints.reserve(face.size());
+  for (uint32_t i = 0; i < face.size(); ++i) constraints.push_back({i, face.next(i)});
+
+  std::vector<glm::dvec2> pts = face.pts;
+  std::vector<glm::dvec3> pts3 = face.pts3;
+  bool use_monotone = monotone;
+  if (monotone && face.shared_vertices) {
+    // The sweep needs every vertex on exactly two edges; a vertex shared by two
+    // contours has four. The insertion path handles it (same CDT).
+    r.warnings.push_back("generalface: contours touch at a vertex; triangulated by constraint "
+                         "insertion instead of the y-monotone sweep (same result)");
+    use_monotone = false;
+  }
+  if (use_monotone) {
+    r.stats.algorithm = "y-monotone";
+    const gf::MonotoneStats ms = gf::triangulate_monotone(face, tri);
+    r.stats.monotone_pieces = ms.pieces;
+    tri.build_adjacency(pts.size());
+    const size_t missing = tri.mark_constraints(pts.size(), constraints);
+    if (missing) {
+      r.errors.push_back("generalface: internal error: " + std::to_string(missing) +
+                         " contour edge(s) missing from the monotone triangulation");
+      return r;
+    }
+    bool converged = true;
+    r.stats.flips = tri.make_delaunay(pts, in.accuracy, &converged);
+    if (!converged)
+      r.warnings.push_back("generalface: Lawson flips did not converge with naive arithmetic; "
+                           "the triangulation may not be Delaunay (use accuracy SLF_FLOAT)");
+  } else {
+    r.stats.algorithm = "delaunay+insertion";
+    gf::InsertionStats is;
+    std::string err;
+    if (!gf::triangulate_by_insertion(face, in.randomize, tri, pts, pts3, constraints, is, &err)) {
+      r.errors.push_back("generalface: " + err);
+      return r;
+    }
+    r.stats.flips = is.flips;
+  }
+  gf::tri2_to_mesh(tri, pts, pts3, out);
+
+  r.stats.vertices = pts.size();
+  r.stats.triangles = tri.size();
+  r.stats.constrained_edges = constraints.size();
+  r.stats.removed_points = face.removed_points;
+  r.stats.reversed_contours = face.reversed;
+  double area = 0;
+  for (const auto& t : tri.v) {
+    const glm::dvec2 a = pts[t[0]], b = pts[t[1]], c = pts[t[2]];
+    area += 0.5 * ((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x));
+  }
+  r.stats.area = area;
+  r.stats.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+}  // namespace slv::nodes

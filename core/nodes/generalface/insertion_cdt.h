@@ -1,0 +1,32 @@
+// CDT by Delaunay triangulation of the contour points followed by constraint insertion
+// (the terrain types' starting triangulation). Points are inserted incrementally into a
+// bounding triangle (walking point location, Lawson flips); each contour edge is then
+// forced in by flipping the edges that cross it while their quadrilateral is convex
+// (Sloan, "A fast algorithm for generating constrained Delaunay triangulations", 1993),
+// the result is made constrained Delaunay by Lawson flips, and the triangles outside the
+// face are removed by a flood fill that counts the constrained edges crossed.
+// Internal to slv_generalface.
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "nodes/generalface/planar_face.h"
+#include "nodes/generalface/tri2.h"
+
+namespace slv::nodes::gf {
+
+struct InsertionStats {
+  size_t flips = 0, welded = 0, split_constraints = 0;
+};
+
+// On success tri holds the inside triangles over pts / pts3 (coincident points welded,
+// so they may be shorter than the face's), constraints the contour edges as inserted
+// (split where a vertex lies on one).
+bool triangulate_by_insertion(const PlanarFace& face, bool randomize, Tri2& tri,
+                              std::vector<glm::dvec2>& pts, std::vector<glm::dvec3>& pts3,
+                              std::vector<std::array<uint32_t, 2>>& constraints,
+                              InsertionStats& st, std::string* error);
+
+}  // namespace slv::nodes::gf
