@@ -1,0 +1,27 @@
+#include "nodes/container/mirror.h"
+
+#include "quadedge/mesh_access.h"
+
+namespace slv::nodes {
+
+using qe::QEdge;
+
+void mirror_mesh(const qe::Mesh& in, qe::Mesh& out) {
+  out = in;
+  auto& onext = qe::MeshAccess::onext(out);
+  auto& org = qe::MeshAccess::org(out);
+  auto& alive = qe::MeshAccess::alive(out);
+  const size_t nq = onext.size();
+  for (QEdge q = 0; q < nq; q += 2)
+    if (alive[qe::edge_of(q)]) onext[q] = in.oprev(q);
+  qe::MeshAccess::derive_dual_onext(out);
+  // Left(e) is Org(InvRot(e)) and Right(e) is Org(Rot(e)): swap the two dual origins.
+  for (size_t ed = 0; ed < alive.size(); ++ed)
+    if (alive[ed]) std::swap(org[4 * ed + 1], org[4 * ed + 3]);
+  // A face is now on the left of the reversed edges.
+  for (QEdge& e : qe::MeshAccess::face_edge(out))
+    if (e != qe::kNone) e = qe::sym(e);
+  for (glm::dvec3& n : out.normal) n = -n;
+}
+
+}  // namespace slv::nodes

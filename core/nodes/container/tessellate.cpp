@@ -1,0 +1,146 @@
+#include "nodes/container/tessellate.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <limits>
+
+#include <glm/geometric.hpp>
+
+#include "quadedge/traverse.h"
+
+namespace slv::nodes {
+
+namespace {
+std::atomic<uint64_t> next_buffer_id{1u << 20};  // far from ids other modules may count from 1
+}
+
+void Tessellator::build(const qe::Mesh& mesh, scene::MeshBuffers& out) {
+  if (out.id == 0) out.id = next_buffer_id++;
+  loop_start_.clear();
+  loop_vertex_.clear();
+  loop_start_.reserve(mesh.face_count() + 1);
+  loop_vertex_.reserve(2 * mesh.edge_count());
+  std::vector<qe::Index> faces;  // facets in loop order
+  faces.reserve(mesh.face_count());
+  bool any_surface = false;
+  qe::for_each_facet(mesh, [&](qe::Index f) {
+    faces.push_back(f);
+    any_surface |= f < mesh.face_surface.size() && mesh.face_surface[f] != -1;
+  });
+  // With surfaces, facets are ordered by surface (stable) so each batch is one range.
+  if (any_surface)
+    std::stable_sort(faces.begin(), faces.end(),
+                     [&](qe::Index a, qe::Index b) { return mesh.face_surface[a] < mesh.face_surface[b]; });
+  out.triangles.clear();
+  out.batches.clear();
+  for (qe::Index f : faces) {
+    loop_start_.push_back(uint32_t(loop_vertex_.size()));
+    for (qe::QEdge e : qe::lnext_orbit(mesh, mesh.face_edge(f))) loop_vertex_.push_back(mesh.org(e));
+    const uint32_t b = loop_start_.back(), n = uint32_t(loop_vertex_.size()) - b;
+    if (any_surface && (out.batches.empty() || out.batches.back().surface != mesh.face_surface[f])) {
+      const uint32_t first = uint32_t(out.triangles.size() / 3);
+      out.batches.push_back({first, 0, mesh.face_surface[f]});
+    }
+    for (uint32_t i = 1; i + 1 < n; ++i) {
+      out.triangles.push_back(loop_vertex_[b]);
+      out.triangles.push_back(loop_vertex_[b + i]);
+      out.triangles.push_back(loop_vertex_[b + i + 1]);
+    }
+    if (any_surface) out.batches.back().triangle_count = uint32_t(out.triangles.size() / 3) - out.batches.back().first_triangle;
+  }
+  loop_start_.push_back(uint32_t(loop_vertex_.size()));
+  out.edges.clear();
+  out.edges.reserve(2 * mesh.edge_count());
+  qe::for_each_live_edge(mesh, [&](qe::Index ed) {
+    out.edges.push_back(mesh.org(qe::primal(ed)));
+    out.edges.push_back(mesh.dest(qe::primal(ed)));
+  });
+  vertices_ = mesh.vertex_count();
+  out.colors.clear();
+  compute_geometry(mesh, out);
+  ++out.topology_version;
+  ++out.geometry_version;
+}
+
+bool Tessellator::update_positions(const qe::Mesh& mesh, scene::MeshBuffers& out) {
+  if (mesh.vertex_count() != vertices_ || out.positions.size() != vertices_) return false;
+  compute_geometry(mesh, out);
+  ++out.geometry_version;
+  return true;
+}
+
+void Tessellator::compute_geometry(const qe::Mesh& mesh, scene::MeshBuffers& out) {
+  const size_t nv = mesh.vertex_count();
+  out.positions.resize(nv);
+  glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
+  for (size_t v = 0; v < nv; ++v) {
+    const glm::vec3 p(mesh.position[v]);
+    out.positions[v] = p;
+    if (mesh.vertex_edge(qe::Index(v)) == qe::kNone) continue;  // unused vertices do not count
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
+  }
+  if (lo.x > hi.x) lo = hi = glm::vec3(0.0f);
+  out.bbox_min = lo;
+  out.bbox_max = hi;
+
+  out.normals.assign(nv, glm::vec3(0.0f));
+  if (mesh.normal.size() == nv && nv > 0) {
+    for (size_t v = 0; v < nv; ++v) out.normals[v] = glm::vec3(mesh.normal[v]);
+    return;
+  }
+  // Angle-weighted facet normals; the facet normal by Newell's method (robust for
+  // non-planar polygons), accumulated in float from double positions.
+  const size_t nf = loop_start_.empty() ? 0 : loop_start_.size() - 1;
+  for (size_t f = 0; f < nf; ++f) {
+    const uint32_t b = loop_start_[f], e = loop_start_[f + 1], n = e - b;
+    const uint32_t* L = loop_vertex_.data() + b;
+    glm::dvec3 fn(0.0);
+    for (uint32_t i = 0; i < n; ++i) {
+      const glm::dvec3& p = mesh.position[L[i]];
+      const glm::dvec3& q = mesh.position[L[i + 1 == n ? 0 : i + 1]];
+      fn += glm::dvec3((p.y - q.y) * (p.z + q.z), (p.z - q.z) * (p.x + q.x), (p.x - q.x) * (p.y + q.y));
+    }
+    const double len = glm::length(fn);
+    if (!(len > 0)) continue;
+    const glm::vec3 unit(fn / len);
+    for (uint32_t i = 0; i < n; ++i) {
+      const glm::dvec3& c = mesh.position[L[i]];
+      const glm::dvec3 a = mesh.position[L[i == 0 ? n - 1 : i - 1]] - c;
+      const glm::dvec3 d = mesh.position[L[i + 1 == n ? 0 : i + 1]] - c;
+      const double la = glm::length(a), ld = glm::length(d);
+      if (!(la > 0 && ld > 0)) continue;
+      const double cosang = std::clamp(glm::dot(a, d) / (la * ld), -1.0, 1.0);
+      out.normals[L[i]] += float(std::acos(cosang)) * unit;
+    }
+  }
+  for (glm::vec3& n : out.normals) {
+    const float len = glm::length(n);
+    n = len > 0 ? n / len : glm::vec3(0.0f, 0.0f, 1.0f);
+  }
+}
+
+void tessellate(const qe::Mesh& mesh, scene::MeshBuffers& out) { Tessellator().build(mesh, out); }
+
+std::vector<glm::vec3> boundary_segments(const qe::Mesh& mesh) {
+  std::vector<glm::vec3> pts;
+  qe::for_each_live_edge(mesh, [&](qe::Index ed) {
+    if (!mesh.is_boundary_edge(ed)) return;
+    pts.emplace_back(mesh.position[mesh.org(qe::primal(ed))]);
+    pts.emplace_back(mesh.position[mesh.dest(qe::primal(ed))]);
+  });
+  return pts;
+}
+
+std::vector<glm::vec3> edge_segments(const qe::Mesh& mesh) {
+  std::vector<glm::vec3> pts;
+  pts.reserve(2 * mesh.edge_count());
+  qe::for_each_live_edge(mesh, [&](qe::Index ed) {
+    pts.emplace_back(mesh.position[mesh.org(qe::primal(ed))]);
+    pts.emplace_back(mesh.position[mesh.dest(qe::primal(ed))]);
+  });
+  return pts;
+}
+
+}  // namespace slv::nodes

@@ -1,0 +1,49 @@
+// From a qe::Mesh to what the renderer draws (scene::MeshBuffers): the per-frame path.
+//
+// Facets are fan-triangulated from their face_edge corner (facets are usually convex;
+// a fan of a non-convex facet may overlap itself). Positions are floats, normals are
+// per vertex: the mesh's own normals when it has them, else angle-weighted facet
+// normals (Thuermer and Wuethrich 1998). Triangles are grouped in batches by
+// face_surface when any facet has a surface of its own. edges holds every live edge
+// once (for WIRE and LOD EDGES).
+//
+// A Tessellator remembers the facet loops in flat arrays, so when only positions
+// change (a dynamic vertex coordinate, a subdivision sweep) update_positions rewrites
+// positions, normals and the bounding box in one linear pass, keeps the index buffers
+// and bumps only geometry_version: the renderer then re-uploads vertices only.
+#pragma once
+
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "quadedge/mesh.h"
+#include "scene/draw_list.h"
+
+namespace slv::nodes {
+
+class Tessellator {
+ public:
+  // Topology changed: rebuild everything; bumps topology_version and geometry_version.
+  // Gives `out` a fresh id when it has none.
+  void build(const qe::Mesh& mesh, scene::MeshBuffers& out);
+  // Positions changed, topology did not (same vertex and facet structure as the last
+  // build). Returns false, doing nothing, if the vertex count no longer matches.
+  bool update_positions(const qe::Mesh& mesh, scene::MeshBuffers& out);
+
+ private:
+  void compute_geometry(const qe::Mesh& mesh, scene::MeshBuffers& out);
+  std::vector<uint32_t> loop_start_;   // per facet, into loop_vertex_
+  std::vector<uint32_t> loop_vertex_;  // facet corners in order
+  size_t vertices_ = 0;
+};
+
+// One-shot convenience: Tessellator().build(mesh, out).
+void tessellate(const qe::Mesh& mesh, scene::MeshBuffers& out);
+
+// Segment pairs (2 points each) for overlays: the boundary edges (an edge with a hole
+// on one side), and every live edge (control-mesh wireframes).
+std::vector<glm::vec3> boundary_segments(const qe::Mesh& mesh);
+std::vector<glm::vec3> edge_segments(const qe::Mesh& mesh);
+
+}  // namespace slv::nodes

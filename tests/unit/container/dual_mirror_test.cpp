@@ -1,0 +1,159 @@
+// dual_mesh and mirror_mesh.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <set>
+
+#include "io/mesh_io.h"
+#include "nodes/container/dual.h"
+#include "nodes/container/mirror.h"
+#include "pieces.h"
+
+namespace slv::nodes {
+namespace {
+
+qe::Mesh merged_cube() {
+  const qe::PolygonSoup sq = test::square();
+  qe::Mesh m;
+  merge_pieces(test::cube_pieces(sq), 0.0, m);
+  return m;
+}
+
+void expect_vefg(const qe::Mesh& m, size_t v, size_t e, size_t f, long genus) {
+  const auto errs = qe::check_mesh(m);
+  ASSERT_TRUE(errs.empty()) << errs.front();
+  const qe::Topology t = qe::topology(m);
+  EXPECT_EQ(t.vertices - t.isolated_vertices, v);
+  EXPECT_EQ(t.edges, e);
+  EXPECT_EQ(t.facets, f);
+  EXPECT_EQ(t.genus, genus);
+  EXPECT_EQ(t.holes, 0u);
+}
+
+TEST(Dual, CubeToOctahedronAndBack) {
+  const qe::Mesh cube = merged_cube();
+  qe::Mesh octa, cube2;
+  dual_mesh(cube, octa);
+  expect_vefg(octa, 6, 12, 8, 0);
+  for (qe::Index v = 0; v < 6; ++v) {
+    EXPECT_EQ(qe::valence(octa, v), 4u);
+    EXPECT_NEAR(glm::length(octa.position[v]), 0.5, 1e-12);  // the face centres
+  }
+  qe::for_each_facet(octa, [&](qe::Index f) { EXPECT_EQ(qe::face_degree(octa, f), 3u); });
+  EXPECT_GT(test::signed_volume(octa), 0.0);  // still facing outward
+  EXPECT_NEAR(test::signed_volume(octa), 4.0 / 3.0 * 0.125, 1e-12);  // octahedron of radius 1/2
+
+  dual_mesh(octa, cube2);
+  expect_vefg(cube2, 8, 12, 6, 0);
+  for (qe::Index v = 0; v < 8; ++v)
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(std::fabs(cube2.position[v][k]), 1.0 / 6.0, 1e-12);
+  EXPECT_GT(test::signed_volume(cube2), 0.0);
+  qe::for_each_facet(cube2, [&](qe::Index f) { EXPECT_EQ(qe::face_degree(cube2, f), 4u); });
+}
+
+TEST(Dual, EdgesKeepTheirRecordAndSharpness) {
+  qe::Mesh cube = merged_cube();
+  cube.edge_sharpness[5] = 3.0f;
+  qe::Mesh octa;
+  dual_mesh(cube, octa);
+  EXPECT_EQ(octa.edge_sharpness[5], 3.0f);
+  // Dual edge 5 joins the centres of the two faces primal edge 5 separates.
+  const qe::QEdge e = qe::primal(5), d = qe::primal(5);
+  const std::set<qe::Index> faces = {cube.left(e), cube.right(e)};
+  EXPECT_EQ((std::set<qe::Index>{octa.org(d), octa.dest(d)}), faces);
+}
+
+TEST(Dual, MatchesTheSoupRuleOnClosedMeshes) {
+  const qe::Mesh cube = merged_cube();
+  qe::Mesh by_rot, by_soup;
+  dual_mesh(cube, by_rot);
+  qe::build_mesh(dual_soup(cube), by_soup);
+  EXPECT_EQ(by_soup.edge_count(), by_rot.edge_count());
+  EXPECT_EQ(by_soup.facet_count(), by_rot.facet_count());
+  EXPECT_NEAR(test::signed_volume(by_soup), test::signed_volume(by_rot), 1e-12);
+}
+
+TEST(Dual, OpenMeshRuleInteriorVerticesOnly) {
+  // 3 x 3 quad grid: 4 interior vertices -> a 2 x 2 grid of facet centres.
+  qe::PolygonSoup g;
+  for (int j = 0; j <= 3; ++j)
+    for (int i = 0; i <= 3; ++i) g.positions.push_back({double(i), double(j), 0});
+  for (uint32_t j = 0; j < 3; ++j)
+    for (uint32_t i = 0; i < 3; ++i) g.add_facet({j * 4 + i, j * 4 + i + 1, j * 4 + i + 5, j * 4 + i + 4});
+  qe::Mesh grid, d;
+  qe::build_mesh(g, grid);
+  dual_mesh(grid, d);
+  ASSERT_TRUE(qe::check_mesh(d).empty());
+  const qe::Topology t = qe::topology(d);
+  EXPECT_EQ(t.vertices - t.isolated_vertices, 9u);
+  EXPECT_EQ(t.edges, 12u);
+  EXPECT_EQ(t.facets, 4u);
+  EXPECT_EQ(t.holes, 1u);
+  // Same orientation as the grid (counterclockwise seen from +z).
+  qe::for_each_facet(d, [&](qe::Index f) {
+    const qe::QEdge e = d.face_edge(f);
+    const glm::dvec3 a = d.position[d.org(e)], b = d.position[d.dest(e)], c = d.position[d.dest(d.lnext(e))];
+    EXPECT_GT(glm::cross(b - a, c - b).z, 0.0);
+  });
+  // A single quad has no interior vertex: the dual is empty of facets.
+  qe::PolygonSoup q;
+  q.positions = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+  q.add_facet({0, 1, 2, 3});
+  qe::build_mesh(q, grid);
+  dual_mesh(grid, d);
+  EXPECT_EQ(d.facet_count(), 0u);
+  EXPECT_EQ(d.edge_count(), 0u);
+}
+
+// Facet loops as exported (OBJ), one vector per facet.
+std::vector<std::vector<uint32_t>> exported_facets(const qe::Mesh& m) {
+  qe::PolygonSoup s;
+  std::string err;
+  EXPECT_TRUE(io::read_obj(io::write_obj(qe::mesh_to_soup(m)), s, &err)) << err;
+  std::vector<std::vector<uint32_t>> out;
+  for (size_t f = 0; f < s.facet_count(); ++f)
+    out.emplace_back(s.facet_vertices.begin() + s.facet_start[f], s.facet_vertices.begin() + s.facet_start[f + 1]);
+  return out;
+}
+
+TEST(Mirror, ReversesEveryFacetKeepsVerticesAndSharpness) {
+  qe::Mesh cube = merged_cube();
+  cube.edge_sharpness[3] = 2.0f;
+  cube.normal.assign(cube.vertex_count(), glm::dvec3(0, 0, 1));
+  qe::Mesh mir;
+  mirror_mesh(cube, mir);
+  expect_vefg(mir, 8, 12, 6, 0);
+  EXPECT_NEAR(test::signed_volume(mir), -1.0, 1e-12);
+  EXPECT_EQ(mir.position, cube.position);
+  EXPECT_EQ(mir.edge_sharpness[3], 2.0f);
+  EXPECT_EQ(mir.normal[0], glm::dvec3(0, 0, -1));
+  const auto a = exported_facets(cube), b = exported_facets(mir);
+  ASSERT_EQ(a.size(), b.size());
+  for (size_t f = 0; f < a.size(); ++f) {
+    EXPECT_EQ(std::set<uint32_t>(a[f].begin(), a[f].end()), std::set<uint32_t>(b[f].begin(), b[f].end()));
+    // b[f] is a[f] reversed, up to where the loop starts.
+    std::vector<uint32_t> r(a[f].rbegin(), a[f].rend());
+    auto it = std::find(r.begin(), r.end(), b[f][0]);
+    ASSERT_NE(it, r.end());
+    std::rotate(r.begin(), it, r.end());
+    EXPECT_EQ(r, b[f]) << "facet " << f;
+  }
+  qe::Mesh back;
+  mirror_mesh(mir, back);
+  EXPECT_NEAR(test::signed_volume(back), 1.0, 1e-12);
+  EXPECT_TRUE(qe::check_mesh(back).empty());
+}
+
+TEST(Mirror, OpenMeshKeepsItsHole) {
+  const qe::PolygonSoup sq = test::square();
+  qe::Mesh open, mir;
+  merge_pieces(test::cube_pieces(sq, 0), 0.0, open);
+  mirror_mesh(open, mir);
+  ASSERT_TRUE(qe::check_mesh(mir).empty()) << qe::check_mesh(mir).front();
+  EXPECT_EQ(qe::topology(mir).boundary_edges, 4u);
+  EXPECT_EQ(qe::topology(mir).holes, 1u);
+  EXPECT_EQ(qe::boundary_loops(mir).at(0).size(), 4u);
+}
+
+}  // namespace
+}  // namespace slv::nodes

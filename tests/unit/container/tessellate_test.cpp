@@ -1,0 +1,128 @@
+// Tessellation into scene::MeshBuffers and its position-only update.
+#include <gtest/gtest.h>
+
+#include "nodes/container/tessellate.h"
+#include "pieces.h"
+
+namespace slv::nodes {
+namespace {
+
+qe::Mesh unit_cube() {
+  qe::PolygonSoup s;
+  for (int i = 0; i < 8; ++i) s.positions.push_back({double(i & 1), double((i >> 1) & 1), double((i >> 2) & 1)});
+  s.add_facet({0, 2, 3, 1});
+  s.add_facet({4, 5, 7, 6});
+  s.add_facet({0, 1, 5, 4});
+  s.add_facet({2, 6, 7, 3});
+  s.add_facet({0, 4, 6, 2});
+  s.add_facet({1, 3, 7, 5});
+  qe::Mesh m;
+  qe::build_mesh(s, m);
+  return m;
+}
+
+TEST(Tessellate, CubeTrianglesNormalsEdgesBox) {
+  const qe::Mesh m = unit_cube();
+  scene::MeshBuffers b;
+  Tessellator t;
+  t.build(m, b);
+  EXPECT_NE(b.id, 0u);
+  EXPECT_EQ(b.topology_version, 1u);
+  EXPECT_EQ(b.geometry_version, 1u);
+  EXPECT_EQ(b.positions.size(), 8u);
+  EXPECT_EQ(b.triangles.size(), 36u);
+  EXPECT_EQ(b.edges.size(), 24u);
+  EXPECT_TRUE(b.batches.empty());
+  EXPECT_EQ(b.bbox_min, glm::vec3(0.0f));
+  EXPECT_EQ(b.bbox_max, glm::vec3(1.0f));
+  // Every triangle faces outward: its normal points away from the centre.
+  for (size_t i = 0; i < b.triangles.size(); i += 3) {
+    const glm::vec3 a = b.positions[b.triangles[i]], c = b.positions[b.triangles[i + 1]], d = b.positions[b.triangles[i + 2]];
+    EXPECT_GT(glm::dot(glm::cross(c - a, d - a), (a + c + d) / 3.0f - glm::vec3(0.5f)), 0.0f);
+  }
+  // Angle weighting: three right angles at each corner, so the normal is the diagonal.
+  for (size_t v = 0; v < 8; ++v) {
+    const glm::vec3 expect = glm::normalize(b.positions[v] - glm::vec3(0.5f));
+    EXPECT_NEAR(glm::dot(b.normals[v], expect), 1.0f, 1e-6f) << v;
+  }
+}
+
+TEST(Tessellate, AngleWeightingIgnoresHowFacetsAreSplit) {
+  // A flat fan of three triangles of very different sizes around vertex 0: whatever
+  // the weights, every normal of a planar patch must be its plane's normal.
+  qe::PolygonSoup s;
+  s.positions = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0.5, 1, 0}, {0, 1, 0}};
+  s.add_facet({0, 1, 2});
+  s.add_facet({0, 2, 3});
+  s.add_facet({0, 3, 4});
+  qe::Mesh m;
+  qe::build_mesh(s, m);
+  scene::MeshBuffers b;
+  tessellate(m, b);
+  for (const glm::vec3& n : b.normals) EXPECT_NEAR(n.z, 1.0f, 1e-6f);
+}
+
+TEST(Tessellate, BatchesBySurface) {
+  qe::Mesh m = unit_cube();
+  m.face_surface = {2, 1, 2, 1, 0, 2};
+  scene::MeshBuffers b;
+  tessellate(m, b);
+  ASSERT_EQ(b.batches.size(), 3u);
+  EXPECT_EQ(b.batches[0].surface, 0);
+  EXPECT_EQ(b.batches[0].triangle_count, 2u);
+  EXPECT_EQ(b.batches[1].surface, 1);
+  EXPECT_EQ(b.batches[1].first_triangle, 2u);
+  EXPECT_EQ(b.batches[1].triangle_count, 4u);
+  EXPECT_EQ(b.batches[2].surface, 2);
+  EXPECT_EQ(b.batches[2].first_triangle, 6u);
+  EXPECT_EQ(b.batches[2].triangle_count, 6u);
+}
+
+TEST(Tessellate, GivenNormalsAreUsed) {
+  qe::Mesh m = unit_cube();
+  m.normal.assign(8, glm::dvec3(0, 1, 0));
+  scene::MeshBuffers b;
+  tessellate(m, b);
+  for (const glm::vec3& n : b.normals) EXPECT_EQ(n, glm::vec3(0, 1, 0));
+}
+
+TEST(Tessellate, PositionUpdateKeepsIndices) {
+  qe::Mesh m = unit_cube();
+  scene::MeshBuffers b;
+  Tessellator t;
+  t.build(m, b);
+  const auto tris = b.triangles;
+  for (auto& p : m.position) p = p * 2.0 + glm::dvec3(1, 0, 0);
+  ASSERT_TRUE(t.update_positions(m, b));
+  EXPECT_EQ(b.topology_version, 1u);
+  EXPECT_EQ(b.geometry_version, 2u);
+  EXPECT_EQ(b.triangles, tris);
+  EXPECT_EQ(b.bbox_min, glm::vec3(1, 0, 0));
+  EXPECT_EQ(b.bbox_max, glm::vec3(3, 2, 2));
+  EXPECT_EQ(b.positions[7], glm::vec3(3, 2, 2));
+  m.add_vertex({9, 9, 9});
+  EXPECT_FALSE(t.update_positions(m, b));  // topology changed: caller must build
+  EXPECT_EQ(b.geometry_version, 2u);
+}
+
+TEST(Tessellate, BoundaryAndEdgeSegments) {
+  const qe::PolygonSoup sq = test::square();
+  qe::Mesh open;
+  merge_pieces(test::cube_pieces(sq, 0), 0.0, open);
+  const auto bs = boundary_segments(open);
+  ASSERT_EQ(bs.size(), 8u);
+  for (const glm::vec3& p : bs) EXPECT_NEAR(p.z, 0.5f, 1e-6f);  // the rim of the missing top
+  EXPECT_EQ(edge_segments(open).size(), 24u);
+  EXPECT_TRUE(boundary_segments(unit_cube()).empty());
+}
+
+TEST(Tessellate, EmptyMesh) {
+  qe::Mesh m;
+  scene::MeshBuffers b;
+  tessellate(m, b);
+  EXPECT_TRUE(b.triangles.empty());
+  EXPECT_EQ(b.bbox_min, glm::vec3(0.0f));
+}
+
+}  // namespace
+}  // namespace slv::nodes
