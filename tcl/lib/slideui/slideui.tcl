@@ -26,4 +26,8 @@ foreach ::slideui::part {widgets nodes mesh_build generators polyhedra} {
 }
 unset ::slideui::part
 
+# The original slideui also brought the file readers: READ_SURF.slf requires only
+# slideui and then calls CreateSTLObject.
+package require parselib
+
 package provide slideui 1.0
