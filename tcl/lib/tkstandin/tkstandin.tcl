@@ -434,10 +434,75 @@ proc ::tkstandin::scaleCmd {path sub arglist} {
             if {$new != $old} { runCommand $options($path,-command) $new }
             return ""
         }
-        coords   { return {0 0} }
-        identify { return "" }
+        coords {
+            set v [expr {[llength $arglist] ? [lindex $arglist 0] : [scaleCmd $path get {}]}]
+            return [scaleCoords $path $v]
+        }
+        identify {
+            lassign $arglist x y
+            lassign [scaleCoords $path [scaleCmd $path get {}]] sx sy
+            set along [expr {[cget $path -orient] eq "horizontal" ? $x - $sx : $y - $sy}]
+            set half [expr {[toPixels $path [cget $path -sliderlength]] / 2.0}]
+            if {abs($along) <= $half} { return slider }
+            return [expr {$along < 0 ? "trough1" : "trough2"}]
+        }
         default  { return "" }
     }
+}
+
+# A stand-in scale has a geometry of its own: the trough runs from pixel OFFSET to
+# OFFSET + -length along its orientation, so `coords`, `identify` and simulated
+# drags (event generate ... <B1-Motion> -x X) agree with each other as under Tk.
+namespace eval ::tkstandin { variable scaleOffset 15 }
+
+proc ::tkstandin::scaleCoords {path value} {
+    variable options
+    variable scaleOffset
+    set from $options($path,-from)
+    set to $options($path,-to)
+    set len [toPixels $path $options($path,-length)]
+    set t [expr {$to == $from ? 0.0 : (double($value) - $from) / (double($to) - $from)}]
+    set t [expr {max(0.0, min(1.0, $t))}]
+    set along [expr {int(round($scaleOffset + $t * $len))}]
+    set across [expr {int([toPixels $path $options($path,-width)] / 2) + 2}]
+    if {$options($path,-orient) eq "horizontal"} { return [list $along $across] }
+    return [list $across $along]
+}
+
+proc ::tkstandin::scaleValueAt {path x y} {
+    variable options
+    variable scaleOffset
+    set along [expr {$options($path,-orient) eq "horizontal" ? $x : $y}]
+    set len [toPixels $path $options($path,-length)]
+    set t [expr {$len > 0 ? (double($along) - $scaleOffset) / $len : 0.0}]
+    set t [expr {max(0.0, min(1.0, $t))}]
+    set from $options($path,-from)
+    set to $options($path,-to)
+    return [expr {$from + $t * ($to - $from)}]
+}
+
+# Class bindings in the spirit of Tk's scale.tcl: press on the slider starts a drag,
+# press on the trough steps one resolution towards the pointer, motion drags.
+proc ::tkstandin::scalePress {w x y} {
+    variable state
+    switch -- [scaleCmd $w identify [list $x $y]] {
+        slider  { set state($w,drag) 1 }
+        trough1 - trough2 {
+            set res [cget $w -resolution]
+            if {$res <= 0} { set res [expr {abs([cget $w -to] - [cget $w -from]) / 100.0}] }
+            set dir [expr {[scaleCmd $w identify [list $x $y]] eq "trough1" ? -1 : 1}]
+            if {[cget $w -from] > [cget $w -to]} { set dir [expr {-$dir}] }
+            scaleCmd $w set [list [expr {[scaleCmd $w get {}] + $dir * $res}]]
+        }
+    }
+}
+proc ::tkstandin::scaleMotion {w x y} {
+    variable state
+    if {[info exists state($w,drag)]} { scaleCmd $w set [list [scaleValueAt $w $x $y]] }
+}
+proc ::tkstandin::scaleRelease {w x y} {
+    variable state
+    unset -nocomplain state($w,drag)
 }
 
 proc ::tkstandin::ttkScaleCmd {path sub arglist} {
@@ -1078,6 +1143,21 @@ if {![info exists ::tk_version]} {
 }
 package provide Tk 8.6.13
 package provide tkstandin 1.0
+
+# Class bindings, so `event generate` drives widgets as a user would.
+bind Scale <ButtonPress-1>   {::tkstandin::scalePress %W %x %y}
+bind Scale <B1-Motion>       {::tkstandin::scaleMotion %W %x %y}
+bind Scale <ButtonRelease-1> {::tkstandin::scaleRelease %W %x %y}
+foreach ::tkstandin::c {Button Checkbutton Radiobutton} {
+    bind $::tkstandin::c <ButtonPress-1> {set ::tkstandin::state(pressed) %W}
+    bind $::tkstandin::c <ButtonRelease-1> {
+        if {[info exists ::tkstandin::state(pressed)] && $::tkstandin::state(pressed) eq "%W"} {
+            unset ::tkstandin::state(pressed)
+            %W invoke
+        }
+    }
+}
+unset ::tkstandin::c
 
 # The root window and the viewer's panel toplevels.
 set ::tkstandin::class(.) Toplevel

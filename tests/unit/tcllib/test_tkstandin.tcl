@@ -202,6 +202,40 @@ test ttk "ttk widgets exist; ttk::scale gives fractions" -body {
     list $tv $tc [winfo class .slfWindow.tf.s]
 } -result {0.3333 1 TScale}
 
+test scale-drag "a simulated drag (event generate) moves a scale as under Tk" -body {
+    set ::moved {}
+    scale .slfWindow.drag -from 0 -to 6 -resolution 1 -orient horizontal -variable dv -command {lappend ::moved}
+    lassign [.slfWindow.drag coords 0] x0 y0
+    lassign [.slfWindow.drag coords 5] x5 y5
+    event generate .slfWindow.drag <ButtonPress-1> -x $x0 -y $y0
+    event generate .slfWindow.drag <B1-Motion> -x [lindex [.slfWindow.drag coords 3] 0] -y $y0
+    event generate .slfWindow.drag <B1-Motion> -x $x5 -y $y5
+    event generate .slfWindow.drag <ButtonRelease-1> -x $x5 -y $y5
+    set a [list $dv $::moved]
+    # after the release, motion does nothing; a click on the trough steps once
+    event generate .slfWindow.drag <B1-Motion> -x $x0 -y $y0
+    lassign [.slfWindow.drag coords 0] xl
+    event generate .slfWindow.drag <ButtonPress-1> -x $xl -y $y0
+    event generate .slfWindow.drag <ButtonRelease-1> -x $xl -y $y0
+    lappend a $dv [.slfWindow.drag identify $x5 $y5] [.slfWindow.drag identify $xl $y0]
+} -result {5 {3 5} 4 trough2 trough1}
+
+test vertical-drag "vertical scales drag along y" -body {
+    scale .slfWindow.vdrag -from 0 -to 1 -resolution 0.1 -variable vv
+    lassign [.slfWindow.vdrag coords 0] x y
+    lassign [.slfWindow.vdrag coords 0.7] x2 y2
+    event generate .slfWindow.vdrag <ButtonPress-1> -x $x -y $y
+    event generate .slfWindow.vdrag <B1-Motion> -x $x2 -y $y2
+    list [expr {$x == $x2}] $vv
+} -result {1 0.7}
+
+test button-click "press + release on a radio button invokes it" -body {
+    set mode 1
+    event generate .slfWindow.r2 <ButtonPress-1>
+    event generate .slfWindow.r2 <ButtonRelease-1>
+    set mode
+} -result 2
+
 test update-safe "update runs idle callbacks and returns" -body {
     set ::idle 0
     after idle {set ::idle 1}
