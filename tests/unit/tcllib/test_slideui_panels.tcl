@@ -153,4 +153,10 @@ test createscale-wrong-args "a wrong argument count names both forms" -body {
     CreateScale a b c
 } -returnCodes error -match glob -result {wrong # args*}
 
+test docs-example "the panel example of docs/tcl-libraries.md runs (fixtures/panel_example.slf)" -body {
+    set out [exec [info nameofexecutable] [file join $::testDir corpus_tclinit.tcl] \
+                 [file join $::testDir fixtures panel_example.slf] 2>@1]
+    lindex [split [string trim $out] \n] end
+} -result {ok 2 blocks, 53 nodes}
+
 finishTests
