@@ -95,7 +95,7 @@ bool Offsetter::refresh_input(const qe::Mesh& input) {
   input_position_ = input.position;
   vertex_normals(input_position_, topo_, vertex_normal_);
   if (type_ == OffsetType::Perforated) {
-    inset_mitres(input_position_, topo_, inset_mitre_, corner_ok_);
+    inset_mitres(input_position_, topo_, inset_mitre_, corner_ok_, facet_normal_);
     rim_mitre_.clear();
   } else {
     rim_mitres(input_position_, topo_, vertex_normal_, rim_mitre_);
@@ -112,7 +112,8 @@ bool Offsetter::classify_holes() {
   facet_hole_.resize(nf, 0);
   HoleScratch scratch;
   for (size_t f = 0; f < nf; ++f) {
-    const uint8_t h = hole_fits(input_position_, topo_, f, inset_mitre_, corner_ok_, width_, scratch);
+    const uint8_t h = hole_fits(input_position_, topo_, f, inset_mitre_, corner_ok_, facet_normal_,
+                                width_, scratch);
     if (h != facet_hole_[f]) changed = true;
     facet_hole_[f] = h;
   }

@@ -90,6 +90,7 @@ class Offsetter {
   std::vector<glm::dvec3> rim_mitre_;       // per boundary corner: outward, unit width
   std::vector<glm::dvec3> inset_mitre_;     // per facet corner: inward, unit width
   std::vector<uint8_t> corner_ok_;          // per facet corner: inset mitre defined
+  std::vector<glm::dvec3> facet_normal_;    // per facet: unit Newell normal
   std::vector<uint8_t> facet_hole_;         // per facet: PERFORATED facet has a hole
   double classified_width_ = -1;            // width facet_hole_ was computed for
   // Output vertex layout (see offset.cpp): [top | bottom | rim | inner top | inner bottom].

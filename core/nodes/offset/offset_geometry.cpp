@@ -120,42 +120,74 @@ void rim_mitres(const std::vector<dvec3>& pos, const InputTopology& t,
 }
 
 void inset_mitres(const std::vector<dvec3>& pos, const InputTopology& t,
-                  std::vector<dvec3>& mitre, std::vector<uint8_t>& ok) {
+                  std::vector<dvec3>& mitre, std::vector<uint8_t>& ok,
+                  std::vector<dvec3>& facet_normal) {
   mitre.resize(t.facet_vertex.size());  // every element is written below
   ok.resize(t.facet_vertex.size());
+  facet_normal.resize(t.facet_count());
   for (size_t f = 0; f < t.facet_count(); ++f) {
     const dvec3 n = safe_normalize(newell_normal(pos, t, f));
+    facet_normal[f] = n;
     const uint32_t s = t.facet_start[f], e = t.facet_start[f + 1];
+    // Inward perpendicular of each edge (left of it, counter-clockwise about n: n x d),
+    // computed once per edge and shared by the edge's two corners.
+    auto inward = [&](uint32_t i) {  // of the edge from corner i to the next
+      const dvec3 d = pos[t.facet_vertex[i + 1 < e ? i + 1 : s]] - pos[t.facet_vertex[i]];
+      return safe_normalize(glm::cross(n, d));
+    };
+    dvec3 in1 = inward(e - 1);
     for (uint32_t i = s; i < e; ++i) {
+      const dvec3 in2 = inward(i);
       mitre[i] = dvec3(0.0);
       ok[i] = 0;
-      if (n == dvec3(0.0)) continue;
-      const dvec3& p = pos[t.facet_vertex[i]];
-      const dvec3 d1 = p - pos[t.facet_vertex[i > s ? i - 1 : e - 1]];
-      const dvec3 d2 = pos[t.facet_vertex[i + 1 < e ? i + 1 : s]] - p;
-      // Inward (left of the edge, counter-clockwise about n): n x d.
-      const dvec3 in1 = safe_normalize(glm::cross(n, d1));
-      const dvec3 in2 = safe_normalize(glm::cross(n, d2));
-      if (in1 == dvec3(0.0) || in2 == dvec3(0.0)) continue;
       const double c = 1.0 + glm::dot(in1, in2);
-      if (c < 1e-9) continue;
-      mitre[i] = (in1 + in2) / c;
-      ok[i] = 1;
+      if (n != dvec3(0.0) && in1 != dvec3(0.0) && in2 != dvec3(0.0) && c >= 1e-9) {
+        mitre[i] = (in1 + in2) / c;
+        ok[i] = 1;
+      }
+      in1 = in2;
     }
   }
 }
 
 bool hole_fits(const std::vector<dvec3>& pos, const InputTopology& t, size_t f,
                const std::vector<dvec3>& mitre, const std::vector<uint8_t>& ok,
-               double width, HoleScratch& scratch) {
+               const std::vector<dvec3>& facet_normal, double width,
+               HoleScratch& scratch) {
   if (!(width > 0)) return false;
   const uint32_t s = t.facet_start[f], e = t.facet_start[f + 1];
   const size_t k = e - s;
-  const dvec3 n = safe_normalize(newell_normal(pos, t, f));
+  const dvec3 n = facet_normal[f];
   if (n == dvec3(0.0)) return false;
   for (uint32_t i = s; i < e; ++i)
     if (!ok[i]) return false;
-  // An orthonormal basis of the facet's plane, counter-clockwise about n.
+  // Fast path, in 3D: the same tests as the 2D ones below (projecting onto the facet's
+  // plane only removes the component along n, and the mitres have none).
+  {
+    const dvec3& origin = pos[t.facet_vertex[s]];
+    double diameter = 0;
+    for (uint32_t i = s + 1; i < e; ++i)
+      diameter = std::max(diameter, glm::length(pos[t.facet_vertex[i]] - origin));
+    const double tol = 1e-9 * diameter;
+    bool convex = true;
+    double area = 0;
+    for (uint32_t i = s; i < e; ++i) {
+      const uint32_t j = i + 1 < e ? i + 1 : s, h = i > s ? i - 1 : e - 1;
+      const dvec3& pi = pos[t.facet_vertex[i]];
+      const dvec3 od = pos[t.facet_vertex[j]] - pi;
+      const dvec3 id = od + width * (mitre[j] - mitre[i]);
+      const double on = glm::dot(od, n);
+      const double id_len2 = glm::dot(id, id) - on * on;
+      if (glm::dot(od, id) - on * on <= 0 || id_len2 <= tol * tol) return false;  // flipped
+      if (glm::dot(n, glm::cross(pi - pos[t.facet_vertex[h]], od)) <= 0) convex = false;
+      const dvec3 qi = pi - origin + width * mitre[i];
+      const dvec3 qj = pos[t.facet_vertex[j]] - origin + width * mitre[j];
+      area += glm::dot(n, glm::cross(qi, qj));
+    }
+    if (area <= 0) return false;
+    if (convex) return true;  // a convex facet's mitred inset is valid when no edge flips
+  }
+  // Non-convex: in the facet's plane, with an orthonormal basis counter-clockwise about n.
   const dvec3 helper = std::abs(n.x) < 0.9 ? dvec3(1, 0, 0) : dvec3(0, 1, 0);
   const dvec3 e1 = glm::normalize(glm::cross(helper, n));
   const dvec3 e2 = glm::cross(n, e1);
@@ -164,26 +196,13 @@ bool hole_fits(const std::vector<dvec3>& pos, const InputTopology& t, size_t f,
   std::vector<dvec2>& inner = scratch.inner;
   outer.resize(k);
   inner.resize(k);
-  double diameter = 0;
   for (size_t i = 0; i < k; ++i) {
     const dvec3 p = pos[t.facet_vertex[s + i]] - origin;
     const dvec3 q = p + width * mitre[s + i];
     outer[i] = dvec2(glm::dot(p, e1), glm::dot(p, e2));
     inner[i] = dvec2(glm::dot(q, e1), glm::dot(q, e2));
-    diameter = std::max(diameter, glm::length(outer[i] - outer[0]));
   }
-  const double tol = 1e-9 * diameter;
-  bool convex = true;
-  double area = 0;
-  for (size_t i = 0; i < k; ++i) {
-    const size_t j = (i + 1) % k, h = (i + k - 1) % k;
-    const dvec2 od = outer[j] - outer[i], id = inner[j] - inner[i];
-    if (glm::dot(od, id) <= 0 || glm::length(id) <= tol) return false;  // edge flipped
-    if (cross2(outer[i] - outer[h], od) <= 0) convex = false;
-    area += cross2(inner[i], inner[j]);
-  }
-  if (area <= 0) return false;
-  if (convex) return true;  // a convex facet's mitred inset is valid when no edge flips
+  // A non-convex facet: the inset must also stay inside it and be simple.
   for (const dvec2& p : inner)
     if (!inside_polygon(outer, p)) return false;
   for (size_t i = 0; i < k; ++i) {

@@ -27,8 +27,10 @@ void rim_mitres(const std::vector<glm::dvec3>& pos, const InputTopology& t,
 // Per facet corner: the inward mitre in the facet's plane (Newell normal), so that
 // pos + w * mitre is where the two edges' lines offset inward by w meet. ok[c] = 0 when
 // the corner has no such point (a zero-length edge or a 180-degree spike).
+// facet_normal[f]: the facet's unit Newell normal (0 for a zero-area facet).
 void inset_mitres(const std::vector<glm::dvec3>& pos, const InputTopology& t,
-                  std::vector<glm::dvec3>& mitre, std::vector<uint8_t>& ok);
+                  std::vector<glm::dvec3>& mitre, std::vector<uint8_t>& ok,
+                  std::vector<glm::dvec3>& facet_normal);
 
 // True if facet f's hole inset by width > 0 is a proper polygon: every inset edge
 // keeps its direction, every inset corner lies strictly inside the facet and the inset
@@ -40,7 +42,8 @@ struct HoleScratch {
 };
 bool hole_fits(const std::vector<glm::dvec3>& pos, const InputTopology& t, size_t f,
                const std::vector<glm::dvec3>& mitre, const std::vector<uint8_t>& ok,
-               double width, HoleScratch& scratch);
+               const std::vector<glm::dvec3>& facet_normal, double width,
+               HoleScratch& scratch);
 
 inline constexpr double kMitreLimit = 4.0;
 

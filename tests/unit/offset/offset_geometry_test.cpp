@@ -141,6 +141,26 @@ TEST(OffsetGeometry, PerforatedFacetTooSmallStaysSolid) {
   EXPECT_EQ(qe::topology(m.result()).boundary_edges, 0u);
 }
 
+// A non-convex (L-shaped) facet: holed while the inset fits its arms (width 1), solid
+// once the inset would turn its arms inside out.
+TEST(OffsetGeometry, PerforatedNonConvexFacet) {
+  qe::PolygonSoup s;
+  s.positions = {{0, 0, 0}, {2, 0, 0}, {2, 1, 0}, {1, 1, 0}, {1, 2, 0}, {0, 2, 0}};
+  s.add_facet({0, 1, 2, 3, 4, 5});
+  const qe::Mesh l = build(s);
+  Offsetter o;
+  o.rebuild(l, OffsetType::Perforated, 0.1, 0.2);
+  EXPECT_EQ(o.result().facet_count(), 3u * 6 + 6);  // frame + boundary wall
+  // The reflex corner (1,1) goes to where the offset lines y = 0.8 and x = 0.8 meet.
+  bool found = false;
+  for (const glm::dvec3& p : o.result().position)
+    if (std::abs(p.x - 0.8) < 1e-12 && std::abs(p.y - 0.8) < 1e-12) found = true;
+  EXPECT_TRUE(found);
+  o.update(l, 0.1, 0.6);
+  EXPECT_EQ(o.result().facet_count(), 2u + 6);  // too small: solid
+  EXPECT_EQ(o.stats().topology_builds, 2u);
+}
+
 // A position-only update gives the same mesh as a rebuild with the new values, and
 // does not rebuild the topology.
 TEST(OffsetUpdate, EqualsRebuild) {
