@@ -3,7 +3,7 @@
 // inside of the face, with parabolic arcs sampled to a chord tolerance.
 //
 // Quantisation: Boost.Polygon takes integer coordinates. Plane coordinates are snapped
-// to a grid of step q = 2^k chosen so the face spans about 2^29 steps (q is about 2e-9
+// to a grid of step q = 2^k chosen so the face spans 2^30 to 2^31 steps (q is at most 1e-9
 // of the extent); the sites of the diagram are the snapped contours, exactly.
 #include <algorithm>
 #include <chrono>
@@ -83,7 +83,7 @@ SegmentVoronoi segment_voronoi(const GeneralFaceInput& in, double tol) {
   for (const dvec2& p : face.pts) { lo = glm::min(lo, p); hi = glm::max(hi, p); }
   const dvec2 c = 0.5 * (lo + hi);
   const double ext = std::max({hi.x - lo.x, hi.y - lo.y, 1e-300});
-  const double q = std::ldexp(1.0, std::ilogb(ext) - 28);  // ext / q in [2^28, 2^29)
+  const double q = std::ldexp(1.0, std::ilogb(ext) - 30);  // ext / q in [2^30, 2^31)
   vd.quantum = q;
   if (!(tol > 0)) tol = vd.tolerance = 1e-3 * ext;
   struct QV { long x, y; uint32_t src; };
