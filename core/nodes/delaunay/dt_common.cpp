@@ -1,0 +1,229 @@
+// The delaunay() entry point: input checks, duplicate merging, degenerate shortcuts,
+// dispatch to the algorithm and accuracy, faces, and the triangle-count check.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <random>
+
+#include <glm/common.hpp>
+
+#include "nodes/delaunay/dt_internal.h"
+
+namespace slv::nodes {
+
+const char* to_string(DelaunayType t) {
+  switch (t) {
+    case DelaunayType::Incremental: return "INCREMENTAL";
+    case DelaunayType::IncrementalSlow: return "INCREMENTAL_SLOW";
+    case DelaunayType::IncrementalNoBound: return "INCREMENTAL_NO_BOUND";
+    case DelaunayType::DivideAndConquer: return "DIVIDE_AND_CONQUER";
+    case DelaunayType::DivideAndConquerAlternating: return "DIVIDE_AND_CONQUER_ALTERNATING";
+    case DelaunayType::ConvexHull: return "CONVEX_HULL";
+  }
+  return "?";
+}
+
+namespace dt {
+
+void Job::inconsistent(const std::string& what) {
+  if (!res->inconsistent)
+    res->warnings.push_back("terrain: FLOAT_NAIVE predicates contradicted each other (" +
+                            what + "); the triangulation may be wrong: use SLF_FLOAT");
+  res->inconsistent = true;
+}
+
+void dedupe(const std::vector<glm::dvec2>& pts, Job& job) {
+  const uint32_t n = static_cast<uint32_t>(pts.size());
+  std::vector<uint32_t> ids(n);
+  for (uint32_t i = 0; i < n; ++i) ids[i] = i;
+  std::sort(ids.begin(), ids.end(), [&](uint32_t a, uint32_t b) {
+    const glm::dvec2 &p = pts[a], &q = pts[b];
+    return p.x < q.x || (p.x == q.x && (p.y < q.y || (p.y == q.y && a < b)));
+  });
+  job.res->representative.assign(n, 0);
+  job.distinct.clear();
+  job.distinct.reserve(n);
+  for (size_t k = 0; k < n; ++k) {
+    const uint32_t i = ids[k];
+    if (k > 0 && pts[i] == pts[job.distinct.back()]) {
+      job.res->representative[i] = job.distinct.back();  // the smallest id of the group
+    } else {
+      job.distinct.push_back(i);
+      job.res->representative[i] = i;
+    }
+  }
+}
+
+bool all_collinear(const std::vector<glm::dvec2>& pts, const std::vector<uint32_t>& ids,
+                   std::vector<uint32_t>& chain) {
+  if (ids.size() < 3) {
+    chain = ids;
+    return true;
+  }
+  const glm::dvec2 &a = pts[ids.front()], &b = pts[ids.back()];
+  for (uint32_t i : ids)
+    if (geom::orient2d_t<geom::Accuracy::Float>(a, b, pts[i]) != 0) return false;
+  chain = ids;  // lexicographic order is the order along the line
+  return true;
+}
+
+void build_chain(const std::vector<uint32_t>& chain, qe::Mesh& m) {
+  QEdge prev = kNone;
+  for (size_t i = 0; i + 1 < chain.size(); ++i) {
+    const QEdge e = m.make_edge();
+    m.set_org(e, chain[i]);
+    m.set_dest(e, chain[i + 1]);
+    if (prev != kNone) m.splice(qe::sym(prev), e);
+    prev = e;
+  }
+}
+
+template <geom::Accuracy A>
+void mark_hull(Job& job) {
+  const auto& p = *job.pts;
+  const auto& ids = job.distinct;
+  job.on_hull.assign(p.size(), 0);
+  std::vector<uint32_t> h(ids.size() + 1);
+  auto chain = [&](auto begin, auto end) {
+    size_t k = 0;
+    for (auto it = begin; it != end; ++it) {
+      while (k >= 2 && geom::orient2d_t<A>(p[h[k - 2]], p[h[k - 1]], p[*it]) < 0) --k;
+      h[k++] = *it;
+    }
+    for (size_t i = 0; i < k; ++i) job.on_hull[h[i]] = 1;
+  };
+  chain(ids.begin(), ids.end());
+  chain(ids.rbegin(), ids.rend());
+  job.hull_count = 0;
+  for (uint32_t i : ids) job.hull_count += job.on_hull[i];
+}
+template void mark_hull<geom::Accuracy::FloatNaive>(Job&);
+template void mark_hull<geom::Accuracy::Float>(Job&);
+
+// Hilbert curve index of (x, y) on a 2^16 grid (the classic rotate-and-flip loop).
+static uint64_t hilbert_key(uint32_t x, uint32_t y) {
+  uint64_t d = 0;
+  for (uint32_t s = 1u << 15; s > 0; s >>= 1) {
+    const uint32_t rx = (x & s) ? 1 : 0, ry = (y & s) ? 1 : 0;
+    d += uint64_t(s) * s * ((3 * rx) ^ ry);
+    if (ry == 0) {
+      if (rx == 1) { x = s - 1 - x; y = s - 1 - y; }
+      std::swap(x, y);
+    }
+  }
+  return d;
+}
+
+void hilbert_sort(const std::vector<glm::dvec2>& pts, std::vector<uint32_t>& ids, size_t lo,
+                  size_t hi) {
+  if (hi - lo < 2) return;
+  glm::dvec2 mn = pts[ids[lo]], mx = mn;
+  for (size_t i = lo; i < hi; ++i) {
+    mn = glm::min(mn, pts[ids[i]]);
+    mx = glm::max(mx, pts[ids[i]]);
+  }
+  const double ext = std::max(mx.x - mn.x, mx.y - mn.y);
+  const double scale = ext > 0 ? 65535.0 / ext : 0;
+  std::vector<std::pair<uint64_t, uint32_t>> keyed(hi - lo);
+  for (size_t i = lo; i < hi; ++i) {
+    const glm::dvec2 q = (pts[ids[i]] - mn) * scale;
+    keyed[i - lo] = {hilbert_key(uint32_t(q.x), uint32_t(q.y)), ids[i]};
+  }
+  std::sort(keyed.begin(), keyed.end());
+  for (size_t i = lo; i < hi; ++i) ids[i] = keyed[i - lo].second;
+}
+
+void brio_order(const std::vector<glm::dvec2>& pts, std::vector<uint32_t>& ids, uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::shuffle(ids.begin(), ids.end(), rng);
+  // Rounds ..., n/8, n/4, n/2 (the last round is the second half), each Hilbert sorted.
+  std::vector<size_t> ends;
+  for (size_t m = ids.size(); m > 64; m /= 2) ends.push_back(m);
+  std::reverse(ends.begin(), ends.end());
+  size_t lo = 0;
+  for (size_t e : ends) {
+    hilbert_sort(pts, ids, lo, e);
+    lo = e;
+  }
+  if (ends.empty()) hilbert_sort(pts, ids, 0, ids.size());
+}
+
+}  // namespace dt
+
+DelaunayResult delaunay(const std::vector<glm::dvec2>& pts, DelaunayType type,
+                        geom::Accuracy acc, bool randomize, qe::Mesh& out) {
+  using namespace dt;
+  const auto t0 = std::chrono::steady_clock::now();
+  DelaunayResult res;
+  res.stats.input_points = pts.size();
+  out.clear();
+  for (size_t i = 0; i < pts.size(); ++i) {
+    if (!std::isfinite(pts[i].x) || !std::isfinite(pts[i].y)) {
+      res.ok = false;
+      res.errors.push_back("terrain: point " + std::to_string(i) +
+                           " has a non-finite coordinate");
+      out.rebuild_faces([](QEdge) { return true; });
+      return res;
+    }
+  }
+  out.reserve(pts.size(), 3 * pts.size(), 2 * pts.size());
+  for (const auto& p : pts) out.add_vertex({p.x, p.y, 0.0});
+  Job job;
+  job.pts = &pts;
+  job.res = &res;
+  job.randomize = randomize;
+  dedupe(pts, job);
+  res.stats.distinct_points = job.distinct.size();
+  if (job.distinct.size() < pts.size())
+    res.warnings.push_back("terrain: " + std::to_string(pts.size() - job.distinct.size()) +
+                           " duplicate point(s) merged");
+  const bool naive = acc == geom::Accuracy::FloatNaive;
+  std::vector<uint32_t> chain;
+  if (all_collinear(pts, job.distinct, chain)) {  // also true for < 3 points
+    if (job.distinct.size() >= 3)
+      res.warnings.push_back("terrain: all points are collinear: no triangles");
+    if (job.distinct.size() >= 2) {
+      if (type == DelaunayType::DivideAndConquer ||
+          type == DelaunayType::DivideAndConquerAlternating) {
+        // Divide and conquer handles collinear input itself: let it.
+        if (naive) divide_and_conquer<geom::Accuracy::FloatNaive>(job, out, type != DelaunayType::DivideAndConquer);
+        else divide_and_conquer<geom::Accuracy::Float>(job, out, type != DelaunayType::DivideAndConquer);
+      } else {
+        build_chain(chain, out);
+      }
+    }
+    res.stats.hull_points = job.distinct.size();
+    Geo<geom::Accuracy::Float> g{pts.data()};
+    make_faces(out, g);
+  } else {
+    auto run = [&](auto tag) {
+      constexpr geom::Accuracy A = decltype(tag)::value;
+      mark_hull<A>(job);
+      switch (type) {
+        case DelaunayType::Incremental: incremental<A>(job, out, true, false); break;
+        case DelaunayType::IncrementalSlow: incremental<A>(job, out, true, true); break;
+        case DelaunayType::IncrementalNoBound: incremental<A>(job, out, false, false); break;
+        case DelaunayType::DivideAndConquer: divide_and_conquer<A>(job, out, false); break;
+        case DelaunayType::DivideAndConquerAlternating: divide_and_conquer<A>(job, out, true); break;
+        case DelaunayType::ConvexHull: lifted_hull<A>(job, out); break;
+      }
+      Geo<A> g{pts.data()};
+      make_faces(out, g);
+    };
+    if (naive) run(std::integral_constant<geom::Accuracy, geom::Accuracy::FloatNaive>{});
+    else run(std::integral_constant<geom::Accuracy, geom::Accuracy::Float>{});
+    res.stats.hull_points = job.hull_count;
+    const size_t expect = 2 * job.distinct.size() - job.hull_count - 2;
+    if (out.facet_count() != expect) {
+      if (naive) job.inconsistent("wrong triangle count");
+      else
+        res.warnings.push_back("terrain: internal error: " + std::to_string(out.facet_count()) +
+                               " triangles, expected " + std::to_string(expect));
+    }
+  }
+  res.stats.triangles = out.facet_count();
+  res.stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return res;
+}
+
+}  // namespace slv::nodes

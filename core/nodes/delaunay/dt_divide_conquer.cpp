@@ -1,0 +1,163 @@
+// Divide and conquer Delaunay triangulation on the quad-edge structure.
+//
+// DivideAndConquer: Guibas and Stolfi, "Primitives for the manipulation of general
+// subdivisions and the computation of Voronoi diagrams", ACM TOG 4(2) 1985, section
+// 9: sort lexicographically, split in halves, merge the two triangulations bottom-up
+// with the rising bubble. Only orient2d and incircle decide, so with exact signs the
+// merge is exact, also on collinear and cocircular input.
+//
+// DivideAndConquerAlternating: Dwyer, "A faster divide-and-conquer algorithm for
+// constructing Delaunay triangulations", Algorithmica 2 (1987): cut alternately by x
+// and by y (a median split with nth_element at each level), so the halves stay
+// roughly square and the merges touch fewer edges. A y-cut is the same merge seen in
+// coordinates rotated by -90 degrees, (x, y) -> (y, -x): orientation and incircle are
+// invariant under rotation, so the merge code is shared; only "leftmost/rightmost"
+// change meaning, and the hull handles a child returns are re-found along the
+// parent's axis by walking the child's convex hull.
+#include <algorithm>
+
+#include "nodes/delaunay/dt_internal.h"
+
+namespace slv::nodes::dt {
+namespace {
+
+template <geom::Accuracy A>
+class DivideConquer {
+ public:
+  DivideConquer(const std::vector<glm::dvec2>& pts, qe::Mesh& m) : p_(pts), m_(m), g_{pts.data()} {}
+
+  struct Handles {
+    QEdge le, re;  // ccw hull edge out of the minimum, cw hull edge out of the maximum
+  };
+
+  Handles plain(uint32_t* ids, size_t n) {
+    if (n <= 3) return base(ids, n);
+    const size_t h = n / 2;
+    Handles l = plain(ids, h);
+    Handles r = plain(ids + h, n - h);
+    return merge(l.le, l.re, r.le, r.re);
+  }
+
+  Handles alternating(uint32_t* ids, size_t n, int axis) {
+    if (n <= 3) {
+      std::sort(ids, ids + n, [&](uint32_t a, uint32_t b) { return less(axis, a, b); });
+      return base(ids, n);
+    }
+    const size_t h = n / 2;
+    std::nth_element(ids, ids + h, ids + n, [&](uint32_t a, uint32_t b) { return less(axis, a, b); });
+    Handles l = alternating(ids, h, 1 - axis);
+    Handles r = alternating(ids + h, n - h, 1 - axis);
+    l = rehandle(l.le, axis);
+    r = rehandle(r.le, axis);
+    return merge(l.le, l.re, r.le, r.re);
+  }
+
+ private:
+  // Lexicographic order along an axis: axis 0 = (x, y); axis 1 = rotated (y, -x).
+  bool less(int axis, uint32_t a, uint32_t b) const {
+    const glm::dvec2 &pa = p_[a], &pb = p_[b];
+    if (axis == 0) return pa.x < pb.x || (pa.x == pb.x && pa.y < pb.y);
+    return pa.y < pb.y || (pa.y == pb.y && pa.x > pb.x);
+  }
+
+  // Walks the hull (counter-clockwise hull edges have the outer face on the right;
+  // the next one is Rprev) to the handles of the given axis.
+  Handles rehandle(QEdge start, int axis) {
+    QEdge e = start, lo = start, into_hi = start;
+    do {
+      if (less(axis, m_.org(e), m_.org(lo))) lo = e;
+      if (less(axis, m_.dest(into_hi), m_.dest(e))) into_hi = e;
+      e = m_.rprev(e);
+    } while (e != start);
+    return {lo, qe::sym(into_hi)};
+  }
+
+  Handles base(uint32_t* s, size_t n) {
+    if (n == 2) {
+      const QEdge a = m_.make_edge();
+      m_.set_org(a, s[0]);
+      m_.set_dest(a, s[1]);
+      return {a, qe::sym(a)};
+    }
+    const QEdge a = m_.make_edge(), b = m_.make_edge();
+    m_.splice(qe::sym(a), b);
+    m_.set_org(a, s[0]);
+    m_.set_dest(a, s[1]);
+    m_.set_org(b, s[1]);
+    m_.set_dest(b, s[2]);
+    const int o = g_.orient(s[0], s[1], s[2]);
+    if (o > 0) {
+      m_.connect(b, a);
+      return {a, qe::sym(b)};
+    }
+    if (o < 0) {
+      const QEdge c = m_.connect(b, a);
+      return {qe::sym(c), c};
+    }
+    return {a, qe::sym(b)};  // collinear: a chain
+  }
+
+  bool valid(QEdge e, QEdge basel) const { return g_.rightof(m_.dest(e), m_, basel); }
+
+  Handles merge(QEdge ldo, QEdge ldi, QEdge rdi, QEdge rdo) {
+    // The lower common tangent.
+    for (;;) {
+      if (g_.leftof(m_.org(rdi), m_, ldi)) ldi = m_.lnext(ldi);
+      else if (g_.rightof(m_.org(ldi), m_, rdi)) rdi = m_.rprev(rdi);
+      else break;
+    }
+    QEdge basel = m_.connect(qe::sym(rdi), ldi);
+    if (m_.org(ldi) == m_.org(ldo)) ldo = qe::sym(basel);
+    if (m_.org(rdi) == m_.org(rdo)) rdo = basel;
+    // The rising bubble: add cross edges bottom-up, deleting left and right edges that
+    // fail the circle test against the current base.
+    for (;;) {
+      QEdge lcand = m_.onext(qe::sym(basel));
+      if (valid(lcand, basel)) {
+        while (g_.incircle(m_.dest(basel), m_.org(basel), m_.dest(lcand),
+                           m_.dest(m_.onext(lcand)))) {
+          const QEdge t = m_.onext(lcand);
+          m_.delete_edge(lcand);
+          lcand = t;
+        }
+      }
+      QEdge rcand = m_.oprev(basel);
+      if (valid(rcand, basel)) {
+        while (g_.incircle(m_.dest(basel), m_.org(basel), m_.dest(rcand),
+                           m_.dest(m_.oprev(rcand)))) {
+          const QEdge t = m_.oprev(rcand);
+          m_.delete_edge(rcand);
+          rcand = t;
+        }
+      }
+      const bool lv = valid(lcand, basel), rv = valid(rcand, basel);
+      if (!lv && !rv) break;
+      if (!lv || (rv && g_.incircle(m_.dest(lcand), m_.org(lcand), m_.org(rcand),
+                                    m_.dest(rcand))))
+        basel = m_.connect(rcand, qe::sym(basel));
+      else
+        basel = m_.connect(qe::sym(basel), qe::sym(lcand));
+    }
+    return {ldo, rdo};
+  }
+
+  const std::vector<glm::dvec2>& p_;
+  qe::Mesh& m_;
+  Geo<A> g_;
+};
+
+}  // namespace
+
+template <geom::Accuracy A>
+void divide_and_conquer(Job& job, qe::Mesh& out, bool alternating) {
+  std::vector<uint32_t> ids = job.distinct;  // lexicographically sorted by dedupe()
+  if (ids.size() < 2) return;
+  DivideConquer<A> dc(*job.pts, out);
+  if (alternating) dc.alternating(ids.data(), ids.size(), 0);
+  else dc.plain(ids.data(), ids.size());
+}
+
+template void divide_and_conquer<geom::Accuracy::FloatNaive>(Job&, qe::Mesh&, bool);
+template void divide_and_conquer<geom::Accuracy::Float>(Job&, qe::Mesh&, bool);
+
+}  // namespace slv::nodes::dt

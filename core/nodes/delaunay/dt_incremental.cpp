@@ -1,0 +1,368 @@
+// Incremental Delaunay triangulation (Guibas-Stolfi InsertSite, section 8, with
+// Lawson's flips), three variants (spec 11.2):
+//
+//  Incremental         points inserted into a large bounding triangle; location by
+//                      a remembering stochastic walk (Devillers, Pion, Teillaud 2002)
+//                      from the previous point. At the end the bounding vertices are
+//                      removed; the pockets this leaves between the remaining
+//                      triangles and the convex hull are filled by ear clipping
+//                      (exact orientation tests) and made Delaunay by flips.
+//  IncrementalSlow     the same with naive location: every triangle is tested
+//                      (O(n) per point, a teaching baseline).
+//  IncrementalNoBound  no bounding triangle: the outer face stands for the fan of
+//                      triangles around a symbolic vertex at infinity. A point the
+//                      walk finds beyond a hull edge is joined to every hull edge it
+//                      sees; hull edges are never flipped (the infinite vertex is
+//                      outside every circle through the hull).
+//
+// The bounding-triangle variants work in a scratch mesh (input points plus the three
+// bounding vertices) and copy the result into `out`, so `out` holds exactly the input
+// vertices. With FloatNaive the walk, the flips and the pocket fill are capped and a
+// contradiction is reported instead of looping.
+#include <algorithm>
+#include <numeric>
+#include <random>
+
+#include <glm/common.hpp>
+
+#include "nodes/delaunay/dt_internal.h"
+
+namespace slv::nodes::dt {
+namespace {
+
+template <geom::Accuracy A>
+class Inserter {
+ public:
+  Inserter(Job& job, qe::Mesh& m, const glm::dvec2* pts, size_t npts, bool naive_locate)
+      : job_(job), m_(m), g_{pts}, naive_(naive_locate),
+        flip_cap_(64 * npts + 1024), walk_cap_(4 * npts + 64) {}
+
+  size_t flips = 0, steps = 0;
+  bool broken = false;
+
+  enum class Where { Inside, OnEdge, Outside, Failed };
+
+  // Inserts x, starting the walk at `hint` (an edge near x).
+  void insert(uint32_t x, QEdge hint) {
+    QEdge e = hint;
+    Where w = naive_ ? scan(x, e) : walk(x, e);
+    if (w == Where::Failed) w = scan(x, e);
+    switch (w) {
+      case Where::Failed: job_.inconsistent("point location found no triangle"); broken = true; return;
+      case Where::Outside: insert_outside(x, e); return;
+      case Where::OnEdge:
+        if (!left_is_triangle(m_, g_, qe::sym(e))) {
+          // On a hull edge: the triangle on its left joins the outer face and x then
+          // sees its two other edges from outside.
+          const QEdge ac = m_.onext(e);
+          m_.delete_edge(e);
+          insert_outside(x, ac);
+          return;
+        }
+        [[fallthrough]];
+      case Where::Inside: insert_inside(x, e, w == Where::OnEdge); return;
+    }
+  }
+
+  // The first triangle: x off the line of the chain through `any_chain_edge`.
+  void insert_beside_chain(uint32_t x, QEdge chain_edge) {
+    insert_outside(x, g_.rightof(x, m_, chain_edge) ? chain_edge : qe::sym(chain_edge));
+  }
+
+ private:
+  bool right_strict(uint32_t x, QEdge e) const { return g_.rightof(x, m_, e); }
+
+  Where walk(uint32_t x, QEdge& e) {
+    if (!left_is_triangle(m_, g_, e)) e = qe::sym(e);
+    if (!left_is_triangle(m_, g_, e)) return Where::Failed;
+    for (size_t k = 0; k < walk_cap_; ++k) {
+      ++steps;
+      const QEdge es[3] = {e, m_.lnext(e), m_.lprev(e)};
+      rng_ = rng_ * 6364136223846793005ull + 1442695040888963407ull;
+      const int r = int((rng_ >> 33) % 3);
+      bool moved = false;
+      for (int i = 0; i < 3 && !moved; ++i) {
+        const QEdge f = es[(r + i) % 3];
+        if (right_strict(x, f)) {
+          if (!left_is_triangle(m_, g_, qe::sym(f))) { e = f; return Where::Outside; }
+          e = qe::sym(f);
+          moved = true;
+        }
+      }
+      if (!moved) return classify(x, e);
+    }
+    job_.inconsistent("point location walk did not end");
+    return Where::Failed;
+  }
+
+  // x is in the closed triangle left of e: is it on one of its edges?
+  Where classify(uint32_t x, QEdge& e) {
+    const QEdge es[3] = {e, m_.lnext(e), m_.lprev(e)};
+    for (QEdge f : es)
+      if (g_.orient(m_.org(f), m_.dest(f), x) == 0) { e = f; return Where::OnEdge; }
+    return Where::Inside;
+  }
+
+  // Naive location: test every triangle (and, without a bound, every hull edge).
+  Where scan(uint32_t x, QEdge& e) {
+    QEdge outside = kNone;
+    for (qe::Index ed = 0; ed < m_.edge_capacity(); ++ed) {
+      if (!m_.edge_alive(ed)) continue;
+      for (QEdge q : {qe::primal(ed), qe::sym(qe::primal(ed))}) {
+        ++steps;
+        if (!left_is_triangle(m_, g_, q)) continue;
+        if (right_strict(x, q)) {
+          if (outside == kNone && !left_is_triangle(m_, g_, qe::sym(q))) outside = q;
+          continue;
+        }
+        if (right_strict(x, m_.lnext(q)) || right_strict(x, m_.lprev(q))) continue;
+        e = q;
+        return classify(x, e);
+      }
+    }
+    if (outside != kNone) { e = outside; return Where::Outside; }
+    return Where::Failed;
+  }
+
+  // Guibas-Stolfi InsertSite for x inside the triangle left of e (or on e).
+  void insert_inside(uint32_t x, QEdge e, bool on_edge) {
+    if (on_edge) {
+      const QEdge t = m_.oprev(e);
+      m_.delete_edge(e);
+      e = t;
+    }
+    QEdge base = m_.make_edge();
+    m_.set_org(base, m_.org(e));
+    m_.set_dest(base, x);
+    m_.splice(base, e);
+    const QEdge start = base;
+    do {
+      base = m_.connect(e, qe::sym(base));
+      e = m_.oprev(base);
+    } while (m_.lnext(e) != start);
+    // Examine the edges of the star polygon, swapping those that fail the circle test.
+    for (size_t guard = 0;; ++guard) {
+      const QEdge t = m_.oprev(e);
+      if (right_strict(m_.dest(t), e) && left_is_triangle(m_, g_, qe::sym(e)) &&
+          g_.incircle(m_.org(e), m_.dest(t), m_.dest(e), x)) {
+        if (flips >= flip_cap_) { job_.inconsistent("too many flips"); broken = true; return; }
+        m_.swap(e);
+        ++flips;
+        e = m_.oprev(e);
+      } else if (m_.onext(e) == start) {
+        break;
+      } else {
+        e = m_.lprev(m_.onext(e));
+      }
+    }
+  }
+
+  // x strictly right of hull edge e: join x to the chain of hull edges it sees.
+  void insert_outside(uint32_t x, QEdge e) {
+    QEdge first = e, last = e;
+    for (size_t k = 0; k < walk_cap_; ++k) {
+      const QEdge p = qe::sym(m_.oprev(first));
+      if (p == last || !right_strict(x, p)) break;
+      first = p;
+    }
+    for (size_t k = 0; k < walk_cap_; ++k) {
+      const QEdge q = m_.rprev(last);
+      if (q == first || !right_strict(x, q)) break;
+      last = q;
+    }
+    chain_.clear();
+    for (QEdge h = first;; h = m_.rprev(h)) {
+      chain_.push_back(h);
+      if (h == last || chain_.size() > walk_cap_) break;
+    }
+    QEdge s = m_.make_edge();
+    m_.set_org(s, m_.org(first));
+    m_.set_dest(s, x);
+    m_.splice(s, m_.oprev(first));
+    for (QEdge h : chain_) s = qe::sym(m_.connect(s, qe::sym(h)));
+    stack_.assign(chain_.begin(), chain_.end());
+    if (!lawson_flips(m_, g_, stack_, flip_cap_ - std::min(flip_cap_, flips), flips)) {
+      job_.inconsistent("too many flips");
+      broken = true;
+    }
+  }
+
+  Job& job_;
+  qe::Mesh& m_;
+  Geo<A> g_;
+  bool naive_;
+  size_t flip_cap_, walk_cap_;
+  uint64_t rng_ = 0x9e3779b97f4a7c15ull;
+  std::vector<QEdge> chain_, stack_;
+};
+
+// Copies the edges of `from` whose endpoints are < n into `to` (same vertex ids).
+void copy_edges(const qe::Mesh& from, size_t n, qe::Mesh& to) {
+  std::vector<QEdge> map(from.edge_capacity(), kNone);
+  for (qe::Index ed = 0; ed < from.edge_capacity(); ++ed) {
+    if (!from.edge_alive(ed)) continue;
+    const QEdge e = qe::primal(ed);
+    if (from.org(e) >= n || from.dest(e) >= n) continue;
+    const QEdge q = to.make_edge();
+    to.set_org(q, from.org(e));
+    to.set_dest(q, from.dest(e));
+    map[ed] = q;
+  }
+  auto M = [&](QEdge e) { return map[qe::edge_of(e)] | (e & 3u); };
+  for (qe::Index v = 0; v < n; ++v) {
+    const QEdge e0 = from.vertex_edge(v);
+    if (e0 == kNone) continue;
+    for (QEdge e = e0;;) {
+      const QEdge f = from.onext(e);
+      if (f == e0) break;
+      to.splice(M(e), M(f));
+      e = f;
+    }
+  }
+}
+
+// Fills the pockets left between the triangles and the convex hull after the
+// bounding vertices are gone: ear clipping per pocket, then flips. False if a
+// pocket could not be clipped (then the caller falls back).
+template <geom::Accuracy A>
+bool fill_pockets(Job& job, qe::Mesh& m, const Geo<A>& g, size_t& flips) {
+  const uint32_t start_v = job.distinct.front();  // lexicographic minimum: on the hull
+  QEdge e0 = m.vertex_edge(start_v);
+  if (e0 == kNone) return false;
+  // An edge out of start_v with the outer face on its right.
+  QEdge b = kNone;
+  for (QEdge e = e0;;) {
+    if (left_is_triangle(m, g, e) && !left_is_triangle(m, g, qe::sym(e))) { b = e; break; }
+    e = m.onext(e);
+    if (e == e0) break;
+  }
+  if (b == kNone) return false;
+  std::vector<QEdge> cycle;
+  for (QEdge e = b;;) {
+    cycle.push_back(e);
+    e = m.rprev(e);
+    if (e == b) break;
+    if (cycle.size() > 4 * job.distinct.size() + 8) return false;
+  }
+  std::vector<QEdge> stack, pocket;
+  size_t i = 0;
+  while (i < cycle.size()) {
+    size_t j = i + 1;
+    while (j < cycle.size() && !job.on_hull[m.org(cycle[j])]) ++j;
+    if (j - i > 1) {
+      pocket.assign(cycle.begin() + i, cycle.begin() + j);
+      if (pocket.size() > 4096) return false;
+      while (pocket.size() > 1) {
+        bool clipped = false;
+        for (size_t k = 0; k + 1 < pocket.size() && !clipped; ++k) {
+          const uint32_t a = m.org(pocket[k]), v = m.dest(pocket[k]), c = m.dest(pocket[k + 1]);
+          if (g.orient(a, v, c) >= 0) continue;  // not reflex for the triangles
+          bool empty = true;
+          for (size_t t = 0; t <= pocket.size() && empty; ++t) {
+            const uint32_t q = t < pocket.size() ? m.org(pocket[t]) : m.dest(pocket.back());
+            if (q == a || q == v || q == c) continue;
+            if (g.orient(a, c, q) >= 0 && g.orient(c, v, q) >= 0 && g.orient(v, a, q) >= 0) empty = false;
+          }
+          if (!empty) continue;
+          const QEdge ne = m.connect(qe::sym(pocket[k]), qe::sym(pocket[k + 1]));
+          stack.push_back(pocket[k]);
+          stack.push_back(pocket[k + 1]);
+          stack.push_back(ne);
+          pocket[k] = ne;
+          pocket.erase(pocket.begin() + k + 1);
+          clipped = true;
+        }
+        if (!clipped) return false;
+      }
+    }
+    i = j;
+  }
+  return lawson_flips(m, g, stack, 64 * job.distinct.size() + 1024, flips);
+}
+
+}  // namespace
+
+template <geom::Accuracy A>
+void incremental(Job& job, qe::Mesh& out, bool bounded, bool naive_locate) {
+  const auto& pts = *job.pts;
+  const size_t n = pts.size();
+  // Insertion order: input order, or BRIO when randomized.
+  std::vector<uint32_t> order = job.distinct;
+  std::sort(order.begin(), order.end());
+  if (job.randomize) {
+    if (naive_locate) {
+      std::mt19937_64 rng(0x5eedULL);
+      std::shuffle(order.begin(), order.end(), rng);
+    } else {
+      brio_order(pts, order, 0x5eedULL);
+    }
+  }
+  if (!bounded) {
+    // Points collinear with the first two form a chain until the first one off it.
+    size_t k = 2;
+    Geo<A> g{pts.data()};
+    while (k < order.size() && g.orient(order[0], order[1], order[k]) == 0) ++k;
+    std::vector<uint32_t> chain(order.begin(), order.begin() + k);
+    std::sort(chain.begin(), chain.end(), [&](uint32_t a, uint32_t b) {
+      return pts[a].x < pts[b].x || (pts[a].x == pts[b].x && pts[a].y < pts[b].y);
+    });
+    build_chain(chain, out);
+    Inserter<A> ins(job, out, pts.data(), n, naive_locate);
+    ins.insert_beside_chain(order[k], out.vertex_edge(chain[0]));
+    uint32_t prev = order[k];
+    for (size_t i = k + 1; i < order.size() && !ins.broken; ++i) {
+      ins.insert(order[i], out.vertex_edge(prev));
+      prev = order[i];
+    }
+    job.res->stats.flips += ins.flips;
+    job.res->stats.walk_steps += ins.steps;
+    return;
+  }
+  // A triangle far around the points (inradius 10x the bounding box size).
+  glm::dvec2 mn = pts[order[0]], mx = mn;
+  for (uint32_t i : order) { mn = glm::min(mn, pts[i]); mx = glm::max(mx, pts[i]); }
+  const glm::dvec2 c = (mn + mx) * 0.5;
+  double r = std::max(mx.x - mn.x, mx.y - mn.y);
+  if (!(r > 0)) r = 1;
+  std::vector<glm::dvec2> work(pts);
+  work.push_back(c + 20.0 * r * glm::dvec2{0.0, 1.0});
+  work.push_back(c + 20.0 * r * glm::dvec2{-0.8660254037844386, -0.5});
+  work.push_back(c + 20.0 * r * glm::dvec2{0.8660254037844386, -0.5});
+  const uint32_t b0 = uint32_t(n), b1 = b0 + 1, b2 = b0 + 2;
+  qe::Mesh w;
+  w.reserve(n + 3, 3 * n + 9, 0);
+  for (const auto& p : work) w.add_vertex({p.x, p.y, 0});
+  {
+    const QEdge e1 = w.make_edge(), e2 = w.make_edge();
+    w.set_org(e1, b0); w.set_dest(e1, b1);
+    w.set_org(e2, b1); w.set_dest(e2, b2);
+    w.splice(qe::sym(e1), e2);
+    w.connect(e2, e1);
+  }
+  Inserter<A> ins(job, w, work.data(), n + 3, naive_locate);
+  uint32_t prev = b0;
+  for (size_t i = 0; i < order.size() && !ins.broken; ++i) {
+    ins.insert(order[i], w.vertex_edge(prev));
+    prev = order[i];
+  }
+  job.res->stats.flips += ins.flips;
+  job.res->stats.walk_steps += ins.steps;
+  for (uint32_t bv : {b0, b1, b2})
+    while (w.vertex_edge(bv) != kNone) w.delete_edge(w.vertex_edge(bv));
+  Geo<A> g{work.data()};
+  size_t flips = 0;
+  if (!ins.broken && !fill_pockets(job, w, g, flips)) {
+    // A pocket we could not clip (possible only in contrived configurations): build
+    // the same triangulation without a bound instead, and say so in the stats.
+    ++job.res->stats.fallbacks;
+    incremental<A>(job, out, false, false);
+    return;
+  }
+  job.res->stats.flips += flips;
+  copy_edges(w, n, out);
+}
+
+template void incremental<geom::Accuracy::FloatNaive>(Job&, qe::Mesh&, bool, bool);
+template void incremental<geom::Accuracy::Float>(Job&, qe::Mesh&, bool, bool);
+
+}  // namespace slv::nodes::dt

@@ -1,0 +1,107 @@
+// Shared pieces of the Delaunay algorithms (not a public header).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <glm/vec2.hpp>
+
+#include "geom/predicates_inline.h"
+#include "nodes/delaunay/delaunay.h"
+#include "quadedge/mesh.h"
+
+namespace slv::nodes::dt {
+
+using qe::kNone;
+using qe::QEdge;
+
+// Predicates over vertex ids of one point array, at one accuracy.
+template <geom::Accuracy A>
+struct Geo {
+  const glm::dvec2* p;
+  int orient(uint32_t a, uint32_t b, uint32_t c) const { return geom::orient2d_t<A>(p[a], p[b], p[c]); }
+  bool ccw(uint32_t a, uint32_t b, uint32_t c) const { return orient(a, b, c) > 0; }
+  bool rightof(uint32_t x, const qe::Mesh& m, QEdge e) const { return ccw(x, m.dest(e), m.org(e)); }
+  bool leftof(uint32_t x, const qe::Mesh& m, QEdge e) const { return ccw(x, m.org(e), m.dest(e)); }
+  // d strictly inside the circle through a, b, c (counter-clockwise).
+  bool incircle(uint32_t a, uint32_t b, uint32_t c, uint32_t d) const {
+    return geom::incircle_t<A>(p[a], p[b], p[c], p[d]) > 0;
+  }
+};
+
+// A run of one algorithm: the input, its distinct points and the diagnostics.
+struct Job {
+  const std::vector<glm::dvec2>* pts = nullptr;
+  std::vector<uint32_t> distinct;  // input ids of the distinct points (first copies),
+                                   // sorted lexicographically (x, then y)
+  std::vector<uint8_t> on_hull;    // per input id: a distinct point on the hull boundary
+  size_t hull_count = 0;           // (collinear boundary points included)
+  bool randomize = false;
+  DelaunayResult* res = nullptr;
+  void inconsistent(const std::string& what);
+};
+
+// The left face of e is a real (counter-clockwise) triangle, not the outer face.
+template <geom::Accuracy A>
+inline bool left_is_triangle(const qe::Mesh& m, const Geo<A>& g, QEdge e) {
+  const QEdge e1 = m.lnext(e), e2 = m.lnext(e1);
+  if (m.lnext(e2) != e) return false;
+  return g.ccw(m.org(e), m.dest(e), m.dest(e1));
+}
+
+// Lawson flips from a stack of suspect edges until every edge is locally Delaunay.
+// Returns false when the cap was hit (only with inconsistent naive signs).
+template <geom::Accuracy A>
+bool lawson_flips(qe::Mesh& m, const Geo<A>& g, std::vector<QEdge>& stack, size_t cap,
+                  size_t& flips) {
+  while (!stack.empty()) {
+    const QEdge e = stack.back();
+    stack.pop_back();
+    if (!m.edge_alive(qe::edge_of(e))) continue;
+    if (!left_is_triangle(m, g, e) || !left_is_triangle(m, g, qe::sym(e))) continue;
+    const uint32_t a = m.org(e), b = m.dest(e);
+    const uint32_t c = m.dest(m.lnext(e)), d = m.dest(m.lnext(qe::sym(e)));
+    if (!g.incircle(a, b, c, d)) continue;
+    if (flips >= cap) return false;
+    const QEdge o1 = m.lnext(e), o2 = m.lprev(e), o3 = m.lnext(qe::sym(e)),
+                o4 = m.lprev(qe::sym(e));
+    m.swap(e);
+    ++flips;
+    stack.push_back(o1);
+    stack.push_back(o2);
+    stack.push_back(o3);
+    stack.push_back(o4);
+  }
+  return true;
+}
+
+// Faces for a finished triangulation: counter-clockwise triangles are facets, every
+// other Lnext orbit (the outer boundary, collinear chains) is a hole.
+template <geom::Accuracy A>
+void make_faces(qe::Mesh& m, const Geo<A>& g) {
+  m.rebuild_faces([&](QEdge e) { return !left_is_triangle(m, g, e); });
+}
+
+// Sorted (lexicographic) distinct points; fills res.representative.
+void dedupe(const std::vector<glm::dvec2>& pts, Job& job);
+// Marks the distinct points on the convex hull boundary (Andrew's monotone chain,
+// collinear boundary points kept). Needs at least 3 non-collinear points.
+template <geom::Accuracy A> void mark_hull(Job& job);
+// True when all distinct points are collinear (exactly); then `chain` is them sorted
+// along the line.
+bool all_collinear(const std::vector<glm::dvec2>& pts, const std::vector<uint32_t>& ids,
+                   std::vector<uint32_t>& chain);
+// Edges between consecutive chain points (no faces yet).
+void build_chain(const std::vector<uint32_t>& chain, qe::Mesh& m);
+
+// The algorithms. Each writes the edges into `out` (which holds the input points as
+// vertices); the caller makes the faces.
+template <geom::Accuracy A> void divide_and_conquer(Job& job, qe::Mesh& out, bool alternating);
+template <geom::Accuracy A> void incremental(Job& job, qe::Mesh& out, bool bounded, bool naive_locate);
+template <geom::Accuracy A> void lifted_hull(Job& job, qe::Mesh& out);
+
+// Insertion orders.
+void hilbert_sort(const std::vector<glm::dvec2>& pts, std::vector<uint32_t>& ids, size_t lo, size_t hi);
+void brio_order(const std::vector<glm::dvec2>& pts, std::vector<uint32_t>& ids, uint64_t seed);
+
+}  // namespace slv::nodes::dt
