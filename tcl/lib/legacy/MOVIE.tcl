@@ -18,7 +18,8 @@ namespace eval ::slfmovie {
     variable movies {}
 }
 if {![info exists ::SLF_FULL]} {
-    source [file join [file dirname [file normalize [info script]]] SLFCONSTS.tcl]
+    # (no `file normalize`: a safe interpreter does not allow it)
+    source [file join [file dirname [info script]] SLFCONSTS.tcl]
 }
 
 proc CreateMovieUI {parent name min max winx winy} {

@@ -10,7 +10,9 @@
 # missing (the original needed them sourced first).
 
 namespace eval ::slfui {
-    variable dir [file dirname [file normalize [info script]]]
+    # normalized when allowed (a later `cd` must not break it); a safe interpreter
+    # forbids `file normalize` but its script paths are absolute tokens anyway
+    variable dir [file dirname [expr {[catch {file normalize [info script]} p] ? [info script] : $p}]]
     # Legacy scales are this long, so labels and values fit.
     variable scaleLength 250
 }

@@ -10,17 +10,32 @@
 # parsed here, in Tcl (sif.tcl), and built with `slide create`.
 
 namespace eval ::parselib {
-    variable dir [file dirname [file normalize [info script]]]
+    # normalized when allowed; a safe interpreter forbids `file normalize`
+    variable dir [file dirname [expr {[catch {file normalize [info script]} p] ? [info script] : $p}]]
 }
 source [file join $::parselib::dir sif.tcl]
 
+# The scene's folder as the viewer exports it (slideview sets slv_scene_dir; the
+# documented name is SLF_SCENE_DIR), or "".
+proc ::parselib::sceneDir {} {
+    foreach v {::SLF_SCENE_DIR ::slv_scene_dir} {
+        if {[info exists $v] && [set $v] ne ""} { return [set $v] }
+    }
+    return ""
+}
+
 proc ::parselib::locate {caller file} {
-    if {[file readable $file]} { return [file normalize $file] }
-    if {[file pathtype $file] ne "absolute" && [info exists ::SLF_SCENE_DIR]} {
-        set candidate [file join $::SLF_SCENE_DIR $file]
+    if {[catch {file readable $file} readable]} {
+        # a safe interpreter cannot look at files: let the viewer's reader resolve it
+        return $file
+    }
+    if {$readable} { return [file normalize $file] }
+    set dir [sceneDir]
+    if {[file pathtype $file] ne "absolute" && $dir ne ""} {
+        set candidate [file join $dir $file]
         if {[file readable $candidate]} { return [file normalize $candidate] }
     }
-    return -code error "$caller: cannot read \"$file\" (looked in [pwd][expr {[info exists ::SLF_SCENE_DIR] ? " and $::SLF_SCENE_DIR" : ""}])"
+    return -code error "$caller: cannot read \"$file\" (looked in [pwd][expr {$dir ne "" ? " and $dir" : ""}])"
 }
 
 proc ::parselib::checkName {caller name} {

@@ -14,11 +14,13 @@
 # come from slideview's own SLFCONSTS.tcl.
 
 namespace eval ::slideui {
-    variable dir [file dirname [file normalize [info script]]]
+    # normalized when allowed (a later `cd` must not break it); a safe interpreter
+    # forbids `file normalize` but its script paths are absolute tokens anyway
+    variable dir [file dirname [expr {[catch {file normalize [info script]} p] ? [info script] : $p}]]
 }
 
 if {![info exists ::SLF_FULL]} {
-    source [file join $::slideui::dir .. legacy SLFCONSTS.tcl]
+    source [file join [file dirname $::slideui::dir] legacy SLFCONSTS.tcl]
 }
 
 foreach ::slideui::part {widgets nodes mesh_build generators polyhedra} {
