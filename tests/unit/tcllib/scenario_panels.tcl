@@ -46,11 +46,45 @@ radiobutton .slfWindow.ui.rb -variable rbv -value a
 entry .slfWindow.ui.e -textvariable ev
 .slfWindow.ui.e insert end hello
 
+# widget rules beyond the panels
+scale .slfWindow.ui.rev -from 10 -to 0 -resolution 0.5 -variable revv
+.slfWindow.ui.rev set 3.3
+set odd 0.123456
+scale .slfWindow.ui.odd -from 0 -to 1 -resolution 0.001 -variable odd
+set far 99
+scale .slfWindow.ui.far -from 0 -to 10 -variable far
+scale .slfWindow.ui.neg -from -1 -to 2 -resolution 0.05 -variable negv
+.slfWindow.ui.neg set 0.52
+set negGet [.slfWindow.ui.neg get]
+checkbutton .slfWindow.ui.cb2
+.slfWindow.ui.cb2 invoke
+set cb2after $cb2
+.slfWindow.ui.cb2 toggle
+set rv2 b
+radiobutton .slfWindow.ui.ra -variable rv2 -value a
+radiobutton .slfWindow.ui.rbb -variable rv2 -value b
+.slfWindow.ui.rbb deselect
+set rv2afterDeselect $rv2
+.slfWindow.ui.ra select
+entry .slfWindow.ui.e2 -textvariable ev2
+.slfWindow.ui.e2 insert 0 "hello world"
+.slfWindow.ui.e2 delete 0 6
+.slfWindow.ui.e2 insert end "!"
+listbox .slfWindow.ui.lb
+.slfWindow.ui.lb insert end a b c
+.slfWindow.ui.lb insert 1 x
+.slfWindow.ui.lb delete 0
+set lbItems [.slfWindow.ui.lb get 0 end]
+set lbSize [.slfWindow.ui.lb size]
+set badPath [catch {frame .slfWindow.nope.x} badPathMsg]
+set upper [catch {frame .slfWindow.Upper} upperMsg]
+set dup [catch {toplevel .slfWindow.ui} dupMsg]
 set result {}
 foreach name [lsort [array names oSubdivision]] { dict set result oSubdivision($name) $oSubdivision($name) }
 foreach name [lsort [array names oOffset]] { dict set result oOffset($name) $oOffset($name) }
 foreach v {gRoot_lod gRoot_shading f_wsr f_gon f_n cam_left cam_right cam_projection
-           preset cbv rbv ev} {
+           preset cbv rbv ev revv odd far negv negGet cb2after cb2 rv2afterDeselect rv2
+           ev2 lbItems lbSize badPath badPathMsg upper upperMsg dup dupMsg} {
     dict set result $v [set $v]
 }
 dict set result cmdCalls $::cmdCalls
