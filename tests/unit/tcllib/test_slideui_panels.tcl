@@ -42,6 +42,35 @@ foreach kind $kinds {
     } -result ok
 }
 
+test every-scale-moves-its-field "in every panel, moving each scale to its maximum sets its array element" -body {
+    set bad {}
+    foreach kind $kinds {
+        foreach c [descendants .slfWindow.ui.fp$kind] {
+            if {[winfo class $c] ne "Scale"} { continue }
+            set var [$c cget -variable]
+            set to [$c cget -to]
+            $c set $to
+            if {[set ::$var] != $to} { lappend bad "$var=[set ::$var] not $to" }
+        }
+    }
+    set bad
+} -result {}
+
+test every-radio-stores-its-value "in every panel, each radio button stores the value of the SLF_ name it shows" -body {
+    set bad {}
+    set n 0
+    foreach kind $kinds {
+        foreach c [descendants .slfWindow.ui.fp$kind] {
+            if {[winfo class $c] ne "Radiobutton"} { continue }
+            $c invoke
+            incr n
+            set var [$c cget -variable]
+            if {[set ::$var] != [set ::[$c cget -text]]} { lappend bad "$var vs [$c cget -text]" }
+        }
+    }
+    list $bad [expr {$n > 60}]
+} -result {{} 1}
+
 test subdivision-scale-set "a simulated \$scale set 3 changes oSubdivision(subdivisions)" -body {
     CreateSLIDESubdivisionObject oSubdivision
     set w [CreateSLIDESubdivisionUI .slfWindow.ui oSubdivision]
