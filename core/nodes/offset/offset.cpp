@@ -26,7 +26,14 @@ using namespace offset_detail;
 
 namespace {
 
-void check_finite(double height, double width) {
+// Checked before any state changes, so a bad call leaves the last result intact.
+void check_input(const qe::Mesh& input, double height, double width) {
+  for (size_t v = 0; v < input.position.size(); ++v) {
+    const glm::dvec3& p = input.position[v];
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
+      throw std::invalid_argument("offset: input vertex " + std::to_string(v) +
+                                  " has a non-finite position");
+  }
   if (!std::isfinite(height))
     throw std::invalid_argument("offset: height must be a finite number, got " +
                                 std::to_string(height));
@@ -48,7 +55,7 @@ int rim_segments(OffsetType type) {
 
 void Offsetter::rebuild(const qe::Mesh& input, OffsetType type, double height,
                         double width) {
-  check_finite(height, width);
+  check_input(input, height, width);
   if (type != OffsetType::Angular && type != OffsetType::Rounded &&
       type != OffsetType::Perforated)
     throw std::invalid_argument("offset: unknown type " +
@@ -68,7 +75,7 @@ void Offsetter::rebuild(const qe::Mesh& input, OffsetType type, double height,
 }
 
 void Offsetter::update(const qe::Mesh& input, double height, double width) {
-  check_finite(height, width);
+  check_input(input, height, width);
   if (input.vertex_count() != topo_.vertex_count || input.face_count() != topo_.face_count ||
       input.edge_count() != topo_.edge_count || result_.vertex_count() == 0) {
     rebuild(input, type_, height, width);

@@ -39,6 +39,13 @@ namespace slv::nodes {
 
 enum class OffsetType { Angular = 0, Rounded = 1, Perforated = 2 };  // SLF_OFFSET_ values
 
+// The SLF value of the `type` field (0, 1, 2) as an OffsetType; false for any other.
+inline bool offset_type_from_slf(int value, OffsetType& out) {
+  if (value < 0 || value > 2) return false;
+  out = static_cast<OffsetType>(value);
+  return true;
+}
+
 // Segments of the ROUNDED rim's half circle (7 rim vertices between top and bottom):
 // at the default view an 8-gon half circle reads as round and costs 8 quads per edge.
 inline constexpr int kRoundedSegments = 8;

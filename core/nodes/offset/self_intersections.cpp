@@ -41,12 +41,17 @@ Triangles fan_triangulate(const qe::Mesh& mesh, std::vector<Box>& boxes) {
       loop.push_back(mesh.org(e));
       e = mesh.lnext(e);
     } while (e != s && loop.size() <= 2 * mesh.edge_capacity());
-    t.start.push_back(static_cast<uint32_t>(t.id.size() / 3));
+    // A facet with a non-finite coordinate cannot be placed in the grid: skip it.
+    bool finite = true;
     Box b{mesh.position[loop[0]], mesh.position[loop[0]]};
     for (qe::Index v : loop) {
-      b.lo = glm::min(b.lo, mesh.position[v]);
-      b.hi = glm::max(b.hi, mesh.position[v]);
+      const dvec3& p = mesh.position[v];
+      finite = finite && std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
+      b.lo = glm::min(b.lo, p);
+      b.hi = glm::max(b.hi, p);
     }
+    if (!finite) continue;
+    t.start.push_back(static_cast<uint32_t>(t.id.size() / 3));
     boxes.push_back(b);
     for (size_t i = 1; i + 1 < loop.size(); ++i) {
       const dvec3 &p0 = mesh.position[loop[0]], &p1 = mesh.position[loop[i]],
@@ -96,7 +101,8 @@ size_t count_intersecting_facet_pairs(const qe::Mesh& mesh) {
   auto cells_along = [&](double c, int axis) {
     return static_cast<size_t>(std::min(std::floor(size[axis] / c) + 1, 1e6));
   };
-  while (cells_along(cell, 0) * cells_along(cell, 1) * cells_along(cell, 2) > 4 * n + 64)
+  for (int i = 0; i < 200 && cells_along(cell, 0) * cells_along(cell, 1) *
+                                    cells_along(cell, 2) > 4 * n + 64; ++i)
     cell *= 1.5;
   const size_t nx = cells_along(cell, 0), ny = cells_along(cell, 1),
                nz = cells_along(cell, 2);

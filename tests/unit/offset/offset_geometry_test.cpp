@@ -222,11 +222,37 @@ TEST(OffsetInput, BadValuesAreClearErrors) {
   EXPECT_THROW(o.rebuild(quad_mesh(), OffsetType::Angular, 0.1, inf), std::invalid_argument);
   EXPECT_THROW(o.rebuild(quad_mesh(), static_cast<OffsetType>(7), 0.1, 0.1),
                std::invalid_argument);
+  // A non-finite input position: an error naming the vertex, and the last result stays.
+  Offsetter kept;
+  kept.rebuild(quad_mesh(), OffsetType::Angular, 0.2, 0.1);
+  qe::Mesh bad = quad_mesh();
+  bad.position[2].y = nan;
+  try {
+    kept.update(bad, 0.3, 0.1);
+    ADD_FAILURE() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("vertex 2"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(kept.rebuild(bad, OffsetType::Perforated, 0.3, 0.1), std::invalid_argument);
+  EXPECT_EQ(kept.result().facet_count(), 10u);
+  kept.update(quad_mesh(), 0.3, 0.1);
+  EXPECT_EQ(kept.stats().geometry_updates, 1u);
   // Negative height: its magnitude; negative width: 0.
   Offsetter a, b;
   a.rebuild(cube_mesh(), OffsetType::Angular, -0.2, -1);
   b.rebuild(cube_mesh(), OffsetType::Angular, 0.2, 0);
   EXPECT_EQ(a.result().position, b.result().position);
+}
+
+TEST(OffsetInput, SlfTypeValues) {
+  OffsetType t = OffsetType::Rounded;
+  EXPECT_TRUE(nodes::offset_type_from_slf(0, t));
+  EXPECT_EQ(t, OffsetType::Angular);  // SLF_OFFSET_ANGULAR, the default
+  EXPECT_TRUE(nodes::offset_type_from_slf(2, t));
+  EXPECT_EQ(t, OffsetType::Perforated);
+  EXPECT_FALSE(nodes::offset_type_from_slf(3, t));
+  EXPECT_FALSE(nodes::offset_type_from_slf(-1, t));
+  EXPECT_EQ(t, OffsetType::Perforated);  // unchanged on failure
 }
 
 TEST(OffsetInput, EmptyAndDegenerateInputs) {

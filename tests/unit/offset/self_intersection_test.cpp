@@ -1,5 +1,6 @@
 // The self-intersection count: the exact triangle tests, the grid broad phase against
 // an all-pairs oracle, and the offsets that do and do not fold through themselves.
+#include <limits>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -90,6 +91,15 @@ TEST(SelfIntersections, ThinOffsetsAreClean) {
     o.rebuild(octahedron_mesh(), type, 0.2, 0.1);
     EXPECT_EQ(o.stats().self_intersections, 0u);
   }
+}
+
+// A non-finite coordinate (which the Offsetter refuses, but the count may be called on
+// any mesh) neither hangs nor crashes: its facets are left out.
+TEST(SelfIntersections, NonFinitePositionsAreSkipped) {
+  qe::Mesh m = grid_mesh(3, 3);
+  m.position[5].x = std::numeric_limits<double>::infinity();
+  m.position[6].z = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(nodes::count_intersecting_facet_pairs(m), 0u);
 }
 
 // A parabolic trough z = x^2 (curvature radius 0.5 at its bottom) offset by h/2 = 1:
