@@ -6,7 +6,7 @@
 // Sharpness (our choice; Kobbelt's own boundary rule trisects boundary edges every
 // second step): a sharp or boundary edge is not flipped, and its triangles keep it as
 // they are split 1-to-3; the vertex rule (OpenSubdiv's Smooth/Dart/Crease/Corner with
-// fractional blending) pins crease and corner vertices, so a sharp edge stays exactly
+// fractional blending) pins dart, crease and corner vertices, so a sharp edge stays exactly
 // the segment it was while its sharpness lasts, and the surface is C2 elsewhere.
 #include <cmath>
 #include <numbers>
@@ -40,7 +40,9 @@ void vertex_row(const Level& p, uint32_t v, std::vector<float>& ps, std::vector<
   }
   const float pv = p.vertex_sharpness[v], cv = decay(pv);
   const Rule pr = vertex_rule(pv, ps.data(), int(n));
-  const auto fixed = [](Rule r) { return r == Rule::Crease || r == Rule::Corner; };
+  // Dart vertices are pinned too: sqrt(3) never splits a sharp edge, so both of its ends
+  // must stay for the edge to stay where it is.
+  const auto fixed = [](Rule r) { return r != Rule::Smooth; };
   if (!fixed(pr)) {
     smooth_vertex(p, v, w);
     return;

@@ -1,0 +1,95 @@
+// Position-only updates: update_positions after moving control points equals a full
+// rebuild to 1e-12, for every scheme, with and without threads, and topology_builds
+// does not grow while only positions change.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include <glm/glm.hpp>
+
+#include "nodes/subdivision/subdivision.h"
+#include "shapes.h"
+
+namespace slv {
+namespace {
+
+using nodes::BoundaryInterpolation;
+using nodes::Scheme;
+
+std::vector<glm::dvec3> moved(const std::vector<glm::dvec3>& p, double t) {
+  std::vector<glm::dvec3> q = p;
+  for (size_t i = 0; i < q.size(); ++i)
+    q[i] += glm::dvec3(0.3 * std::sin(t + i), 0.2 * std::cos(2 * t + i), 0.1 * std::sin(3 * t * i));
+  return q;
+}
+
+TEST(SubdivisionIncremental, UpdateEqualsRebuildAllSchemes) {
+  qe::PolygonSoup creased = test::torus(8, 6);
+  creased.edge_tags = {{0, 6, 1.5f}, {6, 12, 10.0f}, {12, 18, 0.5f}};
+  creased.vertex_corner.assign(creased.positions.size(), 0);
+  creased.vertex_corner[30] = 1;
+  for (int si = 0; si <= 6; ++si) {
+    const Scheme s = static_cast<Scheme>(si);
+    for (const auto& soup : {creased, test::open_grid(3)}) {
+      SCOPED_TRACE(nodes::scheme_name(s));
+      qe::Mesh control = test::to_mesh(soup);
+      nodes::Subdivider inc;
+      inc.rebuild(control, {s, 3, BoundaryInterpolation::EdgeOnly});
+      ASSERT_EQ(inc.stats().topology_builds, 1u);
+      for (int round = 1; round <= 3; ++round) {
+        control.position = moved(soup.positions, round);
+        inc.update_positions(control.position);
+        nodes::Subdivider full;
+        full.rebuild(control, {s, 3, BoundaryInterpolation::EdgeOnly});
+        ASSERT_EQ(inc.result().vertex_count(), full.result().vertex_count());
+        for (size_t i = 0; i < full.result().vertex_count(); ++i)
+          ASSERT_LE(glm::length(inc.result().position[i] - full.result().position[i]), 1e-12);
+      }
+      EXPECT_EQ(inc.stats().topology_builds, 1u);
+      EXPECT_EQ(inc.stats().geometry_updates, 3u);
+    }
+  }
+}
+
+TEST(SubdivisionIncremental, ThreadCountDoesNotChangeResults) {
+  // Big enough that the last level's sweep is split between two threads.
+  const qe::Mesh control = test::to_mesh(test::torus(48, 32));
+  nodes::Subdivider one, two;
+  one.set_threads(1);
+  two.set_threads(2);
+  one.rebuild(control, {Scheme::CatmullClark, 3, BoundaryInterpolation::EdgeOnly});
+  two.rebuild(control, {Scheme::CatmullClark, 3, BoundaryInterpolation::EdgeOnly});
+  ASSERT_GT(two.result().vertex_count(), 70000u);
+  ASSERT_EQ(one.result().position, two.result().position);  // bit for bit
+  const auto p = moved(control.position, 0.7);
+  one.update_positions(p);
+  two.update_positions(p);
+  EXPECT_EQ(one.result().position, two.result().position);
+}
+
+TEST(SubdivisionIncremental, WrongSizeIsReportedAndIgnored) {
+  const qe::Mesh control = test::to_mesh(test::cube());
+  nodes::Subdivider s;
+  s.rebuild(control, {Scheme::CatmullClark, 2, BoundaryInterpolation::EdgeOnly});
+  const auto before = s.result().position;
+  s.update_positions(std::vector<glm::dvec3>(3, glm::dvec3(1.0)));
+  EXPECT_EQ(s.result().position, before);
+  ASSERT_FALSE(s.warnings().empty());
+  EXPECT_NE(s.warnings().back().find("3 positions for 8 control vertices"), std::string::npos);
+  EXPECT_EQ(s.stats().geometry_updates, 0u);
+}
+
+TEST(SubdivisionIncremental, LevelZeroIsTheControlMesh) {
+  qe::Mesh control = test::to_mesh(test::cube());
+  nodes::Subdivider s;
+  s.rebuild(control, {Scheme::DooSabin, 0, BoundaryInterpolation::EdgeOnly});
+  EXPECT_EQ(s.result().position, control.position);
+  EXPECT_EQ(s.result().facet_count(), 6u);
+  control.position[3].x += 1.0;
+  s.update_positions(control.position);
+  EXPECT_EQ(s.result().position, control.position);
+  EXPECT_EQ(s.stats().topology_builds, 1u);
+}
+
+}  // namespace
+}  // namespace slv
