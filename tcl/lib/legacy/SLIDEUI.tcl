@@ -43,11 +43,13 @@ proc ::slfui::setDefault {var value} {
     uplevel #0 [list set $var $value]
 }
 
-# Tk draws one label per tick; a TICKINTERVAL that would draw more than ten (the
-# corpus passes 1 for ranges like -90..90) is dropped so the panel stays readable.
+# Tk draws one label per tick. The corpus passes 1 for every scale, so a
+# TICKINTERVAL is kept only when it gives between 2 and 11 labels across the range:
+# 1 on -90..90 would be 181 labels, 1 on 0.05..0.5 a stray "0" outside the range.
 proc ::slfui::tickInterval {tick min max} {
     if {![string is double -strict $tick] || $tick <= 0} { return 0 }
-    if {abs(double($max) - double($min)) / $tick > 10.0} { return 0 }
+    set n [expr {abs(double($max) - double($min)) / $tick}]
+    if {$n > 10.0 || $n < 1.0} { return 0 }
     return $tick
 }
 

@@ -45,10 +45,11 @@ test createscale-legacy-moves "moving a legacy scale changes the NAME_THIS globa
     list $f_wsr $f_rimgon
 } -result {0.37 5}
 
-test createscale-tick-readable "a tick interval that would draw 180 labels is dropped, a sane one kept" -body {
-    list [.slfWindow.slf_f.stwist cget -tickinterval] \
-         [[CreateScale q $winName t "t" 0 0 10 1 5 vertical] cget -tickinterval]
-} -result {0 5}
+test createscale-tick-readable "tick intervals giving 2..11 labels are kept, others dropped" -body {
+    list [.slfWindow.slf_f.stwist cget -tickinterval] [.slfWindow.slf_f.swsr cget -tickinterval] \
+         [[CreateScale q $winName t "t" 0 0 10 1 5 vertical] cget -tickinterval] \
+         [[CreateScale q $winName t2 "t2" 0 0 1 1 1 horizontal] cget -tickinterval]
+} -result {0 0 5 1}
 
 test createscale-both-orders "after package require slideui the 10-arg form still works, and vice versa" -body {
     package require slideui
