@@ -104,6 +104,7 @@ struct View {
   float left = -0.5f, right = 0.5f, bottom = -0.5f, top = 0.5f;
   float znear = 0.01f, zfar = 100.0f;
   bool keep_ratio = true;  // window `ratio`: widen the frustum to the pixel aspect
+  std::string tcltag;      // the render statement's crystal-ball tag, if any
   std::vector<Light> lights;
   std::vector<DrawItem> items;
   std::vector<Overlay> overlays;
@@ -116,6 +117,8 @@ struct WindowFrame {
   std::string id;
   glm::vec3 background{0.0f};
   int width_hint = 800, height_hint = 600;  // pixels, from the window statement
+  float origin_x = 0.25f, origin_y = 0.25f;  // upper-left corner, fraction of the screen
+  bool resize = true, ratio = true;
   std::vector<View> views;
 };
 

@@ -155,7 +155,7 @@ void Scene::build_frame(Frame& frame, const FrameOptions& options) {
     // roots are the top-level geometry nodes that nothing instances.
     WindowFrame w;
     w.id = "slideview";
-    w.background = glm::vec3(0.2f);
+    w.background = glm::vec3(0.12f);
     w.width_hint = options.default_width;
     w.height_hint = options.default_height;
     View v;
@@ -191,8 +191,14 @@ void Scene::build_frame(Frame& frame, const FrameOptions& options) {
       WindowFrame w;
       w.id = wn->id();
       w.background = vec3_of(wn->background);
-      w.width_hint = options.default_width;
-      w.height_hint = options.default_height;
+      // Window sizes are fractions of the screen; headless runs use a nominal
+      // 1600x1200 screen, so the default size (0.5 0.5) is 800x600.
+      w.width_hint = std::clamp(static_cast<int>(std::lround(wn->size[0].number * options.screen_width)), 16, 8192);
+      w.height_hint = std::clamp(static_cast<int>(std::lround(wn->size[1].number * options.screen_height)), 16, 8192);
+      w.origin_x = static_cast<float>(wn->origin[0].number);
+      w.origin_y = static_cast<float>(wn->origin[1].number);
+      w.resize = wn->resize.as_bool();
+      w.ratio = wn->ratio.as_bool();
       frame.windows.push_back(std::move(w));
       wit = frame.windows.end() - 1;
     }
@@ -202,6 +208,7 @@ void Scene::build_frame(Frame& frame, const FrameOptions& options) {
     v.w = static_cast<float>(r->viewport->size[0].number);
     v.h = static_cast<float>(r->viewport->size[1].number);
     v.keep_ratio = wn->ratio.as_bool();
+    v.tcltag = r->tcltag;
     glm::dmat4 cam_world(1.0);
     Node* cam = resolve_path(r->camera, &cam_world);
     if (cam && cam->kind() == NodeKind::Camera) {

@@ -1,5 +1,7 @@
 #include "scene/mesh_nodes.h"
 
+#include "scene/mesh_node.h"
+
 namespace slv::scene {
 
 namespace {
@@ -13,7 +15,7 @@ struct Entry {
 };
 // Filled in as each node family lands.
 constexpr Entry kMeshFactories[] = {
-    {"mesh", make<UnsupportedNode>},        {"convexhull", make<UnsupportedNode>},
+    {"mesh", make<MeshNode>},               {"convexhull", make<UnsupportedNode>},
     {"terrain", make<UnsupportedNode>},     {"generalface", make<UnsupportedNode>},
     {"subdivision", make<UnsupportedNode>}, {"offset", make<UnsupportedNode>},
     {"dual", make<UnsupportedNode>},        {"mirror", make<UnsupportedNode>},

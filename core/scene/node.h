@@ -17,6 +17,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "quadedge/mesh.h"
 #include "scene/draw_list.h"
 #include "scene/slot.h"
 #include "util/diagnostics.h"
@@ -82,6 +83,8 @@ struct NodeStats {
   uint64_t topology_builds = 0, geometry_updates = 0;
   double eval_ms = 0.0;  // last evaluation
   glm::dvec3 bbox_min{0.0}, bbox_max{0.0};
+  // Node-specific counters (e.g. delaunay_flip_repairs, offset_retraces), by name.
+  std::vector<std::pair<std::string, double>> extra;
 };
 
 struct GeometryOutput {
@@ -129,6 +132,8 @@ class GeometryNode : public Node {
 
   // Brings output() up to date; called once per frame through RefreshContext.
   virtual void refresh(RefreshContext& ctx) = 0;
+  // Mesh-family nodes publish their quad-edge mesh (export, stats); others nullptr.
+  virtual const qe::Mesh* mesh() const { return nullptr; }
   // Group-like nodes (group, subdivision, offset, dual, mirror) have instances.
   virtual const InstanceList* instance_list() const { return nullptr; }
   // Containers draw their own output, not their instances; groups draw through.

@@ -26,6 +26,7 @@ ObjectNode::ObjectNode(const slf::Statement& st, Diagnostics&)
 }
 
 void ObjectNode::resolve(Scene& s, Diagnostics& d) {
+  if (imported_) return;
   faces.clear();
   for (const std::string& f : face_ids) {
     const FaceNode* fn = s.find_face(f);
@@ -58,7 +59,25 @@ void ObjectNode::build_topology(Scene& s) {
   for (size_t i = 0; i < vertex_points_.size(); ++i) fs.positions[i] = vertex_points_[i]->position();
 }
 
+void ObjectNode::set_imported(FacetSet facets) {
+  out_.facets = std::move(facets);
+  imported_ = true;
+}
+
 void ObjectNode::refresh(RefreshContext& ctx) {
+  if (imported_) {
+    if (out_.topology_version == 0) {
+      build_buffers(out_.facets, out_.buffers);
+      out_.topology_version = out_.geometry_version = 1;
+      stats_.topology_builds = 1;
+      stats_.vertices = out_.facets.positions.size();
+      stats_.facets = out_.facets.facet_count();
+      stats_.edges = out_.buffers.edges.size() / 2;
+      stats_.bbox_min = glm::dvec3(out_.buffers.bbox_min);
+      stats_.bbox_max = glm::dvec3(out_.buffers.bbox_max);
+    }
+    return;
+  }
   if (!resolved_) resolve(ctx.scene(), ctx.diags());
   // Topology: the identity of faces and points (changes only on resolve).
   uint64_t tsig = 1;

@@ -16,6 +16,9 @@ class ObjectNode : public GeometryNode {
   void resolve(Scene& s, Diagnostics& d) override;
   void refresh(RefreshContext& ctx) override;
 
+  // Facets read from a file (`slide import`, parselib): no faces to resolve.
+  void set_imported(FacetSet facets);
+
   std::vector<std::string> face_ids;
   std::vector<const FaceNode*> faces;
 
@@ -24,6 +27,7 @@ class ObjectNode : public GeometryNode {
   std::vector<const PointNode*> vertex_points_;  // vertex index -> point
   uint64_t topo_sig_ = 0, geom_sig_ = 0;
   bool resolved_ = false;
+  bool imported_ = false;
 };
 
 }  // namespace slv::scene

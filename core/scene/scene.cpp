@@ -37,8 +37,12 @@ Node* Scene::add(const slf::Statement& st) {
     diags_.error(st.loc, "'" + st.keyword + "' is not a statement that creates a node");
     return nullptr;
   }
-  std::unique_ptr<Node> node = factory(st, diags_);
+  return adopt(factory(st, diags_), st);
+}
+
+Node* Scene::adopt(std::unique_ptr<Node> node, const slf::Statement& st) {
   Node* raw = node.get();
+  statements_[raw] = st;
   changed_structure();
   if (raw->kind() == NodeKind::Render) {
     render_nodes_.emplace_back(static_cast<RenderNode*>(node.release()));
@@ -64,6 +68,14 @@ Node* Scene::add(const slf::Statement& st) {
         surface_index_[static_cast<const SurfaceNode*>(raw)] = idx;
       }
     }
+    // Instances added from Tcl (`slide create instance`) survive a redefinition
+    // that brings none of its own.
+    if (raw->is_geometry() && it->second->is_geometry()) {
+      auto* newl = const_cast<InstanceList*>(static_cast<GeometryNode*>(raw)->instance_list());
+      auto* oldl = const_cast<InstanceList*>(static_cast<GeometryNode*>(it->second.get())->instance_list());
+      if (newl && oldl && newl->items.empty()) newl->items = std::move(oldl->items);
+    }
+    statements_.erase(it->second.get());
     it->second = std::move(node);
   } else {
     if (raw->kind() == NodeKind::Surface) {
@@ -109,6 +121,7 @@ bool Scene::remove(std::string_view type, const std::string& id, std::string* er
     }
   }
   order_.erase(std::remove(order_.begin(), order_.end(), dead), order_.end());
+  statements_.erase(dead);
   t.byid.erase(it);
   changed_structure();
   return true;
@@ -207,6 +220,11 @@ int Scene::surface_index(const SurfaceNode* s) const {
 int Scene::surface_index(const std::string& id) const { return surface_index(find_surface(id)); }
 
 std::vector<Node*> Scene::nodes() const { return order_; }
+
+const slf::Statement* Scene::statement_of(const Node* n) const {
+  auto it = statements_.find(n);
+  return it == statements_.end() ? nullptr : &it->second;
+}
 std::vector<Node*> Scene::nodes_of(std::string_view keyword) const {
   std::vector<Node*> out;
   for (Node* n : order_)

@@ -20,7 +20,8 @@
 namespace slv::scene {
 
 struct FrameOptions {
-  int default_width = 800, default_height = 600;
+  int default_width = 800, default_height = 600;     // the default view's window
+  int screen_width = 1600, screen_height = 1200;     // window sizes are fractions of this
 };
 
 class Scene {
@@ -33,6 +34,8 @@ class Scene {
   // Returns nullptr, with a diagnostic, for statements that are not nodes.
   Node* add(const slf::Statement& st);
   void add_file(const slf::SceneFile& file);
+  // Takes a node built elsewhere (an imported object); `st` is kept as its statement.
+  Node* adopt(std::unique_ptr<Node> node, const slf::Statement& st);
   // Deletes a node; `type` is a statement keyword ("object", "point", ...). Deleting an
   // instanceable node also deletes the instances that refer to it.
   bool remove(std::string_view type, const std::string& id, std::string* error);
@@ -74,6 +77,8 @@ class Scene {
   Node* find(std::string_view keyword, const std::string& id) const;
   const std::vector<const RenderNode*>& renders() const { return renders_; }
   Diagnostics& diags() { return diags_; }
+  // The statement a node was built from (for `slide set` / `slide get`).
+  const slf::Statement* statement_of(const Node* n) const;
 
  private:
   struct Table {
@@ -88,6 +93,7 @@ class Scene {
   std::vector<std::unique_ptr<RenderNode>> render_nodes_;
   std::vector<const RenderNode*> renders_;
   std::vector<Node*> order_;  // creation order
+  std::map<const Node*, slf::Statement> statements_;
   std::map<const SurfaceNode*, int> surface_index_;
   std::vector<const SurfaceNode*> surfaces_by_index_;
   SlotTable slots_;

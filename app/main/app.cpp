@@ -1,0 +1,230 @@
+#include "main/app.h"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "main/display.h"
+#include "scene/stats.h"
+#include "slf/parser.h"
+
+namespace slv::app {
+
+namespace fs = std::filesystem;
+
+namespace {
+std::string absolute(const std::string& p) {
+  if (p.empty() || p == "-") return p;
+  std::error_code ec;
+  fs::path a = fs::absolute(p, ec);
+  return ec ? p : a.lexically_normal().string();
+}
+}  // namespace
+
+App::App(Options options) : options_(std::move(options)) {}
+
+App::~App() {
+  display_.reset();
+  session_.reset();
+  scene_.reset();
+}
+
+void App::print_new_diagnostics() {
+  const auto& all = diags_.all();
+  for (; printed_ < all.size(); ++printed_) {
+    const Diagnostic& d = all[printed_];
+    if (d.severity == Severity::Note && !options_.verbose) continue;
+    std::fprintf(stderr, "%s\n", diags_.format(d).c_str());
+  }
+}
+
+bool App::load() {
+  // Paths on the command line are relative to where slideview was started; the scene
+  // then runs in its own folder, as SLIDE scenes expect (`source SLIDEUI.tcl`, STL files).
+  options_.file = absolute(options_.file);
+  options_.screenshot = absolute(options_.screenshot);
+  if (options_.stats != "-") options_.stats = absolute(options_.stats);
+  for (auto& [node, file] : options_.exports) file = absolute(file);
+  for (auto& s : options_.scripts) s = absolute(s);
+  std::error_code ec;
+  if (!fs::is_regular_file(options_.file, ec)) {
+    std::fprintf(stderr, "slideview: cannot open '%s': %s\n", options_.file.c_str(),
+                 fs::exists(options_.file, ec) ? "not a regular file" : "no such file");
+    return false;
+  }
+  std::string dir = fs::path(options_.file).parent_path().string();
+  if (!dir.empty() && ::chdir(dir.c_str()) != 0)
+    std::fprintf(stderr, "slideview: warning: cannot change to '%s'\n", dir.c_str());
+
+  file_ = slf::parse_file(options_.file, files_, diags_);
+  scene_ = std::make_unique<scene::Scene>(diags_);
+  scene_->add_file(file_);
+
+  tcl::SessionOptions so;
+  so.safe = options_.safe;
+  so.scene_dir = dir;
+  so.verbose = options_.verbose;
+  so.want_tk = true;
+  session_ = std::make_unique<tcl::Session>(*scene_, diags_, this, so);
+  if (options_.verbose && session_->tk_standin())
+    std::fprintf(stderr, "slideview: no display for Tk: widgets are inert stand-ins\n");
+
+  // Spec 5.1 / 11.5: every tclinit block once, in file order, after the whole file was
+  // read; then the %{ }% macros; names resolve after that.
+  for (const slf::TclBlock& b : file_.tcl_blocks)
+    if (b.kind == slf::TclBlock::Kind::Init && !session_->exit_requested()) session_->run_block(b);
+  for (const auto& [name, value] : options_.sets) session_->set_var(name, value);
+  for (const std::string& e : options_.evals) session_->eval(e, "--eval");
+  scene_->compile_scripts(session_->engine());
+
+  // Anything reading the clock needs frames even when nobody touches the scene.
+  for (const slf::TclBlock& b : file_.tcl_blocks)
+    if (b.kind == slf::TclBlock::Kind::Update) time_dependent_ = true;
+  print_new_diagnostics();
+  return true;
+}
+
+size_t App::step() {
+  auto t0 = std::chrono::steady_clock::now();
+  session_->set_time(time_, frame_no_);
+  for (const slf::TclBlock& b : file_.tcl_blocks)
+    if (b.kind == slf::TclBlock::Kind::Update) session_->run_block(b);
+  size_t changed = scene_->evaluate(session_->engine());
+  scene_->refresh();
+  scene_->build_frame(frame_);
+  ++frame_no_;
+  ++frames_run_;
+  total_ms_ += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  print_new_diagnostics();
+  return changed;
+}
+
+bool App::screenshot(const std::string& path, std::string* error) {
+  if (!display_) {
+    *error = "no renderer (--check runs have none)";
+    return false;
+  }
+  if (frames_run_ == 0) step();
+  // Bring the picture up to date with whatever the script changed since the last frame.
+  scene_->evaluate(session_->engine());
+  scene_->refresh();
+  scene_->build_frame(frame_);
+  return display_->screenshot(frame_, absolute(path), error);
+}
+
+bool App::run_frames(int n, std::string* error) {
+  if (nested_frames_ > 8) {
+    *error = "slide frames called recursively too deeply";
+    return false;
+  }
+  ++nested_frames_;
+  for (int i = 0; i < n && !exit_requested_; ++i) {
+    step();
+    time_ += options_.dt;
+    if (display_) {
+      std::string err;
+      if (!display_->draw(frame_, &err)) {
+        *error = err;
+        --nested_frames_;
+        return false;
+      }
+    }
+    session_->process_events();
+  }
+  --nested_frames_;
+  return true;
+}
+
+void App::request_exit(int code) {
+  exit_requested_ = true;
+  exit_code_ = code;
+}
+
+bool App::write_outputs() {
+  bool ok = true;
+  std::string error;
+  if (!options_.screenshot.empty()) {
+    if (!display_->screenshot(frame_, options_.screenshot, &error)) {
+      std::fprintf(stderr, "slideview: screenshot: %s\n", error.c_str());
+      ok = false;
+    } else if (options_.verbose) {
+      std::fprintf(stderr, "slideview: wrote %s\n", options_.screenshot.c_str());
+    }
+  }
+  for (const auto& [node, file] : options_.exports) {
+    if (!scene::export_node(*scene_, node, file, &error)) {
+      std::fprintf(stderr, "slideview: --export %s: %s\n", node.c_str(), error.c_str());
+      ok = false;
+    }
+  }
+  print_new_diagnostics();
+  if (!options_.stats.empty()) {
+    scene::RunInfo run;
+    run.frames = frames_run_;
+    run.frame_ms = mean_frame_ms();
+    std::string json = scene::stats_json(*scene_, diags_, run);
+    if (options_.stats == "-") {
+      std::fwrite(json.data(), 1, json.size(), stdout);
+    } else {
+      std::ofstream out(options_.stats, std::ios::binary);
+      out << json;
+      if (!out) {
+        std::fprintf(stderr, "slideview: cannot write %s\n", options_.stats.c_str());
+        ok = false;
+      }
+    }
+  }
+  return ok;
+}
+
+int App::finish(int status) {
+  print_new_diagnostics();
+  if (exit_requested_ && exit_code_ != 0) return exit_code_;
+  if (status != 0) return status;
+  return diags_.has_errors() ? 1 : 0;
+}
+
+int App::run_headless() {
+  std::string error;
+  if (!options_.check) {
+    display_ = make_headless_display(options_.gl, options_.width, options_.height, options_.verbose, &error);
+    if (!display_) {
+      std::fprintf(stderr, "slideview: cannot create a headless %s context: %s\n", options_.gl.c_str(),
+                   error.c_str());
+      return finish(1);
+    }
+  }
+  for (const std::string& s : options_.scripts) {
+    if (exit_requested_) break;
+    session_->eval_file(s);
+    print_new_diagnostics();
+  }
+  if (options_.check) {
+    step();
+    return finish(0);
+  }
+  long n = options_.frames;
+  bool progress = n > 50 && isatty(2);
+  for (long i = 0; i < n && !exit_requested_; ++i) {
+    step();
+    session_->process_events();
+    time_ += options_.dt;
+    if (progress && (i % 10 == 0 || i + 1 == n))
+      std::fprintf(stderr, "\rslideview: frame %ld/%ld", i + 1, n);
+  }
+  if (progress) std::fprintf(stderr, "\n");
+  if (frames_run_ == 0) step();
+  bool ok = write_outputs();
+  return finish(ok ? 0 : 1);
+}
+
+int App::run() {
+  if (options_.headless || options_.check || !options_.stats.empty() || !options_.exports.empty())
+    return run_headless();
+  return run_windowed();
+}
+
+}  // namespace slv::app

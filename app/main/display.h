@@ -1,0 +1,26 @@
+// Where frames go: an offscreen context (headless) or GLFW windows (interactive).
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "scene/draw_list.h"
+
+namespace slv::app {
+
+class App;
+
+class Display {
+ public:
+  virtual ~Display() = default;
+  // Draws every window of the frame.
+  virtual bool draw(const scene::Frame& frame, std::string* error) = 0;
+  // Draws the first window of `frame` and writes it to a PNG file.
+  virtual bool screenshot(const scene::Frame& frame, const std::string& path, std::string* error) = 0;
+};
+
+// Offscreen (OSMesa or EGL). width/height 0 = each window's size hint.
+std::unique_ptr<Display> make_headless_display(const std::string& backend, int width, int height,
+                                               bool verbose, std::string* error);
+
+}  // namespace slv::app

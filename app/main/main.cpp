@@ -1,0 +1,31 @@
+// slideview: a viewer for SLIDE scene files. See docs/usage.md.
+#include <cstdio>
+
+#include "main/app.h"
+#include "main/cli.h"
+#include "tcl/session.h"
+
+#ifndef SLV_VERSION
+#define SLV_VERSION "0.1.0"
+#endif
+
+int main(int argc, char** argv) {
+  slv::tcl::Session::init_process(argc > 0 ? argv[0] : "slideview");
+  slv::app::Options options;
+  std::string error;
+  if (!slv::app::parse_command_line(argc, argv, &options, &error)) {
+    std::fprintf(stderr, "slideview: %s\n%s", error.c_str(), slv::app::usage_text().c_str());
+    return 2;
+  }
+  if (options.help) {
+    std::fputs(slv::app::usage_text().c_str(), stdout);
+    return 0;
+  }
+  if (options.version) {
+    std::printf("slideview %s\n", SLV_VERSION);
+    return 0;
+  }
+  slv::app::App app(options);
+  if (!app.load()) return 1;
+  return app.run();
+}

@@ -1,0 +1,320 @@
+// The interactive viewer: one GLFW window per window statement, Tk in the same thread.
+// Each iteration polls GLFW, drains Tcl/Tk events (bounded), advances SLF_TIME, runs the
+// frame step and redraws the windows. When nothing is time-dependent and no input
+// arrives, it waits for events instead of spinning, so an idle scene costs nothing.
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+
+#include <chrono>
+#include <filesystem>
+#include <cstdio>
+#include <map>
+#include <memory>
+#include <thread>
+
+#include <glm/geometric.hpp>
+
+#include "context/glfw_window.h"
+#include "context/read_pixels.h"
+#include "main/app.h"
+#include "main/camera_control.h"
+#include "main/display.h"
+#include "render/png_io.h"
+#include "render/renderer.h"
+
+namespace slv::app {
+
+namespace {
+
+struct ViewerWindow {
+  std::string id;
+  std::unique_ptr<context::GlfwWindow> window;
+  render::Renderer renderer;
+  CameraControl camera;
+  bool framed = false;
+  bool closed = false;
+};
+
+class WindowDisplay : public Display {
+ public:
+  explicit WindowDisplay(App& app) : app_(app) {}
+  ~WindowDisplay() override {
+    for (auto& w : windows_)
+      if (w->window && w->window->make_current()) w->renderer.release();
+    windows_.clear();
+    context::glfw_shutdown();
+  }
+
+  render::RenderToggles toggles;
+  bool paused = false;
+  bool dirty = true;  // input happened: redraw
+  int shots = 0;
+  std::string shot_dir;
+
+  bool ensure_windows(const scene::Frame& f, std::string* error) {
+    for (const scene::WindowFrame& wf : f.windows) {
+      if (find(wf.id)) continue;
+      auto vw = std::make_unique<ViewerWindow>();
+      vw->id = wf.id;
+      context::WindowOptions o;
+      o.title = wf.id;
+      o.width = app_.options().width > 0 ? app_.options().width : wf.width_hint;
+      o.height = app_.options().height > 0 ? app_.options().height : wf.height_hint;
+      o.x_frac = wf.origin_x;
+      o.y_frac = wf.origin_y;
+      vw->window = context::GlfwWindow::create(o, error);
+      if (!vw->window) return false;
+      vw->window->make_current();
+      if (!vw->renderer.init(error)) return false;
+      GLFWwindow* h = vw->window->handle();
+      glfwSetWindowUserPointer(h, this);
+      glfwSetKeyCallback(h, key_cb);
+      glfwSetMouseButtonCallback(h, button_cb);
+      glfwSetCursorPosCallback(h, move_cb);
+      glfwSetScrollCallback(h, scroll_cb);
+      glfwSetFramebufferSizeCallback(h, [](GLFWwindow* w, int, int) {
+        static_cast<WindowDisplay*>(glfwGetWindowUserPointer(w))->dirty = true;
+      });
+      windows_.push_back(std::move(vw));
+    }
+    return true;
+  }
+
+  ViewerWindow* find(const std::string& id) {
+    for (auto& w : windows_)
+      if (w->id == id) return w.get();
+    return nullptr;
+  }
+  ViewerWindow* find(GLFWwindow* h) {
+    for (auto& w : windows_)
+      if (w->window && w->window->handle() == h) return w.get();
+    return nullptr;
+  }
+
+  bool all_closed() const {
+    for (auto& w : windows_)
+      if (!w->closed) return false;
+    return !windows_.empty();
+  }
+
+  // The frame with each window's interactive camera applied.
+  scene::WindowFrame adjusted(const scene::WindowFrame& wf, ViewerWindow& vw) {
+    scene::WindowFrame out = wf;
+    if (!vw.framed) frame_all(wf, vw);
+    for (scene::View& v : out.views) {
+      v.view = vw.camera.apply(v.view);
+      glm::mat4 inv = glm::inverse(v.view);
+      v.eye = glm::vec3(inv[3]);
+    }
+    return out;
+  }
+
+  void frame_all(const scene::WindowFrame& wf, ViewerWindow& vw) {
+    glm::vec3 lo(1e30f), hi(-1e30f);
+    for (const scene::View& v : wf.views)
+      for (const scene::DrawItem& it : v.items)
+        for (int i = 0; i < 8; ++i) {
+          glm::vec3 c((i & 1) ? it.mesh->bbox_max.x : it.mesh->bbox_min.x,
+                      (i & 2) ? it.mesh->bbox_max.y : it.mesh->bbox_min.y,
+                      (i & 4) ? it.mesh->bbox_max.z : it.mesh->bbox_min.z);
+          glm::vec3 w = glm::vec3(it.model * glm::vec4(c, 1.0f));
+          lo = glm::min(lo, w);
+          hi = glm::max(hi, w);
+        }
+    if (lo.x > hi.x) lo = hi = glm::vec3(0.0f);
+    vw.camera.set_center(0.5f * (lo + hi), 0.5f * glm::length(hi - lo));
+    vw.framed = true;
+  }
+
+  bool draw(const scene::Frame& f, std::string* error) override {
+    if (!ensure_windows(f, error)) return false;
+    for (const scene::WindowFrame& wf : f.windows) {
+      ViewerWindow* vw = find(wf.id);
+      if (!vw || vw->closed) continue;
+      vw->window->make_current();
+      int w = 0, h = 0;
+      vw->window->framebuffer_size(&w, &h);
+      if (w <= 0 || h <= 0) continue;
+      scene::WindowFrame adj = adjusted(wf, *vw);
+      vw->renderer.draw(adj, f, w, h, toggles);
+      vw->window->swap();
+    }
+    return true;
+  }
+
+  bool screenshot(const scene::Frame& f, const std::string& path, std::string* error) override {
+    if (f.windows.empty()) {
+      *error = "the scene has no window";
+      return false;
+    }
+    if (!ensure_windows(f, error)) return false;
+    ViewerWindow* vw = find(f.windows.front().id);
+    vw->window->make_current();
+    int w = 0, h = 0;
+    vw->window->framebuffer_size(&w, &h);
+    scene::WindowFrame adj = adjusted(f.windows.front(), *vw);
+    vw->renderer.draw(adj, f, w, h, toggles);
+    render::Image img;
+    img.width = w;
+    img.height = h;
+    img.rgba = context::read_rgba(w, h);
+    vw->window->swap();
+    return render::write_png(path, img, error);
+  }
+
+  void export_crystal_ball(const scene::Frame& f) {
+    for (const scene::WindowFrame& wf : f.windows) {
+      ViewerWindow* vw = find(wf.id);
+      if (!vw) continue;
+      for (const scene::View& v : wf.views) {
+        if (v.tcltag.empty()) continue;
+        std::string p = "SLF_" + v.tcltag + "__";
+        glm::vec3 a = vw->camera.axis();
+        app_.session().set_var(p + "SCALE", std::to_string(vw->camera.scale()));
+        app_.session().set_var(p + "AXIS_X", std::to_string(a.x));
+        app_.session().set_var(p + "AXIS_Y", std::to_string(a.y));
+        app_.session().set_var(p + "AXIS_Z", std::to_string(a.z));
+        app_.session().set_var(p + "ANGLE", std::to_string(vw->camera.angle_degrees()));
+      }
+    }
+  }
+
+  void update_closed() {
+    for (auto& w : windows_)
+      if (!w->closed && w->window->should_close()) {
+        w->closed = true;
+        glfwHideWindow(w->window->handle());
+      }
+  }
+
+ private:
+  static WindowDisplay* self(GLFWwindow* w) { return static_cast<WindowDisplay*>(glfwGetWindowUserPointer(w)); }
+
+  static void key_cb(GLFWwindow* h, int key, int, int action, int) {
+    if (action != GLFW_PRESS) return;
+    WindowDisplay* d = self(h);
+    ViewerWindow* vw = d->find(h);
+    d->dirty = true;
+    switch (key) {
+      case GLFW_KEY_W: d->toggles.wireframe = !d->toggles.wireframe; break;
+      case GLFW_KEY_C: d->toggles.control_meshes = !d->toggles.control_meshes; break;
+      case GLFW_KEY_B: d->toggles.boundary = !d->toggles.boundary; break;
+      case GLFW_KEY_N: d->toggles.normals = !d->toggles.normals; break;
+      case GLFW_KEY_SPACE: d->paused = !d->paused; break;
+      case GLFW_KEY_R: d->app_.restart_time(); break;
+      case GLFW_KEY_S: {
+        std::string path = d->shot_dir + "/slideview-" + std::to_string(++d->shots) + ".png", err;
+        if (d->screenshot(d->app_.frame(), path, &err)) std::fprintf(stderr, "slideview: wrote %s\n", path.c_str());
+        else std::fprintf(stderr, "slideview: screenshot: %s\n", err.c_str());
+        break;
+      }
+      case GLFW_KEY_F:
+        if (vw) vw->framed = false;
+        break;
+      case GLFW_KEY_HOME:
+        if (vw) vw->camera.reset();
+        break;
+      case GLFW_KEY_1: if (vw) vw->camera.mode = CameraMode::Cad; break;
+      case GLFW_KEY_2: if (vw) vw->camera.mode = CameraMode::Explore; break;
+      case GLFW_KEY_3: if (vw) vw->camera.mode = CameraMode::Fly; break;
+      case GLFW_KEY_Q:
+      case GLFW_KEY_ESCAPE: d->app_.request_exit(0); break;
+      default: break;
+    }
+  }
+  static void button_cb(GLFWwindow* h, int button, int action, int mods) {
+    WindowDisplay* d = self(h);
+    ViewerWindow* vw = d->find(h);
+    if (!vw) return;
+    if (action == GLFW_PRESS) {
+      double x, y;
+      int w, hh;
+      glfwGetCursorPos(h, &x, &y);
+      glfwGetWindowSize(h, &w, &hh);
+      vw->camera.press(button == GLFW_MOUSE_BUTTON_LEFT ? 0 : 1, x, y, w, hh, (mods & GLFW_MOD_SHIFT) != 0);
+    } else {
+      vw->camera.release();
+    }
+    d->dirty = true;
+  }
+  static void move_cb(GLFWwindow* h, double x, double y) {
+    WindowDisplay* d = self(h);
+    ViewerWindow* vw = d->find(h);
+    if (!vw || !vw->camera.active()) return;
+    int w, hh;
+    glfwGetWindowSize(h, &w, &hh);
+    glm::mat4 view(1.0f);
+    const scene::Frame& f = d->app_.frame();
+    for (const auto& wf : f.windows)
+      if (wf.id == vw->id && !wf.views.empty()) view = wf.views.front().view;
+    vw->camera.move(x, y, w, hh, view);
+    d->dirty = true;
+  }
+  static void scroll_cb(GLFWwindow* h, double, double dy) {
+    WindowDisplay* d = self(h);
+    if (ViewerWindow* vw = d->find(h)) vw->camera.scroll(dy);
+    d->dirty = true;
+  }
+
+  App& app_;
+  std::vector<std::unique_ptr<ViewerWindow>> windows_;
+};
+
+}  // namespace
+
+int App::run_windowed() {
+  std::string why;
+  if (!context::glfw_available(&why)) {
+    std::fprintf(stderr, "slideview: no display (%s); use --headless, e.g. slideview --headless -o out.png %s\n",
+                 why.c_str(), options_.file.c_str());
+    return 2;
+  }
+  auto owned = std::make_unique<WindowDisplay>(*this);
+  WindowDisplay* wd = owned.get();
+  std::error_code ec;
+  wd->shot_dir = std::filesystem::current_path(ec).string();
+  display_ = std::move(owned);
+  step();
+  std::string error;
+  if (!display_->draw(frame_, &error)) {
+    std::fprintf(stderr, "slideview: %s\n", error.c_str());
+    return finish(1);
+  }
+  for (const std::string& s : options_.scripts) {
+    if (exit_requested_) break;
+    session_->eval_file(s);
+    print_new_diagnostics();
+  }
+  using clock = std::chrono::steady_clock;
+  auto start = clock::now();
+  double paused_at = 0.0;
+  bool was_paused = false;
+  while (!exit_requested_ && !session_->exit_requested()) {
+    bool busy = time_dependent_ || wd->dirty;
+    if (busy) context::poll_window_events();
+    else glfwWaitEventsTimeout(1.0 / 60.0);  // idle: sleep until input or the next Tk poll
+    session_->process_events();
+    wd->update_closed();
+    if (wd->all_closed()) break;
+    // SLF_TIME is wall time since the (re)start, frozen while paused.
+    double now = std::chrono::duration<double>(clock::now() - start).count();
+    if (wd->paused && !was_paused) paused_at = now;
+    if (!wd->paused && was_paused) start += std::chrono::duration_cast<clock::duration>(
+                                        std::chrono::duration<double>(now - paused_at));
+    was_paused = wd->paused;
+    if (frame_no_ == 0 && time_ > 0.0) start = clock::now();  // 'r' restarted time
+    if (!wd->paused) set_time(std::chrono::duration<double>(clock::now() - start).count());
+    size_t changed = step();
+    if (changed == 0 && !wd->dirty && !time_dependent_) continue;  // nothing to redraw
+    wd->export_crystal_ball(frame_);
+    if (!display_->draw(frame_, &error)) {
+      std::fprintf(stderr, "slideview: %s\n", error.c_str());
+      break;
+    }
+    wd->dirty = false;
+  }
+  display_.reset();
+  return finish(0);
+}
+
+}  // namespace slv::app

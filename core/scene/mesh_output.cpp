@@ -1,0 +1,106 @@
+#include "scene/mesh_output.h"
+
+#include <algorithm>
+#include <set>
+
+#include "quadedge/checks.h"
+#include "quadedge/traverse.h"
+
+namespace slv::scene {
+
+void mesh_to_facets(const qe::Mesh& m, FacetSet& out) {
+  out.clear();
+  out.positions = m.position;
+  qe::for_each_facet(m, [&](qe::Index f) {
+    for (qe::QEdge e : qe::lnext_orbit(m, m.face_edge(f))) out.facet_vertices.push_back(m.org(e));
+    out.facet_start.push_back(static_cast<uint32_t>(out.facet_vertices.size()));
+    out.facet_surface.push_back(f < m.face_surface.size() ? m.face_surface[f] : -1);
+  });
+  qe::for_each_live_edge(m, [&](qe::Index ed) {
+    float s = ed < m.edge_sharpness.size() ? m.edge_sharpness[ed] : 0.0f;
+    if (s > 0.0f) {
+      qe::QEdge e = qe::primal(ed);
+      out.sharp_edges.push_back({m.org(e), m.dest(e), s});
+    }
+  });
+  out.vertex_corner = m.vertex_corner;
+  if (!m.vertex_sharpness.empty())
+    for (size_t v = 0; v < m.vertex_sharpness.size() && v < out.vertex_corner.size(); ++v)
+      if (m.vertex_sharpness[v] >= 10.0f) out.vertex_corner[v] = 1;
+}
+
+void mesh_positions_to_facets(const qe::Mesh& m, FacetSet& out) { out.positions = m.position; }
+
+void mesh_stats(const qe::Mesh& m, NodeStats& s) {
+  qe::Topology t = qe::topology(m);
+  s.vertices = t.vertices;
+  s.edges = t.edges;
+  s.facets = t.facets;
+  s.boundary_edges = t.boundary_edges;
+  s.genus = t.boundary_edges == 0 ? t.genus : -1;
+  glm::dvec3 lo(1e300), hi(-1e300);
+  for (const glm::dvec3& p : m.position) {
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
+  }
+  if (m.position.empty()) lo = hi = glm::dvec3(0.0);
+  s.bbox_min = lo;
+  s.bbox_max = hi;
+}
+
+Overlay boundary_overlay(const qe::Mesh& m) {
+  Overlay o;
+  o.kind = OverlayKind::Boundary;
+  o.lines.color = glm::vec4(1.0f, 0.05f, 0.05f, 1.0f);
+  o.lines.width_px = 4.0f;
+  o.lines.on_top = true;
+  qe::for_each_live_edge(m, [&](qe::Index ed) {
+    if (!m.is_boundary_edge(ed)) return;
+    qe::QEdge e = qe::primal(ed);
+    o.lines.points.push_back(glm::vec3(m.position[m.org(e)]));
+    o.lines.points.push_back(glm::vec3(m.position[m.dest(e)]));
+  });
+  return o;
+}
+
+Overlay wire_overlay(const qe::Mesh& m, OverlayKind kind, glm::vec4 color, float width) {
+  Overlay o;
+  o.kind = kind;
+  o.lines.color = color;
+  o.lines.width_px = width;
+  qe::for_each_live_edge(m, [&](qe::Index ed) {
+    qe::QEdge e = qe::primal(ed);
+    o.lines.points.push_back(glm::vec3(m.position[m.org(e)]));
+    o.lines.points.push_back(glm::vec3(m.position[m.dest(e)]));
+  });
+  return o;
+}
+
+Overlay facet_wire_overlay(const FacetSet& f, OverlayKind kind, glm::vec4 color, float width) {
+  Overlay o;
+  o.kind = kind;
+  o.lines.color = color;
+  o.lines.width_px = width;
+  std::set<std::pair<uint32_t, uint32_t>> seen;
+  for (size_t fi = 0; fi + 1 < f.facet_start.size(); ++fi) {
+    uint32_t b = f.facet_start[fi], k = f.facet_start[fi + 1] - b;
+    for (uint32_t j = 0; j < k; ++j) {
+      uint32_t a = f.facet_vertices[b + j], c = f.facet_vertices[b + (j + 1) % k];
+      if (!seen.emplace(std::min(a, c), std::max(a, c)).second) continue;
+      o.lines.points.push_back(glm::vec3(f.positions[a]));
+      o.lines.points.push_back(glm::vec3(f.positions[c]));
+    }
+  }
+  return o;
+}
+
+void set_overlay(std::vector<Overlay>& list, Overlay o) {
+  clear_overlay(list, o.kind);
+  list.push_back(std::move(o));
+}
+
+void clear_overlay(std::vector<Overlay>& list, OverlayKind kind) {
+  std::erase_if(list, [&](const Overlay& x) { return x.kind == kind; });
+}
+
+}  // namespace slv::scene

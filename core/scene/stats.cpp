@@ -1,0 +1,130 @@
+#include "scene/stats.h"
+
+#include <charconv>
+#include <cmath>
+
+#include "io/mesh_io.h"
+#include "scene/object_node.h"
+
+namespace slv::scene {
+
+namespace {
+
+std::string json_string(std::string_view s) {
+  std::string o = "\"";
+  for (char c : s) {
+    switch (c) {
+      case '"': o += "\\\""; break;
+      case '\\': o += "\\\\"; break;
+      case '\n': o += "\\n"; break;
+      case '\t': o += "\\t"; break;
+      case '\r': o += "\\r"; break;
+      default:
+        if (static_cast<unsigned char>(c) < 0x20) {
+          char buf[8];
+          std::snprintf(buf, sizeof buf, "\\u%04x", c);
+          o += buf;
+        } else {
+          o += c;
+        }
+    }
+  }
+  return o + "\"";
+}
+
+std::string num(double v) {
+  if (!std::isfinite(v)) return "null";
+  char buf[32];
+  auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
+}  // namespace
+
+std::string stats_json(const Scene& scene, const Diagnostics& diags, const RunInfo& run) {
+  std::string o = "{\n  \"frames\": " + std::to_string(run.frames) + ",\n  \"frame_ms\": " +
+                  num(run.frame_ms) + ",\n  \"nodes\": {";
+  bool first = true;
+  for (Node* n : scene.nodes()) {
+    if (!n->is_geometry() || n->id().empty()) continue;
+    const NodeStats& s = static_cast<GeometryNode*>(n)->stats();
+    o += first ? "\n" : ",\n";
+    first = false;
+    o += "    " + json_string(n->id()) + ": {\"type\": " + json_string(n->keyword()) +
+         ", \"vertices\": " + std::to_string(s.vertices) + ", \"edges\": " + std::to_string(s.edges) +
+         ", \"facets\": " + std::to_string(s.facets) + ", \"boundary_edges\": " +
+         std::to_string(s.boundary_edges);
+    if (s.genus >= 0) o += ", \"genus\": " + std::to_string(s.genus);
+    o += ", \"bbox\": [[" + num(s.bbox_min.x) + ", " + num(s.bbox_min.y) + ", " + num(s.bbox_min.z) +
+         "], [" + num(s.bbox_max.x) + ", " + num(s.bbox_max.y) + ", " + num(s.bbox_max.z) + "]]";
+    o += ", \"topology_builds\": " + std::to_string(s.topology_builds) +
+         ", \"geometry_updates\": " + std::to_string(s.geometry_updates) + ", \"eval_ms\": " + num(s.eval_ms);
+    for (const auto& [k, v] : s.extra) o += ", " + json_string(k) + ": " + num(v);
+    o += "}";
+  }
+  o += "\n  },\n  \"diagnostics\": [";
+  first = true;
+  static const char* sev[] = {"note", "warning", "error"};
+  for (const Diagnostic& d : diags.all()) {
+    o += first ? "\n" : ",\n";
+    first = false;
+    o += "    {\"severity\": \"" + std::string(sev[static_cast<int>(d.severity)]) +
+         "\", \"location\": " + json_string(diags.format_location(d.loc)) +
+         ", \"message\": " + json_string(d.message) + "}";
+  }
+  o += "\n  ],\n  \"errors\": " + std::to_string(diags.error_count()) +
+       ",\n  \"warnings\": " + std::to_string(diags.warning_count()) + "\n}\n";
+  return o;
+}
+
+bool node_soup(const GeometryNode& node, qe::PolygonSoup& soup) {
+  const FacetSet& f = node.output().facets;
+  soup.clear();
+  soup.positions = f.positions;
+  soup.facet_start = f.facet_start;
+  soup.facet_vertices = f.facet_vertices;
+  soup.facet_surface = f.facet_surface;
+  soup.vertex_corner = f.vertex_corner;
+  for (const FacetSet::SharpEdge& e : f.sharp_edges) soup.edge_tags.push_back({e.a, e.b, e.sharpness});
+  return soup.facet_count() > 0;
+}
+
+bool export_node(const Scene& scene, const std::string& id, const std::string& path, std::string* error) {
+  GeometryNode* g = scene.find_geometry(id);
+  if (!g) {
+    if (error) *error = "no geometry node named '" + id + "'";
+    return false;
+  }
+  if (io::format_from_path(path) == io::Format::Unknown) {
+    if (error) *error = "unknown file type '" + path + "' (use .obj, .ply, .off or .stl)";
+    return false;
+  }
+  if (const qe::Mesh* m = g->mesh()) return io::write_mesh(*m, path, error);
+  qe::PolygonSoup soup;
+  if (!node_soup(*g, soup)) {
+    if (error) *error = g->keyword() + " " + id + " has no facets to export";
+    return false;
+  }
+  return io::write_soup(soup, path, error);
+}
+
+bool import_object(Scene& scene, const std::string& id, const std::string& path, std::string* error) {
+  qe::PolygonSoup soup;
+  if (!io::read_soup(path, soup, error)) return false;
+  FacetSet f;
+  f.positions = soup.positions;
+  f.facet_start = soup.facet_start;
+  f.facet_vertices = soup.facet_vertices;
+  f.facet_surface.assign(soup.facet_count(), -1);
+  for (const qe::EdgeTag& t : soup.edge_tags) f.sharp_edges.push_back({t.v0, t.v1, t.sharpness});
+  f.vertex_corner = soup.vertex_corner;
+  slf::Statement st;
+  st.keyword = "object";
+  st.id = id;
+  auto node = std::make_unique<ObjectNode>(st, scene.diags());
+  node->set_imported(std::move(f));
+  scene.adopt(std::move(node), st);
+  return true;
+}
+
+}  // namespace slv::scene

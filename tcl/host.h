@@ -1,0 +1,20 @@
+// What the Tcl side asks of the program that hosts it (the slideview app): things
+// that need a GL context or the main loop. tcl/ never includes app/ headers.
+#pragma once
+
+#include <string>
+
+namespace slv::tcl {
+
+class Host {
+ public:
+  virtual ~Host() = default;
+  // `slide screenshot FILE`: writes the next drawn frame of the first window to PNG.
+  virtual bool screenshot(const std::string& path, std::string* error) = 0;
+  // `slide frames N`: runs N frames of the main loop, then returns to the script.
+  virtual bool run_frames(int n, std::string* error) = 0;
+  // `exit` from Tcl: the viewer should stop after the current frame.
+  virtual void request_exit(int code) = 0;
+};
+
+}  // namespace slv::tcl

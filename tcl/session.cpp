@@ -1,0 +1,359 @@
+#include "tcl/session.h"
+
+#include <cstdlib>
+#include <array>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <tk.h>
+
+#include "scene/constants.h"
+#include "tcl/slide_command.h"
+
+#ifndef SLV_TCL_LIB_DIR
+#define SLV_TCL_LIB_DIR "tcl/lib"
+#endif
+
+namespace slv::tcl {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string list_of(Tcl_Interp* interp, const std::vector<std::string>& items) {
+  Tcl_Obj* l = Tcl_NewListObj(0, nullptr);
+  for (const std::string& s : items)
+    Tcl_ListObjAppendElement(interp, l, Tcl_NewStringObj(s.c_str(), -1));
+  Tcl_IncrRefCount(l);
+  std::string out = Tcl_GetString(l);
+  Tcl_DecrRefCount(l);
+  return out;
+}
+
+// `exit ?code?` inside a scene: stop the viewer after this frame, cleanly. Returns an
+// error with errorCode SLIDEVIEW EXIT so the script unwinds; it is never reported.
+int ExitCmd(ClientData cd, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[]) {
+  auto* s = static_cast<Session*>(cd);
+  int code = 0;
+  if (objc > 2) {
+    Tcl_WrongNumArgs(interp, 1, objv, "?returnCode?");
+    return TCL_ERROR;
+  }
+  if (objc == 2 && Tcl_GetIntFromObj(interp, objv[1], &code) != TCL_OK) return TCL_ERROR;
+  s->request_exit(code);
+  Tcl_SetObjResult(interp, Tcl_NewStringObj("exit requested", -1));
+  Tcl_SetErrorCode(interp, "SLIDEVIEW", "EXIT", nullptr);
+  return TCL_ERROR;
+}
+
+// Background errors (Tk callbacks, `after` scripts) go to the diagnostics, once each.
+int BgErrorCmd(ClientData cd, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[]) {
+  auto* s = static_cast<Session*>(cd);
+  if (objc < 2) return TCL_OK;
+  std::string msg = Tcl_GetString(objv[1]);
+  if (objc >= 3) {
+    Tcl_Obj* code = nullptr;
+    Tcl_Obj* key = Tcl_NewStringObj("-errorcode", -1);
+    Tcl_IncrRefCount(key);
+    if (Tcl_DictObjGet(interp, objv[2], key, &code) == TCL_OK && code &&
+        std::string(Tcl_GetString(code)).rfind("SLIDEVIEW EXIT", 0) == 0) {
+      Tcl_DecrRefCount(key);
+      return TCL_OK;
+    }
+    Tcl_DecrRefCount(key);
+  }
+  if (s->diags().once("bgerror:" + msg))
+    s->diags().error({}, "Tcl error in a callback: " + msg);
+  return TCL_OK;
+}
+
+// Safe mode: `source NAME` of a legacy helper file not under the access path. The
+// trusted parent reads our copy (or the one beside the scene) into the child.
+int LegacySourceCmd(ClientData cd, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[]) {
+  auto* s = static_cast<Session*>(cd);
+  if (objc != 2) {
+    Tcl_WrongNumArgs(interp, 1, objv, "name");
+    return TCL_ERROR;
+  }
+  std::string name = Tcl_GetString(objv[1]);
+  fs::path p = fs::path(s->options().scene_dir) / name;
+  std::error_code ec;
+  if (!fs::exists(p, ec)) p = fs::path(s->lib_dir()) / "legacy" / name;
+  Tcl_Obj* path = Tcl_NewStringObj(p.string().c_str(), -1);
+  Tcl_IncrRefCount(path);
+  int code = Tcl_FSEvalFileEx(s->interp(), path, "utf-8");
+  Tcl_DecrRefCount(path);
+  return code;
+}
+
+}  // namespace
+
+void Session::init_process(const char* argv0) { Tcl_FindExecutable(argv0); }
+
+Session::Session(scene::Scene& scene, Diagnostics& diags, Host* host, SessionOptions options)
+    : scene_(scene), diags_(diags), host_(host), options_(std::move(options)) {
+  lib_dir_ = options_.lib_dir.empty() ? std::string(SLV_TCL_LIB_DIR) : options_.lib_dir;
+  if (const char* env = std::getenv("SLV_TCL_LIB_DIR")) lib_dir_ = env;
+  master_ = Tcl_CreateInterp();
+  if (Tcl_Init(master_) != TCL_OK)
+    diags_.warning({}, std::string("Tcl library not found: ") + Tcl_GetStringResult(master_));
+  if (options_.safe) {
+    std::vector<std::string> access = {Tcl_GetVar(master_, "tcl_library", TCL_GLOBAL_ONLY)
+                                           ? Tcl_GetVar(master_, "tcl_library", TCL_GLOBAL_ONLY)
+                                           : ""};
+    access.push_back(lib_dir_);
+    std::error_code ec;
+    for (auto& e : fs::directory_iterator(lib_dir_, ec))
+      if (e.is_directory()) access.push_back(e.path().string());
+    if (!options_.scene_dir.empty()) access.push_back(options_.scene_dir);
+    std::string cmd = "safe::interpCreate slvscene -accessPath " + list_of(master_, access);
+    if (Tcl_EvalEx(master_, cmd.c_str(), -1, TCL_EVAL_GLOBAL) != TCL_OK) {
+      diags_.error({}, std::string("cannot create the safe interpreter: ") +
+                           Tcl_GetStringResult(master_));
+      scene_interp_ = Tcl_CreateChild(master_, "slvscene", 1);
+    } else {
+      scene_interp_ = Tcl_GetChild(master_, "slvscene");
+    }
+  } else {
+    scene_interp_ = master_;
+  }
+  engine_ = std::make_unique<TclEngine>(scene_interp_);
+  define_constants();
+  setup_paths();
+  install_commands();
+  setup_tk();
+}
+
+Session::~Session() {
+  engine_.reset();
+  if (master_) Tcl_DeleteInterp(master_);
+}
+
+void Session::define_constants() {
+  for (const scene::Constant& c : scene::all_constants()) {
+    std::string name(c.name);
+    Tcl_Obj* v = (c.value == static_cast<double>(static_cast<long>(c.value)) && c.value < 1e15)
+                     ? Tcl_NewLongObj(static_cast<long>(c.value))
+                     : Tcl_NewDoubleObj(c.value);
+    Tcl_SetVar2Ex(scene_interp_, name.c_str(), nullptr, v, TCL_GLOBAL_ONLY);
+  }
+  Tcl_SetVar2Ex(scene_interp_, "SLF_PI", nullptr, Tcl_NewDoubleObj(scene::kPi), TCL_GLOBAL_ONLY);
+  Tcl_SetVar2Ex(scene_interp_, "SLF_NULL", nullptr, Tcl_NewStringObj("", 0), TCL_GLOBAL_ONLY);
+  set_time(0.0, 0);
+}
+
+void Session::set_time(double seconds, long frame) {
+  Tcl_SetVar2Ex(scene_interp_, "SLF_TIME", nullptr, Tcl_NewDoubleObj(seconds), TCL_GLOBAL_ONLY);
+  Tcl_SetVar2Ex(scene_interp_, "SLF_FRAME", nullptr, Tcl_NewLongObj(frame), TCL_GLOBAL_ONLY);
+}
+
+void Session::setup_paths() {
+  std::vector<std::string> dirs = {lib_dir_};
+  // SLIDE_LIBRARY lists further package folders (':'-separated, or a Tcl list).
+  if (const char* env = std::getenv("SLIDE_LIBRARY")) {
+    std::string s = env;
+    size_t start = 0;
+    while (start <= s.size()) {
+      size_t sep = s.find_first_of(": ", start);
+      if (sep == std::string::npos) sep = s.size();
+      if (sep > start) dirs.push_back(s.substr(start, sep - start));
+      start = sep + 1;
+    }
+  }
+  Tcl_SetVar2(scene_interp_, "slv_scene_dir", nullptr, options_.scene_dir.c_str(), TCL_GLOBAL_ONLY);
+  Tcl_SetVar2(scene_interp_, "slv_lib_dir", nullptr, lib_dir_.c_str(), TCL_GLOBAL_ONLY);
+  if (options_.safe) {
+    // The safe base maps auto_path to access-path tokens; legacy files come through
+    // the parent.
+    Tcl_CreateObjCommand(master_, "::slv::legacy_source", LegacySourceCmd, this, nullptr);
+    Tcl_CreateAlias(scene_interp_, "::slv::legacy_source", master_, "::slv::legacy_source", 0, nullptr);
+    std::string wrap =
+        "rename ::source ::slv::safe_source\n"
+        "proc ::source {args} {\n"
+        "  set f [lindex $args end]\n"
+        "  if {[llength $args] == 1 && [file tail $f] eq $f && $f in {" +
+        std::string("SLIDEUI.tcl MATH.tcl MOVIE.tcl SLFCONSTS.tcl") +
+        "}} { return [uplevel 1 [list ::slv::legacy_source $f]] }\n"
+        "  uplevel 1 [list ::slv::safe_source {*}$args]\n"
+        "}\n";
+    if (Tcl_EvalEx(scene_interp_, wrap.c_str(), -1, TCL_EVAL_GLOBAL) != TCL_OK)
+      diags_.warning({}, std::string("safe source wrapper: ") + Tcl_GetStringResult(scene_interp_));
+    return;
+  }
+  for (const std::string& d : dirs)
+    Tcl_EvalObjv(scene_interp_, 3,
+                 std::array<Tcl_Obj*, 3>{Tcl_NewStringObj("lappend", -1),
+                                         Tcl_NewStringObj("auto_path", -1),
+                                         Tcl_NewStringObj(d.c_str(), -1)}.data(),
+                 TCL_EVAL_GLOBAL);
+  // `source X`: relative names are looked up beside the scene first; the legacy helper
+  // files (SLIDEUI.tcl, ...) fall back to our own compatible versions.
+  const char* script = R"TCL(
+namespace eval ::slv {}
+rename ::source ::slv::builtin_source
+proc ::source {args} {
+  set f [lindex $args end]
+  if {[file pathtype $f] eq "relative" && ![file exists $f]} {
+    set beside [file join $::slv_scene_dir $f]
+    set ours [file join $::slv_lib_dir legacy [file tail $f]]
+    if {$::slv_scene_dir ne "" && [file exists $beside]} {
+      set f $beside
+    } elseif {[file tail $f] in {SLIDEUI.tcl MATH.tcl MOVIE.tcl SLFCONSTS.tcl} && [file exists $ours]} {
+      set f $ours
+    }
+  }
+  uplevel 1 [list ::slv::builtin_source {*}[lrange $args 0 end-1] $f]
+}
+)TCL";
+  if (Tcl_EvalEx(scene_interp_, script, -1, TCL_EVAL_GLOBAL) != TCL_OK)
+    diags_.warning({}, std::string("source wrapper: ") + Tcl_GetStringResult(scene_interp_));
+}
+
+void Session::install_commands() {
+  install_slide_command(*this);
+  Tcl_Interp* target = scene_interp_;
+  if (!options_.safe) Tcl_EvalEx(target, "rename ::exit ::slv::builtin_exit", -1, TCL_EVAL_GLOBAL);
+  Tcl_CreateObjCommand(target, "::exit", ExitCmd, this, nullptr);
+  Tcl_CreateObjCommand(target, "::slv::bgerror", BgErrorCmd, this, nullptr);
+  Tcl_EvalEx(target, "interp bgerror {} ::slv::bgerror", -1, TCL_EVAL_GLOBAL);
+}
+
+void Session::setup_tk() {
+  tk_loaded_ = false;
+  const char* display = std::getenv("DISPLAY");
+  if (options_.want_tk && !options_.safe && display && *display) {
+    if (Tk_Init(scene_interp_) == TCL_OK) {
+      tk_loaded_ = true;
+    } else {
+      diags_.warning({}, std::string("Tk could not start (") + Tcl_GetStringResult(scene_interp_) +
+                             "); using inert stand-ins for Tk widgets");
+    }
+  }
+  if (!tk_loaded_) {
+    std::string path = (fs::path(lib_dir_) / "tkstandin" / "tkstandin.tcl").string();
+    std::error_code ec;
+    if (fs::exists(path, ec)) {
+      int code;
+      if (options_.safe) {
+        code = Tcl_EvalEx(master_, ("slvscene eval [list source " + list_of(master_, {path}) + "]").c_str(),
+                          -1, TCL_EVAL_GLOBAL);
+        // The child cannot read files: the parent feeds it the stand-in's text.
+        if (code != TCL_OK) {
+          std::string feed = "set f [open " + list_of(master_, {path}) +
+                             "]; set t [read $f]; close $f; slvscene eval $t";
+          code = Tcl_EvalEx(master_, feed.c_str(), -1, TCL_EVAL_GLOBAL);
+        }
+      } else {
+        Tcl_Obj* p = Tcl_NewStringObj(path.c_str(), -1);
+        Tcl_IncrRefCount(p);
+        code = Tcl_FSEvalFileEx(scene_interp_, p, "utf-8");
+        Tcl_DecrRefCount(p);
+      }
+      if (code != TCL_OK)
+        diags_.warning({}, "Tk stand-ins failed to load: " +
+                               std::string(Tcl_GetStringResult(options_.safe ? master_ : scene_interp_)));
+    } else {
+      diags_.warning({}, "Tk stand-ins not found at " + path);
+    }
+    if (options_.verbose) diags_.note({}, "no display: Tk widgets are inert stand-ins");
+  }
+  // The viewer's own Tk windows, never required to be shown (spec 11.5).
+  const char* script =
+      "foreach w {.slfWindow .slfWINDOW} {\n"
+      "  if {[info commands toplevel] ne \"\" && ![winfo exists $w]} { toplevel $w; wm withdraw $w }\n"
+      "}\n"
+      "if {[info commands wm] ne \"\"} { catch {wm withdraw .} }\n";
+  if (Tcl_EvalEx(scene_interp_, script, -1, TCL_EVAL_GLOBAL) != TCL_OK)
+    diags_.warning({}, std::string("creating .slfWindow: ") + Tcl_GetStringResult(scene_interp_));
+}
+
+void Session::request_exit(int code) {
+  exit_requested_ = true;
+  exit_code_ = code;
+  if (host_) host_->request_exit(code);
+}
+
+void Session::report_error(SourceLoc loc, const std::string& what) {
+  Tcl_Obj* opts = Tcl_GetReturnOptions(scene_interp_, TCL_ERROR);
+  Tcl_IncrRefCount(opts);
+  auto get = [&](const char* k) -> std::string {
+    Tcl_Obj* key = Tcl_NewStringObj(k, -1);
+    Tcl_IncrRefCount(key);
+    Tcl_Obj* v = nullptr;
+    Tcl_DictObjGet(scene_interp_, opts, key, &v);
+    Tcl_DecrRefCount(key);
+    return v ? Tcl_GetString(v) : "";
+  };
+  std::string code = get("-errorcode");
+  std::string line = get("-errorline");
+  std::string msg = Tcl_GetStringResult(scene_interp_);
+  Tcl_DecrRefCount(opts);
+  if (code.rfind("SLIDEVIEW EXIT", 0) == 0) return;  // `exit` unwinding, not an error
+  if (loc.line > 0 && !line.empty()) {
+    loc.line += std::atoi(line.c_str()) - 1;
+    loc.col = 0;
+  }
+  diags_.error(loc, "Tcl error in " + what + ": " + msg);
+}
+
+bool Session::run_block(const slf::TclBlock& block) {
+  const char* kind = block.kind == slf::TclBlock::Kind::Init ? "tclinit" : "tclupdate";
+  if (Tcl_EvalEx(scene_interp_, block.script.c_str(), static_cast<int>(block.script.size()),
+                 TCL_EVAL_GLOBAL) != TCL_OK) {
+    report_error(block.loc, kind);
+    return false;
+  }
+  return true;
+}
+
+bool Session::eval(const std::string& script, const std::string& what) {
+  if (Tcl_EvalEx(scene_interp_, script.c_str(), static_cast<int>(script.size()), TCL_EVAL_GLOBAL) !=
+      TCL_OK) {
+    report_error({}, what);
+    return false;
+  }
+  return true;
+}
+
+bool Session::eval_file(const std::string& path) {
+  int code;
+  if (options_.safe) {
+    // The safe child cannot open files: read it here, run it there.
+    std::ifstream in(path, std::ios::binary);
+    if (!in) {
+      diags_.error({}, "cannot read script " + path);
+      return false;
+    }
+    std::stringstream ss;
+    ss << in.rdbuf();
+    std::string text = ss.str();
+    code = Tcl_EvalEx(scene_interp_, text.c_str(), static_cast<int>(text.size()), TCL_EVAL_GLOBAL);
+  } else {
+    Tcl_Obj* p = Tcl_NewStringObj(path.c_str(), -1);
+    Tcl_IncrRefCount(p);
+    code = Tcl_FSEvalFileEx(scene_interp_, p, "utf-8");
+    Tcl_DecrRefCount(p);
+  }
+  if (code != TCL_OK) {
+    report_error({}, "script " + path);
+    return false;
+  }
+  return true;
+}
+
+bool Session::set_var(const std::string& name, const std::string& value) {
+  if (!Tcl_SetVar(scene_interp_, name.c_str(), value.c_str(), TCL_GLOBAL_ONLY | TCL_LEAVE_ERR_MSG)) {
+    diags_.error({}, "--set " + name + ": " + Tcl_GetStringResult(scene_interp_));
+    return false;
+  }
+  return true;
+}
+
+int Session::process_events(int max_events) {
+  int n = 0;
+  while (n < max_events && Tcl_DoOneEvent(TCL_DONT_WAIT | TCL_ALL_EVENTS)) ++n;
+  return n;
+}
+
+}  // namespace slv::tcl

@@ -1,0 +1,93 @@
+// One Tcl interpreter per scene: the SLF_ constants as globals, our Tcl packages on
+// auto_path, Tk (or inert stand-ins when there is no display), the `slide` command,
+// tclinit/tclupdate blocks, and error reporting with .slf locations.
+//
+// With --safe the scene's Tcl runs in a safe child interpreter (no exec, open, socket,
+// file writes, load); the trusted parent only provides `source`/`package require` of
+// our own libraries and files under the scene's folder.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <tcl.h>
+
+#include "scene/scene.h"
+#include "slf/ast.h"
+#include "tcl/host.h"
+#include "tcl/tcl_engine.h"
+#include "util/diagnostics.h"
+
+namespace slv::tcl {
+
+struct SessionOptions {
+  bool safe = false;
+  bool want_tk = true;       // try to load Tk (needs a display); else the stand-ins
+  std::string scene_dir;     // folder of the main .slf file (for `source`, imports)
+  std::string lib_dir;       // our tcl/lib; empty = the built-in default
+  bool verbose = false;
+};
+
+class Session {
+ public:
+  // Call once per process, before any Session (Tcl_FindExecutable).
+  static void init_process(const char* argv0);
+
+  Session(scene::Scene& scene, Diagnostics& diags, Host* host, SessionOptions options);
+  ~Session();
+  Session(const Session&) = delete;
+  Session& operator=(const Session&) = delete;
+
+  // The interpreter scene scripts run in.
+  Tcl_Interp* interp() const { return scene_interp_; }
+  scene::ScriptEngine& engine() { return *engine_; }
+  scene::Scene& scene() { return scene_; }
+  Diagnostics& diags() { return diags_; }
+  Host* host() const { return host_; }
+  bool tk_loaded() const { return tk_loaded_; }
+  bool tk_standin() const { return !tk_loaded_; }
+  const SessionOptions& options() const { return options_; }
+
+  // Runs a tclinit/tclupdate block; errors are reported with the block's location.
+  bool run_block(const slf::TclBlock& block);
+  // Runs arbitrary Tcl (--eval, --script); errors reported under `what`.
+  bool eval(const std::string& script, const std::string& what);
+  bool eval_file(const std::string& path);
+  // Sets a global (`name` or `arr(elem)`), for --set.
+  bool set_var(const std::string& name, const std::string& value);
+  void set_time(double seconds, long frame);
+
+  // Processes pending Tk/Tcl events, at most `max_events` (bounded: a
+  // self-rescheduling `after idle` would otherwise never return). Returns how many ran.
+  int process_events(int max_events = 1000);
+
+  bool exit_requested() const { return exit_requested_; }
+  int exit_code() const { return exit_code_; }
+  void request_exit(int code);
+
+  std::string lib_dir() const { return lib_dir_; }
+
+  // Reports the interpreter's current error (result + -errorline mapped into `loc`).
+  void report_error(SourceLoc loc, const std::string& what);
+
+ private:
+  void define_constants();
+  void setup_paths();
+  void setup_tk();
+  void install_commands();
+
+  scene::Scene& scene_;
+  Diagnostics& diags_;
+  Host* host_;
+  SessionOptions options_;
+  Tcl_Interp* master_ = nullptr;
+  Tcl_Interp* scene_interp_ = nullptr;
+  std::unique_ptr<TclEngine> engine_;
+  std::string lib_dir_;
+  bool tk_loaded_ = false;
+  bool exit_requested_ = false;
+  int exit_code_ = 0;
+};
+
+}  // namespace slv::tcl
