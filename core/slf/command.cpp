@@ -363,14 +363,12 @@ std::optional<Statement> Builder::build(const std::vector<std::string>& words) {
     add_field(std::move(parent));
     st_.positional.push_back(Arg{false, {Scalar{Scalar::Kind::Word, 0, *target, loc_}}, loc_});
   } else {
-    for (size_t k = 0; k < spec_->positional.size(); ++k) {
-      const ArgShape& shape = spec_->positional[k];
-      if (w >= words.size() || is_option_name(words[w])) {
-        if (shape.list) break;  // a positional list may be left out in the Tcl form
-        error("missing positional argument " + std::to_string(k + 1) + " (" +
-              shape.describe() + ")");
-        return std::nullopt;
-      }
+    for (const ArgShape& shape : spec_->positional) {
+      // Positional arguments may be left out in the Tcl form: the seed's defaults
+      // write `slide create generalface id -type ...`, and `slide set viewport vp
+      // -origin {..}` rebuilds a statement from options only. The scene builder
+      // reports a statement that lacks one it needs.
+      if (w >= words.size() || is_option_name(words[w])) break;
       Arg a;
       if (!make_arg(words[w++], shape, a, "positional argument")) return std::nullopt;
       st_.positional.push_back(std::move(a));

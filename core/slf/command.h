@@ -22,8 +22,9 @@
 namespace slv::slf {
 
 // `keyword` is the TYPE word; `words` are the Tcl words after it (the id first).
-// Positional forms follow spec 5.2 and the schema (a positional list may be left
-// out, e.g. `slide create generalface G -type ...`). `-option value...` sets the
+// Positional forms follow spec 5.2 and the schema; positional arguments may be
+// left out (`slide create generalface G -type ...`, `slide set viewport vp -origin
+// {..}`), and the scene builder reports a statement that lacks one it needs. `-option value...` sets the
 // field of that name; a field with several arguments (`-frustum {..} {..}`,
 // `-bitmap "f.gif" SLF_TEXMAP`) takes the following words that are not options.
 // Scalars: a number is a Number, a bare word a Word, a string-typed field a String,

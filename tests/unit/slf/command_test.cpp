@@ -98,6 +98,17 @@ TEST(SlfCommand, GeneralfaceContours) {
   EXPECT_EQ(contours[1]->args[0].elems[3].text, "k");
 }
 
+TEST(SlfCommand, PositionalsMayBeLeftOut) {
+  // `slide set viewport vp -origin {..}` rebuilds from options only.
+  Made m = make("viewport", {"vp", "-origin", "0.5 0.5"});
+  ASSERT_TRUE(m.st) << m.diags.format_all();
+  EXPECT_TRUE(m.st->positional.empty());
+  EXPECT_NE(m.st->field("origin"), nullptr);
+  // but what is given is still checked
+  Made bad = make("viewport", {"vp", "3", "-origin", "0.5 0.5"});
+  EXPECT_FALSE(bad.st);
+}
+
 TEST(SlfCommand, GeneralfaceWithoutPointsIsAllowed) {
   Made m = make("generalface", {"G", "-type", "SLF_TERRAIN_DELAUNAY_DIVIDE_AND_CONQUER"});
   ASSERT_TRUE(m.st) << m.diags.format_all();
@@ -176,7 +187,6 @@ TEST(SlfCommand, Errors) {
        "'rotate' expects ( degrees ) but the transform ends"},
       {"instance", {"I", "G", "T", "-xforms", "{translate (1 0)}"},
        "'translate' expects ( x y z ) but found a list of 2"},
-      {"viewport", {"vp"}, "slide create viewport vp: missing positional argument 1 (an id)"},
       {"surface", {"S", "stray"}, "expected an option (-name value) but found 'stray'"},
       {"point", {"p", "1e999 0 0"}, "number out of range"},
   };
