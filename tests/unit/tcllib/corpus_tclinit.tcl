@@ -3,7 +3,7 @@
 # constants set, the Tk stand-ins, a recording fake `slide`, and `source` of the
 # legacy helper files falling back to tcl/lib/legacy when the scene has no copy.
 # Prints "ok BLOCKS" or the first Tcl error; exit code 0 / 1.
-set scene [file normalize [lindex $argv 0]]
+set scene [file normalize [lindex $argv 0]]   ;# then optional -interact
 set libDir [file normalize [file join [file dirname [file normalize [info script]]] .. .. .. tcl lib]]
 lappend auto_path $libDir
 source [file join $libDir legacy SLFCONSTS.tcl]
@@ -26,7 +26,12 @@ proc slide {sub args} {
         create {
             lassign $args type id
             # instance ids are names inside their parent group
-            if {$type eq "instance"} { set id [lindex $args 2]/$id }
+            if {$type eq "instance"} {
+                set key instance,[lindex $args 2]/$id
+                if {[info exists nodes($key)]} { return -code error "slide create instance $id: id in use in [lindex $args 2]" }
+                set nodes($key) [lrange $args 3 end]
+                return $id
+            }
             if {[info exists nodes($type,$id)]} { return -code error "slide create $type $id: id in use" }
             set nodes($type,$id) [lrange $args 2 end]
             return $id
@@ -42,6 +47,12 @@ proc slide {sub args} {
             }
             if {![info exists nodes($type,$id)]} { return -code error "slide delete $type $id: no such node" }
             unset nodes($type,$id)
+            # deleting a node deletes the instances of it (spec 5.2) and, for a group,
+            # the instances inside it
+            foreach k [array names nodes instance,*] {
+                lassign [split [string range $k 9 end] /] parent
+                if {[lindex $nodes($k) 0] eq $id || ($type eq "group" && $parent eq $id)} { unset nodes($k) }
+            }
         }
         import { set nodes([lindex $args 0],[lindex $args 1]) [lindex $args 2]; return [lindex $args 1] }
         default { return "" }
@@ -55,8 +66,9 @@ set f [open $scene]
 set text [read $f]
 close $f
 regsub -all {\(\*.*?\*\)} $text "" text
+proc blocksOf {keyword text} {
 set blocks {}
-foreach m [regexp -all -inline -indices -line {^[ \t]*tclinit[ \t]*\{} $text] {
+foreach m [regexp -all -inline -indices -line "^\[ \t\]*$keyword\[ \t\]*\\\{" $text] {
     set start [expr {[lindex $m 1] + 1}]
     set depth 1
     set n [string length $text]
@@ -67,6 +79,10 @@ foreach m [regexp -all -inline -indices -line {^[ \t]*tclinit[ \t]*\{} $text] {
     }
     lappend blocks [string range $text $start [expr {$i - 2}]]
 }
+return $blocks
+}
+set blocks [blocksOf tclinit $text]
+set updates [blocksOf tclupdate $text]
 cd [file dirname $scene]
 set k 0
 foreach b $blocks {
@@ -77,8 +93,57 @@ foreach b $blocks {
         exit 1
     }
 }
+# a few frames: the tclupdate blocks, in file order
+for {set frame 1} {$frame <= 3} {incr frame} {
+    set SLF_FRAME $frame
+    set SLF_TIME [expr {$frame / 30.0}]
+    set k 0
+    foreach b $updates {
+        incr k
+        if {[catch {uplevel #0 $b} msg opts]} {
+            puts "error in tclupdate block $k (frame $frame): $msg"
+            puts [dict get $opts -errorinfo]
+            exit 1
+        }
+    }
+}
+
+# a user at the panels (with -interact): every scale moved one step, every button
+# pressed, so the scenes' callbacks run too
+proc allWidgets {w} {
+    set out {}
+    foreach c [winfo children $w] { lappend out $c {*}[allWidgets $c] }
+    return $out
+}
+set moved 0
+if {"-interact" in $argv} {
+    foreach w [allWidgets .] {
+        set code 0
+        switch -- [winfo class $w] {
+            Scale {
+                set res [$w cget -resolution]
+                set v [$w get]
+                set target [expr {$v + ($res > 0 ? $res : 1)}]
+                if {$target > max([$w cget -from], [$w cget -to])} { set target [expr {$v - ($res > 0 ? $res : 1)}] }
+                set code [catch {$w set $target} msg opts]
+                incr moved
+            }
+            Button - Checkbutton - Radiobutton {
+                set code [catch {$w invoke} msg opts]
+                incr moved
+            }
+        }
+        if {$code} {
+            puts "error moving $w: $msg"
+            puts [dict get $opts -errorinfo]
+            exit 1
+        }
+    }
+}
+
 # let idle callbacks run (not with `update`: pa1.slf redefines it as a proc)
 after idle {set ::drained 1}
 vwait ::drained
 puts "ok [llength $blocks] blocks, [array size nodes] nodes"
+if {"-interact" in $argv} { puts "moved $moved widgets" }
 exit 0
