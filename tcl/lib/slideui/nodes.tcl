@@ -137,12 +137,13 @@ proc ::slideui::makeUI {kind parent name} {
     frame $root.scales
     set nFlags 0; set nChecks 0; set nScales 0
     foreach entry $fields($kind) {
-        lassign $entry field type default a b c
+        set rest [lassign $entry field type default]
         set var ${name}($field)
         switch -- $type {
             flag {
-                variable $a
-                set w [RadioFrame $root.flags $field $var $field [set $a]]
+                lassign $rest namesVar
+                variable $namesVar
+                set w [RadioFrame $root.flags $field $var $field [set $namesVar]]
                 pack $w -side left -anchor n -fill y -padx 2
                 incr nFlags
             }
@@ -151,14 +152,10 @@ proc ::slideui::makeUI {kind parent name} {
                 pack $w -side left -anchor w -padx 2
                 incr nChecks
             }
-            int {
-                set res [expr {$c eq "" ? 1 : $c}]
-                set w [::slideui::CreateScale $root.scales $field $var $field $a $b $res]
-                pack $w -side top -fill x
-                incr nScales
-            }
-            float {
-                set w [::slideui::CreateScale $root.scales $field $var $field $a $b $c]
+            int - float {
+                lassign $rest min max resolution
+                if {$resolution eq ""} { set resolution 1 }
+                set w [::slideui::CreateScale $root.scales $field $var $field $min $max $resolution]
                 pack $w -side top -fill x
                 incr nScales
             }
