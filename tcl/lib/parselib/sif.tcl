@@ -12,8 +12,9 @@
 #   - facets as (t i j k) / (tri ...) / (triangle ...) / (f ...) / (face ...) /
 #     (facet ...) / (q ...) / (quad ...) / (poly ...) / (polygon ...) with three or
 #     more indices;
-#   - indices are local to the enclosing (lump ...) (the whole file when there is no
-#     lump); they are 0-based, or 1-based when a lump's indices run 1..N;
+#   - indices are local to the enclosing (lump ...), or to a shell that has a vertex
+#     list of its own (the whole file when there is neither); they are 0-based, or
+#     1-based when a scope's indices run 1..N;
 #   - comments from ';' to the end of a line; any other (key ...) form is skipped;
 #   - keywords are case-insensitive.
 # Errors name the file and what is wrong (unbalanced parentheses, a bad number, an
@@ -111,6 +112,24 @@ proc ::parselib::sif::parse {text file} {
     return [list $outPts $outFaces]
 }
 
+# True when one of FORMS is a list of vertex forms: such a form (a lump, or a shell
+# with vertices of its own) opens a fresh index scope.
+proc ::parselib::sif::hasVertexList {forms} {
+    variable vertexHeads
+    foreach item $forms {
+        lassign $item kind body
+        if {$kind ne "form"} { continue }
+        foreach child [lrange $body 1 end] {
+            lassign $child ck cbody
+            if {$ck eq "form" && [lindex $cbody 0 0] eq "atom"
+                    && [string tolower [lindex $cbody 0 1]] in $vertexHeads} {
+                return 1
+            }
+        }
+    }
+    return 0
+}
+
 # Visit FORMS, adding vertices and facets to the scope variable SCOPEVAR; a lump
 # opens a fresh scope, appended to LUMPSVAR when it closes.
 proc ::parselib::sif::walk {forms scopeVar lumpsVar file} {
@@ -139,7 +158,7 @@ proc ::parselib::sif::walk {forms scopeVar lumpsVar file} {
                 }
             }
             dict lappend scope faces $atoms
-        } elseif {$hk eq "atom" && $head eq "lump"} {
+        } elseif {$hk eq "atom" && ($head eq "lump" || [hasVertexList $rest])} {
             set outer $scope
             set scope [dict create verts {} faces {}]
             walk $rest scope lumps $file

@@ -23,6 +23,13 @@ test sif-lumps "each lump indexes its own vertices" -setup ::fake::reset -body {
     }
 } -result {{0 1 0} {5 6 5}}
 
+test sif-shells "a shell with its own vertex list indexes it from 0" -setup ::fake::reset -body {
+    CreateSIFObject Sh [file join $fx two_shells.sif]
+    lmap f [lindex $::fake::nodes(object,oSh) 0] {
+        lmap p [lindex $::fake::nodes(face,$f) 0] {lindex [::fake::point $p] 0}
+    }
+} -result {{0 1 0} {7 8 7}}
+
 test sif-unbalanced "unbalanced parentheses: a clear error, nothing created" -setup ::fake::reset -body {
     list [catch {CreateSIFObject B [file join $fx bad_unbalanced.sif]} m] [string match "*unbalanced parentheses*not closed*" $m] [::fake::count point]
 } -result {1 1 0}
