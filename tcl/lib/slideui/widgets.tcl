@@ -79,3 +79,21 @@ proc ::slideui::CheckButton {parent widget varName label} {
         -onvalue [constValue SLF_ON] -offvalue [constValue SLF_OFF] -anchor w
     return $path
 }
+
+# ::slideui::DragScale SCALE VALUE
+# Move SCALE to VALUE as a user would: press on the slider, drag in two motions,
+# release, all with `event generate` (under real Tk the scale must be on screen:
+# call `update` first). Works the same under the Tk stand-ins. For --script files
+# and GUI tests; returns the scale's value afterwards.
+proc ::slideui::DragScale {scale value} {
+    lassign [$scale coords [$scale get]] x0 y0
+    lassign [$scale coords $value] x1 y1
+    set xm [expr {($x0 + $x1) / 2}]
+    set ym [expr {($y0 + $y1) / 2}]
+    event generate $scale <Enter> -x $x0 -y $y0
+    event generate $scale <ButtonPress-1> -x $x0 -y $y0
+    event generate $scale <B1-Motion> -x $xm -y $ym
+    event generate $scale <B1-Motion> -x $x1 -y $y1
+    event generate $scale <ButtonRelease-1> -x $x1 -y $y1
+    return [$scale get]
+}

@@ -60,6 +60,12 @@ test real-drag "a simulated drag of the subdivisions slider (event generate) set
     set ::oSubdivision(subdivisions)
 } -result 5
 
+test real-dragscale "::slideui::DragScale drags a real scale to a value" -body {
+    set s .slfWindow.ui.foSubdivision.scales.subdivisions
+    update
+    list [::slideui::DragScale $s 2] $::oSubdivision(subdivisions)
+} -result {2 2}
+
 test real-panel-size "the subdivision panel is readable without resizing (fits 1280x1024)" -body {
     update
     set w .slfWindow.ui.foSubdivision

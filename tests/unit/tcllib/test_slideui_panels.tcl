@@ -88,6 +88,12 @@ test subdivision-scale-integer "subdivisions is an integer scale 0..6: values ro
     lappend out $oSubdivision(subdivisions)
 } -result {1 0 6 3 6}
 
+test dragscale "::slideui::DragScale moves a scale as a user drag would (stand-ins)" -body {
+    set s [boundWidget .slfWindow.ui.foSubdivision Scale oSubdivision(subdivisions)]
+    set a [::slideui::DragScale $s 5]
+    list $a $oSubdivision(subdivisions) [::slideui::DragScale $s 1] $oSubdivision(subdivisions)
+} -result {5 5 1 1}
+
 test subdivision-float-fields "float fields get fractional scales" -body {
     set s [boundWidget .slfWindow.ui.foSubdivision Scale oSubdivision(tolerance)]
     $s set 0.123
