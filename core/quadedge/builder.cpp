@@ -40,21 +40,6 @@ void item(std::ostringstream& os, size_t n, const char* singular, const char* pl
   os << n << " " << (n == 1 ? singular : plural);
 }
 
-// Union-find over half-edges (corners), path halving.
-struct UnionFind {
-  std::vector<uint32_t> parent;
-  explicit UnionFind(size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0u); }
-  uint32_t find(uint32_t x) {
-    while (parent[x] != x) x = parent[x] = parent[parent[x]];
-    return x;
-  }
-  void unite(uint32_t a, uint32_t b) {
-    a = find(a);
-    b = find(b);
-    if (a != b) parent[std::max(a, b)] = std::min(a, b);
-  }
-};
-
 }  // namespace
 
 std::string BuildReport::summary() const {
@@ -104,89 +89,106 @@ BuildReport build_mesh(const PolygonSoup& soup, Mesh& out, const BuildOptions& o
   const size_t nv = soup.positions.size();
   const size_t nf = soup.facet_count();
 
-  // ---- 1. keep the valid facets; half-edge h runs from hv[h] to hv[hnext[h]] -------
+  // ---- 1. keep the valid facets; half-edge h runs from hv[h] to hv[next(h)] --------
+  // Only five arrays per half-edge live through the build (hv, hface, order, twin, q):
+  // next/prev are computed from the facet ranges, which matters at a million facets.
   std::vector<uint32_t> fstart;      // per kept facet, into the half-edge arrays
   std::vector<uint32_t> fsource;     // kept facet -> soup facet
   std::vector<uint32_t> hv;          // origin vertex (soup index)
   std::vector<uint32_t> hface;       // kept facet
   fstart.reserve(nf + 1);
   fsource.reserve(nf);
-  hv.reserve(soup.facet_vertices.size());
-  hface.reserve(soup.facet_vertices.size());
-  std::vector<uint32_t> stamp(nv, kNone);  // last facet that used each vertex
-  const size_t fv_size = soup.facet_vertices.size();
-  for (uint32_t f = 0; f < nf; ++f) {
-    const uint32_t b = soup.facet_start[f], e = soup.facet_start[f + 1];
-    if (b > e || e > fv_size) { rep.invalid_facets.push_back(f); continue; }
-    bool bad_index = false, repeated = false;
-    for (uint32_t i = b; i < e; ++i) {
-      const uint32_t v = soup.facet_vertices[i];
-      if (v >= nv) { bad_index = true; break; }
-      if (stamp[v] == f) repeated = true;
-      stamp[v] = f;
-    }
-    if (bad_index) { rep.invalid_facets.push_back(f); continue; }
-    if (repeated || e - b < 3) { rep.degenerate_facets.push_back(f); continue; }
-    const uint32_t kf = static_cast<uint32_t>(fsource.size());
-    fstart.push_back(static_cast<uint32_t>(hv.size()));
-    fsource.push_back(f);
-    for (uint32_t i = b; i < e; ++i) {
-      hv.push_back(soup.facet_vertices[i]);
-      hface.push_back(kf);
+  reserve_big(hv, soup.facet_vertices.size());
+  reserve_big(hface, soup.facet_vertices.size());
+  {
+    std::vector<uint32_t> stamp(nv, kNone);  // last facet that used each vertex
+    const size_t fv_size = soup.facet_vertices.size();
+    for (uint32_t f = 0; f < nf; ++f) {
+      const uint32_t b = soup.facet_start[f], e = soup.facet_start[f + 1];
+      if (b > e || e > fv_size) { rep.invalid_facets.push_back(f); continue; }
+      bool bad_index = false, repeated = false;
+      for (uint32_t i = b; i < e; ++i) {
+        const uint32_t v = soup.facet_vertices[i];
+        if (v >= nv) { bad_index = true; break; }
+        if (stamp[v] == f) repeated = true;
+        stamp[v] = f;
+      }
+      if (bad_index) { rep.invalid_facets.push_back(f); continue; }
+      if (repeated || e - b < 3) { rep.degenerate_facets.push_back(f); continue; }
+      const uint32_t kf = static_cast<uint32_t>(fsource.size());
+      fstart.push_back(static_cast<uint32_t>(hv.size()));
+      fsource.push_back(f);
+      hv.insert(hv.end(), soup.facet_vertices.begin() + b, soup.facet_vertices.begin() + e);
+      hface.insert(hface.end(), e - b, kf);
     }
   }
   const uint32_t nk = static_cast<uint32_t>(fsource.size());
   fstart.push_back(static_cast<uint32_t>(hv.size()));
   const uint32_t nh = static_cast<uint32_t>(hv.size());
-  std::vector<uint32_t> hnext(nh), hprev(nh);
-  for (uint32_t f = 0; f < nk; ++f) {
-    const uint32_t b = fstart[f], e = fstart[f + 1];
-    for (uint32_t h = b; h < e; ++h) {
-      hnext[h] = h + 1 < e ? h + 1 : b;
-      hprev[h] = h > b ? h - 1 : e - 1;
-    }
-  }
+  std::vector<uint8_t> flip(nk, 0);  // facets walked backwards (orientation repair)
+  auto next = [&](uint32_t h) {
+    const uint32_t f = hface[h];
+    if (flip[f]) return h > fstart[f] ? h - 1 : fstart[f + 1] - 1;
+    return h + 1 < fstart[f + 1] ? h + 1 : fstart[f];
+  };
+  auto prev = [&](uint32_t h) {
+    const uint32_t f = hface[h];
+    if (!flip[f]) return h > fstart[f] ? h - 1 : fstart[f + 1] - 1;
+    return h + 1 < fstart[f + 1] ? h + 1 : fstart[f];
+  };
+  auto dest = [&](uint32_t h) { return hv[next(h)]; };
 
   // ---- 2. group half-edges by undirected edge (counting sort on the lower vertex) ---
+  // twin[h] first holds the other half-edge of a two-facet edge whatever its direction
+  // (the "mate"); the orientation pass then keeps only opposite ones.
   std::vector<uint32_t> bucket(nv + 1, 0);
-  for (uint32_t h = 0; h < nh; ++h) ++bucket[std::min(hv[h], hv[hnext[h]]) + 1];
+  for (uint32_t h = 0; h < nh; ++h) ++bucket[std::min(hv[h], dest(h)) + 1];
   for (size_t v = 0; v < nv; ++v) bucket[v + 1] += bucket[v];
-  std::vector<uint32_t> order(nh);
+  std::vector<uint32_t> order;
+  assign_big(order, nh, 0u);
   {
     std::vector<uint32_t> fill(bucket.begin(), bucket.end() - 1);
-    for (uint32_t h = 0; h < nh; ++h) order[fill[std::min(hv[h], hv[hnext[h]])]++] = h;
+    for (uint32_t h = 0; h < nh; ++h) order[fill[std::min(hv[h], dest(h))]++] = h;
   }
-  auto hi_of = [&](uint32_t h) { return std::max(hv[h], hv[hnext[h]]); };
-  std::vector<uint32_t> group_begin;  // groups are ranges of `order`
-  std::vector<uint32_t> hgroup(nh);
-  group_begin.reserve(nh / 2 + 1);
-  for (size_t v = 0; v < nv; ++v) {
-    const uint32_t b = bucket[v], e = bucket[v + 1];
-    if (e - b > 1) {
-      auto less = [&](uint32_t x, uint32_t y) {
-        const uint32_t hx = hi_of(x), hy = hi_of(y);
-        return hx != hy ? hx < hy : x < y;
-      };
-      if (e - b <= 16) {  // insertion sort: buckets are about a vertex's valence
-        for (uint32_t i = b + 1; i < e; ++i)
-          for (uint32_t j = i; j > b && less(order[j], order[j - 1]); --j) std::swap(order[j], order[j - 1]);
+  std::vector<uint32_t> twin;
+  assign_big(twin, nh, kNone);
+  std::vector<std::pair<uint32_t, uint32_t>> multi;  // ranges of `order`: 3+ facets on one edge
+  {
+    std::vector<std::pair<uint32_t, uint32_t>> keyed;  // (higher vertex, half-edge)
+    for (size_t v = 0; v < nv; ++v) {
+      const uint32_t b = bucket[v], e = bucket[v + 1];
+      if (e == b) continue;
+      keyed.clear();
+      for (uint32_t i = b; i < e; ++i) keyed.push_back({std::max(hv[order[i]], dest(order[i])), order[i]});
+      if (keyed.size() <= 16) {  // insertion sort: buckets are about a vertex's valence
+        for (size_t i = 1; i < keyed.size(); ++i)
+          for (size_t j = i; j > 0 && keyed[j] < keyed[j - 1]; --j) std::swap(keyed[j], keyed[j - 1]);
       } else {
-        std::sort(order.begin() + b, order.begin() + e, less);
+        std::sort(keyed.begin(), keyed.end());
+      }
+      for (size_t i = 0; i < keyed.size(); ++i) order[b + i] = keyed[i].second;
+      for (size_t i = 0; i < keyed.size();) {
+        size_t j = i + 1;
+        while (j < keyed.size() && keyed[j].first == keyed[i].first) ++j;
+        if (j - i == 2) {
+          const uint32_t x = keyed[i].second, y = keyed[i + 1].second;
+          if (hface[x] != hface[y]) {
+            twin[x] = y;
+            twin[y] = x;
+          }
+        } else if (j - i > 2) {
+          multi.push_back({uint32_t(b + i), uint32_t(b + j)});
+        }
+        i = j;
       }
     }
-    for (uint32_t i = b; i < e; ++i) {
-      if (i == b || hi_of(order[i]) != hi_of(order[i - 1]))
-        group_begin.push_back(i);
-      hgroup[order[i]] = static_cast<uint32_t>(group_begin.size() - 1);
-    }
   }
-  const uint32_t ng = static_cast<uint32_t>(group_begin.size());
-  group_begin.push_back(nh);
-  auto group_size = [&](uint32_t g) { return group_begin[g + 1] - group_begin[g]; };
 
-  // ---- 3. orientation: BFS across two-facet edges ---------------------------------
-  std::vector<uint8_t> flip(nk, 0);
-  if (options.repair_orientation) {
+  // ---- 3. orientation: BFS across two-facet edges (skipped when already consistent) -
+  bool consistent = true;
+  for (uint32_t h = 0; h < nh && consistent; ++h)
+    if (twin[h] != kNone && hv[twin[h]] == hv[h]) consistent = false;
+  if (options.repair_orientation && !consistent) {
     std::vector<uint8_t> seen(nk, 0);
     std::vector<uint32_t> component;
     for (uint32_t s = 0; s < nk; ++s) {
@@ -198,12 +200,10 @@ BuildReport build_mesh(const PolygonSoup& soup, Mesh& out, const BuildOptions& o
       for (size_t qi = 0; qi < component.size(); ++qi) {
         const uint32_t f = component[qi];
         for (uint32_t h = fstart[f]; h < fstart[f + 1]; ++h) {
-          const uint32_t g = hgroup[h];
-          if (group_size(g) != 2) continue;
-          const uint32_t a = order[group_begin[g]], b = order[group_begin[g] + 1];
-          const uint32_t o = a == h ? b : a;
+          const uint32_t o = twin[h];
+          if (o == kNone) continue;
           const uint32_t f2 = hface[o];
-          if (f2 == f || seen[f2]) continue;  // conflicts are found when pairing
+          if (seen[f2]) continue;  // conflicts are found when pairing
           flip[f2] = flip[f] ^ (hv[h] == hv[o] ? 1 : 0);
           flips += flip[f2];
           seen[f2] = 1;
@@ -213,83 +213,54 @@ BuildReport build_mesh(const PolygonSoup& soup, Mesh& out, const BuildOptions& o
       if (2 * flips > component.size())
         for (uint32_t f : component) flip[f] ^= 1;
     }
+    // Reverse the flipped loops: each half-edge keeps its undirected edge and now
+    // starts at its old destination (next/prev read `flip` and trade places).
     for (uint32_t f = 0; f < nk; ++f)
       if (flip[f]) {
         rep.flipped_facets.push_back(fsource[f]);
-        // Reverse the loop in place: each half-edge keeps its undirected edge, starts
-        // at its old destination, and next/prev trade places.
         const uint32_t b = fstart[f], e = fstart[f + 1];
         const uint32_t first = hv[b];
         for (uint32_t h = b; h + 1 < e; ++h) hv[h] = hv[h + 1];
         hv[e - 1] = first;
-        for (uint32_t h = b; h < e; ++h) std::swap(hnext[h], hprev[h]);
       }
   }
 
-  // ---- 4. pairing: each half-edge gets at most one opposite twin --------------------
-  std::vector<uint32_t> twin(nh, kNone);
-  std::vector<uint8_t> conflict_facet(nk, 0);
-  for (uint32_t g = 0; g < ng; ++g) {
-    const uint32_t b = group_begin[g], n = group_size(g);
-    if (n == 1) continue;
-    if (n == 2) {
-      const uint32_t x = order[b], y = order[b + 1];
-      if (hv[x] != hv[y] && hface[x] != hface[y]) {
-        twin[x] = y;
-        twin[y] = x;
-      } else {
-        conflict_facet[hface[x]] = conflict_facet[hface[y]] = 1;
-      }
-      continue;
+  // ---- 4. pairing: keep opposite mates; 3+ facets: the first opposite pair ---------
+  {
+    std::vector<uint8_t> conflict_facet;
+    for (uint32_t h = 0; h < nh; ++h) {
+      const uint32_t o = twin[h];
+      if (o == kNone || o < h || hv[o] != hv[h]) continue;
+      if (conflict_facet.empty()) conflict_facet.assign(nk, 0);
+      conflict_facet[hface[h]] = conflict_facet[hface[o]] = 1;
+      twin[h] = twin[o] = kNone;
     }
+    for (uint32_t f = 0; f < conflict_facet.size(); ++f)
+      if (conflict_facet[f]) rep.orientation_conflicts.push_back(fsource[f]);
+  }
+  for (auto [b, e] : multi) {
     NonManifoldEdge nm;
-    nm.v0 = std::min(hv[order[b]], hv[hnext[order[b]]]);
-    nm.v1 = std::max(hv[order[b]], hv[hnext[order[b]]]);
     const uint32_t x = order[b];
-    for (uint32_t i = b + 1; i < b + n && twin[x] == kNone; ++i) {
+    nm.v0 = std::min(hv[x], dest(x));
+    nm.v1 = std::max(hv[x], dest(x));
+    for (uint32_t i = b + 1; i < e && twin[x] == kNone; ++i) {
       const uint32_t y = order[i];
       if (hv[y] != hv[x] && hface[y] != hface[x]) {
         twin[x] = y;
         twin[y] = x;
       }
     }
-    for (uint32_t i = b; i < b + n; ++i) {
+    for (uint32_t i = b; i < e; ++i) {
       const uint32_t h = order[i];
       nm.facets.push_back(fsource[hface[h]]);
       if (twin[h] == kNone) nm.detached.push_back(fsource[hface[h]]);
     }
     rep.nonmanifold_edges.push_back(std::move(nm));
   }
-  for (uint32_t f = 0; f < nk; ++f)
-    if (conflict_facet[f]) rep.orientation_conflicts.push_back(fsource[f]);
 
-  // ---- 5. one vertex per fan: corners joined across paired edges ---------------------
-  std::vector<uint32_t> vid(nh);
-  uint32_t vertex_total = static_cast<uint32_t>(nv);
-  {
-    UnionFind uf(nh);
-    for (uint32_t h = 0; h < nh; ++h)
-      if (twin[h] != kNone) uf.unite(h, hnext[twin[h]]);
-    std::vector<uint32_t> root_vertex(nh, kNone);
-    std::vector<uint8_t> used(nv, 0);
-    for (uint32_t h = 0; h < nh; ++h) {
-      const uint32_t r = uf.find(h);
-      if (root_vertex[r] == kNone) {
-        const uint32_t v = hv[h];
-        if (!used[v]) {
-          used[v] = 1;
-          root_vertex[r] = v;
-        } else {
-          root_vertex[r] = vertex_total++;
-          rep.vertex_source.push_back(v);
-        }
-      }
-      vid[h] = root_vertex[r];
-    }
-  }
-
-  // ---- 6. quad-edge records -------------------------------------------------------
-  std::vector<QEdge> q(nh);
+  // ---- 5. quad-edge records ---------------------------------------------------------
+  std::vector<QEdge> q;
+  assign_big(q, nh, 0u);
   uint32_t ne = 0;
   for (uint32_t h = 0; h < nh; ++h) {
     if (twin[h] == kNone) {
@@ -300,9 +271,61 @@ BuildReport build_mesh(const PolygonSoup& soup, Mesh& out, const BuildOptions& o
       ++ne;
     }
   }
-  out.position.reserve(vertex_total);
+  MeshAccess::allocate_edges(out, ne);
+  auto& onext = MeshAccess::onext(out);
+  auto& org = MeshAccess::org(out);
+  auto& vedge = MeshAccess::vertex_edge(out);
+  reserve_big(out.position, nv + 16);
   out.position.assign(soup.positions.begin(), soup.positions.end());
-  for (uint32_t v : rep.vertex_source) out.position.push_back(soup.positions[v]);
+  assign_big(vedge, nv, kNone);
+
+  // ---- 6. one vertex per fan -------------------------------------------------------
+  // The corners around a vertex, joined across paired edges, form chains (a boundary
+  // vertex) or cycles (an interior one); each gets its own vertex. The corner after
+  // the one leaving along c is the one leaving along next(twin(c)).
+  {
+    std::vector<uint8_t> used(nv, 0);
+    for (uint32_t h = 0; h < nh; ++h) {
+      if (org[q[h]] != kNone) continue;  // corner already placed in a fan
+      uint32_t start = h;
+      bool cycle = false;
+      for (;;) {  // back to the start of the chain
+        const uint32_t t = twin[prev(start)];
+        if (t == kNone) break;
+        start = t;
+        if (start == h) { cycle = true; break; }
+      }
+      const uint32_t sv = hv[start];
+      Index vertex = sv;
+      if (used[sv]) {
+        vertex = static_cast<Index>(out.position.size());
+        out.position.push_back(soup.positions[sv]);
+        vedge.push_back(kNone);
+        rep.vertex_source.push_back(sv);
+      }
+      used[sv] = 1;
+      vedge[vertex] = q[start];
+      uint32_t c = start;
+      for (;;) {
+        org[q[c]] = vertex;
+        const uint32_t t = twin[c];
+        if (t == kNone) break;  // chain end: the out edge has the hole on its right
+        c = next(t);
+        if (c == start) break;
+      }
+      if (!cycle) {
+        // The unpaired in-edge's reverse leaves this vertex with the hole on its left;
+        // counterclockwise after it, across the hole, comes the unpaired out-edge.
+        const QEdge in_rev = sym(q[prev(start)]);
+        org[in_rev] = vertex;
+        onext[in_rev] = q[c];
+      }
+    }
+  }
+  for (uint32_t h = 0; h < nh; ++h) onext[q[h]] = sym(q[prev(h)]);  // Lprev(e) = Sym(Onext(e))
+  MeshAccess::derive_dual_onext(out);
+  reserve_big(out.vertex_corner, out.position.size());
+  reserve_big(out.vertex_sharpness, out.position.size());
   MeshAccess::size_vertices(out);
   auto copy_attr = [&](auto& dst, const auto& src) {
     if (src.size() != nv) return;
@@ -314,42 +337,25 @@ BuildReport build_mesh(const PolygonSoup& soup, Mesh& out, const BuildOptions& o
   copy_attr(out.vertex_corner, soup.vertex_corner);
   copy_attr(out.vertex_sharpness, soup.vertex_sharpness);
 
-  MeshAccess::allocate_edges(out, ne);
-  auto& onext = MeshAccess::onext(out);
-  auto& org = MeshAccess::org(out);
-  auto& vedge = MeshAccess::vertex_edge(out);
-  std::vector<QEdge> boundary_out(vertex_total, kNone);  // the unpaired half-edge leaving v
-  for (uint32_t h = 0; h < nh; ++h) {
-    const QEdge e = q[h];
-    org[e] = vid[h];
-    onext[e] = sym(q[hprev[h]]);  // Lprev(e) = Sym(Onext(e))
-    vedge[vid[h]] = e;
-    if (twin[h] == kNone) {
-      org[sym(e)] = vid[hnext[h]];
-      boundary_out[vid[h]] = e;
-    }
-  }
-  // Around a boundary vertex the ring closes across the hole: the edge whose left is
-  // the hole is followed by the one whose right is the hole.
-  for (uint32_t h = 0; h < nh; ++h)
-    if (twin[h] == kNone) onext[sym(q[h])] = boundary_out[vid[hnext[h]]];
-  MeshAccess::derive_dual_onext(out);
-
   // ---- 7. faces: facets first (face index = kept facet index), then holes ----------
   auto& fedge = MeshAccess::face_edge(out);
-  out.face_hole.reserve(nk + 16);
   const bool surfaces = soup.facet_surface.size() == nf;
-  for (uint32_t f = 0; f < nk; ++f) {
-    const Index face = out.add_face(false);
-    if (surfaces) out.face_surface[face] = soup.facet_surface[fsource[f]];
-    for (uint32_t h = fstart[f]; h < fstart[f + 1]; ++h) org[invrot(q[h])] = face;
-    fedge[face] = q[fstart[f]];
-    rep.face_facet.push_back(fsource[f]);
-  }
-  std::vector<uint8_t> boundary_facet(nk, 0);
+  reserve_big(out.face_hole, nk + 16);
+  reserve_big(out.face_surface, nk + 16);
+  reserve_big(fedge, nk + 16);
+  out.face_hole.assign(nk, 0);
+  out.face_surface.assign(nk, -1);
+  fedge.assign(nk, kNone);
+  if (surfaces)
+    for (uint32_t f = 0; f < nk; ++f) out.face_surface[f] = soup.facet_surface[fsource[f]];
+  for (uint32_t h = 0; h < nh; ++h) org[invrot(q[h])] = hface[h];
+  for (uint32_t f = 0; f < nk; ++f) fedge[f] = q[fstart[f]];
+  rep.face_facet = fsource;
+  std::vector<uint8_t> boundary_facet;
   for (uint32_t h = 0; h < nh; ++h) {
     if (twin[h] != kNone) continue;
     ++rep.boundary_edges;
+    if (boundary_facet.empty()) boundary_facet.assign(nk, 0);
     boundary_facet[hface[h]] = 1;
     const QEdge s = sym(q[h]);
     if (org[invrot(s)] != kNone) continue;
@@ -363,17 +369,17 @@ BuildReport build_mesh(const PolygonSoup& soup, Mesh& out, const BuildOptions& o
     rep.face_facet.push_back(kNone);
     ++rep.holes;
   }
-  for (uint32_t f = 0; f < nk; ++f)
+  for (uint32_t f = 0; f < boundary_facet.size(); ++f)
     if (boundary_facet[f]) rep.boundary_facets.push_back(fsource[f]);
 
-  // ---- 8. edge tags: look the edge up among the groups of its lower vertex ---------
+  // ---- 8. edge tags: look the edge up among the half-edges of its lower vertex -----
   for (const EdgeTag& t : soup.edge_tags) {
     bool found = false;
     if (t.v0 < nv && t.v1 < nv && t.v0 != t.v1) {
       const uint32_t lo = std::min(t.v0, t.v1), hi = std::max(t.v0, t.v1);
       for (uint32_t i = bucket[lo]; i < bucket[lo + 1]; ++i) {
         const uint32_t h = order[i];
-        if (hi_of(h) != hi) continue;
+        if (std::max(hv[h], dest(h)) != hi) continue;
         out.edge_sharpness[edge_of(q[h])] = t.sharpness;  // every record of a split edge
         found = true;
       }

@@ -5,6 +5,7 @@
 
 #include <vector>
 
+#include "quadedge/big_arrays.h"
 #include "quadedge/mesh.h"
 
 namespace slv::qe {
@@ -19,16 +20,16 @@ struct MeshAccess {
 
   // Allocates `edges` live records (onext/org undefined until written) after clear().
   static void allocate_edges(Mesh& m, size_t edges) {
-    m.onext_.assign(4 * edges, kNone);
-    m.org_.assign(4 * edges, kNone);
-    m.alive_.assign(edges, 1);
-    m.edge_sharpness.assign(edges, 0.0f);
+    assign_big(m.onext_, 4 * edges, kNone);
+    assign_big(m.org_, 4 * edges, kNone);
+    assign_big(m.alive_, edges, uint8_t(1));
+    assign_big(m.edge_sharpness, edges, 0.0f);
     m.free_edges_.clear();
     m.live_edges_ = edges;
   }
-  // Sizes vertex arrays for n vertices whose positions are already in m.position.
+  // Sizes the vertex arrays to m.position (new entries: no edge, smooth).
   static void size_vertices(Mesh& m) {
-    m.vertex_edge_.assign(m.position.size(), kNone);
+    m.vertex_edge_.resize(m.position.size(), kNone);
     m.vertex_corner.resize(m.position.size(), 0);
     m.vertex_sharpness.resize(m.position.size(), 0.0f);
   }
