@@ -35,7 +35,7 @@ proc CreateScale {args} {
     if {$n == 7} {
         return [::slideui::CreateScale {*}$args]
     }
-    if {$n >= 8 && $n <= 11 && [info commands ::slfui::LegacyCreateScale] ne ""} {
+    if {$n >= 8 && $n <= 10 && [info commands ::slfui::LegacyCreateScale] ne ""} {
         return [::slfui::LegacyCreateScale {*}$args]
     }
     return -code error "wrong # args: should be \"CreateScale parent widget varName label min max resolution\"\
@@ -96,4 +96,19 @@ proc ::slideui::DragScale {scale value} {
     event generate $scale <B1-Motion> -x $x1 -y $y1
     event generate $scale <ButtonRelease-1> -x $x1 -y $y1
     return [$scale get]
+}
+
+# CreateSLIDEEnumList NAMES -> {{NAME value} ...}: the legacy SLIDEUI.tcl proc, also
+# here so slideui-only scenes can build radio lists (the same definition either way).
+if {[info commands ::CreateSLIDEEnumList] eq ""} {
+    proc ::CreateSLIDEEnumList {names} {
+        set out {}
+        foreach n $names {
+            if {![info exists ::$n]} {
+                return -code error "CreateSLIDEEnumList: $n is not a defined SLF constant"
+            }
+            lappend out [list $n [set ::$n]]
+        }
+        return $out
+    }
 }

@@ -184,6 +184,10 @@ test createscale-bad-number "non-numeric bounds are a clear error" -body {
     CreateScale .slfWindow.ui.fScales s3 v "c" low 9 1
 } -returnCodes error -result {CreateScale: minimum must be a number, got "low"}
 
+test enumlist-in-slideui "CreateSLIDEEnumList is available with slideui alone" -body {
+    CreateSLIDEEnumList {SLF_SOLID SLF_HOLLOW}
+} -result {{SLF_SOLID 0} {SLF_HOLLOW 1}}
+
 test createscale-wrong-args "a wrong argument count names both forms" -body {
     CreateScale a b c
 } -returnCodes error -match glob -result {wrong # args*}
