@@ -372,12 +372,19 @@ class Parser {
         for (const StatementSpec* c : spec.children) names.push_back(c->keyword);
         names.push_back(spec.end_keyword());
         std::string msg = "unknown field " + q(bad.text) + " in " + name_of(chain_.back());
-        std::string_view near = closest_name(bad.text, names);
+        std::string_view near = suggest(bad.text, names);
         if (!near.empty()) msg += "; did you mean " + q(near) + "?";
         diags_.error(bad.loc, msg);
       }
       skip_args(ts);
     }
+  }
+
+  // "Did you mean" costs an edit distance per candidate; once the diagnostics list
+  // is full the message is dropped anyway, so garbage input does not pay for it.
+  std::string_view suggest(std::string_view word, const std::vector<std::string_view>& names) {
+    if (diags_.all().size() >= Diagnostics::kMaxKept) return {};
+    return closest_name(word, names);
   }
 
   // ---- file level ----
@@ -480,7 +487,7 @@ class Parser {
         for (const StatementSpec* s : all_statements())
           if (s->top_level) names.push_back(s->keyword);
         std::string msg = "unknown statement " + q(kw.text);
-        std::string_view near = closest_name(kw.text, names);
+        std::string_view near = suggest(kw.text, names);
         if (!near.empty()) msg += "; did you mean " + q(near) + "?";
         diags_.error(kw.loc, msg);
         // Skip its block: to its own end keyword, or to the next file-level keyword.

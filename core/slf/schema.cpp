@@ -353,7 +353,10 @@ std::string_view closest_name(std::string_view word,
   if (word.size() > 64) return {};  // garbage, not a typo
   std::string_view best;
   size_t best_d = SIZE_MAX;
+  const size_t limit = word.size() <= 4 ? 1 : 2;  // a plausible typo
   for (std::string_view c : candidates) {
+    size_t gap = c.size() > word.size() ? c.size() - word.size() : word.size() - c.size();
+    if (gap > limit) continue;  // cannot be within the limit
     // Levenshtein distance, case-insensitive, two rows.
     std::vector<size_t> prev(c.size() + 1), cur(c.size() + 1);
     for (size_t j = 0; j <= c.size(); ++j) prev[j] = j;
@@ -368,8 +371,6 @@ std::string_view closest_name(std::string_view word,
     size_t d = prev[c.size()];
     if (d < best_d) best_d = d, best = c;
   }
-  // Plausible typo: at most 1 edit for short names, 2 for longer ones.
-  size_t limit = word.size() <= 4 ? 1 : 2;
   return best_d <= limit ? best : std::string_view{};
 }
 
