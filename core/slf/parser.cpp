@@ -491,6 +491,9 @@ class Parser {
         if (!near.empty()) msg += "; did you mean " + q(near) + "?";
         diags_.error(kw.loc, msg);
         // Skip its block: to its own end keyword, or to the next file-level keyword.
+        // `surface`, `point`, `light` and `crosssection` may be fields of the unknown
+        // block, so they only count at the start of a line (column 1), where
+        // file-level statements are written.
         std::string end = "end" + kw.text;
         for (;;) {
           const Token& n = ts.peek();
@@ -499,7 +502,10 @@ class Parser {
             ts.take();
             break;
           }
-          if (n.kind == TokenKind::Word && is_resync_keyword(n.text)) break;
+          if (n.kind == TokenKind::Word &&
+              (is_resync_keyword(n.text) || (n.loc.col == 1 && find_statement(n.text) &&
+                                             find_statement(n.text)->top_level)))
+            break;
           ts.take();
         }
       }

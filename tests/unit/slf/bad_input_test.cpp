@@ -122,6 +122,16 @@ camera c projection SLF_PERSPECTIVE endcamera
   EXPECT_EQ(p.scene.statements[6].keyword, "camera");
 }
 
+TEST(SlfBadInput, UnknownStatementWithoutEndResumesAtTheNextStatement) {
+  Parsed p;
+  slftest::parse_text(p, "bogus thing\n  surface S\n  color (1 0 0)\npoint p (1 2 3) endpoint\n"
+                         "surface s endsurface\n");
+  ASSERT_EQ(p.diags.error_count(), 1u) << p.all();
+  ASSERT_EQ(p.scene.statements.size(), 2u);  // the indented `surface S` was skipped
+  EXPECT_EQ(p.scene.statements[0].keyword, "point");
+  EXPECT_EQ(p.scene.statements[1].keyword, "surface");
+}
+
 TEST(SlfBadInput, DeepNestingIsBounded) {
   // 100k opening parens, braces, comments and instances: each has to be bounded.
   std::string parens(100000, '(');
