@@ -32,7 +32,6 @@ void Mesh::reserve(size_t vertices, size_t edges, size_t faces) {
   vertex_sharpness.reserve(vertices);
   onext_.reserve(4 * edges);
   org_.reserve(4 * edges);
-  alive_.reserve(edges);
   edge_sharpness.reserve(edges);
   face_hole.reserve(faces);
   face_surface.reserve(faces);
@@ -50,7 +49,6 @@ void Mesh::clear() {
   face_hole.clear();
   onext_.clear();
   org_.clear();
-  alive_.clear();
   free_edges_.clear();
   vertex_edge_.clear();
   face_edge_.clear();
@@ -79,8 +77,7 @@ QEdge Mesh::make_edge() {
     ed = free_edges_.back();
     free_edges_.pop_back();
   } else {
-    ed = static_cast<Index>(alive_.size());
-    alive_.push_back(0);
+    ed = static_cast<Index>(onext_.size() / 4);
     edge_sharpness.push_back(0.0f);
     onext_.resize(onext_.size() + 4);
     org_.resize(org_.size() + 4);
@@ -91,7 +88,6 @@ QEdge Mesh::make_edge() {
   onext_[e + 2] = e + 2;
   onext_[e + 3] = e + 1;
   for (int r = 0; r < 4; ++r) org_[e + r] = kNone;
-  alive_[ed] = 1;
   edge_sharpness[ed] = 0.0f;
   ++live_edges_;
   return e;
@@ -157,7 +153,7 @@ void Mesh::set_left(QEdge e, Index f) {
 
 void Mesh::delete_edge(QEdge e) {
   const Index ed = edge_of(e);
-  if (ed >= alive_.size() || !alive_[ed]) return;
+  if (ed >= edge_capacity() || !edge_alive(ed)) return;
   const QEdge base = primal(ed);
   // Vertex and face representatives that point at this record move to a neighbour.
   for (QEdge q : {base, sym(base)}) {
@@ -173,8 +169,10 @@ void Mesh::delete_edge(QEdge e) {
   }
   splice(base, oprev(base));
   splice(sym(base), oprev(sym(base)));
-  alive_[ed] = 0;
-  for (int r = 0; r < 4; ++r) org_[base + r] = kNone;
+  for (int r = 0; r < 4; ++r) {
+    org_[base + r] = kNone;
+    onext_[base + r] = kNone;  // marks the record free (edge_alive)
+  }
   edge_sharpness[ed] = 0.0f;
   free_edges_.push_back(ed);
   --live_edges_;
@@ -209,12 +207,12 @@ void Mesh::swap(QEdge e) {
 }
 
 void Mesh::compact_edges() {
-  const size_t n = alive_.size();
+  const size_t n = edge_capacity();
   if (live_edges_ == n) return;
   std::vector<Index> remap(n, kNone);
   Index next = 0;
   for (Index ed = 0; ed < n; ++ed)
-    if (alive_[ed]) remap[ed] = next++;
+    if (edge_alive(ed)) remap[ed] = next++;
   auto map_q = [&](QEdge q) { return q == kNone ? kNone : (remap[edge_of(q)] << 2) | (q & 3u); };
   for (Index ed = 0; ed < n; ++ed) {
     const Index to = remap[ed];
@@ -224,11 +222,9 @@ void Mesh::compact_edges() {
       org_[4 * to + r] = org_[4 * ed + r];
     }
     edge_sharpness[to] = edge_sharpness[ed];
-    alive_[to] = 1;
   }
   onext_.resize(4 * size_t(next));
   org_.resize(4 * size_t(next));
-  alive_.resize(next);
   edge_sharpness.resize(next);
   free_edges_.clear();
   for (QEdge& q : vertex_edge_) q = map_q(q);

@@ -74,7 +74,7 @@ class Mesh {
   size_t facet_count() const;                                // faces that are not holes
   size_t edge_count() const;                                 // live edges
   size_t edge_capacity() const { return onext_.size() / 4; } // including freed records
-  bool edge_alive(Index edge) const { return alive_[edge] != 0; }
+  bool edge_alive(Index edge) const { return onext_[4 * size_t(edge)] != kNone; }
 
   QEdge vertex_edge(Index v) const { return vertex_edge_[v]; }  // an edge leaving v, or kNone
   QEdge face_edge(Index f) const { return face_edge_[f]; }      // an edge with left(e) == f
@@ -109,9 +109,8 @@ class Mesh {
   // the invariants themselves; nothing else should.
   friend struct MeshAccess;
   size_t live_edges_ = 0;
-  std::vector<QEdge> onext_;       // per quarter-edge
+  std::vector<QEdge> onext_;       // per quarter-edge; kNone on a freed record
   std::vector<Index> org_;         // per quarter-edge: vertex (primal) or face (dual)
-  std::vector<uint8_t> alive_;     // per edge record
   std::vector<Index> free_edges_;  // deleted records for reuse
   std::vector<QEdge> vertex_edge_; // per vertex
   std::vector<QEdge> face_edge_;   // per face

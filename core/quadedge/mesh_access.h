@@ -13,7 +13,6 @@ namespace slv::qe {
 struct MeshAccess {
   static std::vector<QEdge>& onext(Mesh& m) { return m.onext_; }
   static std::vector<Index>& org(Mesh& m) { return m.org_; }
-  static std::vector<uint8_t>& alive(Mesh& m) { return m.alive_; }
   static std::vector<QEdge>& vertex_edge(Mesh& m) { return m.vertex_edge_; }
   static std::vector<QEdge>& face_edge(Mesh& m) { return m.face_edge_; }
   static size_t& live_edges(Mesh& m) { return m.live_edges_; }
@@ -22,7 +21,6 @@ struct MeshAccess {
   static void allocate_edges(Mesh& m, size_t edges) {
     assign_big(m.onext_, 4 * edges, kNone);
     assign_big(m.org_, 4 * edges, kNone);
-    assign_big(m.alive_, edges, uint8_t(1));
     assign_big(m.edge_sharpness, edges, 0.0f);
     m.free_edges_.clear();
     m.live_edges_ = edges;
@@ -38,7 +36,7 @@ struct MeshAccess {
   static void derive_dual_onext(Mesh& m) {
     const size_t q = m.onext_.size();
     for (QEdge p = 0; p < q; p += 2) {
-      if (!m.alive_[edge_of(p)]) continue;
+      if (m.onext_[p] == kNone) continue;  // a freed record
       m.onext_[rot(m.onext_[p])] = invrot(p);
     }
   }

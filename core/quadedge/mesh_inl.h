@@ -17,7 +17,7 @@ void Mesh::rebuild_faces(IsHoleOrbit&& is_hole_orbit) {
   std::vector<uint8_t> seen(onext_.size() / 2, 0);  // one flag per primal quarter-edge
   const size_t edges = edge_capacity();
   for (Index ed = 0; ed < edges; ++ed) {
-    if (!alive_[ed]) continue;
+    if (!edge_alive(ed)) continue;
     for (QEdge start : {primal(ed), sym(primal(ed))}) {
       if (seen[start >> 1]) continue;
       const bool hole = is_hole_orbit(start);

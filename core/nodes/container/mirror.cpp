@@ -10,14 +10,13 @@ void mirror_mesh(const qe::Mesh& in, qe::Mesh& out) {
   out = in;
   auto& onext = qe::MeshAccess::onext(out);
   auto& org = qe::MeshAccess::org(out);
-  auto& alive = qe::MeshAccess::alive(out);
   const size_t nq = onext.size();
   for (QEdge q = 0; q < nq; q += 2)
-    if (alive[qe::edge_of(q)]) onext[q] = in.oprev(q);
+    if (in.edge_alive(qe::edge_of(q))) onext[q] = in.oprev(q);
   qe::MeshAccess::derive_dual_onext(out);
   // Left(e) is Org(InvRot(e)) and Right(e) is Org(Rot(e)): swap the two dual origins.
-  for (size_t ed = 0; ed < alive.size(); ++ed)
-    if (alive[ed]) std::swap(org[4 * ed + 1], org[4 * ed + 3]);
+  for (qe::Index ed = 0; ed < out.edge_capacity(); ++ed)
+    if (out.edge_alive(ed)) std::swap(org[4 * ed + 1], org[4 * ed + 3]);
   // A face is now on the left of the reversed edges.
   for (QEdge& e : qe::MeshAccess::face_edge(out))
     if (e != qe::kNone) e = qe::sym(e);

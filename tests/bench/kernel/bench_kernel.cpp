@@ -68,10 +68,12 @@ int main(int argc, char** argv) {
   const double t_ours = seconds([&] {
     const size_t before = bench::heap_in_use();
     qe::Mesh m;
-    const qe::BuildReport r = qe::build_mesh(soup, m);
+    {
+      const qe::BuildReport r = qe::build_mesh(soup, m);
+      if (r.boundary_edges || !r.ok()) std::printf("unexpected: %s\n", r.summary().c_str());
+    }  // the report (face -> facet map) is not part of the mesh
     our_heap = bench::heap_in_use() - before;
     our_edges = m.edge_count();
-    if (r.boundary_edges || !r.ok()) std::printf("unexpected: %s\n", r.summary().c_str());
   }, repeats);
   bench::CgalPeer peer(soup);
   bench::CgalBuild cg, cg2, cg3;
