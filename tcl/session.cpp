@@ -294,13 +294,25 @@ void Session::report_error(SourceLoc loc, const std::string& what) {
     loc.line += std::atoi(line.c_str()) - 1;
     loc.col = 0;
   }
+  if (!diags_.once(std::to_string(loc.file) + ":" + std::to_string(loc.line) + ":" + what + ":" + msg)) return;
   diags_.error(loc, "Tcl error in " + what + ": " + msg);
+}
+
+std::string tcl_text(const std::string& script) {
+  // Scenes written on Windows have CRLF line ends; Tcl's `source` translates them, and
+  // a backslash-CR would otherwise not continue a line.
+  if (script.find('\r') == std::string::npos) return script;
+  std::string out;
+  out.reserve(script.size());
+  for (size_t i = 0; i < script.size(); ++i)
+    if (!(script[i] == '\r' && i + 1 < script.size() && script[i + 1] == '\n')) out += script[i];
+  return out;
 }
 
 bool Session::run_block(const slf::TclBlock& block) {
   const char* kind = block.kind == slf::TclBlock::Kind::Init ? "tclinit" : "tclupdate";
-  if (Tcl_EvalEx(scene_interp_, block.script.c_str(), static_cast<int>(block.script.size()),
-                 TCL_EVAL_GLOBAL) != TCL_OK) {
+  std::string text = tcl_text(block.script);
+  if (Tcl_EvalEx(scene_interp_, text.c_str(), static_cast<int>(text.size()), TCL_EVAL_GLOBAL) != TCL_OK) {
     report_error(block.loc, kind);
     return false;
   }

@@ -29,6 +29,9 @@ struct SessionOptions {
   bool verbose = false;
 };
 
+// A scene's Tcl text with CRLF line ends made LF (as Tcl's `source` would).
+std::string tcl_text(const std::string& script);
+
 class Session {
  public:
   // Call once per process, before any Session (Tcl_FindExecutable).

@@ -1,12 +1,15 @@
 #include "tcl/tcl_engine.h"
 
+#include "tcl/session.h"
+
 namespace slv::tcl {
 
 TclEngine::~TclEngine() {
   for (Tcl_Obj* o : scripts_) Tcl_DecrRefCount(o);
 }
 
-int TclEngine::compile(const std::string& script) {
+int TclEngine::compile(const std::string& raw) {
+  std::string script = tcl_text(raw);
   Tcl_Obj* o = Tcl_NewStringObj(script.data(), static_cast<int>(script.size()));
   Tcl_IncrRefCount(o);
   scripts_.push_back(o);

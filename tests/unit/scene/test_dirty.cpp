@@ -1,0 +1,104 @@
+#include <gtest/gtest.h>
+
+#include "fake_engine.h"
+#include "scene_fixture.h"
+
+using namespace slv;
+using slv::test::FakeEngine;
+using slv::test::SceneFixture;
+
+namespace {
+const char* kMovingQuad = R"(
+mesh m
+  vertex a (0 0 0) endvertex  vertex b (1 0 0) endvertex
+  vertex c ({ cx } 1 0) endvertex  vertex d (0 1 0) endvertex
+  facet q (a b c d) endfacet
+endmesh
+)";
+}
+
+TEST(DirtyTracking, PositionOnlyChangesDoNotRebuildTopology) {
+  SceneFixture fx;
+  fx.load(kMovingQuad);
+  FakeEngine eng;
+  eng.vars["cx"] = "1";
+  fx.frame(&eng);
+  scene::GeometryNode* m = fx.scene->find_geometry("m");
+  ASSERT_NE(m, nullptr);
+  EXPECT_EQ(m->stats().topology_builds, 1u);
+  uint64_t gv = m->output().geometry_version, tv = m->output().topology_version;
+
+  // A frame in which nothing changed does no geometry work.
+  fx.frame(&eng);
+  EXPECT_EQ(m->output().geometry_version, gv);
+  EXPECT_EQ(m->stats().geometry_updates, 0u);
+
+  eng.vars["cx"] = "2.5";
+  fx.frame(&eng);
+  EXPECT_EQ(m->stats().topology_builds, 1u);
+  EXPECT_EQ(m->stats().geometry_updates, 1u);
+  EXPECT_EQ(m->output().topology_version, tv);
+  EXPECT_GT(m->output().geometry_version, gv);
+  EXPECT_DOUBLE_EQ(m->mesh()->position[2].x, 2.5);
+  EXPECT_FLOAT_EQ(m->output().buffers.positions[2].x, 2.5f);
+  EXPECT_FLOAT_EQ(m->stats().bbox_max.x, 2.5);
+}
+
+TEST(DirtyTracking, FailingDynamicValueKeepsLastGoodValueAndReportsOnce) {
+  SceneFixture fx;
+  fx.load(kMovingQuad);
+  FakeEngine eng;
+  eng.vars["cx"] = "3";
+  fx.frame(&eng);
+  eng.vars.erase("cx");  // the script now fails
+  for (int i = 0; i < 5; ++i) fx.frame(&eng);
+  size_t reports = 0;
+  for (const Diagnostic& d : fx.diags.all())
+    if (d.message.find("Tcl error in dynamic value { cx }") != std::string::npos) ++reports;
+  EXPECT_EQ(reports, 1u);
+  EXPECT_DOUBLE_EQ(fx.scene->find_geometry("m")->mesh()->position[2].x, 3.0);
+  // The diagnostic carries the value's location in the file.
+  for (const Diagnostic& d : fx.diags.all())
+    if (d.message.find("dynamic value") != std::string::npos) {
+      EXPECT_EQ(d.loc.line, 4);
+      EXPECT_GT(d.loc.col, 0);
+    }
+  // Recovering and failing again reports again (once).
+  eng.vars["cx"] = "4";
+  fx.frame(&eng);
+  eng.vars.erase("cx");
+  fx.frame(&eng);
+  fx.frame(&eng);
+  reports = 0;
+  for (const Diagnostic& d : fx.diags.all())
+    if (d.message.find("Tcl error in dynamic value") != std::string::npos) ++reports;
+  EXPECT_EQ(reports, 2u);
+}
+
+TEST(DirtyTracking, ScriptsAreCompiledOnce) {
+  SceneFixture fx;
+  fx.load(kMovingQuad);
+  FakeEngine eng;
+  eng.vars["cx"] = "1";
+  for (int i = 0; i < 10; ++i) fx.frame(&eng);
+  EXPECT_EQ(eng.compiles, 1);
+  EXPECT_EQ(eng.evaluations, 10);
+}
+
+TEST(DirtyTracking, ObjectFollowsItsMovingPoint) {
+  SceneFixture fx;
+  fx.load(R"(
+point a (0 0 0) endpoint  point b ({ bx } 0 0) endpoint  point c (0 1 0) endpoint
+face f (a b c) endface
+object o (f) endobject
+)");
+  FakeEngine eng;
+  eng.vars["bx"] = "1";
+  fx.frame(&eng);
+  scene::GeometryNode* o = fx.scene->find_geometry("o");
+  eng.vars["bx"] = "7";
+  fx.frame(&eng);
+  EXPECT_EQ(o->stats().topology_builds, 1u);
+  EXPECT_EQ(o->stats().geometry_updates, 1u);
+  EXPECT_FLOAT_EQ(o->output().buffers.bbox_max.x, 7.0f);
+}
