@@ -10,6 +10,7 @@ add_library(slv_subdivision STATIC
   scheme_loop.cpp
   scheme_triangle.cpp
   scheme_zorin.cpp
+  level_mesh.cpp
   stencil_table.cpp
   subdivider.cpp
   triangle_neighbourhood.cpp)

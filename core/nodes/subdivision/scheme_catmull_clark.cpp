@@ -16,14 +16,37 @@ void add_face_point(const Level& p, uint32_t f, double weight, RowWriter& w) {
   for (uint32_t k = 0; k < n; ++k) w.add(p.face_verts[b + k], each);
 }
 
+// Interior vertex whose faces are all quads (n faces for n edges).
+bool all_quads(const Level& p, uint32_t v) {
+  if (p.vface_count(v) != p.valence(v)) return false;
+  for (uint32_t k = p.vface_begin[v]; k < p.vface_begin[v + 1]; ++k)
+    if (p.face_size(p.vfaces[k]) != 4) return false;
+  return true;
+}
+
 class CatmullClark final : public PrimalScheme {
  public:
   Split split() const override { return Split::Quad; }
   bool interpolating() const override { return false; }
 
-  void face_point(const Level& p, uint32_t f, RowWriter& w) const override { add_face_point(p, f, 1.0, w); }
+  void face_point(const Level& p, uint32_t f, RowWriter& w) const override {
+    const uint32_t b = p.face_begin[f], n = p.face_size(f);
+    for (uint32_t k = 0; k < n; ++k) w.push(p.face_verts[b + k], 1.0 / n);  // distinct corners
+  }
 
   void edge_smooth(const Level& p, uint32_t e, RowWriter& w) const override {
+    const uint32_t f0 = p.edge_faces[2 * e], f1 = p.edge_faces[2 * e + 1];
+    if (p.face_size(f0) == 4 && p.face_size(f1) == 4) {
+      // Two quads, expanded: 3/8 per end, 1/16 for each of the other four corners.
+      w.push(p.edge_verts[2 * e], 0.375);
+      w.push(p.edge_verts[2 * e + 1], 0.375);
+      for (uint32_t f : {f0, f1}) {
+        const uint32_t c = p.corner_of_edge(f, e), b = p.face_begin[f];
+        w.push(p.face_verts[b + (c - b + 2) % 4], 0.0625);
+        w.push(p.face_verts[b + (c - b + 3) % 4], 0.0625);
+      }
+      return;
+    }
     w.add(p.edge_verts[2 * e], 0.25);
     w.add(p.edge_verts[2 * e + 1], 0.25);
     add_face_point(p, p.edge_faces[2 * e], 0.25, w);
@@ -34,6 +57,20 @@ class CatmullClark final : public PrimalScheme {
   void vertex_smooth(const Level& p, uint32_t v, RowWriter& w) const override {
     const uint32_t n = p.valence(v);
     const double inv2 = 1.0 / (double(n) * n);
+    if (all_quads(p, v)) {
+      // Expanded without searching: v, its n edge neighbours (each also in two face
+      // points), and the diagonal corner of each quad.
+      w.push(v, double(n - 2) / n + n * inv2 * 0.25);
+      for (uint32_t k = p.vedge_begin[v]; k < p.vedge_begin[v + 1]; ++k)
+        w.push(p.other_vertex(p.vedges[k], v), inv2 * 1.5);
+      for (uint32_t k = p.vface_begin[v]; k < p.vface_begin[v + 1]; ++k) {
+        const uint32_t f = p.vfaces[k], b = p.face_begin[f];
+        uint32_t c = b;
+        while (p.face_verts[c] != v) ++c;
+        w.push(p.face_verts[b + (c - b + 2) % 4], inv2 * 0.25);
+      }
+      return;
+    }
     w.add(v, double(n - 2) / n);
     for (uint32_t k = p.vedge_begin[v]; k < p.vedge_begin[v + 1]; ++k) w.add(p.other_vertex(p.vedges[k], v), inv2);
     for (uint32_t k = p.vface_begin[v]; k < p.vface_begin[v + 1]; ++k) add_face_point(p, p.vfaces[k], inv2, w);

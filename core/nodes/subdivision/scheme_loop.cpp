@@ -17,12 +17,12 @@ class Loop final : public PrimalScheme {
   bool interpolating() const override { return false; }
 
   void edge_smooth(const Level& p, uint32_t e, RowWriter& w) const override {
-    w.add(p.edge_verts[2 * e], 0.375);
-    w.add(p.edge_verts[2 * e + 1], 0.375);
+    w.push(p.edge_verts[2 * e], 0.375);  // four distinct vertices: no search
+    w.push(p.edge_verts[2 * e + 1], 0.375);
     for (int s = 0; s < 2; ++s) {
       const uint32_t f = p.edge_faces[2 * e + s];
       const uint32_t c = p.corner_of_edge(f, e), b = p.face_begin[f];
-      w.add(p.face_verts[b + (c - b + 2) % 3], 0.125);  // the corner opposite e
+      w.push(p.face_verts[b + (c - b + 2) % 3], 0.125);  // the corner opposite e
     }
   }
   void edge_crease(const Level& p, uint32_t e, RowWriter& w) const override { crease_midpoint(p, e, w); }
@@ -36,8 +36,8 @@ class Loop final : public PrimalScheme {
       const double t = 0.375 + 0.25 * std::cos(2.0 * std::numbers::pi / n);
       beta = (0.625 - t * t) / n;
     }
-    w.add(v, 1.0 - n * beta);
-    for (uint32_t k = p.vedge_begin[v]; k < p.vedge_begin[v + 1]; ++k) w.add(p.other_vertex(p.vedges[k], v), beta);
+    w.push(v, 1.0 - n * beta);  // distinct neighbours: no search
+    for (uint32_t k = p.vedge_begin[v]; k < p.vedge_begin[v + 1]; ++k) w.push(p.other_vertex(p.vedges[k], v), beta);
   }
   void vertex_crease(const Level& p, uint32_t v, uint32_t e0, uint32_t e1, RowWriter& w) const override {
     crease_vertex_cubic(p, v, e0, e1, w);

@@ -37,6 +37,11 @@ class RowWriter {
     t_.indices.push_back(parent);
     t_.weights.push_back(w);
   }
+  // Appends a term known not to be in the row yet (no search).
+  void push(uint32_t parent, double w) {
+    t_.indices.push_back(parent);
+    t_.weights.push_back(w * scale_);
+  }
   // Every weight added from now on is multiplied by s (to blend two rules:
   // set_scale(w), the sharp mask, set_scale(1 - w), the smooth mask).
   void set_scale(double s) { scale_ = s; }

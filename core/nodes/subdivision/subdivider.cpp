@@ -1,15 +1,15 @@
 // The Subdivider: control mesh -> level 0, the scheme's refiner level by level
 // (keeping only the tables), the sweep of the tables, and the last level delivered as
-// a qe::Mesh through the kernel's builder.
+// a qe::Mesh (level_mesh.h).
 #include <algorithm>
 #include <chrono>
 #include <thread>
 
 #include "nodes/subdivision/control_level.h"
+#include "nodes/subdivision/level_mesh.h"
 #include "nodes/subdivision/other_refiners.h"
 #include "nodes/subdivision/primal_scheme.h"
 #include "nodes/subdivision/subdivision.h"
-#include "quadedge/builder.h"
 
 namespace slv::nodes {
 
@@ -72,32 +72,6 @@ int thread_count(int requested) {
   return std::thread::hardware_concurrency() >= 2 ? 2 : 1;
 }
 
-// The last level as a polygon soup for the kernel's builder: facets that are not
-// holes, remaining (decayed) sharpness on interior edges, vertex sharpness and corners.
-qe::PolygonSoup level_soup(const Level& L) {
-  qe::PolygonSoup soup;
-  soup.positions.assign(L.vertex_count, glm::dvec3(0.0));
-  soup.facet_start.reserve(size_t(L.face_count()) + 1);
-  soup.facet_start.push_back(0);
-  soup.facet_vertices.reserve(L.face_verts.size());
-  for (uint32_t f = 0; f < L.face_count(); ++f) {
-    if (!L.face_hole.empty() && L.face_hole[f]) continue;
-    soup.facet_vertices.insert(soup.facet_vertices.end(), L.face_verts.begin() + L.face_begin[f],
-                               L.face_verts.begin() + L.face_begin[f + 1]);
-    soup.facet_start.push_back(static_cast<uint32_t>(soup.facet_vertices.size()));
-  }
-  for (uint32_t e = 0; e < L.edge_count(); ++e)
-    if (L.edge_sharpness[e] > 0.0f && !L.is_boundary_edge(e))
-      soup.edge_tags.push_back({L.edge_verts[2 * e], L.edge_verts[2 * e + 1], L.edge_sharpness[e]});
-  bool any_sharp = false;
-  for (float s : L.vertex_sharpness) any_sharp |= s > 0.0f;
-  if (any_sharp) soup.vertex_sharpness = L.vertex_sharpness;
-  bool any_corner = false;
-  for (uint8_t c : L.vertex_corner) any_corner |= c != 0;
-  if (any_corner) soup.vertex_corner = L.vertex_corner;
-  return soup;
-}
-
 }  // namespace
 
 Subdivider::Subdivider() = default;
@@ -157,11 +131,9 @@ void Subdivider::rebuild(const qe::Mesh& control, const SubdivisionOptions& opti
   for (int l = 0; l + 1 < options.levels; ++l) E.buffers[l].resize(E.tables[l].rows());
   E.last_level_vertices = cur.vertex_count;
 
-  qe::PolygonSoup soup = level_soup(cur);
-  cur = Level();  // free the topology before the mesh is built
-  const qe::BuildReport report = qe::build_mesh(soup, result_);
-  if (!report.ok()) warnings_.push_back("refined mesh: " + report.summary());
-  E.copy_sources = report.vertex_source;
+  std::string repair;
+  E.copy_sources = subdiv::level_to_mesh(cur, result_, repair);
+  if (!repair.empty()) warnings_.push_back("refined mesh: " + repair);
   run_tables(control.position);
   stats_.build_ms = ms_since(t0);
 }

@@ -104,3 +104,35 @@ TEST(SubdivisionCounts, TriangleSchemesTriangulateAndWarn) {
 
 }  // namespace
 }  // namespace slv
+
+#include "quadedge/checks.h"
+
+namespace slv {
+namespace {
+
+// The refined mesh is written straight into the quad-edge arrays (level_mesh.cpp):
+// it must pass every kernel invariant, closed or open, for every scheme and mode.
+TEST(SubdivisionCounts, ResultPassesKernelChecks) {
+  const std::vector<qe::PolygonSoup> soups = {test::octahedron(), test::cube(), test::open_grid(3), test::genus2(),
+                                              test::fan_disk(5), test::seed_tetrahedron()};
+  for (const auto& soup : soups)
+    for (int si = 0; si <= 6; ++si)
+      for (auto bi : {nodes::BoundaryInterpolation::None, nodes::BoundaryInterpolation::EdgeOnly,
+                      nodes::BoundaryInterpolation::EdgeAndCorner})
+        for (int l : {1, 2}) {
+          nodes::Subdivider d;
+          d.rebuild(test::to_mesh(soup), {static_cast<Scheme>(si), l, bi});
+          const auto problems = qe::check_mesh(d.result());
+          ASSERT_TRUE(problems.empty()) << nodes::scheme_name(static_cast<Scheme>(si)) << " x" << l << ": "
+                                        << problems.front();
+          const qe::Topology t = qe::topology(d.result());
+          const qe::Topology t0 = qe::topology(test::to_mesh(soup));
+          if (bi != nodes::BoundaryInterpolation::None) {
+            EXPECT_EQ(t.genus, t0.genus);
+            EXPECT_EQ(t.holes, t0.holes);
+          }
+        }
+}
+
+}  // namespace
+}  // namespace slv

@@ -1,0 +1,244 @@
+// Subdivision benchmark: our Subdivider against OpenSubdiv 3.5 (Far) in one process.
+//  1. full refinement: our rebuild (topology, tables, positions and the qe::Mesh of
+//     the last level) vs TopologyRefinerFactory::Create + RefineUniform + PrimvarRefiner;
+//  2. position-only update: our update_positions (1 and 2 threads) vs
+//     Far::StencilTable::UpdateValues and vs the PrimvarRefiner level sweep;
+//  3. set-up for updates: our refine loop (topology + tables) vs
+//     StencilTableFactory::Create on a refined TopologyRefiner.
+// Catmull-Clark on a 128x128-quad torus to level 3 (1.05M faces), Loop on the same
+// torus triangulated (2.1M faces), and a 2000-quad cage at level 3 (update time).
+// Plain timers: each figure is the best of several runs (the machine is shared).
+#include <malloc.h>
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <numbers>
+#include <vector>
+
+#include <opensubdiv/far/primvarRefiner.h>
+#include <opensubdiv/far/stencilTable.h>
+#include <opensubdiv/far/stencilTableFactory.h>
+#include <opensubdiv/far/topologyDescriptor.h>
+#include <opensubdiv/far/topologyRefinerFactory.h>
+
+#include "nodes/subdivision/control_level.h"
+#include "nodes/subdivision/primal_scheme.h"
+#include "nodes/subdivision/subdivision.h"
+#include "quadedge/builder.h"
+
+using namespace OpenSubdiv;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+double time_ms(const std::function<void()>& f, int repeats) {
+  double best = 1e300;
+  for (int r = 0; r < repeats; ++r) {
+    const auto t0 = Clock::now();
+    f();
+    best = std::min(best, std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+  }
+  return best;
+}
+
+size_t heap_bytes() { return mallinfo2().uordblks; }
+double peak_rss_mb() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_maxrss / 1024.0;
+}
+
+struct Vtx {
+  double p[3];
+  void Clear(void* = nullptr) { p[0] = p[1] = p[2] = 0.0; }
+  void AddWithWeight(const Vtx& s, float w) {
+    p[0] += w * s.p[0];
+    p[1] += w * s.p[1];
+    p[2] += w * s.p[2];
+  }
+};
+
+slv::qe::PolygonSoup torus(int nu, int nv, bool triangles) {
+  slv::qe::PolygonSoup s;
+  for (int i = 0; i < nu; ++i)
+    for (int j = 0; j < nv; ++j) {
+      const double u = 2 * std::numbers::pi * i / nu, v = 2 * std::numbers::pi * j / nv;
+      s.positions.push_back({(2 + 0.7 * std::cos(v)) * std::cos(u), (2 + 0.7 * std::cos(v)) * std::sin(u), 0.7 * std::sin(v)});
+    }
+  auto id = [&](int i, int j) { return uint32_t(((i + nu) % nu) * nv + (j + nv) % nv); };
+  for (int i = 0; i < nu; ++i)
+    for (int j = 0; j < nv; ++j) {
+      if (triangles) {
+        s.add_facet({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+        s.add_facet({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+      } else {
+        s.add_facet({id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)});
+      }
+    }
+  return s;
+}
+
+Far::TopologyRefiner* osd_refiner(const slv::qe::PolygonSoup& soup, bool loop, int level, bool refine = true) {
+  static std::vector<int> counts, indices;
+  counts.clear();
+  indices.clear();
+  for (size_t f = 0; f < soup.facet_count(); ++f) {
+    counts.push_back(int(soup.facet_start[f + 1] - soup.facet_start[f]));
+    for (uint32_t k = soup.facet_start[f]; k < soup.facet_start[f + 1]; ++k) indices.push_back(int(soup.facet_vertices[k]));
+  }
+  Far::TopologyDescriptor d;
+  d.numVertices = int(soup.positions.size());
+  d.numFaces = int(counts.size());
+  d.numVertsPerFace = counts.data();
+  d.vertIndicesPerFace = indices.data();
+  Sdc::Options o;
+  o.SetVtxBoundaryInterpolation(Sdc::Options::VTX_BOUNDARY_EDGE_ONLY);
+  using F = Far::TopologyRefinerFactory<Far::TopologyDescriptor>;
+  Far::TopologyRefiner* r = F::Create(d, F::Options(loop ? Sdc::SCHEME_LOOP : Sdc::SCHEME_CATMARK, o));
+  if (refine) r->RefineUniform(Far::TopologyRefiner::UniformOptions(level));
+  return r;
+}
+
+void osd_primvar(Far::TopologyRefiner& r, std::vector<Vtx>& buf, int level) {
+  Far::PrimvarRefiner pr(r);
+  Vtx* src = buf.data();
+  for (int l = 1; l <= level; ++l) {
+    Vtx* dst = src + r.GetLevel(l - 1).GetNumVertices();
+    pr.Interpolate(l, src, dst);
+    src = dst;
+  }
+}
+
+// Our refine loop alone (topology + tables, no positions, no output mesh).
+double our_table_build(const slv::qe::Mesh& control, slv::nodes::Scheme scheme, int level) {
+  using namespace slv::nodes::subdiv;
+  return time_ms([&] {
+    ControlLevelReport rep;
+    Level cur = control_level(control, slv::nodes::BoundaryInterpolation::EdgeOnly,
+                              scheme == slv::nodes::Scheme::Loop, rep);
+    auto s = scheme == slv::nodes::Scheme::Loop ? make_loop() : make_catmull_clark();
+    std::vector<StencilTable> tables(level);
+    for (int l = 0; l < level; ++l) {
+      build_incidence(cur);
+      Level next;
+      refine_primal(cur, *s, next, tables[l]);
+      std::swap(cur, next);
+    }
+  }, 3);
+}
+
+void run(const char* name, const slv::qe::PolygonSoup& soup, slv::nodes::Scheme scheme, int level) {
+  const bool loop = scheme == slv::nodes::Scheme::Loop;
+  slv::qe::Mesh control;
+  slv::qe::build_mesh(soup, control);
+  std::printf("\n== %s: %zu control faces, level %d\n", name, soup.facet_count(), level);
+
+  // ---- 1. full refinement
+  const size_t heap0 = heap_bytes();
+  slv::nodes::Subdivider ours;
+  ours.set_threads(1);
+  const double ours_full1 = time_ms([&] { ours.rebuild(control, {scheme, level, slv::nodes::BoundaryInterpolation::EdgeOnly}); }, 3);
+  const size_t ours_heap = heap_bytes() - heap0;
+  ours.set_threads(2);
+  const double ours_full2 = time_ms([&] { ours.rebuild(control, {scheme, level, slv::nodes::BoundaryInterpolation::EdgeOnly}); }, 3);
+  std::printf("   refined: %zu vertices, %zu faces\n", ours.result().vertex_count(), ours.result().facet_count());
+
+  std::vector<Vtx> buf;
+  const double osd_full = time_ms([&] {
+    Far::TopologyRefiner* r = osd_refiner(soup, loop, level);
+    buf.resize(r->GetNumVerticesTotal());
+    for (size_t v = 0; v < soup.positions.size(); ++v)
+      buf[v] = {{soup.positions[v].x, soup.positions[v].y, soup.positions[v].z}};
+    osd_primvar(*r, buf, level);
+    delete r;
+  }, 3);
+  std::printf("1. full refinement  ours %8.1f ms (1 thread) %8.1f ms (2 threads) | OSD Refine+Primvar %8.1f ms | ratio %.2fx / %.2fx\n",
+              ours_full1, ours_full2, osd_full, osd_full / ours_full1, osd_full / ours_full2);
+
+  // ---- 2. position-only update
+  std::vector<glm::dvec3> moved = control.position;
+  for (size_t i = 0; i < moved.size(); ++i) moved[i].z += 0.01 * std::sin(double(i));
+  ours.set_threads(1);
+  const double ours_up1 = time_ms([&] { ours.update_positions(moved); }, 7);
+  ours.set_threads(2);
+  const double ours_up2 = time_ms([&] { ours.update_positions(moved); }, 7);
+
+  const size_t heap1 = heap_bytes();
+  Far::TopologyRefiner* r = osd_refiner(soup, loop, level);
+  const size_t osd_refiner_heap = heap_bytes() - heap1;
+  Far::StencilTableFactory::Options so;
+  so.generateIntermediateLevels = false;
+  so.generateOffsets = true;
+  double osd_stencil_create = 0;
+  const Far::StencilTable* st = nullptr;
+  const size_t heap2 = heap_bytes();
+  osd_stencil_create = time_ms([&] {
+    delete st;
+    st = Far::StencilTableFactory::Create(*r, so);
+  }, 2);
+  const size_t osd_stencil_heap = heap_bytes() - heap2;
+  std::vector<Vtx> ctrl(soup.positions.size()), out(st->GetNumStencils());
+  for (size_t v = 0; v < ctrl.size(); ++v) ctrl[v] = {{moved[v].x, moved[v].y, moved[v].z}};
+  const double osd_stencil_update = time_ms([&] { st->UpdateValues(ctrl.data(), out.data()); }, 7);
+  buf.assign(r->GetNumVerticesTotal(), Vtx{});
+  std::copy(ctrl.begin(), ctrl.end(), buf.begin());
+  const double osd_primvar_update = time_ms([&] { osd_primvar(*r, buf, level); }, 5);
+  std::printf("2. position update  ours %8.1f ms (1 thread) %8.1f ms (2 threads) | OSD StencilTable::UpdateValues %8.1f ms"
+              " | OSD Primvar sweep %8.1f ms | vs stencils %.2fx / %.2fx, vs primvar %.2fx / %.2fx\n",
+              ours_up1, ours_up2, osd_stencil_update, osd_primvar_update, osd_stencil_update / ours_up1,
+              osd_stencil_update / ours_up2, osd_primvar_update / ours_up1, osd_primvar_update / ours_up2);
+  // Agreement (a sanity check that both sides computed the same thing).
+  double worst = 0;
+  const auto& rp = ours.result().position;
+  if (rp.size() == out.size()) {
+    // Vertex orders differ; compare sums of coordinates as a cheap invariant.
+    double sa = 0, sb = 0;
+    for (size_t i = 0; i < rp.size(); ++i) {
+      sa += rp[i].x + 2 * rp[i].y + 3 * rp[i].z;
+      sb += out[i].p[0] + 2 * out[i].p[1] + 3 * out[i].p[2];
+    }
+    worst = std::abs(sa - sb) / double(rp.size());
+  }
+  std::printf("   (check: mean |ours - OSD| of a coordinate sum = %.2e)\n", worst);
+
+  // ---- 3. set-up for position updates
+  const double ours_tables = our_table_build(control, scheme, level);
+  const double osd_refine_only = time_ms([&] { delete osd_refiner(soup, loop, level); }, 2);
+  std::printf("3. set-up           ours tables %8.1f ms | OSD StencilTableFactory::Create %8.1f ms (ratio %.1fx);"
+              " ours full rebuild %8.1f ms vs OSD Refine + Create %8.1f ms (ratio %.1fx)\n",
+              ours_tables, osd_stencil_create, osd_stencil_create / ours_tables, ours_full1,
+              osd_refine_only + osd_stencil_create, (osd_refine_only + osd_stencil_create) / ours_full1);
+  std::printf("   memory: ours (tables + buffers + result mesh) %.1f MB | OSD refiner %.1f MB + stencil table %.1f MB"
+              " | peak RSS so far %.0f MB\n",
+              ours_heap / 1048576.0, osd_refiner_heap / 1048576.0, osd_stencil_heap / 1048576.0, peak_rss_mb());
+  delete st;
+  delete r;
+}
+
+}  // namespace
+
+int main() {
+  std::printf("slideview subdivision benchmark (best of several runs; ratios > 1 mean we are faster)\n");
+  run("Catmull-Clark, torus 128x128", torus(128, 128, false), slv::nodes::Scheme::CatmullClark, 3);
+  run("Loop, torus 128x128 triangulated", torus(128, 128, true), slv::nodes::Scheme::Loop, 3);
+  {
+    slv::qe::Mesh cage;
+    slv::qe::build_mesh(torus(50, 40, false), cage);
+    slv::nodes::Subdivider s;
+    s.rebuild(cage, {slv::nodes::Scheme::CatmullClark, 3, slv::nodes::BoundaryInterpolation::EdgeOnly});
+    std::vector<glm::dvec3> p = cage.position;
+    for (auto& q : p) q.z += 0.01;
+    for (int threads : {1, 2}) {
+      s.set_threads(threads);
+      const double t = time_ms([&] { s.update_positions(p); }, 20);
+      std::printf("\n2000-quad cage, Catmull-Clark level 3 (%zu faces): position update %.2f ms with %d thread%s"
+                  " (60 Hz frame: 16.7 ms); rebuild %.1f ms\n",
+                  s.result().facet_count(), t, threads, threads == 1 ? "" : "s", s.stats().build_ms);
+    }
+  }
+  return 0;
+}
