@@ -30,14 +30,6 @@ int PlanarFace::contour_of(uint32_t i) const {
   auto it = std::upper_bound(start.begin(), start.end(), i);
   return static_cast<int>(it - start.begin()) - 1;
 }
-uint32_t PlanarFace::next(uint32_t i) const {
-  int c = contour_of(i);
-  return i + 1 == start[c + 1] ? start[c] : i + 1;
-}
-uint32_t PlanarFace::prev(uint32_t i) const {
-  int c = contour_of(i);
-  return i == start[c] ? start[c + 1] - 1 : i - 1;
-}
 
 namespace {
 
@@ -70,6 +62,18 @@ double signed_area(const std::vector<dvec2>& p) {
 // Removes repeated consecutive points and zero-area spikes (a vertex where the contour
 // turns back on itself) until none is left; returns how many points were removed.
 size_t clean_loop(Loop& l, geom::Accuracy acc) {
+  // Fast path: nothing to remove (the common case) costs one pass and no copies.
+  {
+    bool dirty = false;
+    const size_t m = l.p.size();
+    for (size_t j = 0; j < m && !dirty && m >= 3; ++j) {
+      const dvec2& a = l.p[(j + m - 1) % m];
+      const dvec2& b = l.p[j];
+      const dvec2& c = l.p[(j + 1) % m];
+      dirty = a == b || (orient2d(a, b, c, acc) == 0 && glm::dot(a - b, c - b) > 0);
+    }
+    if (!dirty) return 0;
+  }
   size_t removed = 0;
   bool changed = true;
   while (changed && l.p.size() >= 3) {
@@ -220,6 +224,9 @@ bool prepare_face(const GeneralFaceInput& in, const PrepareOptions& opt, PlanarF
     const auto& src = c == 0 ? in.outer : in.contours[c - 1];
     Loop l;
     l.source = static_cast<int>(c);
+    l.p.reserve(src.size());
+    l.p3.reserve(src.size());
+    l.idx.reserve(src.size());
     for (size_t i = 0; i < src.size(); ++i) {
       const dvec3 q = src[i] - face.origin;
       const double h = identity ? q.z : glm::dot(q, face.n);
@@ -264,6 +271,17 @@ bool prepare_face(const GeneralFaceInput& in, const PrepareOptions& opt, PlanarF
   std::vector<int> owner;  // loop of each point
   std::vector<Seg> segs;
   std::vector<uint32_t> prevpt;  // previous point of each point in its contour
+  {
+    size_t total = 0;
+    for (const Loop& l : kept) total += l.p.size();
+    P.reserve(total);
+    owner.reserve(total);
+    segs.reserve(total);
+    prevpt.reserve(total);
+    face.pts.reserve(total);
+    face.pts3.reserve(total);
+    face.source_index.reserve(total);
+  }
   for (size_t k = 0; k < kept.size(); ++k) {
     const uint32_t s0 = static_cast<uint32_t>(P.size());
     const uint32_t m = static_cast<uint32_t>(kept[k].p.size());
@@ -277,11 +295,18 @@ bool prepare_face(const GeneralFaceInput& in, const PrepareOptions& opt, PlanarF
   {
     // Repeated points: inside one contour a self-touching (error); across two contours
     // a shared vertex (allowed only where the caller handles it).
-    std::map<std::pair<double, double>, uint32_t> seen;
-    for (uint32_t i = 0; i < P.size(); ++i) {
-      auto [it, fresh] = seen.emplace(std::make_pair(P[i].x, P[i].y), i);
-      if (fresh) continue;
-      const int a = kept[owner[it->second]].source, b = kept[owner[i]].source;
+    struct Key { double x, y; uint32_t i; };
+    std::vector<Key> keys(P.size());
+    for (uint32_t i = 0; i < P.size(); ++i) keys[i] = {P[i].x, P[i].y, i};
+    std::sort(keys.begin(), keys.end(), [](const Key& a, const Key& b) {
+      return a.x < b.x || (a.x == b.x && (a.y < b.y || (a.y == b.y && a.i < b.i)));
+    });
+    std::vector<uint32_t> ord(P.size());
+    for (size_t k = 0; k < keys.size(); ++k) ord[k] = keys[k].i;
+    for (size_t k = 1; k < ord.size(); ++k) {
+      const uint32_t first = ord[k - 1], i = ord[k];
+      if (P[first] != P[i]) continue;
+      const int a = kept[owner[first]].source, b = kept[owner[i]].source;
       if (a == b) {
         errors.push_back("generalface: " + contour_name(a) + " touches itself at " + fmt_point(P[i]));
         return false;
@@ -296,7 +321,8 @@ bool prepare_face(const GeneralFaceInput& in, const PrepareOptions& opt, PlanarF
   }
   dvec2 plo(1e300), phi(-1e300);
   for (const dvec2& p : P) { plo = glm::min(plo, p); phi = glm::max(phi, p); }
-  const size_t G = std::clamp<size_t>(static_cast<size_t>(std::sqrt(double(segs.size()))), 1, 2048);
+  // About one cell per segment on each axis pair: G^2 ~ 2 n cells.
+  const size_t G = std::clamp<size_t>(static_cast<size_t>(std::sqrt(2.0 * double(segs.size()))), 1, 4096);
   const dvec2 ext = glm::max(phi - plo, dvec2(1e-300));
   auto cell = [&](double v, double lo0, double e) {
     return std::min<size_t>(G - 1, static_cast<size_t>(std::max(0.0, (v - lo0) / e * double(G))));
@@ -321,11 +347,14 @@ bool prepare_face(const GeneralFaceInput& in, const PrepareOptions& opt, PlanarF
       for (uint32_t j = i + 1; j < count[c + 1]; ++j) {
         const Seg& s = segs[bucket[i]];
         const Seg& t = segs[bucket[j]];
-        if (s.a == t.b || s.b == t.a) {
-          // Consecutive segments of one contour: cleaning removed the spikes, but a
-          // triangle contour's first and last segments are also consecutive: fine.
+        // Consecutive segments of one contour meet at their common vertex (spikes,
+        // the only way they could overlap, were removed above).
+        if (s.a == t.b || s.b == t.a) continue;
+        // Disjoint bounding boxes cannot meet: most pairs stop here.
+        const dvec2 sa = P[s.a], sb = P[s.b], ta = P[t.a], tb = P[t.b];
+        if (std::max(sa.x, sb.x) < std::min(ta.x, tb.x) || std::max(ta.x, tb.x) < std::min(sa.x, sb.x) ||
+            std::max(sa.y, sb.y) < std::min(ta.y, tb.y) || std::max(ta.y, tb.y) < std::min(sa.y, sb.y))
           continue;
-        }
         dvec2 at;
         if (segments_meet(P[s.a], P[s.b], P[t.a], P[t.b], acc, &at)) {
           const int a = kept[owner[s.a]].source, b = kept[owner[t.a]].source;
@@ -411,6 +440,15 @@ bool prepare_face(const GeneralFaceInput& in, const PrepareOptions& opt, PlanarF
     }
   }
   face.start.push_back(static_cast<uint32_t>(face.pts.size()));
+  face.nxt.resize(face.pts.size());
+  face.prv.resize(face.pts.size());
+  for (size_t k = 0; k + 1 < face.start.size(); ++k) {
+    const uint32_t b = face.start[k], e = face.start[k + 1];
+    for (uint32_t i = b; i < e; ++i) {
+      face.nxt[i] = i + 1 == e ? b : i + 1;
+      face.prv[i] = i == b ? e - 1 : i - 1;
+    }
+  }
   return true;
 }
 

@@ -27,8 +27,9 @@ struct PlanarFace {
   geom::Accuracy acc = geom::Accuracy::Float;
 
   size_t contour_count() const { return start.size() - 1; }
-  uint32_t next(uint32_t i) const;  // the next vertex of i's contour (interior on the left)
-  uint32_t prev(uint32_t i) const;
+  std::vector<uint32_t> nxt, prv;     // per vertex: next / previous in its contour
+  uint32_t next(uint32_t i) const { return nxt[i]; }  // interior on the left of i -> next(i)
+  uint32_t prev(uint32_t i) const { return prv[i]; }
   int contour_of(uint32_t i) const;
   size_t size() const { return pts.size(); }
 };

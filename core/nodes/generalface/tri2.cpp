@@ -145,30 +145,33 @@ void tri2_to_mesh(const Tri2& T, const std::vector<glm::dvec2>& pts2,
   // v -> v[t][i+2], the reverse of the record (t, i+2). Fans end at boundary edges;
   // a vertex shared by several fans (contours touching there) orders them by angle.
   ByOrigin by(T, n);
-  std::vector<qe::QEdge> ring;
-  struct Fan { std::vector<qe::QEdge> e; double angle = 0; };
+  // Fans of one vertex as ranges of a shared buffer (no allocation per vertex).
+  struct Fan { uint32_t begin, end; double angle; };
+  std::vector<qe::QEdge> buf, ring;
   std::vector<Fan> fans;
   for (uint32_t a = 0; a < n; ++a) {
     if (by.first[a] == by.first[a + 1]) continue;
+    buf.clear();
+    fans.clear();
     auto walk = [&](uint32_t h0) {
-      Fan f;
+      Fan f{static_cast<uint32_t>(buf.size()), 0, 0.0};
       uint32_t h = h0;
       for (;;) {
         const uint32_t t = h / 3, i = h % 3;
-        f.e.push_back(E[h]);
+        buf.push_back(E[h]);
         // The next out-edge counter-clockwise: a -> v[t][i+2], across which lies u.
         const uint32_t u = T.nb[t][(i + 2) % 3];
-        if (u == kNo) { f.e.push_back(qe::sym(E[3 * t + (i + 2) % 3])); break; }
+        if (u == kNo) { buf.push_back(qe::sym(E[3 * t + (i + 2) % 3])); break; }
         uint32_t j = 0;
         while (T.v[u][j] != a) ++j;
         h = 3 * u + j;
         if (h == h0) break;
       }
-      const glm::dvec2 d = pts2[out.dest(f.e[0])] - pts2[a];
+      f.end = static_cast<uint32_t>(buf.size());
+      const glm::dvec2 d = pts2[out.dest(buf[f.begin])] - pts2[a];
       f.angle = std::atan2(d.y, d.x);
-      fans.push_back(std::move(f));
+      fans.push_back(f);
     };
-    fans.clear();
     // Fans start at out-edges with no triangle on their right (boundary vertices; a
     // vertex where contours touch has several); an interior vertex has one closed fan.
     for (uint32_t k = by.first[a]; k < by.first[a + 1]; ++k) {
@@ -176,11 +179,16 @@ void tri2_to_mesh(const Tri2& T, const std::vector<glm::dvec2>& pts2,
       if (T.nb[h / 3][h % 3] == kNo) walk(h);
     }
     if (fans.empty()) walk(by.rec[by.first[a]]);
-    if (fans.size() > 1)
+    const qe::QEdge* order = buf.data();
+    size_t count = buf.size();
+    if (fans.size() > 1) {
       std::sort(fans.begin(), fans.end(), [](const Fan& x, const Fan& y) { return x.angle < y.angle; });
-    ring.clear();
-    for (const Fan& f : fans) ring.insert(ring.end(), f.e.begin(), f.e.end());
-    for (size_t k = 0; k + 1 < ring.size(); ++k) out.splice(ring[k], ring[k + 1]);
+      ring.clear();
+      for (const Fan& f : fans) ring.insert(ring.end(), buf.begin() + f.begin, buf.begin() + f.end);
+      order = ring.data();
+      count = ring.size();
+    }
+    for (size_t k = 0; k + 1 < count; ++k) out.splice(order[k], order[k + 1]);
   }
   // Faces: one facet per triangle, then the remaining Lnext orbits are holes.
   std::vector<uint8_t> has_left(out.edge_capacity() * 4, 0);
