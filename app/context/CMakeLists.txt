@@ -12,4 +12,12 @@ add_library(slv_context STATIC
   glfw_window.cpp
   read_pixels.cpp)
 target_include_directories(slv_context PUBLIC ${PROJECT_SOURCE_DIR}/app)
-target_link_libraries(slv_context PUBLIC slv_gl PRIVATE PkgConfig::OSMESA OpenGL::EGL glfw)
+# libEGL itself, not OpenGL::EGL: that target also drags in glvnd's libOpenGL, whose
+# gl* exports we neither need nor want next to OSMesa's.
+if(OPENGL_egl_LIBRARY)
+  set(SLV_EGL_LIB ${OPENGL_egl_LIBRARY})
+else()
+  set(SLV_EGL_LIB OpenGL::EGL)
+endif()
+target_include_directories(slv_context PRIVATE ${OPENGL_EGL_INCLUDE_DIRS})
+target_link_libraries(slv_context PUBLIC slv_gl PRIVATE PkgConfig::OSMESA ${SLV_EGL_LIB} glfw)

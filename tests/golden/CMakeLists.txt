@@ -15,3 +15,11 @@ if(TARGET slv_context)
     SLV_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/renderer"
     SLV_GOLDEN_OUT="${CMAKE_CURRENT_BINARY_DIR}/golden-out")
 endif()
+
+# The ImGui overlay, headless.
+if(TARGET slv_overlay AND TARGET slv_context)
+  slv_add_gtest(NAME test_overlay
+                SOURCES test_overlay.cpp test_meshes.cpp
+                LIBS slv_overlay slv_render slv_context
+                LABELS golden)
+endif()
