@@ -107,7 +107,7 @@ Session::Session(scene::Scene& scene, Diagnostics& diags, Host* host, SessionOpt
     for (auto& e : fs::directory_iterator(lib_dir_, ec))
       if (e.is_directory()) access.push_back(e.path().string());
     if (!options_.scene_dir.empty()) access.push_back(options_.scene_dir);
-    std::string cmd = "safe::interpCreate slvscene -accessPath " + list_of(master_, access);
+    std::string cmd = list_of(master_, {"safe::interpCreate", "slvscene", "-accessPath", list_of(master_, access)});
     if (Tcl_EvalEx(master_, cmd.c_str(), -1, TCL_EVAL_GLOBAL) != TCL_OK) {
       diags_.error({}, std::string("cannot create the safe interpreter: ") +
                            Tcl_GetStringResult(master_));
@@ -293,6 +293,15 @@ void Session::report_error(SourceLoc loc, const std::string& what) {
   if (loc.line > 0 && !line.empty()) {
     loc.line += std::atoi(line.c_str()) - 1;
     loc.col = 0;
+  }
+  if (options_.safe) {
+    static const char* refused[] = {"\"exec\"", "\"open\"", "\"socket\"", "\"load\"", "\"cd\"",
+                                    "\"exit\"", "permission denied"};
+    for (const char* r : refused)
+      if (msg.find(r) != std::string::npos) {
+        msg += " (refused: --safe runs the scene's Tcl in a safe interpreter)";
+        break;
+      }
   }
   if (!diags_.once(std::to_string(loc.file) + ":" + std::to_string(loc.line) + ":" + what + ":" + msg)) return;
   diags_.error(loc, "Tcl error in " + what + ": " + msg);

@@ -1,0 +1,283 @@
+// The Tcl embedding: constants, tclinit/macros/dynamic values, the slide command, safe
+// mode, error reporting with .slf locations. Tk is not loaded (no DISPLAY needed): the
+// stand-ins provide the widgets.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+
+#include "scene/group_node.h"
+#include "scene/scene.h"
+#include "slf/parser.h"
+#include "tcl/session.h"
+
+using namespace slv;
+
+namespace {
+
+struct TclFixture : ::testing::Test {
+  static void SetUpTestSuite() { tcl::Session::init_process("test_tcl"); }
+
+  SourceFiles files;
+  Diagnostics diags{&files};
+  scene::Scene scene{diags};
+  std::unique_ptr<tcl::Session> session;
+  slf::SceneFile file;
+
+  void start(const std::string& text, bool safe = false) {
+    file = slf::parse_string(text, "test.slf", files, diags);
+    scene.add_file(file);
+    tcl::SessionOptions o;
+    o.safe = safe;
+    o.want_tk = false;
+    o.lib_dir = SLV_TCL_LIB_DIR;
+    session = std::make_unique<tcl::Session>(scene, diags, nullptr, o);
+    for (const auto& b : file.tcl_blocks)
+      if (b.kind == slf::TclBlock::Kind::Init) session->run_block(b);
+    scene.compile_scripts(session->engine());
+  }
+  void frame() {
+    for (const auto& b : file.tcl_blocks)
+      if (b.kind == slf::TclBlock::Kind::Update) session->run_block(b);
+    scene.evaluate(session->engine());
+    scene.refresh();
+  }
+  std::string eval(const std::string& script) {
+    if (Tcl_EvalEx(session->interp(), script.c_str(), -1, TCL_EVAL_GLOBAL) != TCL_OK)
+      return "ERROR: " + std::string(Tcl_GetStringResult(session->interp()));
+    return Tcl_GetStringResult(session->interp());
+  }
+  bool has_error(const std::string& s) const {
+    for (const Diagnostic& d : diags.all())
+      if (d.severity == Severity::Error && d.message.find(s) != std::string::npos) return true;
+    return false;
+  }
+  const Diagnostic* find_diag(const std::string& s) const {
+    for (const Diagnostic& d : diags.all())
+      if (d.message.find(s) != std::string::npos) return &d;
+    return nullptr;
+  }
+};
+
+const char* kTri = "point a (0 0 0) endpoint point b (1 0 0) endpoint point c (0 1 0) endpoint\n"
+                   "face f (a b c) endface\n";
+
+}  // namespace
+
+TEST_F(TclFixture, ConstantsAreGlobals) {
+  start("");
+  EXPECT_EQ(eval("set SLF_FULL"), "3");
+  EXPECT_EQ(eval("set SLF_HOLLOW"), "1");
+  EXPECT_EQ(eval("set SLF_SPOT"), "3");
+  EXPECT_EQ(eval("set SLF_CATMULL_CLARK"), "5");
+  EXPECT_EQ(eval("set SLF_SUBDIVISION_TRIANGLE_LOOP"), "3");
+  EXPECT_EQ(eval("set SLF_OFFSET_PERFORATED"), "2");
+  EXPECT_EQ(eval("set SLF_TERRAIN_DELAUNAY_DIVIDE_AND_CONQUER"), "3");
+  EXPECT_EQ(eval("set SLF_VORONOI_CONES"), "4");
+  EXPECT_EQ(eval("set SLF_EXACT"), "2");
+  EXPECT_EQ(eval("set SLF_VERTEX_CORNER"), "1");
+  EXPECT_EQ(eval("set SLF_NULL"), "");
+  EXPECT_EQ(eval("expr {$SLF_INFINITY >= 1e30}"), "1");
+  EXPECT_EQ(eval("expr {abs($SLF_PI - 3.14159265358979) < 1e-12}"), "1");
+  EXPECT_EQ(eval("list $SLF_TIME $SLF_FRAME"), "0.0 0");
+  session->set_time(1.5, 45);
+  EXPECT_EQ(eval("list $SLF_TIME $SLF_FRAME"), "1.5 45");
+}
+
+TEST_F(TclFixture, TclinitBlocksRunInOrderAndMacrosAfterThem) {
+  start(std::string(kTri) + R"(
+tclinit { set order first }
+object o (f) shading %{ expr $later + 0 }% endobject
+tclinit { append order ,second; set later 4 }
+)");
+  EXPECT_EQ(eval("set order"), "first,second");
+  EXPECT_FALSE(diags.has_errors()) << diags.format_all();
+  frame();
+  scene::Frame fr;
+  scene.build_frame(fr);
+  ASSERT_EQ(fr.windows[0].views[0].items.size(), 1u);
+  EXPECT_EQ(fr.windows[0].views[0].items[0].shading, scene::Shading::Phong);
+}
+
+TEST_F(TclFixture, DynamicValuesFollowTclVariables) {
+  start(R"(
+tclinit { set x 1.0 }
+point a (0 0 0) endpoint point b ({ expr $x * 2 } 0 0) endpoint point c (0 1 0) endpoint
+face f (a b c) endface
+object o (f) endobject
+)");
+  frame();
+  auto* o = scene.find_geometry("o");
+  EXPECT_FLOAT_EQ(o->output().buffers.bbox_max.x, 2.0f);
+  eval("set x 5");
+  frame();
+  EXPECT_FLOAT_EQ(o->output().buffers.bbox_max.x, 10.0f);
+  EXPECT_EQ(o->stats().topology_builds, 1u);
+  EXPECT_EQ(o->stats().geometry_updates, 1u);
+}
+
+TEST_F(TclFixture, TclupdateRunsEveryFrameAndSeesTime) {
+  start(R"(
+tclinit { set n 0 }
+tclupdate { incr n; set t $SLF_TIME }
+)");
+  session->set_time(0.25, 1);
+  frame();
+  session->set_time(0.5, 2);
+  frame();
+  EXPECT_EQ(eval("set n"), "2");
+  EXPECT_EQ(eval("set t"), "0.5");
+}
+
+TEST_F(TclFixture, TclinitErrorIsReportedAtItsFileLine) {
+  start("\n\ntclinit {\n  set ok 1\n  this_is_not_a_command\n}\n");
+  const Diagnostic* d = find_diag("invalid command name \"this_is_not_a_command\"");
+  ASSERT_NE(d, nullptr) << diags.format_all();
+  EXPECT_EQ(d->loc.line, 5);
+  EXPECT_EQ(eval("set ok"), "1");
+}
+
+TEST_F(TclFixture, FailingDynamicValueIsReportedOnceWithItsLocation) {
+  start(std::string(kTri) + "object o (f) lod { expr $undefinedVar } endobject\n");
+  for (int i = 0; i < 4; ++i) frame();
+  int n = 0;
+  for (const Diagnostic& d : diags.all())
+    if (d.message.find("undefinedVar") != std::string::npos) {
+      ++n;
+      EXPECT_EQ(d.loc.line, 3);
+    }
+  EXPECT_EQ(n, 1);
+}
+
+TEST_F(TclFixture, SlideCreateListGetSetDelete) {
+  start(R"(
+tclinit {
+  slide create point p0 {0 0 0}
+  slide create point p1 {2 0 0}
+  slide create point p2 {0 2 0}
+  slide create face f1 {p0 p1 p2}
+  slide create object o1 {f1} -shading $SLF_GOURAUD
+  slide create group g
+  slide create instance i1 g o1 -xforms {{rotate (0 0 1) 90} {translate (1 0 0)}}
+}
+)");
+  EXPECT_FALSE(diags.has_errors()) << diags.format_all();
+  EXPECT_EQ(eval("slide list object"), "o1");
+  EXPECT_EQ(eval("slide list point"), "p0 p1 p2");
+  EXPECT_EQ(eval("slide get object o1 -shading"), "3");
+  frame();
+  scene::Frame fr;
+  scene.build_frame(fr);
+  ASSERT_EQ(fr.windows[0].views[0].items.size(), 1u);
+  const scene::DrawItem& it = fr.windows[0].views[0].items[0];
+  // rotate first, then translate: (2,0,0) -> (0,2,0) -> (1,2,0).
+  glm::vec4 p = it.model * glm::vec4(2, 0, 0, 1);
+  EXPECT_NEAR(p.x, 1.0f, 1e-5);
+  EXPECT_NEAR(p.y, 2.0f, 1e-5);
+  EXPECT_EQ(it.shading, scene::Shading::Gouraud);
+  EXPECT_EQ(eval("slide set object o1 -shading $SLF_WIRE"), "");
+  EXPECT_EQ(eval("slide get object o1 -shading"), "1");
+  std::string st = eval("slide stats o1");
+  EXPECT_NE(st.find("vertices 3"), std::string::npos) << st;
+  EXPECT_NE(st.find("facets 1"), std::string::npos) << st;
+  // Deleting the object deletes its instances.
+  EXPECT_EQ(eval("slide delete object o1"), "");
+  frame();
+  scene.build_frame(fr);
+  EXPECT_TRUE(fr.windows[0].views[0].items.empty());
+  auto* g = scene.find_geometry("g");
+  EXPECT_TRUE(g->instance_list()->items.empty());
+}
+
+TEST_F(TclFixture, SlideCreateWithDynamicOptionValues) {
+  start(R"(
+tclinit {
+  set r 1.0
+  slide create point p0 {0 0 0}
+  slide create point p1 [list [list expr {$r} * 3] 0 0]
+  slide create point p2 {0 1 0}
+  slide create face f1 {p0 p1 p2}
+  slide create object o1 {f1} -lod { expr $lodv }
+  set lodv $SLF_FULL
+}
+)");
+  frame();
+  EXPECT_FLOAT_EQ(scene.find_geometry("o1")->output().buffers.bbox_max.x, 3.0f);
+  eval("set r 2");
+  frame();
+  EXPECT_FLOAT_EQ(scene.find_geometry("o1")->output().buffers.bbox_max.x, 6.0f);
+}
+
+TEST_F(TclFixture, SlideErrorsNameTheNodeAndField) {
+  start("");
+  std::string e = eval("slide delete object nothere");
+  EXPECT_NE(e.find("no object named 'nothere'"), std::string::npos) << e;
+  e = eval("slide create surface s -colour {1 0 0}");
+  EXPECT_NE(e.find("ERROR"), std::string::npos) << e;
+  EXPECT_NE(e.find("colour"), std::string::npos) << e;
+  e = eval("slide frobnicate");
+  EXPECT_NE(e.find("bad option \"frobnicate\""), std::string::npos) << e;
+  e = eval("slide stats nope");
+  EXPECT_NE(e.find("no geometry node named 'nope'"), std::string::npos) << e;
+  e = eval("slide create instance i1 noGroup o1");
+  EXPECT_NE(e.find("no group-like node named 'noGroup'"), std::string::npos) << e;
+}
+
+TEST_F(TclFixture, ExitRequestsAStopInsteadOfKillingTheProcess) {
+  start("tclinit { set before 1; exit 3; set after 1 }\n");
+  EXPECT_TRUE(session->exit_requested());
+  EXPECT_EQ(session->exit_code(), 3);
+  EXPECT_EQ(eval("info exists after"), "0");
+  EXPECT_EQ(find_diag("exit requested"), nullptr);  // not reported as an error
+}
+
+TEST_F(TclFixture, PackagesAndLegacyFilesAreFoundWithoutEnvironment) {
+  start(R"(
+tclinit {
+  package require slideui
+  CreateSLIDESubdivisionObject oSub
+  source MATH.tcl
+  set deg [RadToDeg $SLF_PI]
+}
+)");
+  EXPECT_FALSE(diags.has_errors()) << diags.format_all();
+  EXPECT_EQ(eval("set oSub(type)"), "5");
+  EXPECT_EQ(eval("expr {round($deg)}"), "180");
+}
+
+TEST_F(TclFixture, TkStandInsKeepBoundVariables) {
+  start(R"(
+tclinit {
+  toplevel .slfWindow.ui
+  set v 2
+  scale .slfWindow.ui.s -from 0 -to 10 -variable v -resolution 1
+  .slfWindow.ui.s set 7
+}
+)");
+  EXPECT_FALSE(diags.has_errors()) << diags.format_all();
+  EXPECT_TRUE(session->tk_standin());
+  EXPECT_EQ(eval("set v"), "7");
+  EXPECT_EQ(eval("winfo exists .slfWINDOW"), "1");
+}
+
+TEST_F(TclFixture, SafeModeRefusesExecOpenSocketLoadButKeepsSlide) {
+  start(R"(
+tclinit { slide create point p0 {0 0 0} }
+tclinit { exec ls }
+tclinit { open /etc/passwd }
+tclinit { socket localhost 80 }
+tclinit { load libfoo.so }
+tclinit { package require slideui; CreateSLIDEOffsetObject oOff }
+tclinit { source SLIDEUI.tcl }
+)",
+        /*safe=*/true);
+  EXPECT_EQ(eval("slide list point"), "p0");
+  EXPECT_TRUE(has_error("invalid command name \"exec\"")) << diags.format_all();
+  EXPECT_TRUE(has_error("invalid command name \"open\"")) << diags.format_all();
+  EXPECT_TRUE(has_error("invalid command name \"socket\"")) << diags.format_all();
+  EXPECT_TRUE(has_error("permission denied")) << diags.format_all();
+  EXPECT_TRUE(has_error("refused: --safe")) << diags.format_all();
+  EXPECT_FALSE(has_error("slideui")) << diags.format_all();
+  EXPECT_EQ(eval("set oOff(type)"), "0");
+  EXPECT_FALSE(has_error("SLIDEUI")) << diags.format_all();
+  EXPECT_EQ(eval("info commands CreateRadioButtonFrame"), "CreateRadioButtonFrame");
+}
