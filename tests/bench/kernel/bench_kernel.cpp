@@ -12,6 +12,8 @@
 #include <ctime>
 #include <functional>
 
+#include <malloc.h>
+
 #include "cgal_peer.h"
 #include "nodes/container/tessellate.h"
 #include "quadedge/builder.h"
@@ -55,15 +57,7 @@ qe::PolygonSoup torus(int n) {
   return s;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  const int n = argc > 1 ? std::max(3, std::atoi(argv[1])) : 1000;
-  const int repeats = argc > 2 ? std::max(1, std::atoi(argv[2])) : 3;
-  const qe::PolygonSoup soup = torus(n);
-  std::printf("soup: %zu vertices, %zu quads (closed torus), best of %d\n", soup.positions.size(), soup.facet_count(), repeats);
-
-  // ---- 1. build ----------------------------------------------------------------------
+void run_builds(const qe::PolygonSoup& soup, int repeats, const char* label) {
   size_t our_heap = 0, our_edges = 0;
   const double t_ours = seconds([&] {
     const size_t before = bench::heap_in_use();
@@ -80,15 +74,16 @@ int main(int argc, char** argv) {
   const double t_cgal = seconds([&] { cg = peer.build_soup_to_mesh(); }, repeats);
   const double t_cgal_loop = seconds([&] { cg2 = peer.build_add_face_loop(); }, repeats);
   const double t_cgal_attr = seconds([&] { cg3 = peer.build_with_attributes(); }, repeats);
-  {
+  if (label[0] == 'c') {
     qe::Mesh m;
     qe::build_mesh(soup, m);
     const qe::Topology t = qe::topology(m);
     std::printf("ours: V %zu E %zu F %zu genus %ld, check_mesh %s\n", t.vertices, t.edges, t.facets, t.genus,
                 qe::check_mesh(m, 1).empty() ? "ok" : "FAILED");
   }
-  std::printf("cgal: V %zu E %zu F %zu, is_valid %s\n", cg.vertices, cg.edges, cg.faces, cg.valid ? "yes" : "NO");
-  std::printf("\n%-44s %10s %14s\n", "build from soup", "cpu s", "heap B/edge");
+  if (label[0] == 'c')
+    std::printf("cgal: V %zu E %zu F %zu, is_valid %s\n", cg.vertices, cg.edges, cg.faces, cg.valid ? "yes" : "NO");
+  std::printf("\n%-44s %10s %14s\n", label, "cpu s", "heap B/edge");
   std::printf("%-44s %10.3f %14.1f\n", "slideview qe::build_mesh", t_ours, double(our_heap) / our_edges);
   std::printf("%-44s %10.3f %14.1f\n", "CGAL polygon_soup_to_polygon_mesh", t_cgal, double(cg.heap_bytes) / cg.edges);
   std::printf("%-44s %10.3f %14.1f\n", "CGAL Surface_mesh add_face loop", t_cgal_loop, double(cg2.heap_bytes) / cg2.edges);
@@ -98,6 +93,24 @@ int main(int argc, char** argv) {
   std::printf("ratio CGAL add_face loop / ours: %.2fx time\n", t_cgal_loop / t_ours);
   std::printf("ratio CGAL with attributes / ours: %.2fx time, %.2fx memory\n", t_cgal_attr / t_ours,
               (double(cg3.heap_bytes) / cg3.edges) / (double(our_heap) / our_edges));
+
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int n = argc > 1 ? std::max(3, std::atoi(argv[1])) : 1000;
+  const int repeats = argc > 2 ? std::max(1, std::atoi(argv[2])) : 3;
+  const qe::PolygonSoup soup = torus(n);
+  std::printf("soup: %zu vertices, %zu quads (closed torus), best of %d\n", soup.positions.size(), soup.facet_count(), repeats);
+
+  // ---- 1. build, twice: with glibc's default allocation (big arrays are fresh mmap
+  // pages, so page faults are part of the cost: a cold build), then with a warm heap
+  // (mallopt: no mmap, no trim; freed memory is reused, as when a node rebuilds).
+  run_builds(soup, repeats, "cold: default malloc, fresh pages");
+  mallopt(M_MMAP_THRESHOLD, 1 << 30);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  run_builds(soup, repeats, "warm: heap reused (mallopt)");
 
   // ---- 2. position-only update of a 1M-vertex mesh ------------------------------------
   qe::Mesh m;
