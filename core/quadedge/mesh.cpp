@@ -135,7 +135,7 @@ void Mesh::set_org(QEdge e, Index v) {
       if (org_[q] == old) { repl = q; break; }
     vertex_edge_[old] = repl;
   }
-  if (v != kNone) vertex_edge_[v] = e;
+  if (v != kNone && v < vertex_edge_.size()) vertex_edge_[v] = e;
 }
 
 void Mesh::set_left(QEdge e, Index f) {
@@ -148,7 +148,7 @@ void Mesh::set_left(QEdge e, Index f) {
       if (left(q) == old) { repl = q; break; }
     face_edge_[old] = repl;
   }
-  if (f != kNone) face_edge_[f] = e;
+  if (f != kNone && f < face_edge_.size()) face_edge_[f] = e;
 }
 
 void Mesh::delete_edge(QEdge e) {

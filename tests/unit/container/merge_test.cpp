@@ -1,6 +1,9 @@
 // merge_pieces: welding instanced pieces into one consistently oriented mesh.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <random>
+
 #include "pieces.h"
 
 namespace slv::nodes {
@@ -144,6 +147,68 @@ TEST(Merge, ManyPiecesWeldInLinearTime) {
   EXPECT_EQ(r.welded_vertices, 61u * 61u);
   EXPECT_EQ(r.boundary_edges(), 240u);
   EXPECT_EQ(m.edge_count(), 2u * 60u * 61u);
+}
+
+}  // namespace
+}  // namespace slv::nodes
+
+namespace slv::nodes {
+namespace {
+
+// A closed torus cut into random pieces; each piece is stored in its own frame (the
+// inverse of a random rigid motion, sometimes mirrored, its facets then stored
+// reversed) and instanced back with that motion. Merging must give the torus again:
+// every vertex welded despite rounding, no boundary, nothing flipped, genus 1.
+TEST(Merge, RandomlyInstancedPiecesReassembleATorus) {
+  const int n = 12, mrings = 8;
+  std::vector<glm::dvec3> pos;
+  for (int j = 0; j < mrings; ++j)
+    for (int i = 0; i < n; ++i) {
+      const double u = 2 * M_PI * i / n, v = 2 * M_PI * j / mrings;
+      pos.push_back({(2 + std::cos(v)) * std::cos(u), (2 + std::cos(v)) * std::sin(u), std::sin(v)});
+    }
+  auto id = [&](int i, int j) { return uint32_t((j % mrings) * n + (i % n)); };
+  std::mt19937 rng(99);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  for (int trial = 0; trial < 20; ++trial) {
+    const int npieces = 1 + int(rng() % 7);
+    std::vector<qe::PolygonSoup> soups(npieces);
+    std::vector<glm::dmat4> motion(npieces);
+    std::vector<bool> mirrored(npieces);
+    for (int p = 0; p < npieces; ++p) {
+      glm::dmat4 m = glm::translate(glm::dmat4(1.0), glm::dvec3(5 * U(rng), 5 * U(rng), 5 * U(rng)));
+      m = glm::rotate(m, M_PI * U(rng), glm::normalize(glm::dvec3(U(rng), U(rng), U(rng)) + glm::dvec3(0, 0, 1e-3)));
+      mirrored[p] = rng() % 3 == 0;
+      if (mirrored[p]) m = glm::scale(m, glm::dvec3(1, -1, 1));
+      motion[p] = m;
+    }
+    for (int j = 0; j < mrings; ++j)
+      for (int i = 0; i < n; ++i) {
+        const int p = int(rng() % npieces);
+        qe::PolygonSoup& s = soups[p];
+        const glm::dmat4 inv = glm::inverse(motion[p]);
+        uint32_t q[4] = {id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)};
+        uint32_t local[4];
+        for (int k = 0; k < 4; ++k) {
+          local[k] = uint32_t(s.positions.size());
+          s.positions.push_back(glm::dvec3(inv * glm::dvec4(pos[q[k]], 1.0)));  // unshared corners
+        }
+        if (mirrored[p]) std::reverse(local, local + 4);
+        s.add_facet(local, 4);
+      }
+    std::vector<MergePiece> pieces;
+    for (int p = 0; p < npieces; ++p) pieces.push_back({&soups[p], motion[p], "piece" + std::to_string(p)});
+    qe::Mesh m;
+    const MergeResult r = merge_pieces(pieces, 0.0, m);
+    ASSERT_EQ(r.welded_vertices, size_t(n * mrings)) << "trial " << trial;
+    EXPECT_TRUE(r.build.ok()) << "trial " << trial << ": " << r.summary();
+    EXPECT_EQ(r.boundary_edges(), 0u);
+    const qe::Topology t = qe::topology(m);
+    EXPECT_EQ(t.edges, size_t(2 * n * mrings));
+    EXPECT_EQ(t.facets, size_t(n * mrings));
+    EXPECT_EQ(t.genus, 1);
+    EXPECT_GT(test::signed_volume(m), 0.0) << "trial " << trial;  // outward, as the torus was built
+  }
 }
 
 }  // namespace
