@@ -27,6 +27,11 @@ GeneralFaceResult triangulate_general_face(const GeneralFaceInput& in, qe::Mesh&
   // The insertion path welds coincident points, so contours may touch at a vertex there.
   opt.allow_shared_vertices = true;
   if (!gf::prepare_face(in, opt, face, r.warnings, r.errors)) return r;
+  auto since = [](auto t) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
+  };
+  r.stats.prepare_ms = since(t0);
+  const auto t1 = std::chrono::steady_clock::now();
 
   gf::Tri2 tri;
   std::vector<std::array<uint32_t, 2>> constraints;
@@ -69,7 +74,10 @@ GeneralFaceResult triangulate_general_face(const GeneralFaceInput& in, qe::Mesh&
     }
     r.stats.flips = is.flips;
   }
+  r.stats.triangulate_ms = since(t1);
+  const auto t2 = std::chrono::steady_clock::now();
   gf::tri2_to_mesh(tri, pts, pts3, out);
+  r.stats.mesh_ms = since(t2);
 
   r.stats.vertices = pts.size();
   r.stats.triangles = tri.size();
@@ -82,7 +90,7 @@ GeneralFaceResult triangulate_general_face(const GeneralFaceInput& in, qe::Mesh&
     area += 0.5 * ((b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x));
   }
   r.stats.area = area;
-  r.stats.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  r.stats.ms = since(t0);
   return r;
 }
 

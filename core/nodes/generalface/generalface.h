@@ -42,7 +42,8 @@ struct GeneralFaceStats {
   size_t removed_points = 0;   // duplicate points and zero-area spikes removed
   size_t reversed_contours = 0;
   double area = 0;             // of the triangles, in the plane of the face
-  double ms = 0;
+  double ms = 0;               // in all; split into the three phases below
+  double prepare_ms = 0, triangulate_ms = 0, mesh_ms = 0;
   std::string algorithm;       // "y-monotone" or "delaunay+insertion"
 };
 
@@ -112,6 +113,30 @@ std::vector<OffsetContour> offset_contours(const SegmentVoronoi& vd, double d, d
 
 // Offset distances of the seed's fields: N sets spaced evenly from offsetmin to offsetmax.
 std::vector<double> offset_distances(int offsets, double offsetmin, double offsetmax);
+
+// The scene layer's cache: the diagram is rebuilt only when the contours, the accuracy
+// or the tolerance change; offset sets are re-traced from it (counters show which ran).
+class OffsetCache {
+ public:
+  // The diagram of `in` (rebuilt if the geometry changed since the last call).
+  const SegmentVoronoi& diagram(const GeneralFaceInput& in, double tol);
+  // The seed's offset sets: offsets N from offsetmin to offsetmax, one list of loops
+  // per distance, traced from the cached diagram (call diagram() first).
+  std::vector<std::vector<OffsetContour>> offsets(int n, double offsetmin, double offsetmax,
+                                                  double tol, std::vector<std::string>* warnings = nullptr);
+  size_t diagram_builds() const { return builds_; }
+  const OffsetStats& trace_stats() const { return stats_; }
+
+ private:
+  bool valid_ = false;
+  std::vector<glm::dvec3> outer_;
+  std::vector<std::vector<glm::dvec3>> contours_;
+  geom::Accuracy acc_ = geom::Accuracy::Float;
+  double tol_ = 0;
+  SegmentVoronoi vd_;
+  size_t builds_ = 0;
+  OffsetStats stats_;
+};
 
 // ---- cones ---------------------------------------------------------------------------------
 

@@ -181,6 +181,7 @@ MonotoneStats triangulate_monotone(const PlanarFace& face, Tri2& out) {
   std::vector<uint8_t> seen(H, 0);
   std::vector<uint32_t> poly, chain_sorted, stack;
   std::vector<uint8_t> on_left;
+  std::vector<uint32_t> left, right;
   for (uint32_t h0 = 0; h0 < H; ++h0) {
     if (seen[h0]) continue;
     poly.clear();
@@ -205,7 +206,8 @@ MonotoneStats triangulate_monotone(const PlanarFace& face, Tri2& out) {
     // comes back up. Merge both into sweep order.
     chain_sorted.clear();
     on_left.assign(m, 0);
-    std::vector<uint32_t> left, right;
+    left.clear();
+    right.clear();
     for (size_t k = itop; k != ibot; k = (k + 1) % m) left.push_back(static_cast<uint32_t>(k));
     for (size_t k = (itop + m - 1) % m; k != ibot; k = (k + m - 1) % m) right.push_back(static_cast<uint32_t>(k));
     // left[0] is the top; both lists descend; the bottom goes last.

@@ -235,3 +235,33 @@ std::vector<OffsetContour> offset_contours(const SegmentVoronoi& vd, double d, d
 }
 
 }  // namespace slv::nodes
+
+namespace slv::nodes {
+
+const SegmentVoronoi& OffsetCache::diagram(const GeneralFaceInput& in, double tol) {
+  const bool same = valid_ && tol == tol_ && in.accuracy == acc_ && in.outer == outer_ && in.contours == contours_;
+  if (!same) {
+    vd_ = segment_voronoi(in, tol);
+    outer_ = in.outer;
+    contours_ = in.contours;
+    acc_ = in.accuracy;
+    tol_ = tol;
+    valid_ = true;
+    ++builds_;
+  }
+  return vd_;
+}
+
+std::vector<std::vector<OffsetContour>> OffsetCache::offsets(int n, double offsetmin, double offsetmax,
+                                                             double tol, std::vector<std::string>* warnings) {
+  std::vector<std::vector<OffsetContour>> sets;
+  if (!valid_) return sets;
+  for (double d : offset_distances(n, offsetmin, offsetmax)) {
+    std::string w;
+    sets.push_back(offset_contours(vd_, d, tol, &w, &stats_));
+    if (!w.empty() && warnings) warnings->push_back(w);
+  }
+  return sets;
+}
+
+}  // namespace slv::nodes

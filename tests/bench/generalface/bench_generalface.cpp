@@ -94,23 +94,25 @@ int main(int argc, char** argv) {
     std::vector<std::pair<size_t, size_t>> edges;
     flatten(in, pts, edges);
     size_t tri_mono = 0, tri_ins = 0, tri_cgal = 0;
+    GeneralFaceInput mono = in, ins = in;
+    mono.type = -1;
+    ins.type = 3;
+    slv::nodes::GeneralFaceStats sm, si;  // kept so the work cannot be optimised away
     const double t_mono = best_ms(reps, [&] {
       slv::qe::Mesh m;
-      GeneralFaceInput j = in;
-      j.type = -1;
-      tri_mono = slv::nodes::triangulate_general_face(j, m).stats.triangles;
+      sm = slv::nodes::triangulate_general_face(mono, m).stats;
+      tri_mono = sm.triangles;
     });
     const double t_ins = best_ms(reps, [&] {
       slv::qe::Mesh m;
-      GeneralFaceInput j = in;
-      j.type = 3;
-      tri_ins = slv::nodes::triangulate_general_face(j, m).stats.triangles;
+      si = slv::nodes::triangulate_general_face(ins, m).stats;
+      tri_ins = si.triangles;
     });
     const double t_cgal = best_ms(reps, [&] { tri_cgal = gft::cgal_cdt(pts, edges, false).inside; });
     std::printf("CDT  %zu constraint segments, %zu holes\n", edges.size(), in.contours.size());
     std::printf("  ours y-monotone         %9.1f ms  (%zu triangles)  ratio CGAL/ours %.2f\n", t_mono, tri_mono, t_cgal / t_mono);
     std::printf("  ours delaunay+insertion %9.1f ms  (%zu triangles)  ratio CGAL/ours %.2f\n", t_ins, tri_ins, t_cgal / t_ins);
-    std::printf("  CGAL CDT bulk + marking %9.1f ms  (%zu triangles)\n", t_cgal, tri_cgal);
+    std::printf("  CGAL CDT bulk + marking %9.1f ms  (%zu triangles; CGAL's own structure, no conversion)\n", t_cgal, tri_cgal);
   }
 
   // ---- 2. segment Voronoi, ~10k segments

@@ -185,3 +185,25 @@ TEST(GeneralFaceOffsets, OffsetDistancesFollowTheSeedFields) {
   EXPECT_DOUBLE_EQ(d[2], 0.3);
   EXPECT_DOUBLE_EQ(d[4], 0.5);
 }
+
+TEST(GeneralFaceOffsets, CacheRetracesWithoutRebuildingTheDiagram) {
+  slv::nodes::OffsetCache cache;
+  GeneralFaceInput in = annulus();
+  cache.diagram(in, 1e-3);
+  auto sets = cache.offsets(3, 0.1, 0.3, 1e-3);
+  ASSERT_EQ(sets.size(), 3u);
+  EXPECT_EQ(sets[0].size(), 2u);  // d = 0.1: around the hole and inside the outer contour
+  // Only the offset fields change: the diagram is reused.
+  cache.diagram(in, 1e-3);
+  sets = cache.offsets(5, 0.05, 0.5, 1e-3);
+  EXPECT_EQ(sets.size(), 5u);
+  EXPECT_EQ(cache.diagram_builds(), 1u);
+  EXPECT_EQ(cache.trace_stats().traces, 8u);
+  // A moved point, or another tolerance, rebuilds it.
+  in.contours[0][0].x += 0.01;
+  cache.diagram(in, 1e-3);
+  EXPECT_EQ(cache.diagram_builds(), 2u);
+  cache.diagram(in, 1e-4);
+  EXPECT_EQ(cache.diagram_builds(), 3u);
+  EXPECT_EQ(cache.offsets(0, 0, 0, 1e-3).size(), 0u);
+}
