@@ -69,9 +69,10 @@ struct RepairStats {
 
 // Moving points: `mesh` is a triangulation from delaunay() and new_pts its points'
 // new positions (same count and order). When every triangle keeps its orientation
-// and the boundary stays convex (no triangle inverted), moves the vertices (x, y; z
-// is kept) and restores the Delaunay property by Lawson flips, returning true;
-// otherwise returns false and leaves `mesh` unchanged (the caller rebuilds).
+// (none inverted or degenerate), moves the vertices (x, y; z is kept), closes
+// boundary corners that became concave with new triangles (so the mesh covers the
+// new convex hull) and restores the Delaunay property by Lawson flips, returning
+// true; otherwise returns false and leaves `mesh` unchanged (the caller rebuilds).
 bool repair_by_flips(qe::Mesh& mesh, const std::vector<glm::dvec2>& new_pts,
                      geom::Accuracy acc, RepairStats* stats = nullptr);
 

@@ -34,22 +34,49 @@ void Job::inconsistent(const std::string& what) {
 
 void dedupe(const std::vector<glm::dvec2>& pts, Job& job) {
   const uint32_t n = static_cast<uint32_t>(pts.size());
-  std::vector<uint32_t> ids(n);
-  for (uint32_t i = 0; i < n; ++i) ids[i] = i;
-  std::sort(ids.begin(), ids.end(), [&](uint32_t a, uint32_t b) {
-    const glm::dvec2 &p = pts[a], &q = pts[b];
-    return p.x < q.x || (p.x == q.x && (p.y < q.y || (p.y == q.y && a < b)));
+  struct Key {
+    double x, y;
+    uint32_t id;
+  };
+  std::vector<Key> keys(n);
+  for (uint32_t i = 0; i < n; ++i) keys[i] = {pts[i].x, pts[i].y, i};
+  std::sort(keys.begin(), keys.end(), [](const Key& p, const Key& q) {
+    return p.x < q.x || (p.x == q.x && (p.y < q.y || (p.y == q.y && p.id < q.id)));
   });
   job.res->representative.assign(n, 0);
   job.distinct.clear();
   job.distinct.reserve(n);
   for (size_t k = 0; k < n; ++k) {
-    const uint32_t i = ids[k];
-    if (k > 0 && pts[i] == pts[job.distinct.back()]) {
+    const uint32_t i = keys[k].id;
+    if (k > 0 && keys[k].x == keys[k - 1].x && keys[k].y == keys[k - 1].y) {
       job.res->representative[i] = job.distinct.back();  // the smallest id of the group
     } else {
       job.distinct.push_back(i);
       job.res->representative[i] = i;
+    }
+  }
+}
+
+void copy_edges(const qe::Mesh& from, const std::vector<uint32_t>& vmap, qe::Mesh& to) {
+  std::vector<QEdge> map(from.edge_capacity(), kNone);
+  for (qe::Index ed = 0; ed < from.edge_capacity(); ++ed) {
+    if (!from.edge_alive(ed)) continue;
+    const QEdge e = qe::primal(ed);
+    const uint32_t a = vmap[from.org(e)], b = vmap[from.dest(e)];
+    if (a == kNone || b == kNone) continue;
+    const QEdge q = to.make_edge();
+    to.set_org(q, a);
+    to.set_dest(q, b);
+    map[ed] = q;
+  }
+  for (qe::Index v = 0; v < from.vertex_count(); ++v) {
+    const QEdge e0 = from.vertex_edge(v);
+    if (e0 == kNone || vmap[v] == kNone) continue;
+    for (QEdge e = e0;;) {
+      const QEdge f = from.onext(e);
+      if (f == e0) break;
+      to.splice(map[qe::edge_of(e)] | (e & 3u), map[qe::edge_of(f)] | (f & 3u));
+      e = f;
     }
   }
 }

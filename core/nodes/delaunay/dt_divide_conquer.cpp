@@ -150,11 +150,20 @@ class DivideConquer {
 
 template <geom::Accuracy A>
 void divide_and_conquer(Job& job, qe::Mesh& out, bool alternating) {
-  std::vector<uint32_t> ids = job.distinct;  // lexicographically sorted by dedupe()
-  if (ids.size() < 2) return;
-  DivideConquer<A> dc(*job.pts, out);
-  if (alternating) dc.alternating(ids.data(), ids.size(), 0);
-  else dc.plain(ids.data(), ids.size());
+  const size_t m = job.distinct.size();
+  if (m < 2) return;
+  // Local ids 0..m-1 = the distinct points in lexicographic order, stored contiguously.
+  std::vector<glm::dvec2> local(m);
+  for (size_t i = 0; i < m; ++i) local[i] = (*job.pts)[job.distinct[i]];
+  qe::Mesh w;
+  w.reserve(m, 3 * m, 0);
+  for (size_t i = 0; i < m; ++i) w.add_vertex({local[i].x, local[i].y, 0});
+  std::vector<uint32_t> ids(m);
+  for (uint32_t i = 0; i < m; ++i) ids[i] = i;
+  DivideConquer<A> dc(local, w);
+  if (alternating) dc.alternating(ids.data(), m, 0);
+  else dc.plain(ids.data(), m);
+  copy_edges(w, job.distinct, out);
 }
 
 template void divide_and_conquer<geom::Accuracy::FloatNaive>(Job&, qe::Mesh&, bool);

@@ -196,37 +196,13 @@ class Inserter {
   std::vector<QEdge> chain_, stack_;
 };
 
-// Copies the edges of `from` whose endpoints are < n into `to` (same vertex ids).
-void copy_edges(const qe::Mesh& from, size_t n, qe::Mesh& to) {
-  std::vector<QEdge> map(from.edge_capacity(), kNone);
-  for (qe::Index ed = 0; ed < from.edge_capacity(); ++ed) {
-    if (!from.edge_alive(ed)) continue;
-    const QEdge e = qe::primal(ed);
-    if (from.org(e) >= n || from.dest(e) >= n) continue;
-    const QEdge q = to.make_edge();
-    to.set_org(q, from.org(e));
-    to.set_dest(q, from.dest(e));
-    map[ed] = q;
-  }
-  auto M = [&](QEdge e) { return map[qe::edge_of(e)] | (e & 3u); };
-  for (qe::Index v = 0; v < n; ++v) {
-    const QEdge e0 = from.vertex_edge(v);
-    if (e0 == kNone) continue;
-    for (QEdge e = e0;;) {
-      const QEdge f = from.onext(e);
-      if (f == e0) break;
-      to.splice(M(e), M(f));
-      e = f;
-    }
-  }
-}
-
 // Fills the pockets left between the triangles and the convex hull after the
 // bounding vertices are gone: ear clipping per pocket, then flips. False if a
 // pocket could not be clipped (then the caller falls back).
 template <geom::Accuracy A>
-bool fill_pockets(Job& job, qe::Mesh& m, const Geo<A>& g, size_t& flips) {
-  const uint32_t start_v = job.distinct.front();  // lexicographic minimum: on the hull
+bool fill_pockets(uint32_t start_v, const std::vector<uint8_t>& on_hull, size_t npts,
+                  qe::Mesh& m, const Geo<A>& g, size_t& flips) {
+  // start_v: a vertex on the hull (the lexicographic minimum).
   QEdge e0 = m.vertex_edge(start_v);
   if (e0 == kNone) return false;
   // An edge out of start_v with the outer face on its right.
@@ -242,13 +218,13 @@ bool fill_pockets(Job& job, qe::Mesh& m, const Geo<A>& g, size_t& flips) {
     cycle.push_back(e);
     e = m.rprev(e);
     if (e == b) break;
-    if (cycle.size() > 4 * job.distinct.size() + 8) return false;
+    if (cycle.size() > 4 * npts + 8) return false;
   }
   std::vector<QEdge> stack, pocket;
   size_t i = 0;
   while (i < cycle.size()) {
     size_t j = i + 1;
-    while (j < cycle.size() && !job.on_hull[m.org(cycle[j])]) ++j;
+    while (j < cycle.size() && !on_hull[m.org(cycle[j])]) ++j;
     if (j - i > 1) {
       pocket.assign(cycle.begin() + i, cycle.begin() + j);
       if (pocket.size() > 4096) return false;
@@ -277,7 +253,7 @@ bool fill_pockets(Job& job, qe::Mesh& m, const Geo<A>& g, size_t& flips) {
     }
     i = j;
   }
-  return lawson_flips(m, g, stack, 64 * job.distinct.size() + 1024, flips);
+  return lawson_flips(m, g, stack, 64 * npts + 1024, flips);
 }
 
 }  // namespace
@@ -285,7 +261,6 @@ bool fill_pockets(Job& job, qe::Mesh& m, const Geo<A>& g, size_t& flips) {
 template <geom::Accuracy A>
 void incremental(Job& job, qe::Mesh& out, bool bounded, bool naive_locate) {
   const auto& pts = *job.pts;
-  const size_t n = pts.size();
   // Insertion order: input order, or BRIO when randomized.
   std::vector<uint32_t> order = job.distinct;
   std::sort(order.begin(), order.end());
@@ -297,41 +272,48 @@ void incremental(Job& job, qe::Mesh& out, bool bounded, bool naive_locate) {
       brio_order(pts, order, 0x5eedULL);
     }
   }
+  // Local id k = the k-th point inserted, stored contiguously (the walk and the flips
+  // then touch memory in insertion order); vmap takes them back to input ids.
+  const uint32_t m = uint32_t(order.size());
+  std::vector<glm::dvec2> local(m);
+  for (uint32_t k = 0; k < m; ++k) local[k] = pts[order[k]];
+  std::vector<uint32_t> vmap(order);
+  qe::Mesh w;
+  w.reserve(m + 3, 3 * size_t(m) + 9, 0);
+  for (const auto& p : local) w.add_vertex({p.x, p.y, 0});
   if (!bounded) {
     // Points collinear with the first two form a chain until the first one off it.
-    size_t k = 2;
-    Geo<A> g{pts.data()};
-    while (k < order.size() && g.orient(order[0], order[1], order[k]) == 0) ++k;
-    std::vector<uint32_t> chain(order.begin(), order.begin() + k);
+    uint32_t k = 2;
+    Geo<A> g{local.data()};
+    while (k < m && g.orient(0, 1, k) == 0) ++k;
+    std::vector<uint32_t> chain(k);
+    for (uint32_t i = 0; i < k; ++i) chain[i] = i;
     std::sort(chain.begin(), chain.end(), [&](uint32_t a, uint32_t b) {
-      return pts[a].x < pts[b].x || (pts[a].x == pts[b].x && pts[a].y < pts[b].y);
+      return local[a].x < local[b].x || (local[a].x == local[b].x && local[a].y < local[b].y);
     });
-    build_chain(chain, out);
-    Inserter<A> ins(job, out, pts.data(), n, naive_locate);
-    ins.insert_beside_chain(order[k], out.vertex_edge(chain[0]));
-    uint32_t prev = order[k];
-    for (size_t i = k + 1; i < order.size() && !ins.broken; ++i) {
-      ins.insert(order[i], out.vertex_edge(prev));
-      prev = order[i];
-    }
+    build_chain(chain, w);
+    Inserter<A> ins(job, w, local.data(), m, naive_locate);
+    ins.insert_beside_chain(k, w.vertex_edge(chain[0]));
+    for (uint32_t i = k + 1; i < m && !ins.broken; ++i) ins.insert(i, w.vertex_edge(i - 1));
     job.res->stats.flips += ins.flips;
     job.res->stats.walk_steps += ins.steps;
+    copy_edges(w, vmap, out);
     return;
   }
   // A triangle far around the points (inradius 10x the bounding box size).
-  glm::dvec2 mn = pts[order[0]], mx = mn;
-  for (uint32_t i : order) { mn = glm::min(mn, pts[i]); mx = glm::max(mx, pts[i]); }
+  glm::dvec2 mn = local[0], mx = mn;
+  for (const auto& p : local) { mn = glm::min(mn, p); mx = glm::max(mx, p); }
   const glm::dvec2 c = (mn + mx) * 0.5;
   double r = std::max(mx.x - mn.x, mx.y - mn.y);
   if (!(r > 0)) r = 1;
-  std::vector<glm::dvec2> work(pts);
-  work.push_back(c + 20.0 * r * glm::dvec2{0.0, 1.0});
-  work.push_back(c + 20.0 * r * glm::dvec2{-0.8660254037844386, -0.5});
-  work.push_back(c + 20.0 * r * glm::dvec2{0.8660254037844386, -0.5});
-  const uint32_t b0 = uint32_t(n), b1 = b0 + 1, b2 = b0 + 2;
-  qe::Mesh w;
-  w.reserve(n + 3, 3 * n + 9, 0);
-  for (const auto& p : work) w.add_vertex({p.x, p.y, 0});
+  local.push_back(c + 20.0 * r * glm::dvec2{0.0, 1.0});
+  local.push_back(c + 20.0 * r * glm::dvec2{-0.8660254037844386, -0.5});
+  local.push_back(c + 20.0 * r * glm::dvec2{0.8660254037844386, -0.5});
+  const uint32_t b0 = m, b1 = m + 1, b2 = m + 2;
+  for (uint32_t b = b0; b <= b2; ++b) {
+    w.add_vertex({local[b].x, local[b].y, 0});
+    vmap.push_back(kNone);
+  }
   {
     const QEdge e1 = w.make_edge(), e2 = w.make_edge();
     w.set_org(e1, b0); w.set_dest(e1, b1);
@@ -339,19 +321,21 @@ void incremental(Job& job, qe::Mesh& out, bool bounded, bool naive_locate) {
     w.splice(qe::sym(e1), e2);
     w.connect(e2, e1);
   }
-  Inserter<A> ins(job, w, work.data(), n + 3, naive_locate);
-  uint32_t prev = b0;
-  for (size_t i = 0; i < order.size() && !ins.broken; ++i) {
-    ins.insert(order[i], w.vertex_edge(prev));
-    prev = order[i];
-  }
+  Inserter<A> ins(job, w, local.data(), m + 3, naive_locate);
+  for (uint32_t i = 0; i < m && !ins.broken; ++i) ins.insert(i, w.vertex_edge(i == 0 ? b0 : i - 1));
   job.res->stats.flips += ins.flips;
   job.res->stats.walk_steps += ins.steps;
   for (uint32_t bv : {b0, b1, b2})
     while (w.vertex_edge(bv) != kNone) w.delete_edge(w.vertex_edge(bv));
-  Geo<A> g{work.data()};
+  Geo<A> g{local.data()};
+  std::vector<uint8_t> on_hull(m + 3, 0);
+  uint32_t start_v = 0;
+  for (uint32_t k = 0; k < m; ++k) {
+    on_hull[k] = job.on_hull[order[k]];
+    if (order[k] == job.distinct.front()) start_v = k;
+  }
   size_t flips = 0;
-  if (!ins.broken && !fill_pockets(job, w, g, flips)) {
+  if (!ins.broken && !fill_pockets(start_v, on_hull, m, w, g, flips)) {
     // A pocket we could not clip (possible only in contrived configurations): build
     // the same triangulation without a bound instead, and say so in the stats.
     ++job.res->stats.fallbacks;
@@ -359,7 +343,7 @@ void incremental(Job& job, qe::Mesh& out, bool bounded, bool naive_locate) {
     return;
   }
   job.res->stats.flips += flips;
-  copy_edges(w, n, out);
+  copy_edges(w, vmap, out);
 }
 
 template void incremental<geom::Accuracy::FloatNaive>(Job&, qe::Mesh&, bool, bool);

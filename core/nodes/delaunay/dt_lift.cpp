@@ -19,15 +19,14 @@ namespace {
 
 template <geom::Accuracy A>
 struct LiftGeo {
-  const std::vector<glm::dvec2>& p;
-  const std::vector<uint32_t>& ids;  // local index -> input id
-  size_t size() const { return ids.size(); }
+  const std::vector<glm::dvec2>& p;  // the distinct points, contiguous
+  size_t size() const { return p.size(); }
   glm::dvec3 pos(uint32_t i) const {
-    const glm::dvec2& q = p[ids[i]];
+    const glm::dvec2& q = p[i];
     return {q.x, q.y, q.x * q.x + q.y * q.y};
   }
   int orient(uint32_t a, uint32_t b, uint32_t c, uint32_t d) const {
-    return -geom::incircle_t<A>(p[ids[a]], p[ids[b]], p[ids[c]], p[ids[d]]);
+    return -geom::incircle_t<A>(p[a], p[b], p[c], p[d]);
   }
   // Three distinct points on the paraboloid are never collinear.
   bool collinear(uint32_t a, uint32_t b, uint32_t c) const { return a == b || b == c || a == c; }
@@ -38,7 +37,9 @@ struct LiftGeo {
 template <geom::Accuracy A>
 void lifted_hull(Job& job, qe::Mesh& out) {
   const auto& pts = *job.pts;
-  LiftGeo<A> geo{pts, job.distinct};
+  std::vector<glm::dvec2> local(job.distinct.size());
+  for (size_t i = 0; i < local.size(); ++i) local[i] = pts[job.distinct[i]];
+  LiftGeo<A> geo{local};
   quickhull::Result qh = quickhull::Quickhull<LiftGeo<A>>(geo, 0x5eedULL).run();
   if (qh.inconsistent) job.inconsistent("lifted hull horizon");
   Geo<A> g{pts.data()};

@@ -206,3 +206,31 @@ TEST(Repair, InversionIsRefused) {
   moved.pop_back();
   EXPECT_FALSE(slv::nodes::repair_by_flips(m, moved, Accuracy::Float)) << "size mismatch";
 }
+
+TEST(Repair, MovingHullIsClosedByEars) {
+  // Every point moves, hull points included: concave boundary corners appear and must
+  // be closed so the result is again the Delaunay triangulation of the convex hull.
+  auto pts = rnd(500, 12);
+  slv::qe::Mesh m;
+  slv::nodes::delaunay(pts, DelaunayType::DivideAndConquer, Accuracy::Float, false, m);
+  std::mt19937 rng(3);
+  std::normal_distribution<double> g(0, 1e-3);
+  size_t repairs = 0, hull_changes = 0;
+  for (int frame = 0; frame < 20; ++frame) {
+    for (auto& p : pts) p += glm::dvec2{g(rng), g(rng)};
+    const size_t before = m.facet_count();
+    if (!slv::nodes::repair_by_flips(m, pts, Accuracy::Float)) {
+      slv::nodes::delaunay(pts, DelaunayType::DivideAndConquer, Accuracy::Float, false, m);
+      continue;
+    }
+    ++repairs;
+    ASSERT_TRUE(slv::qe::check_mesh(m).empty());
+    slv::qe::Mesh fresh;
+    slv::nodes::delaunay(pts, DelaunayType::DivideAndConquer, Accuracy::Float, false, fresh);
+    EXPECT_EQ(edge_ids(m), edge_ids(fresh)) << "frame " << frame;
+    EXPECT_EQ(m.facet_count(), fresh.facet_count());
+    hull_changes += m.facet_count() != before;
+  }
+  EXPECT_GT(repairs, 0u);
+  EXPECT_GT(hull_changes, 0u) << "the test should exercise the ear closing";
+}

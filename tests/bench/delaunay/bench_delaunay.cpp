@@ -1,0 +1,108 @@
+// bench_delaunay [--quick]: side-by-side timings, best of a few runs, with ratios
+// (CGAL time / our time: > 1 means we are faster). --quick uses 1e5 points only.
+#include <CGAL/Delaunay_triangulation_2.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <functional>
+#include <random>
+#include <string>
+
+#include "nodes/delaunay/delaunay.h"
+
+using namespace slv;
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+
+static double best_of(int reps, const std::function<void()>& f) {
+  double best = 1e30;
+  for (int r = 0; r < reps; ++r) {
+    const auto t0 = std::chrono::steady_clock::now();
+    f();
+    best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
+  return best;
+}
+
+static void run(const char* label, const std::vector<glm::dvec2>& pts, int reps, bool with_slow) {
+  std::vector<K::Point_2> q;
+  q.reserve(pts.size());
+  for (auto& p : pts) q.emplace_back(p.x, p.y);
+  size_t cgal_faces = 0;
+  const double tc = best_of(reps, [&] {
+    CGAL::Delaunay_triangulation_2<K> dt(q.begin(), q.end());
+    cgal_faces = dt.number_of_faces();
+  });
+  std::printf("%-28s n=%-8zu CGAL DT2 (Epick, range)        %8.3f s  (%zu triangles)\n", label,
+              pts.size(), tc, cgal_faces);
+  const nodes::DelaunayType types[] = {
+      nodes::DelaunayType::DivideAndConquer, nodes::DelaunayType::DivideAndConquerAlternating,
+      nodes::DelaunayType::Incremental, nodes::DelaunayType::IncrementalNoBound,
+      nodes::DelaunayType::ConvexHull, nodes::DelaunayType::IncrementalSlow};
+  for (auto t : types) {
+    if (t == nodes::DelaunayType::IncrementalSlow && !with_slow) continue;
+    size_t tris = 0;
+    const double to = best_of(t == nodes::DelaunayType::IncrementalSlow ? 1 : reps, [&] {
+      qe::Mesh m;
+      auto r = nodes::delaunay(pts, t, geom::Accuracy::Float, true, m);
+      tris = r.stats.triangles;
+    });
+    std::printf("%-28s n=%-8zu %-32s %8.3f s  (%zu triangles)  CGAL/ours = %.2f\n", label,
+                pts.size(), nodes::to_string(t), to, tris, tc / to);
+  }
+}
+
+static std::vector<glm::dvec2> uniform(size_t n, uint32_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::vector<glm::dvec2> p(n);
+  for (auto& v : p) v = {u(rng), u(rng)};
+  return p;
+}
+
+int main(int argc, char** argv) {
+  const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
+  run("uniform", uniform(10000, 1), 3, true);
+  run("uniform", uniform(100000, 2), 3, false);
+  if (!quick) {
+    run("uniform", uniform(1000000, 3), 2, false);
+    std::vector<glm::dvec2> grid;
+    for (int y = 0; y < 1000; ++y)
+      for (int x = 0; x < 1000; ++x) grid.push_back({double(x), double(y)});
+    run("grid 1000x1000", grid, 2, false);
+  }
+  // A terrain of 1e4 points moving every frame: repair by flips vs rebuild.
+  auto pts = uniform(10000, 4);
+  qe::Mesh m;
+  nodes::delaunay(pts, nodes::DelaunayType::DivideAndConquer, geom::Accuracy::Float, false, m);
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> ang(0, 6.283185307179586);
+  std::vector<double> phase(pts.size());
+  for (auto& a : phase) a = ang(rng);
+  const auto base = pts;
+  int frames = 120, repaired = 0;
+  size_t flips = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int f = 0; f < frames; ++f) {
+    // Each point circles its rest position (radius 1e-3 of the domain).
+    for (size_t i = 0; i < pts.size(); ++i)
+      pts[i] = base[i] + 1e-3 * glm::dvec2{std::cos(phase[i] + 0.05 * f), std::sin(phase[i] + 0.05 * f)};
+    nodes::RepairStats st;
+    if (nodes::repair_by_flips(m, pts, geom::Accuracy::Float, &st)) {
+      ++repaired;
+      flips += st.flips;
+    } else {
+      nodes::delaunay(pts, nodes::DelaunayType::DivideAndConquer, geom::Accuracy::Float, false, m);
+    }
+  }
+  const double per = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / frames;
+  const double rebuild = best_of(5, [&] {
+    qe::Mesh r;
+    nodes::delaunay(pts, nodes::DelaunayType::DivideAndConquer, geom::Accuracy::Float, false, r);
+  });
+  std::printf("moving terrain n=10000: %.3f ms/frame (%d/%d frames repaired by flips, %.1f flips/frame; "
+              "rebuild alone %.3f ms)\n",
+              per * 1e3, repaired, frames, double(flips) / std::max(repaired, 1), rebuild * 1e3);
+  return 0;
+}
