@@ -52,19 +52,28 @@ GeneralFaceResult triangulate_general_face(const GeneralFaceInput& in, qe::Mesh&
     r.stats.algorithm = "y-monotone";
     const gf::MonotoneStats ms = gf::triangulate_monotone(face, tri);
     r.stats.monotone_pieces = ms.pieces;
+    // A triangulation of n vertices has n - 2 triangles per region contour at even
+    // nesting depth and + 2 per hole: anything else means the sweep met input it
+    // cannot handle (e.g. naive arithmetic on near-degenerate points).
+    long expect = static_cast<long>(face.size());
+    for (int d : face.depth) expect += d % 2 ? 2 : -2;
     tri.build_adjacency(pts.size());
     const size_t missing = tri.mark_constraints(pts.size(), constraints);
-    if (missing) {
-      r.errors.push_back("generalface: internal error: " + std::to_string(missing) +
-                         " contour edge(s) missing from the monotone triangulation");
-      return r;
+    if (missing || static_cast<long>(tri.size()) != expect) {
+      r.warnings.push_back("generalface: the y-monotone sweep gave an inconsistent triangulation (" +
+                           std::to_string(tri.size()) + " triangles, " + std::to_string(expect) +
+                           " expected); triangulated by constraint insertion instead");
+      use_monotone = false;
+      tri = gf::Tri2{};
+    } else {
+      bool converged = true;
+      r.stats.flips = tri.make_delaunay(pts, in.accuracy, &converged);
+      if (!converged)
+        r.warnings.push_back("generalface: Lawson flips did not converge with naive arithmetic; "
+                             "the triangulation may not be Delaunay (use accuracy SLF_FLOAT)");
     }
-    bool converged = true;
-    r.stats.flips = tri.make_delaunay(pts, in.accuracy, &converged);
-    if (!converged)
-      r.warnings.push_back("generalface: Lawson flips did not converge with naive arithmetic; "
-                           "the triangulation may not be Delaunay (use accuracy SLF_FLOAT)");
-  } else {
+  }
+  if (!use_monotone) {
     r.stats.algorithm = "delaunay+insertion";
     gf::InsertionStats is;
     std::string err;

@@ -207,3 +207,13 @@ TEST(GeneralFaceOffsets, CacheRetracesWithoutRebuildingTheDiagram) {
   EXPECT_EQ(cache.diagram_builds(), 3u);
   EXPECT_EQ(cache.offsets(0, 0, 0, 1e-3).size(), 0u);
 }
+
+TEST(GeneralFaceOffsets, ManyRandomFacesAllChainsClose) {
+  for (unsigned seed = 20; seed < 28; ++seed) {
+    const GeneralFaceInput in = random_face(seed, 24 + 4 * (seed % 5), 1 + seed % 2, 5 + seed % 4);
+    const double tol = 1e-3;
+    const auto vd = segment_voronoi(in, tol);
+    ASSERT_TRUE(vd.errors.empty());
+    for (double d = 0.03; d < 5; d *= 1.7) check_offsets(in, vd, trace(vd, d, tol), d, tol);
+  }
+}

@@ -169,3 +169,28 @@ TEST(GeneralFaceVoronoi, ConesHaveOnePiecePerSite) {
   EXPECT_FLOAT_EQ(zmin, -10.0f);
   EXPECT_FLOAT_EQ(zmax, 0.0f);
 }
+
+TEST(GeneralFaceVoronoi, ThreeDimensionalFaceMapsBackIntoItsPlane) {
+  GeneralFaceInput in = annulus();
+  // Tilt the face: z = 0.5 x + 0.25 y + 1 (exactly planar).
+  auto tilt = [](std::vector<dvec3>& l) { for (auto& p : l) p.z = 0.5 * p.x + 0.25 * p.y + 1; };
+  tilt(in.outer);
+  tilt(in.contours[0]);
+  const SegmentVoronoi vd = segment_voronoi(in, 1e-3);
+  ASSERT_TRUE(vd.errors.empty());
+  EXPECT_GT(vd.edge_count(), 10u);
+  for (const auto& pl : vd.edge_polyline)
+    for (const dvec2 p : pl) {
+      const dvec3 q = vd.to3d(p);
+      EXPECT_NEAR(q.z, 0.5 * q.x + 0.25 * q.y + 1, 1e-9);
+    }
+  // Sites map back onto the input points.
+  for (const auto& s : vd.sites) {
+    if (s.is_segment) continue;
+    const dvec3 q = vd.to3d(s.a);
+    double best = 1e9;
+    for (auto& p : in.outer) best = std::min(best, glm::length(p - q));
+    for (auto& p : in.contours[0]) best = std::min(best, glm::length(p - q));
+    EXPECT_LT(best, 1e-8);
+  }
+}
