@@ -96,7 +96,8 @@ bool read_obj(std::string_view data, qe::PolygonSoup& s, std::string* error, con
   std::vector<uint32_t> face;
   std::vector<glm::dvec3> vn;
   bool any_corner = false;
-  std::vector<std::pair<uint32_t, float>> corners;
+  struct Corner { uint32_t v; float sharpness; int line; };
+  std::vector<Corner> corners;
   auto fail = [&](const std::string& msg) {
     if (error) *error = detail::where(name, sc.line()) + msg;
     s.clear();
@@ -145,7 +146,7 @@ bool read_obj(std::string_view data, qe::PolygonSoup& s, std::string* error, con
       if (crease) {
         s.edge_tags.push_back({uint32_t(a), uint32_t(b), float(sharp)});
       } else {
-        corners.push_back({uint32_t(a), float(sharp)});
+        corners.push_back({uint32_t(a), float(sharp), sc.line()});
         any_corner = true;
       }
     }
@@ -156,9 +157,11 @@ bool read_obj(std::string_view data, qe::PolygonSoup& s, std::string* error, con
   if (any_corner) {
     s.vertex_corner.assign(s.positions.size(), 0);
     s.vertex_sharpness.assign(s.positions.size(), 0.0f);
-    for (auto [v, sharp] : corners) {
+    for (auto [v, sharp, line] : corners) {
       if (v >= s.positions.size()) {
-        if (error) *error = name + ": 't corner' names vertex " + std::to_string(v) + " of " + std::to_string(s.positions.size());
+        if (error)
+          *error = detail::where(name, line) + "'t corner' names vertex " + std::to_string(v) + " but there are " +
+                   std::to_string(s.positions.size()) + " (indices are 0-based)";
         s.clear();
         return false;
       }

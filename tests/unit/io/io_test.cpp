@@ -99,6 +99,8 @@ TEST(Obj, ErrorsNameTheLine) {
   EXPECT_FALSE(read_obj("v 0 0 0\n\nt crease 2/1/0 0\n", s, &err, "x.obj"));
   EXPECT_NE(err.find("x.obj:3:"), std::string::npos);
   EXPECT_FALSE(read_obj("v 0 0 0\nf 1 0 1\n", s, &err, "x.obj"));  // index 0 is not OBJ
+  EXPECT_FALSE(read_obj("v 0 0 0\nt corner 1/1/0 2 10\nv 1 0 0\n", s, &err, "x.obj"));
+  EXPECT_EQ(err, "x.obj:2: 't corner' names vertex 2 but there are 2 (indices are 0-based)");
   EXPECT_TRUE(s.positions.empty());  // a failed read leaves an empty soup
 }
 
