@@ -71,8 +71,12 @@ struct Panels {
     const ImGuiTableFlags flags =
         ImGuiTableFlags_RowBg | ImGuiTableFlags_Borders | ImGuiTableFlags_SizingFixedFit;
     if (!ImGui::BeginTable("stats", 8, flags)) return;
-    for (const char* h : {"node", "type", "V", "F", "bnd", "topo", "geom", "ms t/g"})
-      ImGui::TableSetupColumn(h);
+    // Explicit widths: auto-fit needs a few frames to settle, and a headless
+    // screenshot of the first frames would show squashed columns.
+    const float digit = ImGui::CalcTextSize("0").x;
+    const struct { const char* name; float chars; } cols[] = {
+        {"node", 8}, {"type", 7}, {"V", 6}, {"F", 6}, {"bnd", 4}, {"topo", 4}, {"geom", 4}, {"ms t/g", 10}};
+    for (const auto& c : cols) ImGui::TableSetupColumn(c.name, ImGuiTableColumnFlags_WidthFixed, c.chars * digit);
     ImGui::TableHeadersRow();
     for (const NodeStats& s : m.stats) {
       ImGui::TableNextRow();
@@ -117,7 +121,7 @@ struct Panels {
                           {"Offsets", &t.offsets},             {"Other overlays", &t.other}};
     int i = 0;
     for (const Item& it : items) {
-      if (i++ % 2) ImGui::SameLine(190.0f);
+      if (i++ % 2) ImGui::SameLine(220.0f);
       ImGui::Checkbox(it.label, it.value);
       o.record(it.label);
     }
@@ -134,7 +138,7 @@ void Overlay::build(OverlayModel& m) {
   ImGui::SetCurrentContext(ctx_);
   const ImGuiIO& io = ImGui::GetIO();
   ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(380, io.DisplaySize.y - 16 > 200 ? io.DisplaySize.y - 16 : 200),
+  ImGui::SetNextWindowSize(ImVec2(440, io.DisplaySize.y - 16 > 200 ? io.DisplaySize.y - 16 : 200),
                            ImGuiCond_FirstUseEver);
   if (ImGui::Begin("slideview")) {
     if (ImGui::Button("Screenshot")) m.screenshot_requested = true;

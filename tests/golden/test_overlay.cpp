@@ -9,6 +9,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "context/glfw_window.h"
 #include "context/headless_context.h"
 #include "context/read_pixels.h"
 #include "overlay/overlay.h"
@@ -36,6 +37,8 @@ class OverlayHeadless : public ::testing::Test {
     it.mesh = &cube;
     it.model = glm::rotate(glm::mat4(1.0f), 0.6f, glm::vec3(0, 1, 0));
     it.material.color = {0.9f, 0.5f, 0.2f};
+    it.material.ks = 0.3f;
+    it.material.exponent = 20.0f;
     v.items = {it};
     window.background = {0.2f, 0.4f, 0.6f};
     window.views = {v};
@@ -102,9 +105,9 @@ TEST_F(OverlayHeadless, DrawsItsPanelAndNothingElse) {
   render::Image plain = frame(false);
   render::Image with = frame();
   if (std::getenv("SLV_OVERLAY_PNG")) render::write_png(std::getenv("SLV_OVERLAY_PNG"), with, nullptr);
-  // The panel (8, 8)-(388, 472) is drawn over the scene; right of it nothing changed.
-  EXPECT_GT(differing(plain, with, 8, 8, 388, 472), size_t(380 * 464 / 2));
-  EXPECT_EQ(differing(plain, with, 400, 0, W, H), 0u);
+  // The panel (8, 8)-(448, 472) is drawn over the scene; right of it nothing changed.
+  EXPECT_GT(differing(plain, with, 8, 8, 448, 472), size_t(440 * 464 / 2));
+  EXPECT_EQ(differing(plain, with, 460, 0, W, H), 0u);
   overlay.visible = false;
   render::Image hidden = frame();
   EXPECT_EQ(differing(plain, hidden, 0, 0, W, H), 0u);
@@ -125,6 +128,51 @@ TEST_F(OverlayHeadless, CheckboxEditsTogglesAndButtonReports) {
   EXPECT_TRUE(model.screenshot_requested);
   frame();
   EXPECT_FALSE(model.screenshot_requested);
+}
+
+// The same overlay through ImGui's GLFW backend in a real window (under xvfb-run).
+TEST(OverlayWindow, DrawsInAWindow) {
+  std::string why;
+  if (!context::glfw_available(&why)) GTEST_SKIP() << why;
+  context::WindowOptions opt;
+  opt.width = W;
+  opt.height = H;
+  opt.visible = false;
+  auto win = context::GlfwWindow::create(opt, &why);
+  ASSERT_NE(win, nullptr) << why;
+  render::Renderer renderer;
+  ASSERT_TRUE(renderer.init(&why)) << why;
+  overlay::Overlay ov;
+  ASSERT_TRUE(ov.init(win->handle(), &why)) << why;
+  scene::WindowFrame wf;
+  wf.background = {0.2f, 0.4f, 0.6f};
+  render::RenderToggles toggles;
+  overlay::OverlayModel model;
+  model.toggles = &toggles;
+  model.diagnostics = {"a.slf:1:1: error: example"};
+  int fw = 0, fh = 0;
+  win->framebuffer_size(&fw, &fh);
+  ASSERT_EQ(fw, W);
+  ASSERT_EQ(fh, H);
+  renderer.draw(wf, {}, fw, fh, toggles);
+  glFinish();
+  render::Image plain{fw, fh, context::read_rgba(fw, fh)};
+  for (int i = 0; i < 2; ++i) {  // the second frame has the layout settled
+    context::poll_window_events();
+    renderer.draw(wf, {}, fw, fh, toggles);
+    ov.begin_frame(fw, fh, 1.0f / 60.0f);
+    ov.build(model);
+    ov.end_frame();
+  }
+  glFinish();
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+  render::Image with{fw, fh, context::read_rgba(fw, fh)};
+  EXPECT_GT(differing(plain, with, 8, 8, 448, fh - 8), size_t(440 * (fh - 16) / 2));
+  EXPECT_EQ(differing(plain, with, 460, 0, fw, fh), 0u);
+  float r[4];
+  EXPECT_TRUE(ov.widget_rect("Screenshot", r));
+  ov.shutdown();
+  renderer.release();
 }
 
 }  // namespace
