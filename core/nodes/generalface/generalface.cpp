@@ -38,8 +38,12 @@ GeneralFaceResult triangulate_general_face(const GeneralFaceInput& in, qe::Mesh&
   constraints.reserve(face.size());
   for (uint32_t i = 0; i < face.size(); ++i) constraints.push_back({i, face.next(i)});
 
-  std::vector<glm::dvec2> pts = face.pts;
-  std::vector<glm::dvec3> pts3 = face.pts3;
+  // The monotone path triangulates the face's own points; the insertion path may weld
+  // coincident points and fills its own arrays. No copies of 100k-point arrays.
+  std::vector<glm::dvec2> ins_pts;
+  std::vector<glm::dvec3> ins_pts3;
+  const std::vector<glm::dvec2>* P = &face.pts;
+  const std::vector<glm::dvec3>* P3 = &face.pts3;
   bool use_monotone = monotone;
   if (monotone && face.shared_vertices) {
     // The sweep needs every vertex on exactly two edges; a vertex shared by two
@@ -57,8 +61,8 @@ GeneralFaceResult triangulate_general_face(const GeneralFaceInput& in, qe::Mesh&
     // cannot handle (e.g. naive arithmetic on near-degenerate points).
     long expect = static_cast<long>(face.size());
     for (int d : face.depth) expect += d % 2 ? 2 : -2;
-    tri.build_adjacency(pts.size());
-    const size_t missing = tri.mark_constraints(pts.size(), constraints);
+    tri.build_adjacency(face.size());
+    const size_t missing = tri.mark_constraints(face.size(), constraints);
     if (missing || static_cast<long>(tri.size()) != expect) {
       r.warnings.push_back("generalface: the y-monotone sweep gave an inconsistent triangulation (" +
                            std::to_string(tri.size()) + " triangles, " + std::to_string(expect) +
@@ -67,7 +71,7 @@ GeneralFaceResult triangulate_general_face(const GeneralFaceInput& in, qe::Mesh&
       tri = gf::Tri2{};
     } else {
       bool converged = true;
-      r.stats.flips = tri.make_delaunay(pts, in.accuracy, &converged);
+      r.stats.flips = tri.make_delaunay(face.pts, in.accuracy, &converged);
       if (!converged)
         r.warnings.push_back("generalface: Lawson flips did not converge with naive arithmetic; "
                              "the triangulation may not be Delaunay (use accuracy SLF_FLOAT)");
@@ -77,15 +81,18 @@ GeneralFaceResult triangulate_general_face(const GeneralFaceInput& in, qe::Mesh&
     r.stats.algorithm = "delaunay+insertion";
     gf::InsertionStats is;
     std::string err;
-    if (!gf::triangulate_by_insertion(face, in.randomize, tri, pts, pts3, constraints, is, &err)) {
+    if (!gf::triangulate_by_insertion(face, in.randomize, tri, ins_pts, ins_pts3, constraints, is, &err)) {
       r.errors.push_back("generalface: " + err);
       return r;
     }
     r.stats.flips = is.flips;
+    P = &ins_pts;
+    P3 = &ins_pts3;
   }
+  const std::vector<glm::dvec2>& pts = *P;
   r.stats.triangulate_ms = since(t1);
   const auto t2 = std::chrono::steady_clock::now();
-  gf::tri2_to_mesh(tri, pts, pts3, out);
+  gf::tri2_to_mesh(tri, pts, *P3, out);
   r.stats.mesh_ms = since(t2);
 
   r.stats.vertices = pts.size();

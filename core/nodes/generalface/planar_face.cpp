@@ -36,8 +36,7 @@ namespace {
 struct Loop {
   int source = 0;
   std::vector<dvec2> p;
-  std::vector<dvec3> p3;
-  std::vector<uint32_t> idx;
+  std::vector<uint32_t> idx;  // index of each point in its input contour
 };
 
 // Newell's normal: robust for non-planar and non-convex polygons.
@@ -108,7 +107,7 @@ size_t clean_loop(Loop& l, geom::Accuracy acc) {
     }
     Loop out;
     out.source = l.source;
-    for (size_t i : k2) { out.p.push_back(l.p[i]); out.p3.push_back(l.p3[i]); out.idx.push_back(l.idx[i]); }
+    for (size_t i : k2) { out.p.push_back(l.p[i]); out.idx.push_back(l.idx[i]); }
     l = std::move(out);
   }
   return removed;
@@ -225,14 +224,12 @@ bool prepare_face(const GeneralFaceInput& in, const PrepareOptions& opt, PlanarF
     Loop l;
     l.source = static_cast<int>(c);
     l.p.reserve(src.size());
-    l.p3.reserve(src.size());
     l.idx.reserve(src.size());
     for (size_t i = 0; i < src.size(); ++i) {
       const dvec3 q = src[i] - face.origin;
       const double h = identity ? q.z : glm::dot(q, face.n);
       if (std::abs(h) > in.plane_tolerance * std::max(diag, 1e-300)) { ++off_plane; worst = std::max(worst, std::abs(h)); }
       l.p.push_back(identity ? dvec2(src[i].x, src[i].y) : dvec2(glm::dot(q, face.u), glm::dot(q, face.v)));
-      l.p3.push_back(src[i]);
       l.idx.push_back(static_cast<uint32_t>(i));
     }
     loops.push_back(std::move(l));
@@ -423,7 +420,6 @@ bool prepare_face(const GeneralFaceInput& in, const PrepareOptions& opt, PlanarF
     const bool want_ccw = depth[k] % 2 == 0;
     if ((signed_area(kept[k].p) > 0) != want_ccw) {
       std::reverse(kept[k].p.begin(), kept[k].p.end());
-      std::reverse(kept[k].p3.begin(), kept[k].p3.end());
       std::reverse(kept[k].idx.begin(), kept[k].idx.end());
       ++face.reversed;
       warnings.push_back("generalface: " + contour_name(kept[k].source) + " was wound the wrong way (" +
@@ -435,7 +431,8 @@ bool prepare_face(const GeneralFaceInput& in, const PrepareOptions& opt, PlanarF
     face.depth.push_back(depth[k]);
     for (size_t i = 0; i < kept[k].p.size(); ++i) {
       face.pts.push_back(kept[k].p[i]);
-      face.pts3.push_back(kept[k].p3[i]);
+      const auto& src = kept[k].source == 0 ? in.outer : in.contours[kept[k].source - 1];
+      face.pts3.push_back(src[kept[k].idx[i]]);
       face.source_index.push_back(kept[k].idx[i]);
     }
   }

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
+#include <malloc.h>
 #include <random>
 #include <ctime>
 
@@ -83,37 +84,46 @@ void flatten(const GeneralFaceInput& in, std::vector<dvec2>& pts, std::vector<st
 
 }  // namespace
 
+// The CDT comparison (ours two ways, CGAL), printed under a label.
+void cdt_bench(int reps, const char* label) {
+  const GeneralFaceInput in = holes_face(32, 100, 1);  // 1024 holes
+  std::vector<dvec2> pts;
+  std::vector<std::pair<size_t, size_t>> edges;
+  flatten(in, pts, edges);
+  size_t tri_mono = 0, tri_ins = 0, tri_cgal = 0;
+  GeneralFaceInput mono = in, ins = in;
+  mono.type = -1;
+  ins.type = 3;
+  slv::nodes::GeneralFaceStats sm, si;  // kept so the work cannot be optimised away
+  const double t_mono = best_ms(reps, [&] {
+    slv::qe::Mesh m;
+    sm = slv::nodes::triangulate_general_face(mono, m).stats;
+    tri_mono = sm.triangles;
+  });
+  const double t_ins = best_ms(reps, [&] {
+    slv::qe::Mesh m;
+    si = slv::nodes::triangulate_general_face(ins, m).stats;
+    tri_ins = si.triangles;
+  });
+  const double t_cgal = best_ms(reps, [&] { tri_cgal = gft::cgal_cdt(pts, edges, false).inside; });
+  std::printf("CDT  %zu constraint segments, %zu holes; %s\n", edges.size(), in.contours.size(), label);
+  std::printf("  ours y-monotone         %9.1f ms  (%zu triangles)  ratio CGAL/ours %.2f\n", t_mono, tri_mono, t_cgal / t_mono);
+  std::printf("  ours delaunay+insertion %9.1f ms  (%zu triangles)  ratio CGAL/ours %.2f\n", t_ins, tri_ins, t_cgal / t_ins);
+  std::printf("  CGAL CDT bulk + marking %9.1f ms  (%zu triangles; CGAL's own structure, no conversion)\n", t_cgal, tri_cgal);
+  }
+
 int main(int argc, char** argv) {
   const int reps = argc > 1 ? std::max(1, std::atoi(argv[1])) : 3;
   std::printf("generalface benchmarks (process CPU time, best of %d)\n", reps);
 
-  // ---- 1. CDT, 100k constraints
-  {
-    const GeneralFaceInput in = holes_face(32, 100, 1);  // 1024 holes
-    std::vector<dvec2> pts;
-    std::vector<std::pair<size_t, size_t>> edges;
-    flatten(in, pts, edges);
-    size_t tri_mono = 0, tri_ins = 0, tri_cgal = 0;
-    GeneralFaceInput mono = in, ins = in;
-    mono.type = -1;
-    ins.type = 3;
-    slv::nodes::GeneralFaceStats sm, si;  // kept so the work cannot be optimised away
-    const double t_mono = best_ms(reps, [&] {
-      slv::qe::Mesh m;
-      sm = slv::nodes::triangulate_general_face(mono, m).stats;
-      tri_mono = sm.triangles;
-    });
-    const double t_ins = best_ms(reps, [&] {
-      slv::qe::Mesh m;
-      si = slv::nodes::triangulate_general_face(ins, m).stats;
-      tri_ins = si.triangles;
-    });
-    const double t_cgal = best_ms(reps, [&] { tri_cgal = gft::cgal_cdt(pts, edges, false).inside; });
-    std::printf("CDT  %zu constraint segments, %zu holes\n", edges.size(), in.contours.size());
-    std::printf("  ours y-monotone         %9.1f ms  (%zu triangles)  ratio CGAL/ours %.2f\n", t_mono, tri_mono, t_cgal / t_mono);
-    std::printf("  ours delaunay+insertion %9.1f ms  (%zu triangles)  ratio CGAL/ours %.2f\n", t_ins, tri_ins, t_cgal / t_ins);
-    std::printf("  CGAL CDT bulk + marking %9.1f ms  (%zu triangles; CGAL's own structure, no conversion)\n", t_cgal, tri_cgal);
-  }
+  // ---- 1. CDT, 100k constraints. First with glibc's default allocator, which returns
+  // large freed blocks to the kernel, so every run pays first-touch page faults on its
+  // fresh arrays (expensive on this VM); then with the allocator told to keep freed
+  // memory, the steady state of a long-running viewer re-triangulating a node.
+  cdt_bench(reps, "default allocator");
+  mallopt(M_MMAP_THRESHOLD, 1 << 30);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  cdt_bench(reps, "allocator keeps freed memory (mallopt M_MMAP_THRESHOLD / M_TRIM_THRESHOLD)");
 
   // ---- 2. segment Voronoi, ~10k segments
   {
