@@ -25,10 +25,10 @@ size_t Level::memory_bytes() const {
 
 void build_incidence(Level& L) {
   const uint32_t nv = L.vertex_count, ne = L.edge_count(), nf = L.face_count();
-  L.vedge_begin.assign(nv + 1, 0);
+  big_assign(L.vedge_begin, nv + 1, 0u);
   for (uint32_t k = 0; k < 2 * ne; ++k) ++L.vedge_begin[L.edge_verts[k] + 1];
   for (uint32_t v = 0; v < nv; ++v) L.vedge_begin[v + 1] += L.vedge_begin[v];
-  L.vedges.resize(2 * ne);
+  big_resize(L.vedges, 2 * size_t(ne));
   {
     std::vector<uint32_t> fill(L.vedge_begin.begin(), L.vedge_begin.end() - 1);
     for (uint32_t e = 0; e < ne; ++e) {
@@ -36,10 +36,10 @@ void build_incidence(Level& L) {
       L.vedges[fill[L.edge_verts[2 * e + 1]]++] = e;
     }
   }
-  L.vface_begin.assign(nv + 1, 0);
+  big_assign(L.vface_begin, nv + 1, 0u);
   for (uint32_t v : L.face_verts) ++L.vface_begin[v + 1];
   for (uint32_t v = 0; v < nv; ++v) L.vface_begin[v + 1] += L.vface_begin[v];
-  L.vfaces.resize(L.face_verts.size());
+  big_resize(L.vfaces, L.face_verts.size());
   std::vector<uint32_t> fill(L.vface_begin.begin(), L.vface_begin.end() - 1);
   for (uint32_t f = 0; f < nf; ++f)
     for (uint32_t c = L.face_begin[f]; c < L.face_begin[f + 1]; ++c) L.vfaces[fill[L.face_verts[c]]++] = f;

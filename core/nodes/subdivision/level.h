@@ -9,7 +9,25 @@
 #include <string>
 #include <vector>
 
+#include "quadedge/big_arrays.h"
+
 namespace slv::nodes::subdiv {
+
+// Large arrays on transparent huge pages (quadedge/big_arrays.h): a million-face level
+// touches a few hundred MB of fresh memory, and with 4 KB pages the page faults cost
+// more than the refinement itself on a virtual machine.
+template <class T>
+void big_resize(std::vector<T>& v, size_t n) {
+  if (v.capacity() < n) {
+    std::vector<T>().swap(v);
+    qe::reserve_big(v, n);
+  }
+  v.resize(n);
+}
+template <class T>
+void big_assign(std::vector<T>& v, size_t n, const T& x) {
+  qe::assign_big(v, n, x);
+}
 
 inline constexpr uint32_t kNoIndex = 0xffffffffu;
 inline constexpr float kInfiniteSharpness = 10.0f;  // OpenSubdiv's SHARPNESS_INFINITE

@@ -61,14 +61,18 @@ std::vector<uint32_t> level_to_mesh(const Level& L, qe::Mesh& out, std::string& 
   if (!direct) return via_builder(L, out, warning);
 
   out.clear();
+  qe::reserve_big(MeshAccess::onext(out), 4 * size_t(ne));  // kept by allocate_edges' assign
+  qe::reserve_big(MeshAccess::org(out), 4 * size_t(ne));
+  qe::reserve_big(out.edge_sharpness, ne);
   MeshAccess::allocate_edges(out, ne);
   auto& onext = MeshAccess::onext(out);
   auto& org = MeshAccess::org(out);
   auto& vedge = MeshAccess::vertex_edge(out);
-  out.position.assign(nv, glm::dvec3(0.0));
-  vedge.assign(nv, qe::kNone);
+  big_assign(out.position, nv, glm::dvec3(0.0));
+  big_assign(vedge, nv, qe::kNone);
   // The quarter-edge of each corner: edge e in the direction the face walks it.
-  std::vector<QEdge> q(nc);
+  std::vector<QEdge> q;
+  big_resize(q, nc);
   for (uint32_t f = 0; f < nf; ++f) {
     const uint32_t b = L.face_begin[f], n = L.face_size(f);
     for (uint32_t i = 0; i < n; ++i) {
@@ -101,9 +105,9 @@ std::vector<uint32_t> level_to_mesh(const Level& L, qe::Mesh& out, std::string& 
   out.vertex_sharpness.resize(nv, 0.0f);
 
   auto& fedge = MeshAccess::face_edge(out);
-  out.face_hole.assign(nf, 0);
-  out.face_surface.assign(nf, -1);
-  fedge.assign(nf, qe::kNone);
+  big_assign(out.face_hole, nf, uint8_t(0));
+  big_assign(out.face_surface, nf, int32_t(-1));
+  big_assign(fedge, nf, qe::kNone);
   for (uint32_t f = 0; f < nf; ++f) {
     fedge[f] = q[L.face_begin[f]];
     for (uint32_t c = L.face_begin[f]; c < L.face_begin[f + 1]; ++c) org[qe::invrot(q[c])] = f;

@@ -16,7 +16,7 @@ inline uint32_t half_at(const Level& p, uint32_t e, uint32_t v) {
 }
 
 void fill_edge_faces(Level& c) {
-  c.edge_faces.assign(2 * size_t(c.edge_count()), kNoIndex);
+  big_assign(c.edge_faces, 2 * size_t(c.edge_count()), kNoIndex);
   const uint32_t nf = c.face_count();
   for (uint32_t f = 0; f < nf; ++f)
     for (uint32_t k = c.face_begin[f]; k < c.face_begin[f + 1]; ++k) {
@@ -30,13 +30,13 @@ void fill_edge_faces(Level& c) {
 // sharpness, and new edges inside a face are smooth.
 void inherit_attributes(const Level& p, Level& c, uint32_t interior_edges) {
   const uint32_t nv = p.vertex_count, ne = p.edge_count();
-  c.vertex_sharpness.assign(c.vertex_count, 0.0f);
-  c.vertex_corner.assign(c.vertex_count, 0);
+  big_assign(c.vertex_sharpness, c.vertex_count, 0.0f);
+  big_assign(c.vertex_corner, c.vertex_count, uint8_t(0));
   for (uint32_t v = 0; v < nv; ++v) {
     c.vertex_sharpness[v] = decay(p.vertex_sharpness[v]);
     c.vertex_corner[v] = p.vertex_corner[v];
   }
-  c.edge_sharpness.assign(2 * size_t(ne) + interior_edges, 0.0f);
+  big_assign(c.edge_sharpness, 2 * size_t(ne) + interior_edges, 0.0f);
   for (uint32_t e = 0; e < ne; ++e) c.edge_sharpness[2 * e] = c.edge_sharpness[2 * e + 1] = decay(p.edge_sharpness[e]);
 }
 
@@ -45,18 +45,19 @@ void split_quads(const Level& p, Level& c) {
   const uint32_t nc = static_cast<uint32_t>(p.face_verts.size());
   const uint32_t F0 = nv, E0 = nv + nf;
   c.vertex_count = nv + nf + ne;
-  c.face_begin.resize(size_t(nc) + 1);
+  big_resize(c.face_begin, size_t(nc) + 1);
   for (uint32_t k = 0; k <= nc; ++k) c.face_begin[k] = 4 * k;
-  c.face_verts.resize(4 * size_t(nc));
-  c.face_edges.resize(4 * size_t(nc));
-  c.edge_verts.resize(2 * (2 * size_t(ne) + nc));
+  big_resize(c.face_verts, 4 * size_t(nc));
+  big_resize(c.face_edges, 4 * size_t(nc));
+  big_resize(c.edge_verts, 2 * (2 * size_t(ne) + nc));
   for (uint32_t e = 0; e < ne; ++e) {
     c.edge_verts[4 * e + 0] = p.edge_verts[2 * e];
     c.edge_verts[4 * e + 1] = E0 + e;
     c.edge_verts[4 * e + 2] = p.edge_verts[2 * e + 1];
     c.edge_verts[4 * e + 3] = E0 + e;
   }
-  c.face_hole.assign(nc, 0);
+  big_assign(c.face_hole, nc, uint8_t(0));
+  big_assign(c.edge_faces, 2 * (2 * size_t(ne) + nc), kNoIndex);
   for (uint32_t f = 0; f < nf; ++f) {
     const uint32_t b = p.face_begin[f], n = p.face_size(f);
     for (uint32_t i = 0; i < n; ++i) {
@@ -74,10 +75,15 @@ void split_quads(const Level& p, Level& c) {
       fe[3] = half_at(p, ep, v);
       c.edge_verts[2 * (2 * size_t(ne) + k)] = E0 + e;
       c.edge_verts[2 * (2 * size_t(ne) + k) + 1] = F0 + f;
+      // Faces of the child edges, by place: interior edge k lies between child faces k
+      // and the next corner's; a half of parent edge e is on the same side as f.
+      c.edge_faces[2 * (2 * size_t(ne) + k)] = k;
+      c.edge_faces[2 * (2 * size_t(ne) + kp) + 1] = k;
+      c.edge_faces[2 * size_t(fe[0]) + (p.edge_faces[2 * e] == f ? 0 : 1)] = k;
+      c.edge_faces[2 * size_t(fe[3]) + (p.edge_faces[2 * ep] == f ? 0 : 1)] = k;
       if (!p.face_hole.empty()) c.face_hole[k] = p.face_hole[f];
     }
   }
-  fill_edge_faces(c);
   inherit_attributes(p, c, nc);
 }
 
@@ -85,18 +91,18 @@ void split_triangles(const Level& p, Level& c) {
   const uint32_t nv = p.vertex_count, nf = p.face_count(), ne = p.edge_count();
   const uint32_t E0 = nv;
   c.vertex_count = nv + ne;
-  c.face_begin.resize(4 * size_t(nf) + 1);
+  big_resize(c.face_begin, 4 * size_t(nf) + 1);
   for (uint32_t k = 0; k <= 4 * nf; ++k) c.face_begin[k] = 3 * k;
-  c.face_verts.resize(12 * size_t(nf));
-  c.face_edges.resize(12 * size_t(nf));
-  c.edge_verts.resize(2 * (2 * size_t(ne) + 3 * size_t(nf)));
+  big_resize(c.face_verts, 12 * size_t(nf));
+  big_resize(c.face_edges, 12 * size_t(nf));
+  big_resize(c.edge_verts, 2 * (2 * size_t(ne) + 3 * size_t(nf)));
   for (uint32_t e = 0; e < ne; ++e) {
     c.edge_verts[4 * e + 0] = p.edge_verts[2 * e];
     c.edge_verts[4 * e + 1] = E0 + e;
     c.edge_verts[4 * e + 2] = p.edge_verts[2 * e + 1];
     c.edge_verts[4 * e + 3] = E0 + e;
   }
-  c.face_hole.assign(4 * size_t(nf), 0);
+  big_assign(c.face_hole, 4 * size_t(nf), uint8_t(0));
   const uint32_t I0 = 2 * ne;  // interior edge (f, k) joins the edge points of corner k
   for (uint32_t f = 0; f < nf; ++f) {
     const uint32_t b = p.face_begin[f];
@@ -216,9 +222,9 @@ void refine_primal(const Level& p, const PrimalScheme& s, Level& c, StencilTable
 
   t.clear();
   const size_t expect = quads ? (size_t(nv) * 9 + size_t(nf) * 4 + size_t(ne) * 6) : (size_t(nv) * 7 + size_t(ne) * 4);
-  t.offsets.reserve(size_t(c.vertex_count) + 1);
-  t.indices.reserve(expect);
-  t.weights.reserve(expect);
+  qe::reserve_big(t.offsets, size_t(c.vertex_count) + 1);
+  qe::reserve_big(t.indices, expect);
+  qe::reserve_big(t.weights, expect);
   RowWriter w(t);
   VertexRows vrows(p, s);
   for (uint32_t v = 0; v < nv; ++v) {

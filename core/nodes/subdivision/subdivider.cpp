@@ -128,7 +128,7 @@ void Subdivider::rebuild(const qe::Mesh& control, const SubdivisionOptions& opti
     std::swap(cur, next);
   }
   E.buffers.resize(options.levels - 1);
-  for (int l = 0; l + 1 < options.levels; ++l) E.buffers[l].resize(E.tables[l].rows());
+  for (int l = 0; l + 1 < options.levels; ++l) subdiv::big_resize(E.buffers[l], E.tables[l].rows());
   E.last_level_vertices = cur.vertex_count;
 
   std::string repair;

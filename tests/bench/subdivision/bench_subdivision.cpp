@@ -13,9 +13,11 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <string>
 #include <numbers>
 #include <vector>
 
@@ -35,14 +37,31 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
+// The machine is shared by many processes (load ~10 on 2 cores), so wall time mostly
+// measures waiting. Single-threaded figures are process CPU time (user + system, which
+// includes page faults), best of `repeats`; two-thread figures are wall time and are
+// only meaningful on an idle machine.
+bool g_wall = false;
+double now_ms() {
+  if (g_wall) return std::chrono::duration<double, std::milli>(Clock::now().time_since_epoch()).count();
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return t.tv_sec * 1e3 + t.tv_nsec / 1e6;
+}
 double time_ms(const std::function<void()>& f, int repeats) {
   double best = 1e300;
   for (int r = 0; r < repeats; ++r) {
-    const auto t0 = Clock::now();
+    const double t0 = now_ms();
     f();
-    best = std::min(best, std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+    best = std::min(best, now_ms() - t0);
   }
   return best;
+}
+double wall_ms(const std::function<void()>& f, int repeats) {
+  g_wall = true;
+  const double t = time_ms(f, repeats);
+  g_wall = false;
+  return t;
 }
 
 size_t heap_bytes() { return mallinfo2().uordblks; }
@@ -128,7 +147,7 @@ double our_table_build(const slv::qe::Mesh& control, slv::nodes::Scheme scheme, 
       refine_primal(cur, *s, next, tables[l]);
       std::swap(cur, next);
     }
-  }, 3);
+  }, 5);
 }
 
 void run(const char* name, const slv::qe::PolygonSoup& soup, slv::nodes::Scheme scheme, int level) {
@@ -141,10 +160,10 @@ void run(const char* name, const slv::qe::PolygonSoup& soup, slv::nodes::Scheme 
   const size_t heap0 = heap_bytes();
   slv::nodes::Subdivider ours;
   ours.set_threads(1);
-  const double ours_full1 = time_ms([&] { ours.rebuild(control, {scheme, level, slv::nodes::BoundaryInterpolation::EdgeOnly}); }, 3);
+  const double ours_full1 = time_ms([&] { ours.rebuild(control, {scheme, level, slv::nodes::BoundaryInterpolation::EdgeOnly}); }, 5);
   const size_t ours_heap = heap_bytes() - heap0;
   ours.set_threads(2);
-  const double ours_full2 = time_ms([&] { ours.rebuild(control, {scheme, level, slv::nodes::BoundaryInterpolation::EdgeOnly}); }, 3);
+  const double ours_full2 = wall_ms([&] { ours.rebuild(control, {scheme, level, slv::nodes::BoundaryInterpolation::EdgeOnly}); }, 3);
   std::printf("   refined: %zu vertices, %zu faces\n", ours.result().vertex_count(), ours.result().facet_count());
 
   std::vector<Vtx> buf;
@@ -155,8 +174,8 @@ void run(const char* name, const slv::qe::PolygonSoup& soup, slv::nodes::Scheme 
       buf[v] = {{soup.positions[v].x, soup.positions[v].y, soup.positions[v].z}};
     osd_primvar(*r, buf, level);
     delete r;
-  }, 3);
-  std::printf("1. full refinement  ours %8.1f ms (1 thread) %8.1f ms (2 threads) | OSD Refine+Primvar %8.1f ms | ratio %.2fx / %.2fx\n",
+  }, 5);
+  std::printf("1. full refinement  ours %8.1f ms (1 thread) %8.1f ms (2 threads, wall) | OSD Refine+Primvar %8.1f ms | ratio %.2fx / %.2fx\n",
               ours_full1, ours_full2, osd_full, osd_full / ours_full1, osd_full / ours_full2);
 
   // ---- 2. position-only update
@@ -165,7 +184,7 @@ void run(const char* name, const slv::qe::PolygonSoup& soup, slv::nodes::Scheme 
   ours.set_threads(1);
   const double ours_up1 = time_ms([&] { ours.update_positions(moved); }, 7);
   ours.set_threads(2);
-  const double ours_up2 = time_ms([&] { ours.update_positions(moved); }, 7);
+  const double ours_up2 = wall_ms([&] { ours.update_positions(moved); }, 7);
 
   const size_t heap1 = heap_bytes();
   Far::TopologyRefiner* r = osd_refiner(soup, loop, level);
@@ -176,18 +195,19 @@ void run(const char* name, const slv::qe::PolygonSoup& soup, slv::nodes::Scheme 
   double osd_stencil_create = 0;
   const Far::StencilTable* st = nullptr;
   const size_t heap2 = heap_bytes();
+  st = Far::StencilTableFactory::Create(*r, so);
+  const size_t osd_stencil_heap = heap_bytes() - heap2;
   osd_stencil_create = time_ms([&] {
     delete st;
     st = Far::StencilTableFactory::Create(*r, so);
   }, 2);
-  const size_t osd_stencil_heap = heap_bytes() - heap2;
   std::vector<Vtx> ctrl(soup.positions.size()), out(st->GetNumStencils());
   for (size_t v = 0; v < ctrl.size(); ++v) ctrl[v] = {{moved[v].x, moved[v].y, moved[v].z}};
   const double osd_stencil_update = time_ms([&] { st->UpdateValues(ctrl.data(), out.data()); }, 7);
   buf.assign(r->GetNumVerticesTotal(), Vtx{});
   std::copy(ctrl.begin(), ctrl.end(), buf.begin());
   const double osd_primvar_update = time_ms([&] { osd_primvar(*r, buf, level); }, 5);
-  std::printf("2. position update  ours %8.1f ms (1 thread) %8.1f ms (2 threads) | OSD StencilTable::UpdateValues %8.1f ms"
+  std::printf("2. position update  ours %8.1f ms (1 thread) %8.1f ms (2 threads, wall) | OSD StencilTable::UpdateValues %8.1f ms"
               " | OSD Primvar sweep %8.1f ms | vs stencils %.2fx / %.2fx, vs primvar %.2fx / %.2fx\n",
               ours_up1, ours_up2, osd_stencil_update, osd_primvar_update, osd_stencil_update / ours_up1,
               osd_stencil_update / ours_up2, osd_primvar_update / ours_up1, osd_primvar_update / ours_up2);
@@ -207,7 +227,7 @@ void run(const char* name, const slv::qe::PolygonSoup& soup, slv::nodes::Scheme 
 
   // ---- 3. set-up for position updates
   const double ours_tables = our_table_build(control, scheme, level);
-  const double osd_refine_only = time_ms([&] { delete osd_refiner(soup, loop, level); }, 2);
+  const double osd_refine_only = time_ms([&] { delete osd_refiner(soup, loop, level); }, 5);
   std::printf("3. set-up           ours tables %8.1f ms | OSD StencilTableFactory::Create %8.1f ms (ratio %.1fx);"
               " ours full rebuild %8.1f ms vs OSD Refine + Create %8.1f ms (ratio %.1fx)\n",
               ours_tables, osd_stencil_create, osd_stencil_create / ours_tables, ours_full1,
@@ -221,8 +241,18 @@ void run(const char* name, const slv::qe::PolygonSoup& soup, slv::nodes::Scheme 
 
 }  // namespace
 
-int main() {
-  std::printf("slideview subdivision benchmark (best of several runs; ratios > 1 mean we are faster)\n");
+int main(int argc, char** argv) {
+  // Steady state, as in an editor that rebuilds the same node again and again: freed
+  // memory stays in the process, so neither side pays fresh page faults on every run
+  // (on this virtual machine those cost more than the work). "--cold" keeps glibc's
+  // defaults.
+  const bool cold = argc > 1 && std::string(argv[1]) == "--cold";
+  if (!cold) {
+    mallopt(M_MMAP_MAX, 0);              // big blocks from the heap, not fresh mmaps
+    mallopt(M_TRIM_THRESHOLD, 1 << 30);  // and kept when freed
+  }
+  std::printf("slideview subdivision benchmark, %s memory (best of several runs; ratios > 1 mean we are faster)\n",
+              cold ? "cold" : "warm");
   run("Catmull-Clark, torus 128x128", torus(128, 128, false), slv::nodes::Scheme::CatmullClark, 3);
   run("Loop, torus 128x128 triangulated", torus(128, 128, true), slv::nodes::Scheme::Loop, 3);
   {
@@ -234,7 +264,7 @@ int main() {
     for (auto& q : p) q.z += 0.01;
     for (int threads : {1, 2}) {
       s.set_threads(threads);
-      const double t = time_ms([&] { s.update_positions(p); }, 20);
+      const double t = threads == 1 ? time_ms([&] { s.update_positions(p); }, 20) : wall_ms([&] { s.update_positions(p); }, 20);
       std::printf("\n2000-quad cage, Catmull-Clark level 3 (%zu faces): position update %.2f ms with %d thread%s"
                   " (60 Hz frame: 16.7 ms); rebuild %.1f ms\n",
                   s.result().facet_count(), t, threads, threads == 1 ? "" : "s", s.stats().build_ms);
