@@ -204,7 +204,8 @@ int App::run_headless() {
   }
   if (options_.check) {
     step();
-    return finish(0);
+    options_.screenshot.clear();  // --check never renders
+    return finish(write_outputs() ? 0 : 1);
   }
   long n = options_.frames;
   bool progress = n > 50 && isatty(2);

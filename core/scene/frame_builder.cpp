@@ -71,6 +71,8 @@ class Flattener {
       grow_bbox(out.buffers, m);
     }
     for (const Overlay& o : out.overlays) {
+      for (const glm::vec3& p : o.lines.points) grow_point(m, glm::dvec3(p));
+      for (const glm::vec3& p : o.points.points) grow_point(m, glm::dvec3(p));
       Overlay copy = o;
       copy.model = glm::mat4(m) * o.model;
       view.overlays.push_back(std::move(copy));
@@ -86,6 +88,12 @@ class Flattener {
       hi_ = glm::max(hi_, w);
       any_ = true;
     }
+  }
+  void grow_point(const glm::dmat4& m, const glm::dvec3& p) {
+    glm::dvec3 w = glm::dvec3(m * glm::dvec4(p, 1.0));
+    lo_ = glm::min(lo_, w);
+    hi_ = glm::max(hi_, w);
+    any_ = true;
   }
   bool any() const { return any_; }
   glm::dvec3 lo() const { return lo_; }

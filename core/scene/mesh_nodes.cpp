@@ -1,5 +1,6 @@
 #include "scene/mesh_nodes.h"
 
+#include "scene/container_node.h"
 #include "scene/mesh_node.h"
 
 namespace slv::scene {
@@ -17,8 +18,8 @@ struct Entry {
 constexpr Entry kMeshFactories[] = {
     {"mesh", make<MeshNode>},               {"convexhull", make<UnsupportedNode>},
     {"terrain", make<UnsupportedNode>},     {"generalface", make<UnsupportedNode>},
-    {"subdivision", make<UnsupportedNode>}, {"offset", make<UnsupportedNode>},
-    {"dual", make<UnsupportedNode>},        {"mirror", make<UnsupportedNode>},
+    {"subdivision", make_subdivision_node},  {"offset", make_offset_node},
+    {"dual", make_dual_node},               {"mirror", make_mirror_node},
 };
 }  // namespace
 

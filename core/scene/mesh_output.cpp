@@ -10,6 +10,7 @@ namespace slv::scene {
 
 void mesh_to_facets(const qe::Mesh& m, FacetSet& out) {
   out.clear();
+  out.facet_start.push_back(0);
   out.positions = m.position;
   qe::for_each_facet(m, [&](qe::Index f) {
     for (qe::QEdge e : qe::lnext_orbit(m, m.face_edge(f))) out.facet_vertices.push_back(m.org(e));
@@ -20,7 +21,7 @@ void mesh_to_facets(const qe::Mesh& m, FacetSet& out) {
     float s = ed < m.edge_sharpness.size() ? m.edge_sharpness[ed] : 0.0f;
     if (s > 0.0f) {
       qe::QEdge e = qe::primal(ed);
-      out.sharp_edges.push_back({m.org(e), m.dest(e), s});
+      out.edge_tags.push_back({m.org(e), m.dest(e), s});
     }
   });
   out.vertex_corner = m.vertex_corner;

@@ -17,6 +17,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "quadedge/builder.h"
 #include "quadedge/mesh.h"
 #include "scene/draw_list.h"
 #include "scene/slot.h"
@@ -64,18 +65,9 @@ class Node {
   SourceLoc loc_;
 };
 
-// Facets in a node's own frame, as containers merge them.
-struct FacetSet {
-  std::vector<glm::dvec3> positions;
-  std::vector<uint32_t> facet_start{0};  // F + 1 offsets into facet_vertices
-  std::vector<uint32_t> facet_vertices;
-  std::vector<int32_t> facet_surface;    // per facet; -1 = inherit
-  struct SharpEdge { uint32_t a, b; float sharpness; };
-  std::vector<SharpEdge> sharp_edges;    // vertex index pairs
-  std::vector<uint8_t> vertex_corner;    // per vertex, or empty
-  size_t facet_count() const { return facet_start.empty() ? 0 : facet_start.size() - 1; }
-  void clear() { *this = FacetSet(); }
-};
+// Facets in a node's own frame, as containers merge them: the kernel's polygon soup
+// (positions, facet loops, per-facet surface, sharp edges, corner flags).
+using FacetSet = qe::PolygonSoup;
 
 struct NodeStats {
   size_t vertices = 0, edges = 0, facets = 0, boundary_edges = 0;

@@ -40,6 +40,7 @@ void ObjectNode::resolve(Scene& s, Diagnostics& d) {
 void ObjectNode::build_topology(Scene& s) {
   FacetSet& fs = out_.facets;
   fs.clear();
+  fs.facet_start.push_back(0);
   vertex_points_.clear();
   std::unordered_map<const PointNode*, uint32_t> index;
   for (const FaceNode* f : faces) {

@@ -78,14 +78,7 @@ std::string stats_json(const Scene& scene, const Diagnostics& diags, const RunIn
 }
 
 bool node_soup(const GeometryNode& node, qe::PolygonSoup& soup) {
-  const FacetSet& f = node.output().facets;
-  soup.clear();
-  soup.positions = f.positions;
-  soup.facet_start = f.facet_start;
-  soup.facet_vertices = f.facet_vertices;
-  soup.facet_surface = f.facet_surface;
-  soup.vertex_corner = f.vertex_corner;
-  for (const FacetSet::SharpEdge& e : f.sharp_edges) soup.edge_tags.push_back({e.a, e.b, e.sharpness});
+  soup = node.output().facets;
   return soup.facet_count() > 0;
 }
 
@@ -111,18 +104,12 @@ bool export_node(const Scene& scene, const std::string& id, const std::string& p
 bool import_object(Scene& scene, const std::string& id, const std::string& path, std::string* error) {
   qe::PolygonSoup soup;
   if (!io::read_soup(path, soup, error)) return false;
-  FacetSet f;
-  f.positions = soup.positions;
-  f.facet_start = soup.facet_start;
-  f.facet_vertices = soup.facet_vertices;
-  f.facet_surface.assign(soup.facet_count(), -1);
-  for (const qe::EdgeTag& t : soup.edge_tags) f.sharp_edges.push_back({t.v0, t.v1, t.sharpness});
-  f.vertex_corner = soup.vertex_corner;
   slf::Statement st;
   st.keyword = "object";
   st.id = id;
   auto node = std::make_unique<ObjectNode>(st, scene.diags());
-  node->set_imported(std::move(f));
+  if (soup.facet_surface.size() != soup.facet_count()) soup.facet_surface.assign(soup.facet_count(), -1);
+  node->set_imported(std::move(soup));
   scene.adopt(std::move(node), st);
   return true;
 }

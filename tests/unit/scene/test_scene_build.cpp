@@ -208,10 +208,10 @@ endmesh
   EXPECT_EQ(s.facets, 4u);
   EXPECT_EQ(s.boundary_edges, 0u);
   EXPECT_EQ(s.genus, 0);
-  const auto& sharp = m->output().facets.sharp_edges;
+  const auto& sharp = m->output().facets.edge_tags;
   ASSERT_EQ(sharp.size(), 2u);  // e1 is tagged smooth (0): not a sharp edge
   std::map<std::pair<uint32_t, uint32_t>, float> by;
-  for (auto e : sharp) by[{std::min(e.a, e.b), std::max(e.a, e.b)}] = e.sharpness;
+  for (auto e : sharp) by[{std::min(e.v0, e.v1), std::max(e.v0, e.v1)}] = e.sharpness;
   EXPECT_FLOAT_EQ(by.at({0, 2}), 2.0f);
   EXPECT_FLOAT_EQ(by.at({0, 3}), 1e30f);
   ASSERT_EQ(m->mesh()->vertex_corner.size(), 4u);
