@@ -85,7 +85,7 @@ void flatten(const GeneralFaceInput& in, std::vector<dvec2>& pts, std::vector<st
 }  // namespace
 
 // The CDT comparison (ours two ways, CGAL), printed under a label.
-void cdt_bench(int reps, const char* label) {
+static void cdt_bench(int reps, const char* label) {
   const GeneralFaceInput in = holes_face(32, 100, 1);  // 1024 holes
   std::vector<dvec2> pts;
   std::vector<std::pair<size_t, size_t>> edges;
@@ -110,7 +110,7 @@ void cdt_bench(int reps, const char* label) {
   std::printf("  ours y-monotone         %9.1f ms  (%zu triangles)  ratio CGAL/ours %.2f\n", t_mono, tri_mono, t_cgal / t_mono);
   std::printf("  ours delaunay+insertion %9.1f ms  (%zu triangles)  ratio CGAL/ours %.2f\n", t_ins, tri_ins, t_cgal / t_ins);
   std::printf("  CGAL CDT bulk + marking %9.1f ms  (%zu triangles; CGAL's own structure, no conversion)\n", t_cgal, tri_cgal);
-  }
+}
 
 int main(int argc, char** argv) {
   const int reps = argc > 1 ? std::max(1, std::atoi(argv[1])) : 3;

@@ -287,3 +287,43 @@ TEST(GeneralFaceCdt, NaiveAccuracyStillTriangulates) {
   ASSERT_TRUE(r.ok());
   EXPECT_EQ(r.stats.triangles, total_points(in) + 2 * in.contours.size() - 2);
 }
+
+TEST(GeneralFaceCdt, RandomGarbageNeverCrashes) {
+  // Random polygons (mostly self-intersecting) and random holes, in all accuracies:
+  // either a clear error or a valid CDT, never a crash or a hang.
+  std::mt19937 rng(2024);
+  std::uniform_int_distribution<int> coord(-5, 5), len(3, 9);
+  size_t ok = 0, refused = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    GeneralFaceInput in;
+    const int n = len(rng);
+    for (int i = 0; i < n; ++i) in.outer.emplace_back(coord(rng), coord(rng), 0);
+    if (trial % 3 == 0) {
+      std::vector<dvec3> h;
+      for (int i = 0; i < 3; ++i) h.emplace_back(coord(rng) * 0.3, coord(rng) * 0.3, 0);
+      in.contours.push_back(h);
+    }
+    in.accuracy = static_cast<slv::geom::Accuracy>(trial % 3);
+    for (int type : {-1, 3}) {
+      in.type = type;
+      slv::qe::Mesh m;
+      const auto r = triangulate_general_face(in, m);
+      if (!r.ok()) {
+        ++refused;
+        EXPECT_EQ(m.vertex_count(), 0u);
+        continue;
+      }
+      ++ok;
+      const CdtCheck c = check_cdt(in, m);
+      if (in.accuracy == slv::geom::Accuracy::FloatNaive) continue;
+      for (auto& p : c.problems) {
+        // Repaired input (a spike removed, a degenerate hole ignored, with a warning)
+        // no longer has every input edge: those checks apply to clean input only.
+        if (!r.warnings.empty() && p.rfind("contour", 0) == 0) continue;
+        ADD_FAILURE() << "trial " << trial << " type " << type << ": " << p << "\n" << joined(r.warnings);
+      }
+    }
+  }
+  EXPECT_GT(ok, 20u);
+  EXPECT_GT(refused, 100u);
+}

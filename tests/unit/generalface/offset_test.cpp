@@ -217,3 +217,25 @@ TEST(GeneralFaceOffsets, ManyRandomFacesAllChainsClose) {
     for (double d = 0.03; d < 5; d *= 1.7) check_offsets(in, vd, trace(vd, d, tol), d, tol);
   }
 }
+
+TEST(GeneralFaceOffsets, DegenerateIntegerPolygonsTraceClosedLoops) {
+  // Random integer polygons: parallel edges, cocircular and collinear points, Voronoi
+  // vertices of high degree. Every chain must still close at every distance.
+  std::mt19937 rng(77);
+  std::uniform_int_distribution<int> coord(-6, 6), len(4, 10);
+  size_t traced = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    GeneralFaceInput in;
+    const int n = len(rng);
+    for (int i = 0; i < n; ++i) in.outer.emplace_back(coord(rng), coord(rng), 0);
+    const auto vd = segment_voronoi(in, 1e-3);
+    if (!vd.errors.empty()) continue;
+    GeneralFaceInput clean;  // the contour as the diagram sees it (after repairs)
+    for (const auto& s : vd.sites) if (s.is_segment) clean.outer.emplace_back(s.a, 0);
+    for (double d : {0.25, 0.5, 1.0, 1.5, 2.5}) {
+      check_offsets(clean, vd, trace(vd, d, 1e-3), d, 1e-3);
+      ++traced;
+    }
+  }
+  EXPECT_GT(traced, 50u);
+}
