@@ -4,6 +4,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <cstring>
 #include <functional>
@@ -15,12 +16,19 @@
 using namespace slv;
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 
+// Best of `reps` runs in thread CPU time: the machine is shared, and CPU time is far
+// less disturbed by other processes than wall time (both sides are measured alike).
+static double cpu_now() {
+  timespec ts;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
+}
 static double best_of(int reps, const std::function<void()>& f) {
   double best = 1e30;
   for (int r = 0; r < reps; ++r) {
-    const auto t0 = std::chrono::steady_clock::now();
+    const double t0 = cpu_now();
     f();
-    best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    best = std::min(best, cpu_now() - t0);
   }
   return best;
 }
@@ -83,7 +91,7 @@ int main(int argc, char** argv) {
   const auto base = pts;
   int frames = 120, repaired = 0;
   size_t flips = 0;
-  const auto t0 = std::chrono::steady_clock::now();
+  const double t0 = cpu_now();
   for (int f = 0; f < frames; ++f) {
     // Each point circles its rest position (radius 1e-3 of the domain).
     for (size_t i = 0; i < pts.size(); ++i)
@@ -96,7 +104,7 @@ int main(int argc, char** argv) {
       nodes::delaunay(pts, nodes::DelaunayType::DivideAndConquer, geom::Accuracy::Float, false, m);
     }
   }
-  const double per = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / frames;
+  const double per = (cpu_now() - t0) / frames;
   const double rebuild = best_of(5, [&] {
     qe::Mesh r;
     nodes::delaunay(pts, nodes::DelaunayType::DivideAndConquer, geom::Accuracy::Float, false, r);

@@ -10,6 +10,7 @@ extern "C" {
 }
 
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -20,12 +21,19 @@ extern "C" {
 
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 
+// Best of `reps` runs in thread CPU time: the machine is shared, and CPU time is far
+// less disturbed by other processes than wall time (both sides are measured alike).
+static double cpu_now() {
+  timespec ts;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
+}
 static double best_of(int reps, const std::function<void()>& f) {
   double best = 1e30;
   for (int r = 0; r < reps; ++r) {
-    const auto t0 = std::chrono::steady_clock::now();
+    const double t0 = cpu_now();
     f();
-    best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    best = std::min(best, cpu_now() - t0);
   }
   return best;
 }
