@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# Without an X display, `slideview scene.slf` (no --headless) says so in one line that
+# suggests --headless, and exits 2 (bad usage). Needs no display, so it never skips.
+source "$(dirname "$0")/gui_lib.sh"
+gui_init "$@"
+
+scene="$SRC/scenes/tetrahedron.slf"
+env -u DISPLAY -u WAYLAND_DISPLAY "$SLIDEVIEW" "$scene" >"$WORK/out.txt" 2>"$WORK/err.txt" </dev/null
+status=$?
+note "status $status; stderr: $(cat "$WORK/err.txt")"
+[ "$status" = 2 ] || fail "expected exit status 2, got $status"
+[ "$(wc -l <"$WORK/err.txt")" = 1 ] || fail "expected exactly one line on stderr, got: $(cat "$WORK/err.txt")"
+grep -q -- "--headless" "$WORK/err.txt" || fail "the message does not mention --headless"
+grep -qi "display" "$WORK/err.txt" || fail "the message does not say that there is no display"
+[ -s "$WORK/out.txt" ] && fail "nothing should go to stdout, got: $(cat "$WORK/out.txt")"
+
+# The same scene with --headless works there: the suggestion is a real way out.
+env -u DISPLAY "$SLIDEVIEW" --headless -o "$WORK/t.png" "$scene" >"$WORK/h.txt" 2>&1 ||
+  { cat "$WORK/h.txt"; fail "--headless without a display failed"; }
+[ -s "$WORK/t.png" ] || fail "--headless -o wrote no PNG"
+# A scene with a Tk panel also loads without a display (Tk stand-ins), headless.
+env -u DISPLAY "$SLIDEVIEW" --headless -o "$WORK/p.png" "$SRC/scenes/panel-mesh.slf" >"$WORK/p.txt" 2>&1 ||
+  { cat "$WORK/p.txt"; fail "panel-mesh.slf --headless without a display failed"; }
+[ -s "$WORK/p.txt" ] && fail "panel-mesh.slf headless should print nothing, got: $(cat "$WORK/p.txt")"
+note "PASS"
