@@ -10,7 +10,8 @@ add_library(slv_context STATIC
   egl_context.cpp
   headless_context.cpp
   glfw_window.cpp
-  read_pixels.cpp)
+  read_pixels.cpp
+  gl_loader.cpp)
 target_include_directories(slv_context PUBLIC ${PROJECT_SOURCE_DIR}/app)
 # libEGL itself, not OpenGL::EGL: that target also drags in glvnd's libOpenGL, whose
 # gl* exports we neither need nor want next to OSMesa's.

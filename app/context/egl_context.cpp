@@ -10,14 +10,11 @@
 #include <cstdio>
 #include <cstring>
 
+#include "context/gl_loader.h"
 #include "context/headless_context.h"
 
 namespace slv::context {
 namespace {
-
-GLADapiproc egl_proc(const char* name) {
-  return reinterpret_cast<GLADapiproc>(eglGetProcAddress(name));
-}
 
 bool has_extension(const char* list, const char* ext) {
   if (!list) return false;
@@ -95,7 +92,7 @@ class EglContextImpl final : public HeadlessContext {
       if (error) *error = egl_error("eglMakeCurrent(surfaceless)");
       return false;
     }
-    if (!gladLoadGL(egl_proc)) {
+    if (!load_gl(GlLoader::Egl)) {
       if (error) *error = "EGL: glad could not load OpenGL";
       return false;
     }
@@ -104,7 +101,7 @@ class EglContextImpl final : public HeadlessContext {
 
   bool make_current() override {
     if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_)) return false;
-    if (!gladLoadGL(egl_proc)) return false;
+    if (!load_gl(GlLoader::Egl)) return false;
     glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
     return true;
   }

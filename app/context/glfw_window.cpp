@@ -2,6 +2,7 @@
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
+#include "context/gl_loader.h"
 #include "context/glfw_window.h"
 
 namespace slv::context {
@@ -12,10 +13,6 @@ bool g_initialised = false;
 
 void on_glfw_error(int /*code*/, const char* description) {
   g_last_error = description ? description : "unknown GLFW error";
-}
-
-GLADapiproc glfw_proc(const char* name) {
-  return reinterpret_cast<GLADapiproc>(glfwGetProcAddress(name));
 }
 
 }  // namespace
@@ -81,7 +78,7 @@ GlfwWindow::~GlfwWindow() {
 bool GlfwWindow::make_current() {
   glfwMakeContextCurrent(window_);
   glfwSwapInterval(vsync_ ? 1 : 0);
-  return gladLoadGL(glfw_proc) != 0;
+  return load_gl(GlLoader::Glfw);
 }
 
 void GlfwWindow::framebuffer_size(int* w, int* h) const { glfwGetFramebufferSize(window_, w, h); }

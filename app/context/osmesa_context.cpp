@@ -5,14 +5,11 @@
 
 #include <vector>
 
+#include "context/gl_loader.h"
 #include "context/headless_context.h"
 
 namespace slv::context {
 namespace {
-
-GLADapiproc osmesa_proc(const char* name) {
-  return reinterpret_cast<GLADapiproc>(OSMesaGetProcAddress(name));
-}
 
 class OSMesaContextImpl final : public HeadlessContext {
  public:
@@ -32,7 +29,7 @@ class OSMesaContextImpl final : public HeadlessContext {
       return false;
     }
     if (!resize(width, height, error)) return false;
-    if (!gladLoadGL(osmesa_proc)) {
+    if (!load_gl(GlLoader::OSMesa)) {
       if (error) *error = "OSMesa: glad could not load OpenGL";
       return false;
     }
@@ -42,8 +39,8 @@ class OSMesaContextImpl final : public HeadlessContext {
   bool make_current() override {
     if (!OSMesaMakeCurrent(ctx_, buffer_.data(), GL_UNSIGNED_BYTE, width_, height_))
       return false;
-    // glad's pointers are process-wide; another context may have replaced them.
-    return gladLoadGL(osmesa_proc) != 0;
+    // glad's pointers are process-wide; another kind of context may have replaced them.
+    return load_gl(GlLoader::OSMesa);
   }
 
   bool resize(int width, int height, std::string* error) override {
