@@ -100,6 +100,12 @@ static void cdt_bench(int reps, const char* label) {
     sm = slv::nodes::triangulate_general_face(mono, m).stats;
     tri_mono = sm.triangles;
   });
+  // A scene node keeps its mesh and rebuilds into it (Mesh::clear keeps capacity).
+  slv::qe::Mesh kept;
+  const double t_mono_kept = best_ms(reps, [&] {
+    sm = slv::nodes::triangulate_general_face(mono, kept).stats;
+    tri_mono = sm.triangles;
+  });
   const double t_ins = best_ms(reps, [&] {
     slv::qe::Mesh m;
     si = slv::nodes::triangulate_general_face(ins, m).stats;
@@ -108,6 +114,7 @@ static void cdt_bench(int reps, const char* label) {
   const double t_cgal = best_ms(reps, [&] { tri_cgal = gft::cgal_cdt(pts, edges, false).inside; });
   std::printf("CDT  %zu constraint segments, %zu holes; %s\n", edges.size(), in.contours.size(), label);
   std::printf("  ours y-monotone         %9.1f ms  (%zu triangles)  ratio CGAL/ours %.2f\n", t_mono, tri_mono, t_cgal / t_mono);
+  std::printf("  ours y-monotone, into the node's kept mesh %6.1f ms  ratio CGAL/ours %.2f\n", t_mono_kept, t_cgal / t_mono_kept);
   std::printf("  ours delaunay+insertion %9.1f ms  (%zu triangles)  ratio CGAL/ours %.2f\n", t_ins, tri_ins, t_cgal / t_ins);
   std::printf("  CGAL CDT bulk + marking %9.1f ms  (%zu triangles; CGAL's own structure, no conversion)\n", t_cgal, tri_cgal);
 }
