@@ -1,0 +1,73 @@
+#!/usr/bin/env bash
+# The viewer's keyboard and mouse controls (slideview --help), driven with real X
+# input (xdotool, XTEST) in a static scene, seen through `import -window`:
+#   w toggles the wireframe overlay (picture changes; a second w restores it exactly),
+#   s writes slideview-1.png (the window's picture) into the scene's folder,
+#   a left drag rotates (trackball), Home resets the view exactly, the wheel zooms,
+#   Esc quits with status 0.
+source "$(dirname "$0")/gui_lib.sh"
+gui_init "$@"
+need_display
+
+# The scene is copied so that `s` writes its PNG into the work folder.
+cp "$GUI_DIR/scenes/static-scene.slf" "$WORK/scene.slf"
+start_viewer --size 320x240 --script "$GUI_DIR/shot_ready.tcl" "$WORK/scene.slf"
+wait_file "$WORK/ready" 60
+win=$(wait_window wStatic 30)
+xdotool mousemove --window "$win" 160 120
+
+shot() { import -window "$win" "$WORK/$1.png" || fail "import -window $win failed"; }
+# until_differs NAME REF: captures NAME until it differs from REF in more than 200
+# pixels (by more than 10%), for at most 10 s: the redraw after input is asynchronous.
+until_differs() {
+  local i n
+  for i in $(seq 50); do
+    shot "$1"
+    n=$(pixels_differing "$WORK/$1.png" "$WORK/$2.png" 10%)
+    [ "$n" -gt 200 ] && { note "$1 vs $2: $n pixels changed"; return 0; }
+    sleep 0.2
+  done
+  fail "$1: the picture did not change after the input ($n pixels)"
+}
+# until_same NAME REF: captures NAME until it equals REF exactly, for at most 10 s.
+until_same() {
+  local i n
+  for i in $(seq 50); do
+    shot "$1"
+    n=$(pixels_differing "$WORK/$1.png" "$WORK/$2.png" 0)
+    [ "$n" = 0 ] && { note "$1 is identical to $2"; return 0; }
+    sleep 0.2
+  done
+  fail "$1: the picture did not return to $2 ($n pixels differ)"
+}
+
+shot start
+xdotool key w
+until_differs wire start
+xdotool key w
+until_same unwire start
+
+xdotool key s
+for i in $(seq 50); do [ -f "$WORK/slideview-1.png" ] && break; sleep 0.2; done
+[ -f "$WORK/slideview-1.png" ] || fail "s wrote no slideview-1.png beside the scene"
+grep -q "wrote .*slideview-1.png" "$WORK/viewer.log" || fail "s did not say where it wrote"
+n=$(pixels_differing "$WORK/slideview-1.png" "$WORK/start.png" 0)
+[ "$n" -le 384 ] || fail "slideview-1.png differs from the window in $n pixels"
+
+# Trackball: press, move in steps, release.
+xdotool mousemove --window "$win" 120 120 mousedown 1
+for x in 140 160 180 200; do xdotool mousemove --window "$win" "$x" 110; sleep 0.05; done
+xdotool mouseup 1
+until_differs rotated start
+xdotool key Home
+until_same reset start
+
+xdotool mousemove --window "$win" 160 120 click 4 click 4 click 4
+until_differs zoomed start
+xdotool key Home
+until_same reset2 start
+
+xdotool key Escape
+wait_viewer 20
+[ "$VIEWER_STATUS" = 0 ] || fail "Esc should quit with status 0, got $VIEWER_STATUS"
+note "PASS"
