@@ -466,6 +466,53 @@ TEST_F(RendererGolden, CacheUploadsOnlyWhatChanged) {
   r.release();
 }
 
+TEST_F(RendererGolden, MirroredModelKeepsFrontFaces) {
+  // Camera on the axis, light along it: the cube looks the same mirrored in x. If the
+  // mirror's reversed winding were not compensated, SOLID culling would remove the
+  // near faces and show the smaller far ones.
+  scene::MeshBuffers cube = make_cube(30);
+  View v = look_at_view({0, 0, 3}, {0, 0, 0}, 0.3f, true);
+  v.lights = {ambient(0.2f), directional({0, 0, -1})};
+  scene::DrawItem it = item(cube, glm::mat4(1.0f), {0.3f, 0.7f, 0.9f});
+  it.material.ks = 0.0f;
+  v.items = {it};
+  Image plain = render(window_with({v}));
+  v.items[0].model = glm::scale(glm::mat4(1.0f), glm::vec3(-1, 1, 1));
+  Image mirrored = render(window_with({v}));
+  CompareResult c = compare_images(mirrored, plain, Tolerance{2, 0.999});
+  EXPECT_TRUE(c.ok) << c.summary;
+  EXPECT_TRUE(near(pixel(mirrored, W / 2, H / 2), glm::min(glm::vec3(0.3f, 0.7f, 0.9f) * 1.2f, glm::vec3(1.0f)), 2))
+      << str(pixel(mirrored, W / 2, H / 2));
+}
+
+TEST_F(RendererGolden, ThickLineThroughTheEyePlaneIsClipped) {
+  // A segment from in front of the camera to far behind it: clipped at the near plane
+  // it is a finite quad, not a screen-filling one, and its visible part is drawn.
+  View v = look_at_view({0, 0, 3}, {0, 0, 0}, 0.4f, true);
+  scene::Overlay o;
+  o.lines.points = {{-0.3f, 0.1f, 0.0f}, {0.3f, 0.1f, 10.0f}};
+  o.lines.color = {1, 0, 0, 1};
+  o.lines.width_px = 6.0f;
+  v.overlays = {o};
+  Image img = render(window_with({v}));
+  int fg = count_foreground(img, 0, 0, W, H);
+  EXPECT_GT(fg, 50);
+  EXPECT_LT(fg, W * H / 4);
+  glm::ivec2 p = project(v, {-0.3f, 0.1f, 0.0f}, 0, 0, W, H);
+  EXPECT_TRUE(near(pixel(img, p.x + 2, p.y), {1, 0, 0}, 40)) << str(pixel(img, p.x + 2, p.y));
+}
+
+TEST(HeadlessContext, BadSizesAndNamesAreErrors) {
+  std::string err;
+  EXPECT_EQ(context::create_headless_context(context::HeadlessBackend::OSMesa, 0, 10, &err), nullptr);
+  EXPECT_NE(err.find("out of range"), std::string::npos) << err;
+  EXPECT_EQ(context::create_headless_context(context::HeadlessBackend::Egl, 10, 100000, &err), nullptr);
+  EXPECT_EQ(context::parse_backend("osmesa"), context::HeadlessBackend::OSMesa);
+  EXPECT_EQ(context::parse_backend("egl"), context::HeadlessBackend::Egl);
+  EXPECT_FALSE(context::parse_backend("glx").has_value());
+  EXPECT_TRUE(context::read_rgba(0, 5).empty());
+}
+
 // The same picture from the EGL surfaceless backend, in the same process.
 TEST(RendererEgl, MatchesOSMesaGolden) {
   std::string err;
