@@ -3,7 +3,9 @@
 
 namespace eval ::gui {
   variable failures 0
-  variable out $::env(SLV_GUI_OUT)
+  # The tests set SLV_GUI_OUT to their work folder; by hand, files go to $TMPDIR or /tmp.
+  variable out [expr {[info exists ::env(SLV_GUI_OUT)] ? $::env(SLV_GUI_OUT) :
+                      [info exists ::env(TMPDIR)] ? $::env(TMPDIR) : "/tmp"}]
 }
 
 # A file in the test's work folder (slideview itself runs in the scene's folder).
