@@ -19,6 +19,8 @@ namespace {
 
 template <geom::Accuracy A>
 struct LiftGeo {
+  static constexpr bool kPlaneFilter = false;  // orient is incircle, not of pos()
+  static constexpr bool kNaive = A == geom::Accuracy::FloatNaive;
   const std::vector<glm::dvec2>& p;  // the distinct points, contiguous
   size_t size() const { return p.size(); }
   glm::dvec3 pos(uint32_t i) const {

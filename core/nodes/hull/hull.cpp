@@ -15,6 +15,8 @@ using geom::Accuracy;
 
 template <Accuracy A>
 struct SpaceGeo {
+  static constexpr bool kPlaneFilter = true;
+  static constexpr bool kNaive = A == Accuracy::FloatNaive;
   const std::vector<glm::dvec3>& p;
   size_t size() const { return p.size(); }
   const glm::dvec3& pos(uint32_t i) const { return p[i]; }

@@ -9,6 +9,15 @@
 //   orient(a, b, c, d)        exact sign: > 0 when d is beyond the plane of the
 //                             outward-oriented triangle (a, b, c)
 //   collinear(a, b, c)        exact
+//   kPlaneFilter              true when pos() are the true coordinates and orient()
+//                             is orient3d of them: facets then keep their plane and
+//                             the test "is d above facet f" is one dot product
+//                             filtered by CGAL's semi-static error bound for
+//                             Orientation_3 (5.1107127829973299e-15 max|b-a|
+//                             max|c-a| max|d-a|, with our expansion being CGAL's on
+//                             the transposed matrix), the exact orient() only when
+//                             that cannot decide
+//   kNaive                    with kPlaneFilter: orient() directly, unfiltered
 // Every topological decision is a sign of orient(), so with exact signs the result is
 // the exact hull; with FloatNaive signs the loop still terminates (each iteration
 // consumes one conflict point) and a horizon that is not a simple cycle is reported.
@@ -19,6 +28,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <random>
 #include <vector>
@@ -72,6 +82,10 @@ class Quickhull {
     std::array<uint32_t, 3> n;
     glm::dvec3 normal;  // heuristic only
     double offset;
+    // The plane filter (kPlaneFilter): a, the minors of (b-a, c-a), max|b-a| max|c-a|.
+    glm::dvec3 a;
+    double m01 = 0, m02 = 0, m12 = 0, mpr = 0;
+    bool in_range = false;
     uint32_t far = kNo;
     double fardist = 0;
     uint32_t stamp = 0;
@@ -80,9 +94,29 @@ class Quickhull {
     std::vector<uint32_t> out;
   };
 
-  int orient(const Face& f, uint32_t p) {
+  // Sign of orient(f.v, p); `dist` receives a value that grows with the distance of
+  // p above f (for the farthest-point choice).
+  int orient(const Face& f, uint32_t p, double* dist = nullptr) {
     ++tests_;
-    return g_.orient(f.v[0], f.v[1], f.v[2], p);
+    if constexpr (Geo::kPlaneFilter) {
+      const glm::dvec3 d = g_.pos(p) - f.a;
+      const double det = f.m01 * d.z - f.m02 * d.y + f.m12 * d.x;
+      if (dist) *dist = det;
+      if constexpr (Geo::kNaive) {
+        // The plain determinant relative to p (exactly 0 when p is a vertex of f, which
+        // the plane form is not): naive, but never re-inserts a hull vertex.
+        return g_.orient(f.v[0], f.v[1], f.v[2], p);
+      } else {
+        const double mz = std::max(std::abs(d.x), std::max(std::abs(d.y), std::abs(d.z)));
+        const double bound = 5.1107127829973299e-15 * f.mpr * mz;
+        if (f.in_range && mz >= 1e-97 && mz <= 1e102 && (det > bound || -det > bound))
+          return det > 0 ? 1 : -1;
+        return g_.orient(f.v[0], f.v[1], f.v[2], p);
+      }
+    } else {
+      if (dist) *dist = glm::dot(f.normal, g_.pos(p)) - f.offset;
+      return g_.orient(f.v[0], f.v[1], f.v[2], p);
+    }
   }
 
   uint32_t new_face(uint32_t a, uint32_t b, uint32_t c) {
@@ -100,6 +134,18 @@ class Quickhull {
     const glm::dvec3 pa = g_.pos(a);
     f.normal = glm::cross(g_.pos(b) - pa, g_.pos(c) - pa);
     f.offset = glm::dot(f.normal, pa);
+    if constexpr (Geo::kPlaneFilter) {
+      const glm::dvec3 pq = g_.pos(b) - pa, pr = g_.pos(c) - pa;
+      f.a = pa;
+      // CGAL::determinant's minors on the transposed matrix (rows x, y, z).
+      f.m01 = pq.x * pr.y - pq.y * pr.x;
+      f.m02 = pq.x * pr.z - pq.z * pr.x;
+      f.m12 = pq.y * pr.z - pq.z * pr.y;
+      const double mq = std::max(std::abs(pq.x), std::max(std::abs(pq.y), std::abs(pq.z)));
+      const double mr = std::max(std::abs(pr.x), std::max(std::abs(pr.y), std::abs(pr.z)));
+      f.mpr = mq * mr;
+      f.in_range = std::min(mq, mr) >= 1e-97 && std::max(mq, mr) <= 1e102;
+    }
     f.far = kNo;
     f.fardist = -1;
     f.alive = true;
@@ -107,9 +153,8 @@ class Quickhull {
     return id;
   }
 
-  void add_conflict(uint32_t fi, uint32_t p) {
+  void add_conflict(uint32_t fi, uint32_t p, double d) {
     Face& f = faces_[fi];
-    const double d = glm::dot(f.normal, g_.pos(p)) - f.offset;
     if (f.out.empty() || d > f.fardist) {
       f.far = p;
       f.fardist = d;
@@ -188,9 +233,13 @@ class Quickhull {
     std::mt19937_64 rng(seed_);
     std::shuffle(order.begin(), order.end(), rng);
     for (uint32_t p : order) {
+      if (p == faces_[0].v[0] || p == faces_[0].v[1] || p == faces_[0].v[2] ||
+          p == faces_[1].v[1])
+        continue;  // the simplex itself
       for (uint32_t f = 0; f < 4; ++f) {
-        if (orient(faces_[f], p) > 0) {
-          add_conflict(f, p);
+        double d;
+        if (orient(faces_[f], p, &d) > 0) {
+          add_conflict(f, p, d);
           break;
         }
       }
@@ -233,15 +282,28 @@ class Quickhull {
       // The horizon must be one simple cycle: every vertex starts exactly one horizon
       // edge and ends exactly one. Exact signs guarantee it; naive ones may not, and
       // then we stop here, leaving the (consistent) hull built so far.
+      // (A visible region with two boundary cycles, an annulus, passes the first test:
+      // so also walk the cycle and check it has every horizon edge.)
       bool simple = !horizon.empty();
-      for (auto [fi, i] : horizon) {
+      for (size_t k = 0; k < horizon.size(); ++k) {
+        const auto [fi, i] = horizon[k];
         const uint32_t u = faces_[fi].v[i], w = faces_[fi].v[(i + 1) % 3];
         if (start_[u] != kNo || end_[w] != kNo) simple = false;
-        start_[u] = 0;
+        start_[u] = uint32_t(k);
         end_[w] = 0;
       }
       for (auto [fi, i] : horizon)
         if (end_[faces_[fi].v[i]] == kNo) simple = false;
+      if (simple) {
+        size_t len = 0;
+        uint32_t k = 0;
+        do {
+          const auto [fi, i] = horizon[k];
+          k = start_[faces_[fi].v[(i + 1) % 3]];
+          ++len;
+        } while (k != 0 && k != kNo && len <= horizon.size());
+        simple = k == 0 && len == horizon.size();
+      }
       if (!simple) {
         for (auto [fi, i] : horizon) {
           start_[faces_[fi].v[i]] = kNo;
@@ -287,8 +349,9 @@ class Quickhull {
       ++r.iterations;
       for (uint32_t p : pool) {
         for (uint32_t nf : fresh) {
-          if (orient(faces_[nf], p) > 0) {
-            add_conflict(nf, p);
+          double d;
+          if (orient(faces_[nf], p, &d) > 0) {
+            add_conflict(nf, p, d);
             break;
           }
         }
