@@ -33,7 +33,7 @@ need_display() {
     why="cannot reach the X server on DISPLAY=$DISPLAY"
   fi
   local tool
-  for tool in xdotool import compare identify; do
+  for tool in xdotool import compare identify python3; do
     command -v "$tool" >/dev/null 2>&1 || why="${why:+$why; }$tool is not installed"
   done
   [ -z "$why" ] && return 0
