@@ -9,6 +9,6 @@ add_library(slv_generalface STATIC
   offsets.cpp
   cones.cpp)
 target_include_directories(slv_generalface PUBLIC ${PROJECT_SOURCE_DIR}/core)
-target_link_libraries(slv_generalface PUBLIC slv_quadedge slv_geom slv_util glm::glm
+target_link_libraries(slv_generalface PUBLIC slv_delaunay slv_quadedge slv_geom slv_util glm::glm
                       PRIVATE Boost::headers)
 target_compile_options(slv_generalface PRIVATE ${SLV_THIRD_PARTY_WARNINGS_OFF})

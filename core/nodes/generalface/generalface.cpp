@@ -81,11 +81,13 @@ GeneralFaceResult triangulate_general_face(const GeneralFaceInput& in, qe::Mesh&
     r.stats.algorithm = "delaunay+insertion";
     gf::InsertionStats is;
     std::string err;
-    if (!gf::triangulate_by_insertion(face, in.randomize, tri, ins_pts, ins_pts3, constraints, is, &err)) {
+    if (!gf::triangulate_by_insertion(face, in.type, in.randomize, tri, ins_pts, ins_pts3, constraints, is, &err)) {
       r.errors.push_back("generalface: " + err);
       return r;
     }
     r.stats.flips = is.flips;
+    r.stats.algorithm += " (" + is.start + ")";
+    if (!is.note.empty()) r.warnings.push_back("generalface: " + is.note);
     P = &ins_pts;
     P3 = &ins_pts3;
   }

@@ -1,6 +1,8 @@
 // Incremental Delaunay + constraint insertion by flips + domain flood fill.
 #include "nodes/generalface/insertion_cdt.h"
 
+#include "nodes/delaunay/delaunay.h"
+
 #include <algorithm>
 #include <cmath>
 #include <deque>
@@ -177,77 +179,126 @@ struct Builder {
 
 }  // namespace
 
-bool triangulate_by_insertion(const PlanarFace& face, bool randomize, Tri2& T,
+namespace {
+
+// The starting triangulation from the terrain node's algorithms (slv_delaunay): the
+// triangles of its mesh, duplicate points mapped to their representative.
+bool terrain_start(const PlanarFace& face, int type, bool randomize, Tri2& T,
+                   std::vector<uint32_t>& alias, std::string* note) {
+  qe::Mesh dm;
+  const DelaunayResult dr = delaunay(face.pts, static_cast<DelaunayType>(type), face.acc, randomize, dm);
+  if (!dr.ok || dr.inconsistent || dr.representative.size() != face.size()) {
+    *note = std::string("the ") + to_string(static_cast<DelaunayType>(type)) +
+            " triangulation was not usable" + (dr.errors.empty() ? std::string() : ": " + dr.errors[0]) +
+            "; used the built-in incremental Delaunay";
+    return false;
+  }
+  T = Tri2{};
+  for (qe::Index f = 0; f < dm.face_count(); ++f) {
+    if (dm.is_hole(f) || dm.face_edge(f) == qe::kNone) continue;
+    const qe::QEdge e = dm.face_edge(f);
+    T.add(dm.org(e), dm.org(dm.lnext(e)), dm.org(dm.lnext(dm.lnext(e))));
+  }
+  T.build_adjacency(face.size());
+  alias = dr.representative;
+  return true;
+}
+
+}  // namespace
+
+bool triangulate_by_insertion(const PlanarFace& face, int type, bool randomize, Tri2& T,
                               std::vector<dvec2>& pts, std::vector<glm::dvec3>& pts3,
                               std::vector<std::array<uint32_t, 2>>& constraints,
                               InsertionStats& st, std::string* error) {
   const uint32_t n = static_cast<uint32_t>(face.size());
   std::vector<dvec2> P = face.pts;
-  dvec2 lo(1e300), hi(-1e300);
-  for (const dvec2& p : P) { lo = glm::min(lo, p); hi = glm::max(hi, p); }
-  const dvec2 c = 0.5 * (lo + hi);
-  const double r = std::max(hi.x - lo.x, hi.y - lo.y) + 1.0;
-  // A bounding triangle far outside: it is removed by the flood fill, and the inside is
-  // separated from it by the outer contour's constrained edges, so its position cannot
-  // change the inside CDT.
-  P.push_back(c + dvec2(-1000 * r, -1000 * r));
-  P.push_back(c + dvec2(1000 * r, -1000 * r));
-  P.push_back(c + dvec2(0, 1000 * r));
-  T = Tri2{};
-  T.v.push_back({n, n + 1, n + 2});
-  T.nb.push_back({kNo, kNo, kNo});
-  T.con.push_back({0, 0, 0});
-  Builder B{T, P, face.acc, std::vector<uint32_t>(n + 3, 0)};
-
-  // Insertion order: a fixed-seed shuffle (`random`) or a snake through grid rows so
-  // each walk starts near its target.
-  std::vector<uint32_t> order(n);
-  for (uint32_t i = 0; i < n; ++i) order[i] = i;
-  if (randomize) {
-    std::mt19937 rng(12345);
-    std::shuffle(order.begin(), order.end(), rng);
-  } else {
-    const double rows = std::max(1.0, std::sqrt(n / 4.0));
-    const double h = std::max(hi.y - lo.y, 1e-300) / rows;
-    auto row = [&](uint32_t i) { return std::min<long>(static_cast<long>(rows) - 1, static_cast<long>((P[i].y - lo.y) / h)); };
-    std::sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) {
-      const long ra = row(a), rb = row(b);
-      if (ra != rb) return ra < rb;
-      return (ra & 1) ? P[a].x > P[b].x : P[a].x < P[b].x;
-    });
-  }
   std::vector<uint32_t> alias(n);
-  for (uint32_t i : order) {
-    alias[i] = B.insert(i);
-    if (alias[i] != i) ++st.welded;
+  const bool terrain = type >= 0 && type <= 5 && terrain_start(face, type, randomize, T, alias, &st.note);
+  if (terrain) {
+    st.start = to_string(static_cast<DelaunayType>(type));
+  } else {
+    st.start = "built-in incremental";
+    dvec2 lo(1e300), hi(-1e300);
+    for (const dvec2& p : P) { lo = glm::min(lo, p); hi = glm::max(hi, p); }
+    const dvec2 c = 0.5 * (lo + hi);
+    const double r = std::max(hi.x - lo.x, hi.y - lo.y) + 1.0;
+    // A bounding triangle far outside: it is removed by the flood fill, and the inside
+    // is separated from it by the outer contour's constrained edges, so its position
+    // cannot change the inside CDT.
+    P.push_back(c + dvec2(-1000 * r, -1000 * r));
+    P.push_back(c + dvec2(1000 * r, -1000 * r));
+    P.push_back(c + dvec2(0, 1000 * r));
+    T = Tri2{};
+    T.v.push_back({n, n + 1, n + 2});
+    T.nb.push_back({kNo, kNo, kNo});
+    T.con.push_back({0, 0, 0});
   }
+  Builder B{T, P, face.acc, std::vector<uint32_t>(P.size(), 0)};
+  if (terrain) {
+    for (uint32_t t = 0; t < T.size(); ++t) B.touch(t);
+  } else {
+    // Insertion order: a fixed-seed shuffle (`random`) or a snake through grid rows so
+    // each walk starts near its target.
+    dvec2 lo(1e300), hi(-1e300);
+    for (uint32_t i = 0; i < n; ++i) { lo = glm::min(lo, P[i]); hi = glm::max(hi, P[i]); }
+    std::vector<uint32_t> order(n);
+    for (uint32_t i = 0; i < n; ++i) order[i] = i;
+    if (randomize) {
+      std::mt19937 rng(12345);
+      std::shuffle(order.begin(), order.end(), rng);
+    } else {
+      const double rows = std::max(1.0, std::sqrt(n / 4.0));
+      const double h = std::max(hi.y - lo.y, 1e-300) / rows;
+      auto row = [&](uint32_t i) { return std::min<long>(static_cast<long>(rows) - 1, static_cast<long>((P[i].y - lo.y) / h)); };
+      std::sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) {
+        const long ra = row(a), rb = row(b);
+        if (ra != rb) return ra < rb;
+        return (ra & 1) ? P[a].x > P[b].x : P[a].x < P[b].x;
+      });
+    }
+    for (uint32_t i : order) alias[i] = B.insert(i);
+  }
+  for (uint32_t i = 0; i < n; ++i) st.welded += alias[i] != i;
 
   // ---- constraints
   std::vector<std::array<uint32_t, 2>> todo;
   for (uint32_t i = 0; i < n; ++i) todo.push_back({alias[i], alias[face.next(i)]});
   std::vector<std::array<uint32_t, 2>> done;
+  std::vector<uint32_t> fan;
   while (!todo.empty()) {
     auto [a, b] = todo.back();
     todo.pop_back();
     if (a == b) continue;
     auto [te, ie] = B.find_edge(a, b);
     if (te != kNo) { done.push_back({a, b}); continue; }
-    // Find the first crossed edge (x right of a->b, y left) in a's fan, or a vertex on ab.
+    // Find the first crossed edge (x right of a->b, y left) in a's fan, or a vertex on
+    // ab. The fan is open at the convex hull (terrain start): collect both directions.
     std::deque<std::array<uint32_t, 2>> crossing;
-    uint32_t t = B.vtri[a], split = kNo;
+    uint32_t split = kNo;
     {
-      uint32_t guard = 0;
-      for (;; ++guard) {
-        if (guard > T.size() + 4) { *error = "internal error: constraint insertion lost its way"; return false; }
+      fan.clear();
+      const uint32_t t0 = B.vtri[a];
+      bool open = false;
+      for (uint32_t t = t0;;) {
+        fan.push_back(t);
+        const uint32_t nx = T.nb[t][(B.idx(t, a) + 2) % 3];
+        if (nx == kNo) { open = true; break; }
+        if (nx == t0 || fan.size() > T.size()) break;
+        t = nx;
+      }
+      if (open) {
+        for (uint32_t t = T.nb[t0][B.idx(t0, a)]; t != kNo && fan.size() <= T.size(); t = T.nb[t][B.idx(t, a)]) fan.push_back(t);
+      }
+      bool found = false;
+      for (uint32_t t : fan) {
         const int i = B.idx(t, a);
         const uint32_t x = T.v[t][(i + 1) % 3], y = T.v[t][(i + 2) % 3];
         const int ox = orient2d(P[a], P[b], P[x], B.acc), oy = orient2d(P[a], P[b], P[y], B.acc);
-        if (ox == 0 && glm::dot(P[x] - P[a], P[b] - P[a]) > 0) { split = x; break; }
-        if (oy == 0 && glm::dot(P[y] - P[a], P[b] - P[a]) > 0) { split = y; break; }
-        if (ox < 0 && oy > 0) { crossing.push_back({x, y}); break; }
-        t = T.nb[t][(i + 2) % 3];  // counter-clockwise around a
-        if (t == kNo) { *error = "internal error: open fan during constraint insertion"; return false; }
+        if (ox == 0 && glm::dot(P[x] - P[a], P[b] - P[a]) > 0) { split = x; found = true; break; }
+        if (oy == 0 && glm::dot(P[y] - P[a], P[b] - P[a]) > 0) { split = y; found = true; break; }
+        if (ox < 0 && oy > 0) { crossing.push_back({x, y}); found = true; break; }
       }
+      if (!found) { *error = "internal error: constraint insertion found no way out of a vertex"; return false; }
     }
     if (split == kNo) {
       // Walk along ab through the crossed triangles.
@@ -313,24 +364,38 @@ bool triangulate_by_insertion(const PlanarFace& face, bool randomize, Tri2& T,
   bool converged = true;
   st.flips = B.flips + T.make_delaunay(P, face.acc, &converged);
 
-  // ---- flood fill: the nesting level is the number of constrained edges crossed from
-  // the bounding triangle; odd levels are inside the face.
+  // ---- flood fill: the nesting level of a triangle is the number of constrained edges
+  // crossed to reach it from outside (the bounding triangle, or across the convex hull);
+  // odd levels are inside the face. Level by level: a triangle across a constrained
+  // edge is only a candidate for the next level.
   std::vector<int> level(T.size(), -1);
-  std::vector<uint32_t> cur, nxt;
-  for (uint32_t t = 0; t < T.size(); ++t)
-    for (uint32_t a : T.v[t]) if (a >= n && level[t] < 0) { level[t] = 0; cur.push_back(t); }
-  for (int L = 0; !cur.empty(); ++L) {
-    nxt.clear();
-    for (size_t k = 0; k < cur.size(); ++k) {
-      const uint32_t t = cur[k];
+  std::vector<std::vector<uint32_t>> frontier(2);
+  for (uint32_t t = 0; t < T.size(); ++t) {
+    if (!terrain) {
+      for (uint32_t a : T.v[t]) if (a >= n) { frontier[0].push_back(t); break; }
+      continue;
+    }
+    for (int i = 0; i < 3; ++i)
+      if (T.nb[t][i] == kNo) frontier[T.con[t][i] ? 1 : 0].push_back(t);
+  }
+  std::vector<uint32_t> queue;
+  for (size_t L = 0; L < frontier.size(); ++L) {
+    queue.clear();
+    for (uint32_t t : frontier[L]) if (level[t] < 0) { level[t] = static_cast<int>(L); queue.push_back(t); }
+    for (size_t k = 0; k < queue.size(); ++k) {
+      const uint32_t t = queue[k];
       for (int i = 0; i < 3; ++i) {
         const uint32_t u = T.nb[t][i];
         if (u == kNo || level[u] >= 0) continue;
-        if (T.con[t][i]) { level[u] = L + 1; nxt.push_back(u); }
-        else { level[u] = L; cur.push_back(u); }
+        if (T.con[t][i]) {
+          if (frontier.size() <= L + 1) frontier.emplace_back();
+          frontier[L + 1].push_back(u);
+        } else {
+          level[u] = static_cast<int>(L);
+          queue.push_back(u);
+        }
       }
     }
-    std::swap(cur, nxt);
   }
   // ---- compact: inside triangles, used vertices only.
   std::vector<uint32_t> remap(n, kNo);

@@ -115,7 +115,7 @@ static void cdt_bench(int reps, const char* label) {
   std::printf("CDT  %zu constraint segments, %zu holes; %s\n", edges.size(), in.contours.size(), label);
   std::printf("  ours y-monotone         %9.1f ms  (%zu triangles)  ratio CGAL/ours %.2f\n", t_mono, tri_mono, t_cgal / t_mono);
   std::printf("  ours y-monotone, into the node's kept mesh %6.1f ms  ratio CGAL/ours %.2f\n", t_mono_kept, t_cgal / t_mono_kept);
-  std::printf("  ours delaunay+insertion %9.1f ms  (%zu triangles)  ratio CGAL/ours %.2f\n", t_ins, tri_ins, t_cgal / t_ins);
+  std::printf("  ours D&C (slv_delaunay) + insertion %9.1f ms  (%zu triangles)  ratio CGAL/ours %.2f\n", t_ins, tri_ins, t_cgal / t_ins);
   std::printf("  CGAL CDT bulk + marking %9.1f ms  (%zu triangles; CGAL's own structure, no conversion)\n", t_cgal, tri_cgal);
 }
 

@@ -54,7 +54,7 @@ TEST(GeneralFaceCdt, MonotoneAndInsertionAgreeOnRandomFacesWithHoles) {
     const auto ra = run(in, -1, a), rb = run(in, 3, b);
     ASSERT_TRUE(ra.ok() && rb.ok()) << joined(ra.errors) << joined(rb.errors);
     EXPECT_EQ(ra.stats.algorithm, "y-monotone");
-    EXPECT_EQ(rb.stats.algorithm, "delaunay+insertion");
+    EXPECT_EQ(rb.stats.algorithm.rfind("delaunay+insertion (", 0), 0u) << rb.stats.algorithm;
     const size_t n = total_points(in), h = in.contours.size();
     expect_valid_cdt(in, a, n + 2 * h - 2);
     expect_valid_cdt(in, b, n + 2 * h - 2);
@@ -73,7 +73,10 @@ TEST(GeneralFaceCdt, EveryDelaunayTypeAndRandomOrderGiveTheSameCdt) {
       GeneralFaceInput j = in;
       j.randomize = rnd;
       slv::qe::Mesh m;
-      ASSERT_TRUE(run(j, type, m).ok());
+      const auto r = run(j, type, m);
+      ASSERT_TRUE(r.ok());
+      EXPECT_TRUE(r.warnings.empty()) << joined(r.warnings);  // the terrain algorithm was used
+      EXPECT_EQ(r.stats.algorithm.find("built-in"), std::string::npos) << r.stats.algorithm;
       EXPECT_EQ(triangle_keys(m), keys) << "type " << type << " random " << rnd;
     }
   }
