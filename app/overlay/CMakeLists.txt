@@ -3,6 +3,9 @@
 # under OSMesa (design.md 6), so the two backend sources Debian ships are compiled here
 # with IMGUI_IMPL_OPENGL_LOADER_CUSTOM and glad force-included. They come before
 # ${IMGUI_LIBRARY} on the link line, so the archive's own copies are never pulled in.
+if(NOT TARGET slv_render)
+  return()
+endif()
 set(SLV_IMGUI_BACKENDS ${IMGUI_BACKEND_DIR}/imgui_impl_glfw.cpp
                        ${IMGUI_BACKEND_DIR}/imgui_impl_opengl3.cpp)
 add_library(slv_overlay STATIC overlay.cpp overlay_panels.cpp ${SLV_IMGUI_BACKENDS})

@@ -1,5 +1,8 @@
 # Golden-image testing: slv_golden (image comparison, diff images, SLV_UPDATE_GOLDEN)
 # for every golden test, and the renderer-level goldens in renderer/.
+if(NOT TARGET slv_render)
+  return()  # e.g. -DSLV_ONLY without app/render: nothing to compare
+endif()
 add_library(slv_golden STATIC golden_compare.cpp)
 target_include_directories(slv_golden PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(slv_golden PUBLIC slv_render)
