@@ -39,7 +39,6 @@ std::vector<uint32_t> via_builder(const Level& L, qe::Mesh& out, std::string& wa
 std::vector<uint32_t> level_to_mesh(const Level& L, qe::Mesh& out, std::string& warning) {
   warning.clear();
   const uint32_t nv = L.vertex_count, nf = L.face_count(), ne = L.edge_count();
-  const size_t nc = L.face_verts.size();
   bool direct = true;
   for (uint8_t h : L.face_hole) direct &= h == 0;
   // Each boundary vertex must have exactly one boundary fan (no bow-ties).
@@ -71,31 +70,30 @@ std::vector<uint32_t> level_to_mesh(const Level& L, qe::Mesh& out, std::string& 
   big_assign(out.position, nv, glm::dvec3(0.0));
   big_assign(vedge, nv, qe::kNone);
   // The quarter-edge of each corner: edge e in the direction the face walks it.
-  std::vector<QEdge> q;
-  big_resize(q, nc);
+  auto qc = [&](uint32_t c) {
+    const uint32_t e = L.face_edges[c];
+    return L.edge_verts[2 * e] == L.face_verts[c] ? qe::primal(e) : qe::sym(qe::primal(e));
+  };
+  // One pass over the corners: origin, Onext (Lprev(e) = Sym(Onext(e))) and left face.
   for (uint32_t f = 0; f < nf; ++f) {
     const uint32_t b = L.face_begin[f], n = L.face_size(f);
-    for (uint32_t i = 0; i < n; ++i) {
-      const uint32_t c = b + i, e = L.face_edges[c];
-      q[c] = L.edge_verts[2 * e] == L.face_verts[c] ? qe::primal(e) : qe::sym(qe::primal(e));
-    }
-  }
-  for (uint32_t f = 0; f < nf; ++f) {
-    const uint32_t b = L.face_begin[f], n = L.face_size(f);
-    for (uint32_t i = 0; i < n; ++i) {
-      const uint32_t c = b + i, cp = b + (i + n - 1) % n;
-      org[q[c]] = L.face_verts[c];
-      vedge[L.face_verts[c]] = q[c];
-      onext[q[c]] = qe::sym(q[cp]);  // Lprev(e) = Sym(Onext(e))
+    QEdge prev = qc(b + n - 1);
+    for (uint32_t c = b; c < b + n; ++c) {
+      const QEdge q = qc(c);
+      org[q] = L.face_verts[c];
+      vedge[L.face_verts[c]] = q;
+      onext[q] = qe::sym(prev);
+      org[qe::invrot(q)] = f;
+      prev = q;
     }
   }
   // Boundary: the reverse of the in-edge leaves v with the hole on its left; across
   // the hole, counter-clockwise, comes the out-edge.
   for (uint32_t v = 0; v < bout.size(); ++v) {
     if (bout[v] == kNoIndex) continue;
-    const QEdge in_rev = qe::sym(q[bin[v]]);
+    const QEdge in_rev = qe::sym(qc(bin[v]));
     org[in_rev] = v;
-    onext[in_rev] = q[bout[v]];
+    onext[in_rev] = qc(bout[v]);
   }
   MeshAccess::derive_dual_onext(out);
   MeshAccess::size_vertices(out);
@@ -108,13 +106,10 @@ std::vector<uint32_t> level_to_mesh(const Level& L, qe::Mesh& out, std::string& 
   big_assign(out.face_hole, nf, uint8_t(0));
   big_assign(out.face_surface, nf, int32_t(-1));
   big_assign(fedge, nf, qe::kNone);
-  for (uint32_t f = 0; f < nf; ++f) {
-    fedge[f] = q[L.face_begin[f]];
-    for (uint32_t c = L.face_begin[f]; c < L.face_begin[f + 1]; ++c) org[qe::invrot(q[c])] = f;
-  }
+  for (uint32_t f = 0; f < nf; ++f) fedge[f] = qc(L.face_begin[f]);
   for (uint32_t v = 0; v < bout.size(); ++v) {  // one hole per boundary loop
     if (bout[v] == kNoIndex) continue;
-    const QEdge s = qe::sym(q[bout[v]]);
+    const QEdge s = qe::sym(qc(bout[v]));
     if (org[qe::invrot(s)] != qe::kNone) continue;
     const qe::Index hole = out.add_face(true);
     QEdge e = s;

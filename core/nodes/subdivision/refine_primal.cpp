@@ -141,11 +141,20 @@ void split_triangles(const Level& p, Level& c) {
 // Scheme::ComputeVertexVertexMask).
 class VertexRows {
  public:
-  VertexRows(const Level& p, const PrimalScheme& s) : p_(p), s_(s) {}
+  VertexRows(const Level& p, const PrimalScheme& s) : p_(p), s_(s) {
+    // A level without any sharpness (the common smooth model, and every level after
+    // the semi-sharp ones ran out) needs no rule per vertex.
+    for (float x : p.edge_sharpness) any_sharp_ |= x > 0.0f;
+    for (float x : p.vertex_sharpness) any_sharp_ |= x > 0.0f;
+  }
 
   void write(uint32_t v, RowWriter& w) {
     if (s_.interpolating() || p_.vface_count(v) == 0) {
       w.add(v, 1.0);
+      return;
+    }
+    if (!any_sharp_) {
+      s_.vertex_smooth(p_, v, w);
       return;
     }
     const uint32_t b = p_.vedge_begin[v], n = p_.valence(v);
@@ -195,6 +204,7 @@ class VertexRows {
   const Level& p_;
   const PrimalScheme& s_;
   std::vector<float> ps_, cs_;
+  bool any_sharp_ = false;
 };
 
 // An edge of sharpness s: smooth if s = 0, the crease rule while s >= 1, and
