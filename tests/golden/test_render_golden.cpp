@@ -502,6 +502,53 @@ TEST_F(RendererGolden, ThickLineThroughTheEyePlaneIsClipped) {
   EXPECT_TRUE(near(pixel(img, p.x + 2, p.y), {1, 0, 0}, 40)) << str(pixel(img, p.x + 2, p.y));
 }
 
+TEST_F(RendererGolden, UnlitUsesVertexColoursWithoutLights) {
+  scene::MeshBuffers quad = make_quad(31, 2.0f);
+  quad.colors = {{1, 0, 0, 1}, {0, 1, 0, 1}, {0, 0, 1, 1}, {1, 1, 1, 1}};
+  View v = look_at_view({0, 0, 5}, {0, 0, 0}, 1.0f, false);  // no lights at all
+  scene::DrawItem it = item(quad, glm::mat4(1.0f), {0.5f, 0.5f, 0.5f});
+  it.unlit = true;
+  v.items = {it};
+  Image img = render(window_with({v}));
+  // Near each corner its own colour; the centre lies on the shared diagonal 0-2, so
+  // it is the midpoint of red and blue.
+  EXPECT_TRUE(near(pixel(img, W / 2, H / 2), {0.5f, 0.0f, 0.5f}, 3)) << str(pixel(img, W / 2, H / 2));
+  glm::ivec2 c0 = project(v, {-0.95f, -0.95f, 0}, 0, 0, W, H);
+  glm::ivec2 c2 = project(v, {0.95f, 0.95f, 0}, 0, 0, W, H);
+  EXPECT_TRUE(near(pixel(img, c0.x, c0.y), {1, 0, 0}, 20)) << str(pixel(img, c0.x, c0.y));
+  EXPECT_TRUE(near(pixel(img, c2.x, c2.y), {0, 0, 1}, 20)) << str(pixel(img, c2.x, c2.y));
+  // Without colours an unlit item is its material colour, flat.
+  quad.colors.clear();
+  ++quad.geometry_version;
+  Image plain = render(window_with({v}));
+  EXPECT_TRUE(near(pixel(plain, W / 2, H / 2), {0.5f, 0.5f, 0.5f}, 1));
+  EXPECT_TRUE(near(pixel(plain, c0.x, c0.y), {0.5f, 0.5f, 0.5f}, 1));
+}
+
+TEST_F(RendererGolden, WireframeAndNormalsToggles) {
+  scene::MeshBuffers cube = make_cube(32);
+  WindowFrame wf = flat_cube_window(cube);
+  auto count = [](const Image& img, const glm::vec3& c, int tol) {
+    int n = 0;
+    for (int y = 0; y < H; ++y)
+      for (int x = 0; x < W; ++x) n += near(pixel(img, x, y), c, tol);
+    return n;
+  };
+  render::RenderToggles t;
+  Image plain = render(wf, {}, t);
+  t.wireframe = true;
+  t.wireframe_color = {0, 0, 0, 1};
+  Image wire = render(wf, {}, t);
+  t.wireframe = false;
+  t.normals = true;
+  t.normals_color = {0, 1, 0, 1};
+  Image normals = render(wf, {}, t);
+  EXPECT_LT(count(plain, {0, 0, 0}, 12), 10);
+  EXPECT_GT(count(wire, {0, 0, 0}, 12), 150);  // the 9 visible edges, in black
+  EXPECT_EQ(count(plain, {0, 1, 0}, 40), 0);
+  EXPECT_GT(count(normals, {0, 1, 0}, 40), 10);  // short green normals at the corners
+}
+
 TEST(HeadlessContext, BadSizesAndNamesAreErrors) {
   std::string err;
   EXPECT_EQ(context::create_headless_context(context::HeadlessBackend::OSMesa, 0, 10, &err), nullptr);
