@@ -13,7 +13,14 @@ namespace slv::nodes {
 
 namespace {
 std::atomic<uint64_t> next_buffer_id{1u << 20};  // far from ids other modules may count from 1
+
+// acos on [-1, 1], absolute error < 7e-5 (Abramowitz and Stegun 4.4.45).
+inline float fast_acos(float x) {
+  const float a = std::fabs(x);
+  const float r = std::sqrt(1.0f - a) * (1.5707288f + a * (-0.2121144f + a * (0.0742610f - 0.0187293f * a)));
+  return x < 0 ? 3.14159265f - r : r;
 }
+}  // namespace
 
 void Tessellator::build(const qe::Mesh& mesh, scene::MeshBuffers& out) {
   if (out.id == 0) out.id = next_buffer_id++;
@@ -91,28 +98,35 @@ void Tessellator::compute_geometry(const qe::Mesh& mesh, scene::MeshBuffers& out
     return;
   }
   // Angle-weighted facet normals; the facet normal by Newell's method (robust for
-  // non-planar polygons), accumulated in float from double positions.
+  // non-planar polygons). Each edge vector and its length are computed once per facet
+  // (a corner's angle is between its two edges), and the angle comes from a polynomial
+  // acos (Abramowitz-Stegun 4.4.45, error below 7e-5 rad): weights need no more, and
+  // this loop is the per-frame cost of a moving mesh.
   const size_t nf = loop_start_.empty() ? 0 : loop_start_.size() - 1;
+  std::vector<glm::dvec3> edge;
+  std::vector<double> len;
   for (size_t f = 0; f < nf; ++f) {
     const uint32_t b = loop_start_[f], e = loop_start_[f + 1], n = e - b;
     const uint32_t* L = loop_vertex_.data() + b;
+    edge.resize(n);
+    len.resize(n);
     glm::dvec3 fn(0.0);
     for (uint32_t i = 0; i < n; ++i) {
       const glm::dvec3& p = mesh.position[L[i]];
       const glm::dvec3& q = mesh.position[L[i + 1 == n ? 0 : i + 1]];
       fn += glm::dvec3((p.y - q.y) * (p.z + q.z), (p.z - q.z) * (p.x + q.x), (p.x - q.x) * (p.y + q.y));
+      edge[i] = q - p;
+      len[i] = glm::length(edge[i]);
     }
-    const double len = glm::length(fn);
-    if (!(len > 0)) continue;
-    const glm::vec3 unit(fn / len);
+    const double flen = glm::length(fn);
+    if (!(flen > 0)) continue;
+    const glm::vec3 unit(fn / flen);
     for (uint32_t i = 0; i < n; ++i) {
-      const glm::dvec3& c = mesh.position[L[i]];
-      const glm::dvec3 a = mesh.position[L[i == 0 ? n - 1 : i - 1]] - c;
-      const glm::dvec3 d = mesh.position[L[i + 1 == n ? 0 : i + 1]] - c;
-      const double la = glm::length(a), ld = glm::length(d);
-      if (!(la > 0 && ld > 0)) continue;
-      const double cosang = std::clamp(glm::dot(a, d) / (la * ld), -1.0, 1.0);
-      out.normals[L[i]] += float(std::acos(cosang)) * unit;
+      const uint32_t ip = i == 0 ? n - 1 : i - 1;  // edges ip (into the corner) and i (out of it)
+      const double l = len[ip] * len[i];
+      if (!(l > 0)) continue;
+      const double c = std::clamp(-glm::dot(edge[ip], edge[i]) / l, -1.0, 1.0);
+      out.normals[L[i]] += fast_acos(float(c)) * unit;
     }
   }
   for (glm::vec3& n : out.normals) {

@@ -62,6 +62,23 @@ TEST(Tessellate, AngleWeightingIgnoresHowFacetsAreSplit) {
   for (const glm::vec3& n : b.normals) EXPECT_NEAR(n.z, 1.0f, 1e-6f);
 }
 
+TEST(Tessellate, AngleWeightsFollowTheCornerAngles) {
+  // Vertex 0 is shared by a right angle in the xy-plane (normal +z) and a 45 degree
+  // corner in the xz-plane (normal +y): the normal leans 2:1 towards +z.
+  qe::PolygonSoup s;
+  s.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 0, 1}};
+  s.add_facet({0, 1, 2});  // right angle at 0, normal +z
+  s.add_facet({0, 3, 1});  // 45 degrees at 0, normal +y
+  qe::Mesh m;
+  qe::build_mesh(s, m);
+  scene::MeshBuffers b;
+  tessellate(m, b);
+  const glm::vec3 want = glm::normalize(glm::vec3(0, 0.25f, 0.5f));
+  EXPECT_NEAR(glm::dot(b.normals[0], want), 1.0f, 1e-6f);
+  EXPECT_NEAR(b.normals[0].z / b.normals[0].y, 2.0f, 1e-3f);  // within the acos approximation
+  EXPECT_NEAR(b.normals[0].x, 0.0f, 1e-7f);
+}
+
 TEST(Tessellate, BatchesBySurface) {
   qe::Mesh m = unit_cube();
   m.face_surface = {2, 1, 2, 1, 0, 2};
