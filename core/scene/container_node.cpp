@@ -66,14 +66,7 @@ void ContainerNode::publish(bool topology_changed) {
   const qe::Mesh* r = result_mesh();
   static const qe::Mesh empty;
   const qe::Mesh& m = r ? *r : empty;
-  if (topology_changed || !tess_.update_positions(m, out_.buffers)) {
-    tess_.build(m, out_.buffers);
-    out_.facets = qe::mesh_to_soup(m);
-    ++out_.topology_version;
-  } else {
-    out_.facets.positions = m.position;
-  }
-  ++out_.geometry_version;
+  publisher_.publish(m, out_, stats_, topology_changed);
   // Boundary edges of the merged control mesh, drawn red over everything.
   set_overlay(out_.overlays, boundary_overlay(control_));
   if (drawcontrols.as_bool())
@@ -81,10 +74,6 @@ void ContainerNode::publish(bool topology_changed) {
   else
     clear_overlay(out_.overlays, OverlayKind::ControlMesh);
   drew_controls_ = drawcontrols.as_bool();
-  uint64_t builds = stats_.topology_builds, updates = stats_.geometry_updates;
-  mesh_stats(m, stats_);
-  stats_.topology_builds = builds;
-  stats_.geometry_updates = updates;
   stats_.boundary_edges = merge_.boundary_edges();
 }
 

@@ -12,6 +12,7 @@
 #include "nodes/container/merge.h"
 #include "nodes/container/tessellate.h"
 #include "scene/group_node.h"
+#include "scene/mesh_output.h"
 #include "scene/node.h"
 
 namespace slv::scene {
@@ -51,7 +52,7 @@ class ContainerNode : public GeometryNode {
   nodes::MergeResult merge_;
   std::vector<MergeInputPiece> gathered_;
   std::vector<nodes::MergePiece> pieces_;
-  nodes::Tessellator tess_;
+  MeshPublisher publisher_;
   uint64_t tsig_ = 0, gsig_ = 0, tparams_ = 0, gparams_ = 0;
   bool drew_controls_ = false;
 };

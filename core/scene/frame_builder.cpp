@@ -56,7 +56,20 @@ class Flattener {
       return;
     }
     const GeometryOutput& out = g.output();
-    if (!out.buffers.positions.empty()) {
+    for (const ExtraSurface& es : out.surfaces) {
+      if (es.buffers.positions.empty()) continue;
+      DrawItem item;
+      item.mesh = &es.buffers;
+      item.model = glm::mat4(m);
+      item.unlit = true;
+      item.solid = false;
+      item.shading = Shading::Flat;
+      item.lod = attr.lod;
+      item.node_id = g.id();
+      view.items.push_back(item);
+      grow_bbox(es.buffers, m);
+    }
+    if (out.draw_surface && !out.buffers.positions.empty()) {
       DrawItem item;
       item.mesh = &out.buffers;
       item.model = glm::mat4(m);

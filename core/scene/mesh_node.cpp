@@ -164,7 +164,7 @@ void MeshNode::refresh(RefreshContext& ctx) {
     apply_tags(&ctx.diags());
     pos_sig_ = positions_version();
     tag_sig_ = tags_version();
-    mesh_to_facets(mesh_, out_.facets);
+    out_.facets = qe::mesh_to_soup(mesh_);
     build_buffers(out_.facets, out_.buffers);
     ++out_.topology_version;
     ++out_.geometry_version;
@@ -177,7 +177,7 @@ void MeshNode::refresh(RefreshContext& ctx) {
   uint64_t ts = tags_version();
   if (ts != tag_sig_) {
     apply_tags(nullptr);
-    mesh_to_facets(mesh_, out_.facets);
+    out_.facets = qe::mesh_to_soup(mesh_);
     ++out_.topology_version;  // sharpness is topology for a subdivision above
     tag_sig_ = ts;
     work = true;
@@ -188,7 +188,7 @@ void MeshNode::refresh(RefreshContext& ctx) {
       mesh_.position[i] = {vertices[i].xyz[0].number, vertices[i].xyz[1].number, vertices[i].xyz[2].number};
     for (size_t k = 0; k < report_.vertex_source.size(); ++k)
       mesh_.position[vertices.size() + k] = mesh_.position[report_.vertex_source[k]];
-    mesh_positions_to_facets(mesh_, out_.facets);
+    out_.facets.positions = mesh_.position;
     update_buffer_positions(out_.facets, out_.buffers);
     set_overlay(out_.overlays, boundary_overlay(mesh_));
     ++out_.geometry_version;

@@ -2,6 +2,7 @@
 
 #include "scene/container_node.h"
 #include "scene/mesh_node.h"
+#include "scene/point_cloud_nodes.h"
 
 namespace slv::scene {
 
@@ -14,10 +15,9 @@ struct Entry {
   std::string_view keyword;
   NodeFactory factory;
 };
-// Filled in as each node family lands.
 constexpr Entry kMeshFactories[] = {
-    {"mesh", make<MeshNode>},               {"convexhull", make<UnsupportedNode>},
-    {"terrain", make<UnsupportedNode>},     {"generalface", make<UnsupportedNode>},
+    {"mesh", make<MeshNode>},               {"convexhull", make_convexhull_node},
+    {"terrain", make_terrain_node},          {"generalface", make_generalface_node},
     {"subdivision", make_subdivision_node},  {"offset", make_offset_node},
     {"dual", make_dual_node},               {"mirror", make_mirror_node},
 };

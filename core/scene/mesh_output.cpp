@@ -8,29 +8,20 @@
 
 namespace slv::scene {
 
-void mesh_to_facets(const qe::Mesh& m, FacetSet& out) {
-  out.clear();
-  out.facet_start.push_back(0);
-  out.positions = m.position;
-  qe::for_each_facet(m, [&](qe::Index f) {
-    for (qe::QEdge e : qe::lnext_orbit(m, m.face_edge(f))) out.facet_vertices.push_back(m.org(e));
-    out.facet_start.push_back(static_cast<uint32_t>(out.facet_vertices.size()));
-    out.facet_surface.push_back(f < m.face_surface.size() ? m.face_surface[f] : -1);
-  });
-  qe::for_each_live_edge(m, [&](qe::Index ed) {
-    float s = ed < m.edge_sharpness.size() ? m.edge_sharpness[ed] : 0.0f;
-    if (s > 0.0f) {
-      qe::QEdge e = qe::primal(ed);
-      out.edge_tags.push_back({m.org(e), m.dest(e), s});
-    }
-  });
-  out.vertex_corner = m.vertex_corner;
-  if (!m.vertex_sharpness.empty())
-    for (size_t v = 0; v < m.vertex_sharpness.size() && v < out.vertex_corner.size(); ++v)
-      if (m.vertex_sharpness[v] >= 10.0f) out.vertex_corner[v] = 1;
+void MeshPublisher::publish(const qe::Mesh& m, GeometryOutput& out, NodeStats& stats, bool topology_changed) {
+  if (topology_changed || !tess_.update_positions(m, out.buffers)) {
+    tess_.build(m, out.buffers);
+    out.facets = qe::mesh_to_soup(m);
+    ++out.topology_version;
+  } else {
+    out.facets.positions = m.position;
+  }
+  ++out.geometry_version;
+  uint64_t builds = stats.topology_builds, updates = stats.geometry_updates;
+  mesh_stats(m, stats);
+  stats.topology_builds = builds;
+  stats.geometry_updates = updates;
 }
-
-void mesh_positions_to_facets(const qe::Mesh& m, FacetSet& out) { out.positions = m.position; }
 
 void mesh_stats(const qe::Mesh& m, NodeStats& s) {
   qe::Topology t = qe::topology(m);

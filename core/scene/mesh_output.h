@@ -3,15 +3,11 @@
 // (the yellow control mesh, the red boundary highlight).
 #pragma once
 
+#include "nodes/container/tessellate.h"
 #include "quadedge/mesh.h"
 #include "scene/node.h"
 
 namespace slv::scene {
-
-// Facets of the mesh (holes skipped), sharp edges and corner flags.
-void mesh_to_facets(const qe::Mesh& m, FacetSet& out);
-// Only the positions (same topology as the last mesh_to_facets).
-void mesh_positions_to_facets(const qe::Mesh& m, FacetSet& out);
 
 // Counts and topology of `m` into `stats` (vertices, edges, facets, boundary edges,
 // genus, bbox).
@@ -21,6 +17,16 @@ void mesh_stats(const qe::Mesh& m, NodeStats& stats);
 Overlay boundary_overlay(const qe::Mesh& m);
 Overlay wire_overlay(const qe::Mesh& m, OverlayKind kind, glm::vec4 color, float width);
 Overlay facet_wire_overlay(const FacetSet& f, OverlayKind kind, glm::vec4 color, float width);
+
+// Publishes a node's result mesh: soup for containers, draw buffers (index buffers
+// kept when only positions changed), counts in the stats.
+class MeshPublisher {
+ public:
+  void publish(const qe::Mesh& m, GeometryOutput& out, NodeStats& stats, bool topology_changed);
+
+ private:
+  nodes::Tessellator tess_;
+};
 
 // Replaces the overlays of kind `kind` in `list` with `o`.
 void set_overlay(std::vector<Overlay>& list, Overlay o);

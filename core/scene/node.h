@@ -79,9 +79,17 @@ struct NodeStats {
   std::vector<std::pair<std::string, double>> extra;
 };
 
+// A coloured, unlit surface a node draws beside its mesh (Voronoi cones and planes).
+struct ExtraSurface {
+  OverlayKind kind = OverlayKind::Voronoi;
+  MeshBuffers buffers;
+};
+
 struct GeometryOutput {
   FacetSet facets;              // for containers
   MeshBuffers buffers;          // for drawing
+  bool draw_surface = true;     // false: the mesh exists (for containers) but is not drawn
+  std::vector<ExtraSurface> surfaces;
   std::vector<Overlay> overlays;  // control mesh, boundary, Voronoi, ... (node frame)
   uint64_t topology_version = 0;  // bumps when facets' connectivity changed
   uint64_t geometry_version = 0;  // bumps when positions changed
