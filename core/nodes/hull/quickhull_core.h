@@ -77,6 +77,12 @@ class Quickhull {
   }
 
  private:
+  // A conflict point with its coordinates beside it: the re-filing loops then read
+  // memory sequentially instead of gathering from the whole input array.
+  struct Conflict {
+    glm::dvec3 pos;
+    uint32_t id;
+  };
   struct Face {
     std::array<uint32_t, 3> v;
     std::array<uint32_t, 3> n;
@@ -91,15 +97,19 @@ class Quickhull {
     uint32_t stamp = 0;
     int8_t visible = 0;
     bool alive = true;
-    std::vector<uint32_t> out;
+    std::vector<Conflict> out;
   };
 
   // Sign of orient(f.v, p); `dist` receives a value that grows with the distance of
   // p above f (for the farthest-point choice).
   int orient(const Face& f, uint32_t p, double* dist = nullptr) {
+    return orient(f, Conflict{g_.pos(p), p}, dist);
+  }
+  int orient(const Face& f, const Conflict& c, double* dist = nullptr) {
     ++tests_;
+    const uint32_t p = c.id;
     if constexpr (Geo::kPlaneFilter) {
-      const glm::dvec3 d = g_.pos(p) - f.a;
+      const glm::dvec3 d = c.pos - f.a;
       const double det = f.m01 * d.z - f.m02 * d.y + f.m12 * d.x;
       if (dist) *dist = det;
       if constexpr (Geo::kNaive) {
@@ -114,7 +124,7 @@ class Quickhull {
         return g_.orient(f.v[0], f.v[1], f.v[2], p);
       }
     } else {
-      if (dist) *dist = glm::dot(f.normal, g_.pos(p)) - f.offset;
+      if (dist) *dist = glm::dot(f.normal, c.pos) - f.offset;
       return g_.orient(f.v[0], f.v[1], f.v[2], p);
     }
   }
@@ -153,13 +163,13 @@ class Quickhull {
     return id;
   }
 
-  void add_conflict(uint32_t fi, uint32_t p, double d) {
+  void add_conflict(uint32_t fi, const Conflict& c, double d) {
     Face& f = faces_[fi];
     if (f.out.empty() || d > f.fardist) {
-      f.far = p;
+      f.far = c.id;
       f.fardist = d;
     }
-    f.out.push_back(p);
+    f.out.push_back(c);
   }
 
   // Extreme points in x, then the farthest from their line, then from their plane.
@@ -236,10 +246,11 @@ class Quickhull {
       if (p == faces_[0].v[0] || p == faces_[0].v[1] || p == faces_[0].v[2] ||
           p == faces_[1].v[1])
         continue;  // the simplex itself
+      const Conflict c{g_.pos(p), p};
       for (uint32_t f = 0; f < 4; ++f) {
         double d;
-        if (orient(faces_[f], p, &d) > 0) {
-          add_conflict(f, p, d);
+        if (orient(faces_[f], c, &d) > 0) {
+          add_conflict(f, c, d);
           break;
         }
       }
@@ -251,7 +262,8 @@ class Quickhull {
   }
 
   void loop(Result& r) {
-    std::vector<uint32_t> visible, fresh, pool;
+    std::vector<uint32_t> visible, fresh;
+    std::vector<Conflict> pool;
     std::vector<std::pair<uint32_t, int>> horizon;
     while (!stack_.empty()) {
       const uint32_t f0 = stack_.back();
@@ -340,18 +352,18 @@ class Quickhull {
       pool.clear();
       for (uint32_t fi : visible) {
         Face& f = faces_[fi];
-        for (uint32_t p : f.out)
-          if (p != eye) pool.push_back(p);
+        for (const Conflict& c : f.out)
+          if (c.id != eye) pool.push_back(c);
         f.out.clear();
         f.alive = false;
         free_.push_back(fi);
       }
       ++r.iterations;
-      for (uint32_t p : pool) {
+      for (const Conflict& c : pool) {
         for (uint32_t nf : fresh) {
           double d;
-          if (orient(faces_[nf], p, &d) > 0) {
-            add_conflict(nf, p, d);
+          if (orient(faces_[nf], c, &d) > 0) {
+            add_conflict(nf, c, d);
             break;
           }
         }
