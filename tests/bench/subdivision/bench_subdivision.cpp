@@ -64,7 +64,11 @@ double wall_ms(const std::function<void()>& f, int repeats) {
   return t;
 }
 
-size_t heap_bytes() { return mallinfo2().uordblks; }
+// Heap in use, including blocks glibc serves with mmap (hblkhd).
+size_t heap_bytes() {
+  const struct mallinfo2 m = mallinfo2();
+  return m.uordblks + m.hblkhd;
+}
 double peak_rss_mb() {
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
