@@ -3,7 +3,10 @@
 # under OSMesa (design.md 6), so the two backend sources Debian ships are compiled here
 # with IMGUI_IMPL_OPENGL_LOADER_CUSTOM and glad force-included. They come before
 # ${IMGUI_LIBRARY} on the link line, so the archive's own copies are never pulled in.
-if(NOT TARGET slv_render)
+# app/render is configured after this folder (alphabetical order), so ask whether it
+# will be, rather than whether its target exists yet.
+slv_wanted(render SLV_RENDER_WANTED)
+if(NOT SLV_RENDER_WANTED)
   return()
 endif()
 set(SLV_IMGUI_BACKENDS ${IMGUI_BACKEND_DIR}/imgui_impl_glfw.cpp
