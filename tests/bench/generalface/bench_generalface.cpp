@@ -19,7 +19,7 @@
 #include <boost/polygon/segment_data.hpp>
 #include <boost/polygon/voronoi.hpp>
 
-#include "../../unit/generalface/cgal_cdt_oracle.h"
+#include "../../unit/generalface/cgal_oracles.h"
 #include "nodes/generalface/generalface.h"
 #include "quadedge/mesh.h"
 

@@ -1,7 +1,7 @@
 // Our CDT (both algorithms) against CGAL's on inputs in general position.
 #include <gtest/gtest.h>
 
-#include "cgal_cdt_oracle.h"
+#include "cgal_oracles.h"
 #include "gf_test_util.h"
 
 using namespace gft;

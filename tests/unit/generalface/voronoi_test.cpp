@@ -2,6 +2,7 @@
 // medial-axis structure of known shapes, the chord tolerance of arcs, the cones.
 #include <gtest/gtest.h>
 
+#include "cgal_oracles.h"
 #include "gf_test_util.h"
 
 using namespace gft;
@@ -192,5 +193,39 @@ TEST(GeneralFaceVoronoi, ThreeDimensionalFaceMapsBackIntoItsPlane) {
     for (auto& p : in.outer) best = std::min(best, glm::length(p - q));
     for (auto& p : in.contours[0]) best = std::min(best, glm::length(p - q));
     EXPECT_LT(best, 1e-8);
+  }
+}
+
+TEST(GeneralFaceVoronoi, SameVerticesAsCgalSegmentDelaunayGraph) {
+  for (unsigned seed = 1; seed <= 4; ++seed) {
+    const GeneralFaceInput in = seed == 1 ? annulus() : random_face(seed, 30 + 10 * seed, seed % 3, 7);
+    const SegmentVoronoi vd = segment_voronoi(in, 1e-3);
+    ASSERT_TRUE(vd.errors.empty());
+    const double ext = extent(in);
+    // The diagram's own (snapped) sites as CGAL input.
+    std::vector<dvec2> pts;
+    std::map<std::pair<double, double>, size_t> id;
+    for (const auto& s : vd.sites)
+      if (!s.is_segment) { id[{s.a.x, s.a.y}] = pts.size(); pts.push_back(s.a); }
+    std::vector<std::pair<size_t, size_t>> edges;
+    for (const auto& s : vd.sites)
+      if (s.is_segment) edges.push_back({id.at({s.a.x, s.a.y}), id.at({s.b.x, s.b.y})});
+    const auto theirs = gft::cgal_sdg_voronoi_vertices(pts, edges);
+    auto strictly_inside = [&](dvec2 p) { return inside_face(in, p) && contour_distance(in, p) > 1e-6 * ext; };
+    auto near_any = [&](dvec2 p, const std::vector<dvec2>& set) {
+      for (const dvec2& q : set) if (glm::length(p - q) < 1e-7 * ext) return true;
+      return false;
+    };
+    size_t compared = 0;
+    for (size_t v = 0; v < vd.vertex_pos.size(); ++v) {
+      if (!strictly_inside(vd.vertex_pos[v])) continue;
+      EXPECT_TRUE(near_any(vd.vertex_pos[v], theirs)) << "ours not in CGAL: " << vd.vertex_pos[v].x << " " << vd.vertex_pos[v].y;
+      ++compared;
+    }
+    for (const dvec2& p : theirs) {
+      if (!strictly_inside(p)) continue;
+      EXPECT_TRUE(near_any(p, vd.vertex_pos)) << "CGAL not in ours: " << p.x << " " << p.y;
+    }
+    EXPECT_GT(compared, 5u);
   }
 }

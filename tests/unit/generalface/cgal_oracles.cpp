@@ -1,11 +1,13 @@
 // The only CGAL translation unit of the generalface tests.
-#include "cgal_cdt_oracle.h"
+#include "cgal_oracles.h"
 
 #include <algorithm>
 #include <list>
 
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Segment_Delaunay_graph_2.h>
+#include <CGAL/Segment_Delaunay_graph_filtered_traits_2.h>
 #include <CGAL/Triangulation_face_base_with_info_2.h>
 
 namespace gft {
@@ -66,6 +68,22 @@ CgalCdtResult cgal_cdt(const std::vector<glm::dvec2>& points,
     r.triangles.insert(k);
   }
   return r;
+}
+
+std::vector<glm::dvec2> cgal_sdg_voronoi_vertices(const std::vector<glm::dvec2>& points,
+                                                  const std::vector<std::pair<size_t, size_t>>& edges) {
+  using Gt = CGAL::Segment_Delaunay_graph_filtered_traits_without_intersections_2<K, CGAL::Field_with_sqrt_tag>;
+  using Sdg = CGAL::Segment_Delaunay_graph_2<Gt>;
+  std::vector<Gt::Point_2> pts;
+  for (auto& p : points) pts.emplace_back(p.x, p.y);
+  Sdg sdg;
+  sdg.insert_segments(pts.begin(), pts.end(), edges.begin(), edges.end());
+  std::vector<glm::dvec2> out;
+  for (auto f = sdg.finite_faces_begin(); f != sdg.finite_faces_end(); ++f) {
+    const auto p = sdg.primal(f);
+    out.emplace_back(CGAL::to_double(p.x()), CGAL::to_double(p.y()));
+  }
+  return out;
 }
 
 }  // namespace gft

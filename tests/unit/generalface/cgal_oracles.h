@@ -1,5 +1,6 @@
-// CGAL's Constrained_Delaunay_triangulation_2 with domain marking by flood fill: the
-// test oracle (and the benchmark peer) for the generalface CDT. CGAL stays in the .cpp.
+// CGAL oracles for the generalface tests (and the CDT benchmark peer):
+// Constrained_Delaunay_triangulation_2 with domain marking by flood fill, and
+// Segment_Delaunay_graph_2 for the Voronoi vertices. CGAL stays in the one .cpp.
 #pragma once
 
 #include <array>
@@ -22,5 +23,10 @@ struct CgalCdtResult {
 // keep_triangles = false only counts (for timing).
 CgalCdtResult cgal_cdt(const std::vector<glm::dvec2>& points,
                        const std::vector<std::pair<size_t, size_t>>& edges, bool keep_triangles = true);
+
+// CGAL's Segment_Delaunay_graph_2 of the same segments: the Voronoi vertices (the
+// primal points of its finite faces), in any order, duplicates included.
+std::vector<glm::dvec2> cgal_sdg_voronoi_vertices(const std::vector<glm::dvec2>& points,
+                                                  const std::vector<std::pair<size_t, size_t>>& edges);
 
 }  // namespace gft
