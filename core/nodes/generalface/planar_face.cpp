@@ -325,12 +325,32 @@ bool prepare_face(const GeneralFaceInput& in, const PrepareOptions& opt, PlanarF
     return std::min<size_t>(G - 1, static_cast<size_t>(std::max(0.0, (v - lo0) / e * double(G))));
   };
   std::vector<uint32_t> count(G * G + 1, 0);
+  // The cells a segment passes through, column by column (its y-range within each
+  // column, widened by a millionth of a cell against rounding): about as many cells as
+  // the segment is long, where its bounding box could cover the whole grid.
+  const double cw = ext.x / double(G), chh = ext.y / double(G);
   auto for_cells = [&](const Seg& s, auto&& f) {
     const dvec2 a = P[s.a], b = P[s.b];
-    const size_t x0 = cell(std::min(a.x, b.x), plo.x, ext.x), x1 = cell(std::max(a.x, b.x), plo.x, ext.x);
-    const size_t y0 = cell(std::min(a.y, b.y), plo.y, ext.y), y1 = cell(std::max(a.y, b.y), plo.y, ext.y);
-    for (size_t y = y0; y <= y1; ++y)
-      for (size_t x = x0; x <= x1; ++x) f(y * G + x);
+    const double minx = std::min(a.x, b.x), maxx = std::max(a.x, b.x);
+    const size_t x0 = cell(minx, plo.x, ext.x), x1 = cell(maxx, plo.x, ext.x);
+    const double eps = 1e-6 * chh;
+    for (size_t x = x0; x <= x1; ++x) {
+      double ya, yb;
+      if (x0 == x1 || a.x == b.x) {
+        ya = std::min(a.y, b.y);
+        yb = std::max(a.y, b.y);
+      } else {
+        const double xa = std::max(minx, plo.x + double(x) * cw), xb = std::min(maxx, plo.x + double(x + 1) * cw);
+        const double t = (b.y - a.y) / (b.x - a.x);
+        ya = a.y + (xa - a.x) * t;
+        yb = a.y + (xb - a.x) * t;
+        if (ya > yb) std::swap(ya, yb);
+        ya = std::max(ya, std::min(a.y, b.y));
+        yb = std::min(yb, std::max(a.y, b.y));
+      }
+      const size_t y0 = cell(ya - eps, plo.y, ext.y), y1 = cell(yb + eps, plo.y, ext.y);
+      for (size_t y = y0; y <= y1; ++y) f(y * G + x);
+    }
   };
   for (const Seg& s : segs) for_cells(s, [&](size_t c) { ++count[c + 1]; });
   for (size_t c = 0; c < G * G; ++c) count[c + 1] += count[c];

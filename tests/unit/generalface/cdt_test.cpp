@@ -330,3 +330,24 @@ TEST(GeneralFaceCdt, RandomGarbageNeverCrashes) {
   EXPECT_GT(ok, 20u);
   EXPECT_GT(refused, 100u);
 }
+
+TEST(GeneralFaceCdt, CrossingOfALongDiagonalEdgeIsFoundOnAFineGrid) {
+  // Many small holes make the crossing-check grid fine; the outer contour's long
+  // hypotenuse runs diagonally through it, and one hole pokes across it.
+  GeneralFaceInput in;
+  in.outer = loop({{0, 0}, {100, 0}, {0, 100}});
+  for (int i = 0; i < 30; ++i)
+    for (int j = 0; j + i < 28; ++j) {
+      const double x = 2 + 3 * i, y = 2 + 3 * j;
+      in.contours.push_back(loop({{x, y}, {x, y + 1}, {x + 1, y + 1}, {x + 1, y}}));
+    }
+  slv::qe::Mesh m;
+  auto r = run(in, -1, m);
+  ASSERT_TRUE(r.ok()) << joined(r.errors);
+  EXPECT_EQ(r.stats.triangles, total_points(in) + 2 * in.contours.size() - 2);
+  in.contours.push_back(loop({{49.2, 49.2}, {50.4, 50.2}, {50.2, 50.4}}));  // x + y crosses 100
+  r = run(in, -1, m);
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.errors[0].find("the outer contour"), std::string::npos) << r.errors[0];
+  EXPECT_NE(r.errors[0].find("contour " + std::to_string(in.contours.size())), std::string::npos) << r.errors[0];
+}
