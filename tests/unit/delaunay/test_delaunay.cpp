@@ -269,7 +269,7 @@ TEST_P(DelaunayAll, HullWithCollinearSides) {
 
 INSTANTIATE_TEST_SUITE_P(Types, DelaunayAll, ::testing::ValuesIn(all_cases()), name);
 
-TEST(Delaunay, NaiveOnDegenerateInputTerminates) {
+TEST(DelaunayEdgeCases, NaiveOnDegenerateInputTerminates) {
   // Nearly collinear and nearly cocircular points at ulp scale: the naive predicates
   // contradict each other; every type must finish with a consistent mesh.
   std::vector<glm::dvec2> p;
@@ -288,7 +288,7 @@ TEST(Delaunay, NaiveOnDegenerateInputTerminates) {
   }
 }
 
-TEST(Delaunay, NonFiniteIsAnError) {
+TEST(DelaunayEdgeCases, NonFiniteIsAnError) {
   slv::qe::Mesh m;
   auto r = slv::nodes::delaunay({{0, 0}, {INFINITY, 1}, {1, 0}}, DelaunayType::DivideAndConquer,
                                 Accuracy::Float, false, m);

@@ -78,25 +78,25 @@ void check_voronoi(const std::vector<glm::dvec2>& pts, Accuracy acc) {
 
 }  // namespace
 
-TEST(Voronoi, RandomFloatAndExact) {
+TEST(DelaunayVoronoi, RandomFloatAndExact) {
   check_voronoi(rnd(300, 4), Accuracy::Float);
   check_voronoi(rnd(300, 4), Accuracy::Exact);
 }
 
-TEST(Voronoi, GridIsCocircular) {
+TEST(DelaunayVoronoi, GridIsCocircular) {
   std::vector<glm::dvec2> p;
   for (int y = 0; y < 8; ++y)
     for (int x = 0; x < 8; ++x) p.push_back({double(x), double(y)});
   check_voronoi(p, Accuracy::Exact);
 }
 
-TEST(Voronoi, CollinearCellsAreStrips) {
+TEST(DelaunayVoronoi, CollinearCellsAreStrips) {
   std::vector<glm::dvec2> p;
   for (int i = 0; i < 10; ++i) p.push_back({double(i), 2.0 * i});
   check_voronoi(p, Accuracy::Float);
 }
 
-TEST(Voronoi, SinglePointAndDuplicates) {
+TEST(DelaunayVoronoi, SinglePointAndDuplicates) {
   slv::qe::Mesh m;
   slv::nodes::delaunay({{1, 1}, {1, 1}}, DelaunayType::DivideAndConquer, Accuracy::Float, false, m);
   const auto v = slv::nodes::voronoi_from_delaunay(m, Accuracy::Float, 0.5);
@@ -106,7 +106,7 @@ TEST(Voronoi, SinglePointAndDuplicates) {
   EXPECT_TRUE(v.edges.empty());
 }
 
-TEST(SiteSurfaces, HighestPlaneIsNearestSite) {
+TEST(VoronoiSiteSurfaces, HighestPlaneIsNearestSite) {
   const auto sites = rnd(40, 8, 3.0);
   const glm::dvec2 lo{-3.5, -3.5}, hi{3.5, 3.5};
   const auto s = slv::nodes::voronoi_planes(sites, lo, hi);
@@ -135,7 +135,7 @@ TEST(SiteSurfaces, HighestPlaneIsNearestSite) {
   EXPECT_NE(slv::nodes::site_color(0), slv::nodes::site_color(1));
 }
 
-TEST(SiteSurfaces, ConesDepthIsDistance) {
+TEST(VoronoiSiteSurfaces, ConesDepthIsDistance) {
   const auto sites = rnd(10, 2);
   const glm::dvec2 lo{-1, -1}, hi{1, 1};
   const auto s = slv::nodes::voronoi_cones(sites, lo, hi, 32);
@@ -156,7 +156,7 @@ TEST(SiteSurfaces, ConesDepthIsDistance) {
   }
 }
 
-TEST(Repair, SmallMotionFlipsToTheFreshTriangulation) {
+TEST(DelaunayRepair, SmallMotionFlipsToTheFreshTriangulation) {
   auto pts = rnd(1000, 6);
   slv::qe::Mesh m;
   slv::nodes::delaunay(pts, DelaunayType::DivideAndConquer, Accuracy::Float, false, m);
@@ -191,7 +191,7 @@ TEST(Repair, SmallMotionFlipsToTheFreshTriangulation) {
   EXPECT_GT(total_flips, 0u);
 }
 
-TEST(Repair, InversionIsRefused) {
+TEST(DelaunayRepair, InversionIsRefused) {
   auto pts = rnd(200, 7);
   slv::qe::Mesh m;
   slv::nodes::delaunay(pts, DelaunayType::Incremental, Accuracy::Float, true, m);
@@ -207,7 +207,7 @@ TEST(Repair, InversionIsRefused) {
   EXPECT_FALSE(slv::nodes::repair_by_flips(m, moved, Accuracy::Float)) << "size mismatch";
 }
 
-TEST(Repair, MovingHullIsClosedByEars) {
+TEST(DelaunayRepair, MovingHullIsClosedByEars) {
   // Every point moves, hull points included: concave boundary corners appear and must
   // be closed so the result is again the Delaunay triangulation of the convex hull.
   auto pts = rnd(500, 12);

@@ -55,7 +55,7 @@ double ulps(double x, int k) {
 
 }  // namespace
 
-TEST(Predicates, SignConventions) {
+TEST(GeomPredicates, SignConventions) {
   const glm::dvec2 a{0, 0}, b{1, 0}, c{0, 1};
   for (auto acc : {Accuracy::FloatNaive, Accuracy::Float, Accuracy::Exact}) {
     EXPECT_EQ(slv::geom::orient2d(a, b, c, acc), 1);
@@ -72,7 +72,7 @@ TEST(Predicates, SignConventions) {
   }
 }
 
-TEST(Predicates, NearlyCollinearOrient2d) {
+TEST(GeomPredicates, NearlyCollinearOrient2d) {
   // Kettner's example: p = (0.5 + x, 0.5 + y) for x, y on a 2^-53 grid, q = (12, 12),
   // r = (24, 24). The exact answer is a fine pattern of -1/0/1 the naive one blurs.
   const glm::dvec2 q{12, 12}, r{24, 24};
@@ -94,7 +94,7 @@ TEST(Predicates, NearlyCollinearOrient2d) {
   EXPECT_EQ(t.wrong_exact, 0);
 }
 
-TEST(Predicates, NearlyCocircularIncircle) {
+TEST(GeomPredicates, NearlyCocircularIncircle) {
   // Four points on a circle of radius 1 around (1000.1, 2000.3), the fourth moved by a
   // few ulps (about 1e-17 of its coordinates' scale... 1e-13 absolute here).
   const glm::dvec2 o{1000.1, 2000.3};
@@ -115,7 +115,7 @@ TEST(Predicates, NearlyCocircularIncircle) {
   EXPECT_EQ(t.wrong_exact, 0);
 }
 
-TEST(Predicates, ExactlyCocircularIntegerGrid) {
+TEST(GeomPredicates, ExactlyCocircularIntegerGrid) {
   // Integer grid points: many exactly cocircular quadruples, all with exact sign 0.
   for (int x = -3; x <= 3; ++x)
     for (int y = -3; y <= 3; ++y) {
@@ -126,7 +126,7 @@ TEST(Predicates, ExactlyCocircularIntegerGrid) {
     }
 }
 
-TEST(Predicates, NearlyCoplanarOrient3d) {
+TEST(GeomPredicates, NearlyCoplanarOrient3d) {
   const glm::dvec3 a{0.1, 0.2, 0.3}, b{12.7, 3.1, 9.9}, c{3.3, 17.1, 5.5};
   // d on the line through a and a point of the plane, then moved by ulps.
   const glm::dvec3 m = (a + b + c) / 3.0;
@@ -145,7 +145,7 @@ TEST(Predicates, NearlyCoplanarOrient3d) {
   EXPECT_EQ(t.wrong_exact, 0);
 }
 
-TEST(Predicates, RandomAgreeWithExact) {
+TEST(GeomPredicates, RandomAgreeWithExact) {
   // Away from degeneracy all three accuracies agree with the exact sign.
   uint64_t s = 12345;
   auto rnd = [&] {
@@ -166,7 +166,7 @@ TEST(Predicates, RandomAgreeWithExact) {
   }
 }
 
-TEST(Predicates, CircumcenterExactIsCorrectlyRounded) {
+TEST(GeomPredicates, CircumcenterExactIsCorrectlyRounded) {
   // A thin triangle where the double formula loses digits; the Exact construction
   // must be within one rounding of the rational circumcentre.
   const glm::dvec2 a{0.1, 0.1}, b{0.3, 0.1 + 1e-9}, c{0.2 + 1e-12, 0.1 + 3e-9};

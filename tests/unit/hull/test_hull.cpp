@@ -80,9 +80,9 @@ void expect_valid_polyhedron(const std::vector<glm::dvec3>& pts, const slv::qe::
 
 }  // namespace
 
-class HullGeneral : public ::testing::TestWithParam<Accuracy> {};
+class ConvexHullGeneral : public ::testing::TestWithParam<Accuracy> {};
 
-TEST_P(HullGeneral, RandomCubeMatchesCgal) {
+TEST_P(ConvexHullGeneral, RandomCubeMatchesCgal) {
   const auto pts = cube(3000, 7);
   slv::qe::Mesh m;
   HullResult r = convex_hull(pts, GetParam(), m);
@@ -97,7 +97,7 @@ TEST_P(HullGeneral, RandomCubeMatchesCgal) {
     EXPECT_EQ(m.position[i], pts[r.vertex_input[i]]);
 }
 
-TEST_P(HullGeneral, SphereEveryPointIsAVertex) {
+TEST_P(ConvexHullGeneral, SphereEveryPointIsAVertex) {
   const auto pts = sphere(2000, 3);
   slv::qe::Mesh m;
   HullResult r = convex_hull(pts, GetParam(), m);
@@ -107,11 +107,11 @@ TEST_P(HullGeneral, SphereEveryPointIsAVertex) {
   EXPECT_EQ(m.facet_count(), 2 * m.vertex_count() - 4);
 }
 
-INSTANTIATE_TEST_SUITE_P(Accuracies, HullGeneral,
+INSTANTIATE_TEST_SUITE_P(Accuracies, ConvexHullGeneral,
                          ::testing::Values(Accuracy::Float, Accuracy::Exact,
                                            Accuracy::FloatNaive));
 
-TEST(Hull, DuplicatesAreMerged) {
+TEST(ConvexHull, DuplicatesAreMerged) {
   auto pts = cube(500, 11);
   const size_t n = pts.size();
   for (size_t i = 0; i < n; ++i) { pts.push_back(pts[i]); pts.push_back(pts[i]); }
@@ -121,7 +121,7 @@ TEST(Hull, DuplicatesAreMerged) {
   EXPECT_EQ(m.position.size(), cgal_hull_vertices(pts).size());
 }
 
-TEST(Hull, CubeWithPointsOnFacesAndEdgesHasEightVertices) {
+TEST(ConvexHull, CubeWithPointsOnFacesAndEdgesHasEightVertices) {
   // A 5x5x5 integer grid: 98 points on the boundary, only 8 are vertices; every facet
   // of the answer is coplanar with its neighbours (maximally degenerate for orient3d).
   std::vector<glm::dvec3> pts;
@@ -135,7 +135,7 @@ TEST(Hull, CubeWithPointsOnFacesAndEdgesHasEightVertices) {
   EXPECT_EQ(m.facet_count(), 12u);
 }
 
-TEST(Hull, CoplanarIsATwoSidedPolygon) {
+TEST(ConvexHull, CoplanarIsATwoSidedPolygon) {
   // Exactly coplanar (z = x + 2y on small integers), tilted, with interior points.
   std::vector<glm::dvec3> pts;
   for (int x = -3; x <= 3; ++x)
@@ -155,7 +155,7 @@ TEST(Hull, CoplanarIsATwoSidedPolygon) {
   EXPECT_EQ(m.vertex_count(), 8u);  // (+-3,+-1), (+-1,+-3)
 }
 
-TEST(Hull, CollinearIsASegment) {
+TEST(ConvexHull, CollinearIsASegment) {
   std::vector<glm::dvec3> pts;
   for (int i = 0; i < 20; ++i) pts.push_back({1 + 0.5 * i, 2 - 0.25 * i, 3 + i * 2.0});
   std::swap(pts[3], pts[19]);
@@ -170,7 +170,7 @@ TEST(Hull, CollinearIsASegment) {
   EXPECT_EQ(ends, (std::set<uint32_t>{0, 3}));  // the extremes (index 19 moved to 3)
 }
 
-TEST(Hull, TinyInputs) {
+TEST(ConvexHull, TinyInputs) {
   slv::qe::Mesh m;
   auto r0 = convex_hull({}, Accuracy::Float, m);
   EXPECT_EQ(r0.shape, HullShape::Empty);
@@ -190,7 +190,7 @@ TEST(Hull, TinyInputs) {
   EXPECT_EQ(m.facet_count(), 4u);
 }
 
-TEST(Hull, NonFiniteIsAnError) {
+TEST(ConvexHull, NonFiniteIsAnError) {
   slv::qe::Mesh m;
   auto r = convex_hull({{0, 0, 0}, {NAN, 0, 0}, {0, 1, 0}, {0, 0, 1}}, Accuracy::Float, m);
   EXPECT_FALSE(r.ok);
@@ -198,7 +198,7 @@ TEST(Hull, NonFiniteIsAnError) {
   EXPECT_EQ(m.vertex_count(), 0u);
 }
 
-TEST(Hull, NaiveOnNearlyCoplanarTerminates) {
+TEST(ConvexHull, NaiveOnNearlyCoplanarTerminates) {
   // Points within a few ulps of a plane: naive orient3d contradicts itself; the
   // algorithm must finish and give a consistent (if imperfect) closed mesh.
   std::mt19937 rng(5);
