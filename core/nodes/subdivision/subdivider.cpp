@@ -93,13 +93,20 @@ void Subdivider::rebuild(const qe::Mesh& control, const SubdivisionOptions& opti
                         std::to_string(kMaxLevels));
     options.levels = kMaxLevels;
   }
-  engine_ = std::make_unique<SubdivisionEngine>();
+  // The engine is reused: its tables and buffers keep their capacity, so rebuilding the
+  // same node (a sharpness slider, a topology edit) does not fault in fresh memory.
+  if (!engine_) engine_ = std::make_unique<SubdivisionEngine>();
   SubdivisionEngine& E = *engine_;
   E.options = options;
   E.control_vertices = control.vertex_count();
+  E.passthrough = false;
+  E.copy_sources.clear();
+  E.last_level_vertices = 0;
   ++stats_.topology_builds;
 
   if (options.levels == 0) {
+    E.tables.clear();
+    E.buffers.clear();
     E.passthrough = true;
     result_ = control;
     stats_.build_ms = ms_since(t0);
