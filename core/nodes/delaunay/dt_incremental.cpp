@@ -143,7 +143,10 @@ class Inserter {
     // Examine the edges of the star polygon, swapping those that fail the circle test.
     for (size_t guard = 0;; ++guard) {
       const QEdge t = m_.oprev(e);
-      if (right_strict(m_.dest(t), e) && left_is_triangle(m_, g_, qe::sym(e)) &&
+      // With exact signs a hull edge never passes the first test (the hull is convex),
+      // so only naive signs need the explicit check that a real triangle is behind e.
+      if (right_strict(m_.dest(t), e) &&
+          (A != geom::Accuracy::FloatNaive || left_is_triangle(m_, g_, qe::sym(e))) &&
           g_.incircle(m_.org(e), m_.dest(t), m_.dest(e), x)) {
         if (flips >= flip_cap_) { job_.inconsistent("too many flips"); broken = true; return; }
         m_.swap(e);
