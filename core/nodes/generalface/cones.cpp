@@ -1,5 +1,6 @@
 // The graphics-hardware Voronoi picture: a cone per vertex site and a "tent" (two
-// planes sloping from the segment) per segment site, all at 45 degrees, z = -distance.
+// planes sloping from the segment) per segment site, all at 45 degrees: a point at
+// distance r from its site lies r below the face's plane (against its normal).
 // Drawn with a depth test keeping the nearest (largest z), each pixel shows the colour
 // of its nearest site.
 #include <cmath>
@@ -21,8 +22,10 @@ ConeGeometry voronoi_cones(const SegmentVoronoi& vd, double R, int sides) {
                 : h < 4 ? glm::vec3(0, x, 1) : h < 5 ? glm::vec3(x, 0, 1) : glm::vec3(1, 0, x);
     return 0.25f + 0.75f * c;
   };
+  // Scene coordinates: the point of the face's plane, moved by z along its normal.
+  const glm::dvec3 n = glm::normalize(glm::cross(vd.axis_u, vd.axis_v));
   auto vtx = [&](glm::dvec2 p, double z, glm::vec3 c) {
-    g.positions.emplace_back(float(p.x), float(p.y), float(z));
+    g.positions.push_back(glm::vec3(vd.to3d(p) + z * n));
     g.colors.push_back(c);
     return static_cast<uint32_t>(g.positions.size() - 1);
   };

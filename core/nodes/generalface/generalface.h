@@ -140,10 +140,11 @@ class OffsetCache {
 
 // ---- cones ---------------------------------------------------------------------------------
 
-// Per-site cones (vertices) and tents (segments) sloping down at 45 degrees from z = 0,
-// coloured per site: drawn with a depth test (nearest = highest) they show the diagram.
+// Per-site cones (vertices) and tents (segments) sloping away from the face's plane at
+// 45 degrees, coloured per site: seen along the plane's normal with a depth test that
+// keeps the surface nearest the viewer, each pixel shows its nearest site.
 struct ConeGeometry {
-  std::vector<glm::vec3> positions;   // in 3D, in the face's plane frame (z = -distance)
+  std::vector<glm::vec3> positions;   // scene coordinates: to3d(p) - distance * normal
   std::vector<glm::vec3> colors;      // per position
   std::vector<uint32_t> triangles;    // 3 indices each
 };

@@ -169,6 +169,23 @@ TEST(GeneralFaceVoronoi, ConesHaveOnePiecePerSite) {
   for (auto& p : g.positions) { zmin = std::min(zmin, p.z); zmax = std::max(zmax, p.z); }
   EXPECT_FLOAT_EQ(zmin, -10.0f);
   EXPECT_FLOAT_EQ(zmax, 0.0f);
+  // Tilted face: every vertex lies at distance R's slope below the plane, i.e. its
+  // height below the plane equals its distance (within the plane) from its apex ring.
+  GeneralFaceInput t = annulus();
+  for (auto* l : {&t.outer, &t.contours[0]}) for (auto& p : *l) p.z = 0.5 * p.x - 0.25 * p.y + 2;
+  const SegmentVoronoi tv = segment_voronoi(t, 1e-3);
+  const auto tg = slv::nodes::voronoi_cones(tv, 3.0, 16);
+  const dvec3 n = glm::normalize(glm::cross(tv.axis_u, tv.axis_v));
+  double hmin = 1e9, hmax = -1e9;
+  for (auto& p : tg.positions) {
+    const double h = glm::dot(dvec3(p) - tv.origin, n);
+    hmin = std::min(hmin, h);
+    hmax = std::max(hmax, h);
+  }
+  EXPECT_NEAR(hmin, -3.0, 1e-5);
+  EXPECT_NEAR(hmax, 0.0, 1e-5);
+  // The apex of the first vertex site is that input point.
+  EXPECT_NEAR(glm::length(dvec3(tg.positions[0]) - tv.to3d(tv.sites[0].a)), 0.0, 1e-5);
 }
 
 TEST(GeneralFaceVoronoi, ThreeDimensionalFaceMapsBackIntoItsPlane) {
