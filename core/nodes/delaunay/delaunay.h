@@ -64,7 +64,10 @@ DelaunayResult delaunay(const std::vector<glm::dvec2>& pts, DelaunayType type,
 
 struct RepairStats {
   size_t flips = 0;
+  size_t ears = 0;       // triangles added where the boundary became concave
   bool rebuilt = false;  // set by the caller when repair_by_flips returned false
+  // The connectivity changed (edges flipped or triangles added): re-upload topology.
+  bool topology_changed() const { return flips > 0 || ears > 0; }
 };
 
 // Moving points: `mesh` is a triangulation from delaunay() and new_pts its points'

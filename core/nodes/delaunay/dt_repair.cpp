@@ -19,7 +19,7 @@ namespace {
 // Returns false when a concave corner cannot be closed that way.
 template <geom::Accuracy A>
 bool convexify_boundary(qe::Mesh& mesh, const dt::Geo<A>& g, qe::Index hole,
-                        std::vector<qe::QEdge>& suspects) {
+                        std::vector<qe::QEdge>& suspects, size_t& ears) {
   size_t cap = 4 * mesh.vertex_count() + 16;
   std::vector<qe::QEdge> ring;
   bool changed = true;
@@ -52,6 +52,7 @@ bool convexify_boundary(qe::Mesh& mesh, const dt::Geo<A>& g, qe::Index hole,
       suspects.push_back(q);
       suspects.push_back(r);
       suspects.push_back(e);
+      ++ears;
       changed = true;
     }
     if (!changed) {
@@ -90,9 +91,10 @@ bool repair(qe::Mesh& mesh, const std::vector<glm::dvec2>& p, RepairStats* stats
   }
   if (hole == qe::kNone) return false;
   std::vector<qe::QEdge> stack;
+  size_t ears = 0;
   if (concave) {
     qe::Mesh backup = mesh;
-    if (!convexify_boundary(mesh, g, hole, stack)) {
+    if (!convexify_boundary(mesh, g, hole, stack, ears)) {
       mesh = std::move(backup);
       return false;
     }
@@ -109,6 +111,7 @@ bool repair(qe::Mesh& mesh, const std::vector<glm::dvec2>& p, RepairStats* stats
   const bool ok = dt::lawson_flips(mesh, g, stack, 64 * mesh.edge_count() + 1024, flips);
   if (stats) {
     stats->flips = flips;
+    stats->ears = ears;
     stats->rebuilt = false;
   }
   return ok;

@@ -219,7 +219,8 @@ TEST(DelaunayRepair, MovingHullIsClosedByEars) {
   for (int frame = 0; frame < 20; ++frame) {
     for (auto& p : pts) p += glm::dvec2{g(rng), g(rng)};
     const size_t before = m.facet_count();
-    if (!slv::nodes::repair_by_flips(m, pts, Accuracy::Float)) {
+    slv::nodes::RepairStats st;
+    if (!slv::nodes::repair_by_flips(m, pts, Accuracy::Float, &st)) {
       slv::nodes::delaunay(pts, DelaunayType::DivideAndConquer, Accuracy::Float, false, m);
       continue;
     }
@@ -230,6 +231,8 @@ TEST(DelaunayRepair, MovingHullIsClosedByEars) {
     EXPECT_EQ(edge_ids(m), edge_ids(fresh)) << "frame " << frame;
     EXPECT_EQ(m.facet_count(), fresh.facet_count());
     hull_changes += m.facet_count() != before;
+    if (m.facet_count() != before) EXPECT_GT(st.ears, 0u);
+    EXPECT_EQ(st.topology_changed(), st.flips > 0 || st.ears > 0);
   }
   EXPECT_GT(repairs, 0u);
   EXPECT_GT(hull_changes, 0u) << "the test should exercise the ear closing";
