@@ -231,7 +231,9 @@ TEST(DelaunayRepair, MovingHullIsClosedByEars) {
     EXPECT_EQ(edge_ids(m), edge_ids(fresh)) << "frame " << frame;
     EXPECT_EQ(m.facet_count(), fresh.facet_count());
     hull_changes += m.facet_count() != before;
-    if (m.facet_count() != before) EXPECT_GT(st.ears, 0u);
+    if (m.facet_count() != before) {
+      EXPECT_GT(st.ears, 0u);
+    }
     EXPECT_EQ(st.topology_changed(), st.flips > 0 || st.ears > 0);
   }
   EXPECT_GT(repairs, 0u);
