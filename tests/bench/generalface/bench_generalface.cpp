@@ -23,10 +23,6 @@
 #include "nodes/generalface/generalface.h"
 #include "quadedge/mesh.h"
 
-namespace gfb {
-size_t cgal_sdg(const std::vector<glm::dvec2>& points, const std::vector<std::pair<size_t, size_t>>& edges);
-}
-
 using glm::dvec2;
 using glm::dvec3;
 using slv::nodes::GeneralFaceInput;
@@ -150,11 +146,11 @@ int main(int argc, char** argv) {
       bp::construct_voronoi(segs.begin(), segs.end(), &vd);
       boost_edges = vd.num_edges() / 2;
     });
-    const double t_sdg = best_ms(std::min(reps, 2), [&] { sdg_vertices = gfb::cgal_sdg(pts, edges); });
+    const double t_sdg = best_ms(std::min(reps, 2), [&] { sdg_vertices = gft::cgal_sdg_voronoi_vertices(pts, edges).size(); });
     std::printf("Voronoi  %zu segments\n", edges.size());
     std::printf("  ours (Boost + mapping, inside filter, arcs 1e-4)  %8.1f ms  (%zu inside edges)\n", t_ours, ours_edges);
     std::printf("  Boost.Polygon construct_voronoi alone             %8.1f ms  (%zu edges)  ours/Boost %.2f\n", t_boost, boost_edges, t_ours / t_boost);
-    std::printf("  CGAL Segment_Delaunay_graph_2                     %8.1f ms  (%zu sites)  CGAL/ours %.2f\n", t_sdg, sdg_vertices, t_sdg / t_ours);
+    std::printf("  CGAL Segment_Delaunay_graph_2 + its Voronoi vertices %5.1f ms  (%zu vertices)  CGAL/ours %.2f\n", t_sdg, sdg_vertices, t_sdg / t_ours);
   }
 
   // ---- 3. re-offsetting a 1000-vertex polygon from the cached diagram
