@@ -24,7 +24,10 @@ namespace {
 template <geom::Accuracy A>
 class DivideConquer {
  public:
-  DivideConquer(const std::vector<glm::dvec2>& pts, qe::Mesh& m) : p_(pts), m_(m), g_{pts.data()} {}
+  DivideConquer(const std::vector<glm::dvec2>& pts, qe::Mesh& m)
+      : p_(pts), m_(m), g_{pts.data()}, cap_(4 * pts.size() + 64) {}
+
+  bool broken = false;  // a cap was hit (contradictory naive signs)
 
   struct Handles {
     QEdge le, re;  // ccw hull edge out of the minimum, cw hull edge out of the maximum
@@ -100,8 +103,10 @@ class DivideConquer {
   bool valid(QEdge e, QEdge basel) const { return g_.rightof(m_.dest(e), m_, basel); }
 
   Handles merge(QEdge ldo, QEdge ldi, QEdge rdi, QEdge rdo) {
-    // The lower common tangent.
-    for (;;) {
+    // The lower common tangent. With exact signs both loops below end after O(n)
+    // steps; the caps only stop contradictory naive signs from cycling.
+    for (size_t k = 0;; ++k) {
+      if (k > cap_) { broken = true; break; }
       if (g_.leftof(m_.org(rdi), m_, ldi)) ldi = m_.lnext(ldi);
       else if (g_.rightof(m_.org(ldi), m_, rdi)) rdi = m_.rprev(rdi);
       else break;
@@ -111,7 +116,8 @@ class DivideConquer {
     if (m_.org(rdi) == m_.org(rdo)) rdo = basel;
     // The rising bubble: add cross edges bottom-up, deleting left and right edges that
     // fail the circle test against the current base.
-    for (;;) {
+    for (size_t k = 0;; ++k) {
+      if (k > cap_) { broken = true; break; }
       QEdge lcand = m_.onext(qe::sym(basel));
       if (valid(lcand, basel)) {
         while (g_.incircle(m_.dest(basel), m_.org(basel), m_.dest(lcand),
@@ -144,6 +150,7 @@ class DivideConquer {
   const std::vector<glm::dvec2>& p_;
   qe::Mesh& m_;
   Geo<A> g_;
+  size_t cap_;
 };
 
 }  // namespace
@@ -163,6 +170,7 @@ void divide_and_conquer(Job& job, qe::Mesh& out, bool alternating) {
   DivideConquer<A> dc(local, w);
   if (alternating) dc.alternating(ids.data(), m, 0);
   else dc.plain(ids.data(), m);
+  if (dc.broken) job.inconsistent("a merge did not end");
   copy_edges(w, job.distinct, out);
 }
 

@@ -142,6 +142,7 @@ class Inserter {
     } while (m_.lnext(e) != start);
     // Examine the edges of the star polygon, swapping those that fail the circle test.
     for (size_t guard = 0;; ++guard) {
+      if (guard > walk_cap_ + flip_cap_) { job_.inconsistent("the star of a point did not close"); broken = true; return; }
       const QEdge t = m_.oprev(e);
       // With exact signs a hull edge never passes the first test (the hull is convex),
       // so only naive signs need the explicit check that a real triangle is behind e.
