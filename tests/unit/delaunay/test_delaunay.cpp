@@ -295,3 +295,24 @@ TEST(DelaunayEdgeCases, NonFiniteIsAnError) {
   EXPECT_FALSE(r.ok);
   EXPECT_FALSE(r.errors.empty());
 }
+
+TEST(DelaunayEdgeCases, RandomDegenerateMixesAllTypes) {
+  // Small random sets on a 6x6 integer grid: duplicates, collinear runs and
+  // cocircular quadruples in every combination. Every type must give a valid
+  // Delaunay triangulation (same checks as above) on every one of them.
+  std::mt19937 rng(77);
+  std::uniform_int_distribution<int> c(0, 5), n(1, 24);
+  for (int trial = 0; trial < 60; ++trial) {
+    std::vector<glm::dvec2> p(n(rng));
+    for (auto& q : p) q = {double(c(rng)), double(c(rng))};
+    for (auto t : kTypes) {
+      for (bool r : {false, true}) {
+        slv::qe::Mesh m;
+        auto res = slv::nodes::delaunay(p, t, Accuracy::Float, r, m);
+        SCOPED_TRACE(std::string(slv::nodes::to_string(t)) + " trial " + std::to_string(trial));
+        expect_delaunay(p, m, res);
+        EXPECT_EQ(res.stats.fallbacks, 0u);
+      }
+    }
+  }
+}

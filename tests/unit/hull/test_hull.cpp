@@ -7,6 +7,7 @@
 #include <CGAL/convex_hull_3.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <set>
@@ -214,4 +215,36 @@ TEST(ConvexHull, NaiveOnNearlyCoplanarTerminates) {
   EXPECT_TRUE(slv::qe::check_mesh(m).empty());
   auto rf = convex_hull(pts, Accuracy::Float, m);
   expect_valid_polyhedron(pts, m);
+}
+
+TEST(ConvexHull, RandomDegenerateMixes) {
+  // Small random sets on a 4x4x4 integer grid: duplicates, coplanar and collinear
+  // subsets everywhere. Each result is a consistent mesh of the documented shape; the
+  // polyhedra are convex, contain every point and have CGAL's vertex set.
+  std::mt19937 rng(99);
+  std::uniform_int_distribution<int> c(0, 3), n(1, 30);
+  for (int trial = 0; trial < 150; ++trial) {
+    std::vector<glm::dvec3> p(n(rng));
+    for (auto& q : p) q = {double(c(rng)), double(c(rng)), double(c(rng))};
+    slv::qe::Mesh m;
+    HullResult r = convex_hull(p, Accuracy::Float, m);
+    SCOPED_TRACE("trial " + std::to_string(trial));
+    ASSERT_TRUE(r.ok);
+    EXPECT_TRUE(slv::qe::check_mesh(m).empty());
+    if (r.shape == HullShape::Polyhedron) {
+      expect_valid_polyhedron(p, m);
+      // Every extreme point is a vertex. A point that was extreme when it was added
+      // may end up inside a flat region of coplanar triangles and stay a vertex (a
+      // documented limitation), so ours may be a superset, never a subset.
+      std::set<std::tuple<double, double, double>> ours;
+      for (auto& v : m.position) ours.insert({v.x, v.y, v.z});
+      const auto ref = cgal_hull_vertices(p);
+      EXPECT_TRUE(std::includes(ours.begin(), ours.end(), ref.begin(), ref.end()));
+    } else {
+      EXPECT_FALSE(r.warnings.empty());
+      if (r.shape == HullShape::Polygon) {
+        EXPECT_EQ(m.facet_count(), 2u);
+      }
+    }
+  }
 }
