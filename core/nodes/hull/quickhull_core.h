@@ -238,10 +238,21 @@ class Quickhull {
   void assign_initial(uint32_t n) {
     // Random order (fixed seed): decides which facet each point is filed under and
     // so the insertion order, which is what gives Quickhull its expected bounds.
+    // The permutation shuffles blocks of 1024 points and the points inside each block:
+    // random, yet every block is read from one stretch of memory (a full random
+    // permutation of 10^6 points costs a cache miss per point).
     std::vector<uint32_t> order(n);
-    for (uint32_t i = 0; i < n; ++i) order[i] = i;
     std::mt19937_64 rng(seed_);
-    std::shuffle(order.begin(), order.end(), rng);
+    const uint32_t block = 1024, nb = (n + block - 1) / block;
+    std::vector<uint32_t> blocks(nb);
+    for (uint32_t b = 0; b < nb; ++b) blocks[b] = b;
+    std::shuffle(blocks.begin(), blocks.end(), rng);
+    size_t k = 0;
+    for (uint32_t b : blocks) {
+      const size_t lo = k;
+      for (uint32_t i = b * block; i < std::min(n, (b + 1) * block); ++i) order[k++] = i;
+      std::shuffle(order.begin() + lo, order.begin() + k, rng);
+    }
     for (uint32_t p : order) {
       if (p == faces_[0].v[0] || p == faces_[0].v[1] || p == faces_[0].v[2] ||
           p == faces_[1].v[1])
