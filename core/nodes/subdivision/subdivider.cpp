@@ -149,8 +149,9 @@ void Subdivider::update_positions(const std::vector<glm::dvec3>& control_positio
   const auto t0 = Clock::now();
   if (!engine_) return;
   if (control_positions.size() != engine_->control_vertices) {
-    warnings_.push_back("update_positions: " + std::to_string(control_positions.size()) + " positions for " +
-                        std::to_string(engine_->control_vertices) + " control vertices; ignored");
+    const std::string msg = "update_positions: " + std::to_string(control_positions.size()) + " positions for " +
+                            std::to_string(engine_->control_vertices) + " control vertices; ignored";
+    if (std::find(warnings_.begin(), warnings_.end(), msg) == warnings_.end()) warnings_.push_back(msg);  // once
     return;
   }
   ++stats_.geometry_updates;

@@ -36,9 +36,7 @@ TEST(SubdivisionBadInput, SingleOpenFacetEveryScheme) {
         for (const auto& p : d.result().position) ASSERT_TRUE(std::isfinite(p.x + p.y + p.z));
         if (bi == BoundaryInterpolation::None) {
           // Every facet touches the boundary: OpenSubdiv makes them all holes.
-          if (static_cast<Scheme>(si) != Scheme::DooSabin) {
-            EXPECT_EQ(d.result().facet_count(), 0u);
-          }
+          EXPECT_EQ(d.result().facet_count(), 0u) << nodes::scheme_name(static_cast<Scheme>(si));
         } else {
           EXPECT_GT(d.result().facet_count(), 0u);
         }

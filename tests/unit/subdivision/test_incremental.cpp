@@ -76,6 +76,9 @@ TEST(SubdivisionIncremental, WrongSizeIsReportedAndIgnored) {
   EXPECT_EQ(s.result().position, before);
   ASSERT_FALSE(s.warnings().empty());
   EXPECT_NE(s.warnings().back().find("3 positions for 8 control vertices"), std::string::npos);
+  const size_t n = s.warnings().size();
+  s.update_positions(std::vector<glm::dvec3>(3, glm::dvec3(1.0)));  // every frame: said once
+  EXPECT_EQ(s.warnings().size(), n);
   EXPECT_EQ(s.stats().geometry_updates, 0u);
 }
 
