@@ -256,7 +256,6 @@ void Session::setup_tk() {
     } else {
       diags_.warning({}, "Tk stand-ins not found at " + path);
     }
-    if (options_.verbose) diags_.note({}, "no display: Tk widgets are inert stand-ins");
   }
   // The viewer's own Tk windows, never required to be shown (spec 11.5).
   const char* script =

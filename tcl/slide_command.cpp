@@ -186,6 +186,13 @@ int cmd_stats(Session& s, Tcl_Interp* interp, const Words& w) {
   put("topology_builds", Tcl_NewWideIntObj(static_cast<Tcl_WideInt>(st.topology_builds)));
   put("geometry_updates", Tcl_NewWideIntObj(static_cast<Tcl_WideInt>(st.geometry_updates)));
   put("eval_ms", Tcl_NewDoubleObj(st.eval_ms));
+  Tcl_Obj* bbox = Tcl_NewListObj(0, nullptr);
+  for (const glm::dvec3& c : {st.bbox_min, st.bbox_max}) {
+    Tcl_Obj* p = Tcl_NewListObj(0, nullptr);
+    for (int i = 0; i < 3; ++i) Tcl_ListObjAppendElement(interp, p, Tcl_NewDoubleObj(c[i]));
+    Tcl_ListObjAppendElement(interp, bbox, p);
+  }
+  put("bbox", bbox);
   for (const auto& [k, v] : st.extra) put(k.c_str(), Tcl_NewDoubleObj(v));
   Tcl_SetObjResult(interp, d);
   return TCL_OK;

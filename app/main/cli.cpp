@@ -34,8 +34,10 @@ options:
   -v, --verbose           say what happens
   --version, --help
 
-viewer keys: w wireframe overlay, c control meshes, b boundary highlight, space pause/resume
-time, r restart time, s screenshot, F1 overlay, f frame all, Home reset view, q/Esc quit.
+viewer keys: w wireframe overlay, c control meshes, b boundary highlight, n normals,
+space pause/resume time, r restart time (SLF_TIME, SLF_FRAME to 0), s screenshot,
+F1 overlay (scene tree, inspector, statistics, diagnostics), f frame all, Home reset view,
+1/2/3 camera mode CAD/EXPLORE/FLY, q/Esc quit.
 mouse: left drag rotates (trackball), right drag or shift+left pans, wheel zooms.
 
 exit status: 0 fine, 1 the scene has errors, 2 bad usage

@@ -1,4 +1,6 @@
 // slideview: a viewer for SLIDE scene files. See docs/usage.md.
+#include <malloc.h>
+
 #include <cstdio>
 
 #include "main/app.h"
@@ -10,6 +12,11 @@
 #endif
 
 int main(int argc, char** argv) {
+  // Mesh rebuilds allocate and free large arrays every time a slider changes the
+  // topology; keeping freed memory in the process (instead of returning it to the OS
+  // and faulting it back in) makes those rebuilds several times cheaper.
+  mallopt(M_MMAP_THRESHOLD, 1 << 30);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
   slv::tcl::Session::init_process(argc > 0 ? argv[0] : "slideview");
   slv::app::Options options;
   std::string error;

@@ -19,6 +19,7 @@
 #include "main/app.h"
 #include "main/camera_control.h"
 #include "main/display.h"
+#include "main/overlay_model.h"
 #include "render/png_io.h"
 #include "render/renderer.h"
 
@@ -30,6 +31,9 @@ struct ViewerWindow {
   std::string id;
   std::unique_ptr<context::GlfwWindow> window;
   render::Renderer renderer;
+#ifdef SLV_HAVE_OVERLAY
+  overlay::Overlay overlay;
+#endif
   CameraControl camera;
   bool framed = false;
   bool closed = false;
@@ -40,12 +44,18 @@ class WindowDisplay : public Display {
   explicit WindowDisplay(App& app) : app_(app) {}
   ~WindowDisplay() override {
     for (auto& w : windows_)
-      if (w->window && w->window->make_current()) w->renderer.release();
+      if (w->window && w->window->make_current()) {
+#ifdef SLV_HAVE_OVERLAY
+        w->overlay.shutdown();
+#endif
+        w->renderer.release();
+      }
     windows_.clear();
     context::glfw_shutdown();
   }
 
   render::RenderToggles toggles;
+  bool overlay_visible = false;  // F1
   bool paused = false;
   bool dirty = true;  // input happened: redraw
   int shots = 0;
@@ -75,6 +85,12 @@ class WindowDisplay : public Display {
       glfwSetFramebufferSizeCallback(h, [](GLFWwindow* w, int, int) {
         static_cast<WindowDisplay*>(glfwGetWindowUserPointer(w))->dirty = true;
       });
+#ifdef SLV_HAVE_OVERLAY
+      // After our callbacks, so ImGui chains to them.
+      std::string oerr;
+      if (!vw->overlay.init(h, &oerr)) std::fprintf(stderr, "slideview: overlay: %s\n", oerr.c_str());
+      vw->overlay.visible = overlay_visible;
+#endif
       windows_.push_back(std::move(vw));
     }
     return true;
@@ -137,9 +153,52 @@ class WindowDisplay : public Display {
       if (w <= 0 || h <= 0) continue;
       scene::WindowFrame adj = adjusted(wf, *vw);
       vw->renderer.draw(adj, f, w, h, toggles);
+      draw_overlay(*vw, w, h);
       vw->window->swap();
     }
     return true;
+  }
+
+  void draw_overlay(ViewerWindow& vw, int w, int h) {
+#ifdef SLV_HAVE_OVERLAY
+    vw.overlay.visible = overlay_visible;
+    if (!overlay_visible) return;
+    fill_overlay_model(app_, model_);
+    model_.toggles = &toggles;
+    vw.overlay.begin_frame(w, h, 1.0f / 60.0f);
+    vw.overlay.build(model_);
+    vw.overlay.end_frame();
+    if (!model_.edits.empty()) {
+      apply_overlay_edits(app_, model_);
+      dirty = true;
+    }
+    if (model_.screenshot_requested) take_screenshot();
+#else
+    (void)vw; (void)w; (void)h;
+#endif
+  }
+
+  void take_screenshot() {
+    std::string path = shot_dir + "/slideview-" + std::to_string(++shots) + ".png", err;
+    if (screenshot(app_.frame(), path, &err)) std::fprintf(stderr, "slideview: wrote %s\n", path.c_str());
+    else std::fprintf(stderr, "slideview: screenshot: %s\n", err.c_str());
+  }
+
+  bool overlay_wants_mouse(ViewerWindow* vw) const {
+#ifdef SLV_HAVE_OVERLAY
+    return vw && overlay_visible && vw->overlay.wants_mouse();
+#else
+    (void)vw;
+    return false;
+#endif
+  }
+  bool overlay_wants_keyboard(ViewerWindow* vw) const {
+#ifdef SLV_HAVE_OVERLAY
+    return vw && overlay_visible && vw->overlay.wants_keyboard();
+#else
+    (void)vw;
+    return false;
+#endif
   }
 
   bool screenshot(const scene::Frame& f, const std::string& path, std::string* error) override {
@@ -195,6 +254,7 @@ class WindowDisplay : public Display {
     WindowDisplay* d = self(h);
     ViewerWindow* vw = d->find(h);
     d->dirty = true;
+    if (key != GLFW_KEY_F1 && d->overlay_wants_keyboard(vw)) return;  // typing into the overlay
     switch (key) {
       case GLFW_KEY_W: d->toggles.wireframe = !d->toggles.wireframe; break;
       case GLFW_KEY_C: d->toggles.control_meshes = !d->toggles.control_meshes; break;
@@ -202,12 +262,8 @@ class WindowDisplay : public Display {
       case GLFW_KEY_N: d->toggles.normals = !d->toggles.normals; break;
       case GLFW_KEY_SPACE: d->paused = !d->paused; break;
       case GLFW_KEY_R: d->app_.restart_time(); break;
-      case GLFW_KEY_S: {
-        std::string path = d->shot_dir + "/slideview-" + std::to_string(++d->shots) + ".png", err;
-        if (d->screenshot(d->app_.frame(), path, &err)) std::fprintf(stderr, "slideview: wrote %s\n", path.c_str());
-        else std::fprintf(stderr, "slideview: screenshot: %s\n", err.c_str());
-        break;
-      }
+      case GLFW_KEY_S: d->take_screenshot(); break;
+      case GLFW_KEY_F1: d->overlay_visible = !d->overlay_visible; break;
       case GLFW_KEY_F:
         if (vw) vw->framed = false;
         break;
@@ -226,6 +282,8 @@ class WindowDisplay : public Display {
     WindowDisplay* d = self(h);
     ViewerWindow* vw = d->find(h);
     if (!vw) return;
+    d->dirty = true;
+    if (action == GLFW_PRESS && d->overlay_wants_mouse(vw)) return;
     if (action == GLFW_PRESS) {
       double x, y;
       int w, hh;
@@ -240,6 +298,7 @@ class WindowDisplay : public Display {
   static void move_cb(GLFWwindow* h, double x, double y) {
     WindowDisplay* d = self(h);
     ViewerWindow* vw = d->find(h);
+    if (d->overlay_visible) d->dirty = true;  // hover feedback in the overlay
     if (!vw || !vw->camera.active()) return;
     int w, hh;
     glfwGetWindowSize(h, &w, &hh);
@@ -252,12 +311,16 @@ class WindowDisplay : public Display {
   }
   static void scroll_cb(GLFWwindow* h, double, double dy) {
     WindowDisplay* d = self(h);
-    if (ViewerWindow* vw = d->find(h)) vw->camera.scroll(dy);
+    ViewerWindow* vw = d->find(h);
+    if (vw && !d->overlay_wants_mouse(vw)) vw->camera.scroll(dy);
     d->dirty = true;
   }
 
   App& app_;
   std::vector<std::unique_ptr<ViewerWindow>> windows_;
+#ifdef SLV_HAVE_OVERLAY
+  overlay::OverlayModel model_;
+#endif
 };
 
 }  // namespace
@@ -265,7 +328,7 @@ class WindowDisplay : public Display {
 int App::run_windowed() {
   std::string why;
   if (!context::glfw_available(&why)) {
-    std::fprintf(stderr, "slideview: no display (%s); use --headless, e.g. slideview --headless -o out.png %s\n",
+    std::fprintf(stderr, "slideview: %s; use --headless, e.g. slideview --headless -o out.png %s\n",
                  why.c_str(), options_.file.c_str());
     return 2;
   }

@@ -169,9 +169,10 @@ void MeshNode::refresh(RefreshContext& ctx) {
     ++out_.topology_version;
     ++out_.geometry_version;
     set_overlay(out_.overlays, boundary_overlay(mesh_));
+    // Open patches are legal in a mesh (seed); say so only under -v.
     if (report_.boundary_edges > 0 && ctx.diags().once("boundary:" + id()))
-      ctx.diags().warning(loc(), "mesh " + id() + ": " + std::to_string(report_.boundary_edges) +
-                                     " boundary edges (an open surface)");
+      ctx.diags().note(loc(), "mesh " + id() + ": " + std::to_string(report_.boundary_edges) +
+                                  " boundary edges (an open surface)");
     work = true;
   }
   uint64_t ts = tags_version();

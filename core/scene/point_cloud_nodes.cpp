@@ -151,7 +151,7 @@ class TerrainNode : public GeometryNode {
         if (nodes::repair_by_flips(mesh_, xy, accuracy_of(accuracy_), &rs)) {
           set_extra(stats_, "delaunay_flip_repairs", static_cast<double>(++repairs_));
           set_extra(stats_, "delaunay_repair_flips", static_cast<double>(rs.flips));
-          topology = rs.flips > 0;
+          topology = rs.topology_changed();
         } else {
           triangulate(ctx, xy);
           set_extra(stats_, "delaunay_rebuilds", static_cast<double>(++rebuilds_));

@@ -1,0 +1,114 @@
+#ifdef SLV_HAVE_OVERLAY
+#include "main/overlay_model.h"
+
+#include <set>
+#include <sstream>
+
+#include "main/app.h"
+#include "scene/group_node.h"
+
+namespace slv::app {
+
+namespace {
+
+void add_tree(const scene::Node* n, int depth, overlay::OverlayModel& m, int guard) {
+  if (!n || guard > 32) return;
+  m.tree.push_back({n->id(), n->keyword() + " " + n->id(), depth});
+  if (!n->is_geometry()) return;
+  const scene::InstanceList* l = static_cast<const scene::GeometryNode*>(n)->instance_list();
+  if (!l) return;
+  for (const scene::Instance& in : l->items) {
+    m.tree.push_back({in.target_id, "instance " + in.id + " -> " + in.target_id, depth + 1});
+    add_tree(in.target, depth + 2, m, guard + 1);
+  }
+}
+
+std::string scalar_text(const slf::Scalar& s) {
+  switch (s.kind) {
+    case slf::Scalar::Kind::Number: {
+      std::ostringstream o;
+      o << s.number;
+      return o.str();
+    }
+    case slf::Scalar::Kind::Dynamic: return "{" + s.text + "}";
+    case slf::Scalar::Kind::Macro: return "%{" + s.text + "}%";
+    default: return s.text;
+  }
+}
+
+}  // namespace
+
+void fill_overlay_model(App& app, overlay::OverlayModel& m) {
+  scene::Scene& s = app.scene();
+  m.tree.clear();
+  // Roots: nodes nothing instances.
+  std::set<const scene::Node*> instanced;
+  for (scene::Node* n : s.nodes())
+    if (n->is_geometry())
+      if (const scene::InstanceList* l = static_cast<scene::GeometryNode*>(n)->instance_list())
+        for (const scene::Instance& in : l->items) instanced.insert(in.target);
+  for (scene::Node* n : s.nodes())
+    if (n->is_geometry() && !instanced.count(n)) add_tree(n, 0, m, 0);
+  m.fields.clear();
+  if (scene::GeometryNode* g = s.find_geometry(m.selected))
+    if (const slf::Statement* st = s.statement_of(g))
+      for (const slf::Field& f : st->fields) {
+        overlay::Field of;
+        of.name = f.name;
+        std::string v;
+        bool dyn = false;
+        for (const slf::Arg& a : f.args) {
+          if (!v.empty()) v += ' ';
+          if (a.is_list) v += '(';
+          for (size_t i = 0; i < a.elems.size(); ++i) {
+            v += (i ? " " : "") + scalar_text(a.elems[i]);
+            dyn |= !a.elems[i].is_literal();
+          }
+          if (a.is_list) v += ')';
+        }
+        of.value = v;
+        of.dynamic = dyn;
+        if (dyn) of.source = v;
+        of.editable = !dyn && f.args.size() == 1 && !f.args[0].is_list;
+        m.fields.push_back(of);
+      }
+  m.stats.clear();
+  for (scene::Node* n : s.nodes()) {
+    if (!n->is_geometry() || n->kind() == scene::NodeKind::Group) continue;
+    const scene::NodeStats& st = static_cast<scene::GeometryNode*>(n)->stats();
+    overlay::NodeStats os;
+    os.id = n->id();
+    os.type = n->keyword();
+    os.vertices = st.vertices;
+    os.edges = st.edges;
+    os.facets = st.facets;
+    os.boundary_edges = st.boundary_edges;
+    os.topology_builds = st.topology_builds;
+    os.geometry_updates = st.geometry_updates;
+    os.topology_ms = st.eval_ms;
+    m.stats.push_back(os);
+  }
+  m.frame_ms = app.mean_frame_ms();
+  m.diagnostics.clear();
+  for (const Diagnostic& d : app.diags().all()) m.diagnostics.push_back(app.diags().format(d));
+  m.key_help = {"w  wireframe overlay", "c  control meshes", "b  boundary highlight", "n  normals",
+                "space  pause/resume time", "r  restart time", "s  screenshot", "F1  this overlay",
+                "f  frame all", "Home  reset view", "1/2/3  CAD/EXPLORE/FLY", "q/Esc  quit"};
+}
+
+void apply_overlay_edits(App& app, const overlay::OverlayModel& m) {
+  for (const auto& e : m.edits) {
+    scene::Node* n = app.scene().find_geometry(e.node);
+    if (!n) continue;
+    // The same path as a script: `slide set TYPE ID -field value`.
+    Tcl_Obj* cmd = Tcl_NewListObj(0, nullptr);
+    for (const std::string& w : {std::string("slide"), std::string("set"), n->keyword(), e.node, "-" + e.field, e.value})
+      Tcl_ListObjAppendElement(nullptr, cmd, Tcl_NewStringObj(w.c_str(), -1));
+    Tcl_IncrRefCount(cmd);
+    app.session().eval(Tcl_GetString(cmd), "overlay edit of " + e.node + " " + e.field);
+    Tcl_DecrRefCount(cmd);
+  }
+}
+
+}  // namespace slv::app
+#endif
