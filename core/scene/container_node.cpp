@@ -56,8 +56,13 @@ void ContainerNode::merge(RefreshContext& ctx) {
     if (control_.face_surface[f] < 0 && inherited >= 0) control_.face_surface[f] = inherited;
   }
   std::string summary = merge_.summary();
-  if (!summary.empty() && ctx.diags().once(what() + ":merge:" + summary))
-    ctx.diags().warning(loc(), what() + ": " + summary);
+  if (!summary.empty() && ctx.diags().once(what() + ":merge:" + summary)) {
+    // Repairs (non-manifold edges, flipped facets) are always worth a warning.
+    if (needs_closed() || !merge_.build.nonmanifold_edges.empty() || !merge_.build.flipped_facets.empty())
+      ctx.diags().warning(loc(), what() + ": " + summary);
+    else
+      ctx.diags().note(loc(), what() + ": " + summary);
+  }
   if (pieces_.empty() && ctx.diags().once(what() + ":empty"))
     ctx.diags().warning(loc(), what() + ": instances no geometry; nothing to " + keyword());
 }
@@ -68,7 +73,7 @@ void ContainerNode::publish(bool topology_changed) {
   const qe::Mesh& m = r ? *r : empty;
   publisher_.publish(m, out_, stats_, topology_changed);
   // Boundary edges of the merged control mesh, drawn red over everything.
-  set_overlay(out_.overlays, boundary_overlay(control_));
+  if (needs_closed()) set_overlay(out_.overlays, boundary_overlay(control_));
   if (drawcontrols.as_bool())
     set_overlay(out_.overlays, wire_overlay(control_, OverlayKind::ControlMesh, glm::vec4(1.0f, 0.9f, 0.1f, 1.0f), 1.5f));
   else

@@ -103,6 +103,7 @@ class OffsetNode : public ContainerNode {
     t.add(&height);
     t.add(&width);
   }
+  bool needs_closed() const override { return false; }
   uint64_t topology_params() const override { return value_sig({&type}); }
   uint64_t geometry_params() const override { return value_sig({&height, &width}); }
   void evaluate_topology(RefreshContext& ctx) override {
@@ -170,6 +171,7 @@ class MirrorNode : public ContainerNode {
   MirrorNode(const slf::Statement& st, Diagnostics& d) : ContainerNode(NodeKind::Mirror, st, d) {}
 
  protected:
+  bool needs_closed() const override { return false; }
   uint64_t topology_params() const override { return 1; }
   void evaluate_topology(RefreshContext&) override { nodes::mirror_mesh(control(), mirrored_); }
   bool evaluate_geometry(RefreshContext&) override {
