@@ -17,8 +17,8 @@ uint32_t opposite_vertex(const Level& p, uint32_t f, uint32_t e);
 // a wing whose triangle is missing (a boundary) is replaced by its reflection
 // (OpenMesh's rule), so weights still sum to 1 and planar stays planar.
 void butterfly_eight_point(const Level& p, uint32_t e, double w, RowWriter& out);
-// Adds weight * (wing across the edge of triangle f that is neither e nor shares...)
-// i.e. the vertex across side `side` of triangle f, or its reflection.
+// Adds weight * the vertex across edge `side` of triangle f (the far corner of the
+// other triangle on `side`), or, on a boundary, its reflection x + y - o.
 void add_wing(const Level& p, uint32_t f, uint32_t side, double weight, RowWriter& out);
 
 // The neighbours of v in rotational order starting at `first` (either direction), and
