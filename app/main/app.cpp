@@ -59,6 +59,10 @@ bool App::load() {
   if (!dir.empty() && ::chdir(dir.c_str()) != 0)
     std::fprintf(stderr, "slideview: warning: cannot change to '%s'\n", dir.c_str());
 
+  if (options_.width > 0 && options_.height > 0) {
+    frame_options_.default_width = options_.width;
+    frame_options_.default_height = options_.height;
+  }
   file_ = slf::parse_file(options_.file, files_, diags_);
   scene_ = std::make_unique<scene::Scene>(diags_);
   scene_->add_file(file_);
@@ -94,7 +98,7 @@ size_t App::step() {
     if (b.kind == slf::TclBlock::Kind::Update) session_->run_block(b);
   size_t changed = scene_->evaluate(session_->engine());
   scene_->refresh();
-  scene_->build_frame(frame_);
+  scene_->build_frame(frame_, frame_options_);
   ++frame_no_;
   ++frames_run_;
   total_ms_ += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -111,7 +115,7 @@ bool App::screenshot(const std::string& path, std::string* error) {
   // Bring the picture up to date with whatever the script changed since the last frame.
   scene_->evaluate(session_->engine());
   scene_->refresh();
-  scene_->build_frame(frame_);
+  scene_->build_frame(frame_, frame_options_);
   return display_->screenshot(frame_, absolute(path), error);
 }
 

@@ -63,6 +63,7 @@ class App : public tcl::Host {
   std::unique_ptr<tcl::Session> session_;
   std::unique_ptr<Display> display_;
   scene::Frame frame_;
+  scene::FrameOptions frame_options_;
   double time_ = 0.0;
   long frame_no_ = 0;
   long frames_run_ = 0;

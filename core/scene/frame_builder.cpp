@@ -134,19 +134,35 @@ Light light_from(const LightNode& ln, const glm::dmat4& m) {
   return l;
 }
 
-// Places a perspective camera so the bounding box fills the view (spec 11.4).
-void frame_camera(View& v, glm::dvec3 lo, glm::dvec3 hi) {
+// Places a perspective camera so the bounding box fills the view (spec 11.4): the
+// distance is the smallest at which all eight corners are inside the frustum of a
+// viewport of the given aspect.
+void frame_camera(View& v, glm::dvec3 lo, glm::dvec3 hi, double aspect) {
   glm::dvec3 c = 0.5 * (lo + hi);
   double r = 0.5 * glm::length(hi - lo);
-  if (!(r > 1e-12) || !std::isfinite(r)) r = 1.0;
+  if (!(r > 1e-12) || !std::isfinite(r)) {
+    lo = c - glm::dvec3(1.0);
+    hi = c + glm::dvec3(1.0);
+    r = std::sqrt(3.0);
+  }
+  // A moderate field of view (about 31 degrees vertically): wide angles distort the
+  // picture of a small scene seen from close by.
+  const double half = 0.28;
   v.perspective = true;
-  v.left = v.bottom = -0.5f;
-  v.right = v.top = 0.5f;
-  // Half-angle atan(0.5) vertically: distance so the bounding sphere fits.
-  double dist = r / std::sin(std::atan(0.5)) * 1.05;
-  glm::dvec3 dir = glm::normalize(glm::dvec3(0.3, 0.25, 1.0));
-  glm::dvec3 eye = c + dir * dist;
+  v.left = v.bottom = static_cast<float>(-half);
+  v.right = v.top = static_cast<float>(half);
+  double tan_v = half, tan_h = half * std::max(aspect, 1e-3);  // keep_ratio widens x
+  glm::dvec3 dir = glm::normalize(glm::dvec3(0.5, 0.45, 1.0));  // a three-quarter view from above
   glm::dvec3 z = dir, x = glm::normalize(glm::cross(glm::dvec3(0, 1, 0), z)), y = glm::cross(z, x);
+  double dist = 0.0;
+  for (int i = 0; i < 8; ++i) {
+    glm::dvec3 p((i & 1) ? hi.x : lo.x, (i & 2) ? hi.y : lo.y, (i & 4) ? hi.z : lo.z);
+    glm::dvec3 q = p - c;
+    double cx = glm::dot(q, x), cy = glm::dot(q, y), cz = glm::dot(q, z);
+    dist = std::max({dist, cz + std::abs(cx) / tan_h, cz + std::abs(cy) / tan_v});
+  }
+  dist = std::max(dist * 1.08, r * 1.5);  // a margin, and always well outside the scene
+  glm::dvec3 eye = c + dir * dist;
   glm::dmat4 cam(1.0);
   cam[0] = glm::dvec4(x, 0);
   cam[1] = glm::dvec4(y, 0);
@@ -189,7 +205,8 @@ void Scene::build_frame(Frame& frame, const FrameOptions& options) {
       if (n->is_geometry() && !instanced.count(n) && n->kind() != NodeKind::Camera &&
           n->kind() != NodeKind::Light)
         flat.emit(n, glm::dmat4(1.0), Attr{}, v, 0);
-    frame_camera(v, flat.any() ? flat.lo() : glm::dvec3(-1), flat.any() ? flat.hi() : glm::dvec3(1));
+    frame_camera(v, flat.any() ? flat.lo() : glm::dvec3(-1), flat.any() ? flat.hi() : glm::dvec3(1),
+                 double(options.default_width) / std::max(1, options.default_height));
     Light amb;
     amb.type = LightType::Ambient;
     amb.color = glm::vec3(0.2f);

@@ -116,6 +116,10 @@ static void gather(RefreshContext& ctx, const InstanceList& list, const glm::dma
   if (depth > 64) return;  // cycles are reported by RefreshContext
   for (const Instance& in : list.items) {
     if (!in.target || !in.target->is_geometry()) continue;
+    // An instance switched off (lod SLF_OFF) contributes nothing to the merge; switching
+    // it is a topology change.
+    tsig = mix(tsig, in.lod.as_int() == 0 ? 3 : 4);
+    if (in.lod.as_int() == 0) continue;
     auto& g = static_cast<GeometryNode&>(*in.target);
     ctx.refresh(g);
     glm::dmat4 m = parent * in.matrix();
