@@ -79,7 +79,8 @@ void ContainerNode::publish(bool topology_changed) {
   else
     clear_overlay(out_.overlays, OverlayKind::ControlMesh);
   drew_controls_ = drawcontrols.as_bool();
-  stats_.boundary_edges = merge_.boundary_edges();
+  // Closed-mesh nodes report what the merge left open; the others their result's.
+  if (needs_closed()) stats_.boundary_edges = merge_.boundary_edges();
 }
 
 void ContainerNode::refresh(RefreshContext& ctx) {

@@ -149,6 +149,8 @@ class GeneralFaceNode : public GeometryNode {
       const nodes::SegmentVoronoi& vd = cache_.diagram(input_, tol_);
       for (const std::string& w : vd.warnings)
         if (ctx.diags().once(id() + ":vd:" + w)) ctx.diags().warning(loc(), "generalface " + id() + ": " + w);
+      for (const std::string& e : vd.errors)
+        if (ctx.diags().once(id() + ":vde:" + e)) ctx.diags().error(loc(), "generalface " + id() + ": Voronoi: " + e);
       if (want_voronoi) draw_voronoi(ctx, vd, lo, hi);
       if (want_offsets) {
         std::vector<std::string> warns;
@@ -209,11 +211,16 @@ class GeneralFaceNode : public GeometryNode {
     o.kind = OverlayKind::Voronoi;
     o.lines.color = glm::vec4(0.2f, 0.85f, 1.0f, 1.0f);
     o.lines.width_px = 2.0f;
-    for (const auto& pl : vd.edge_polyline)
+    for (size_t e = 0; e < vd.edge_polyline.size(); ++e) {
+      // The normals at segment endpoints separate a segment from its own endpoint:
+      // part of the diagram's structure, not a bisector worth drawing.
+      if (e < vd.edge_secondary.size() && vd.edge_secondary[e]) continue;
+      const auto& pl = vd.edge_polyline[e];
       for (size_t i = 0; i + 1 < pl.size(); ++i) {
         o.lines.points.push_back(glm::vec3(vd.to3d(pl[i])));
         o.lines.points.push_back(glm::vec3(vd.to3d(pl[i + 1])));
       }
+    }
     set_overlay(out_.overlays, std::move(o));
   }
 
