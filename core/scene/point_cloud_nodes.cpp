@@ -166,8 +166,15 @@ class TerrainNode : public GeometryNode {
     if (tsig != topo_sig_ || gsig != geom_sig_) publisher_.publish(mesh_, out_, stats_, topology);
     out_.draw_surface = drawdelaunay_.as_bool();
     build_voronoi(ctx, xy, pts);
-    if (drawvertices_.as_bool()) set_overlay(out_.overlays, sites_overlay(pts));
-    else clear_overlay(out_.overlays, OverlayKind::Sites);
+    if (drawvertices_.as_bool()) {
+      // Without the terrain surface the sites belong with the diagram in the plane.
+      std::vector<glm::dvec3> where = pts;
+      if (!out_.draw_surface && voronoi_.as_int() > 0)
+        for (glm::dvec3& p : where) p.z = voronoi_plane_z_;
+      set_overlay(out_.overlays, sites_overlay(where));
+    } else {
+      clear_overlay(out_.overlays, OverlayKind::Sites);
+    }
     topo_sig_ = tsig;
     geom_sig_ = gsig;
     view_sig_ = vsig;
@@ -210,6 +217,7 @@ class TerrainNode : public GeometryNode {
     }
     double extent = std::max({hi.x - lo.x, hi.y - lo.y, zmax - zmin, 1e-9});
     double zbase = zmin - 0.02 * extent;
+    voronoi_plane_z_ = zbase;
     if (v >= 1 && v <= 3) {
       const qe::Mesh* dt = &mesh_;
       qe::Mesh other;
@@ -274,6 +282,7 @@ class TerrainNode : public GeometryNode {
   qe::Mesh mesh_;
   MeshPublisher publisher_;
   std::vector<glm::dvec2> last_xy_;
+  double voronoi_plane_z_ = 0.0;
   uint64_t topo_sig_ = 0, geom_sig_ = 0, view_sig_ = 0, repairs_ = 0, rebuilds_ = 0;
 };
 
