@@ -7,6 +7,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <ostream>
 #include <string>
 
 #include "golden_compare.h"
@@ -56,6 +57,8 @@ const Case kCases[] = {
     {"offset_perforated", "offset-octahedron.slf", "--set oOffset(type)=2 --set oOffset(height)=0.15 --set oOffset(width)=0.12"},
     {"offset_ribbon", "offset-ribbon.slf", ""},
 };
+
+void PrintTo(const Case& c, std::ostream* os) { *os << c.name << " (" << c.scene << " " << c.args << ")"; }
 
 int count_pixels(const slv::render::Image& img, bool (*pred)(const uint8_t*)) {
   int n = 0;
