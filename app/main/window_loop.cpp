@@ -332,6 +332,12 @@ int App::run_windowed() {
                  why.c_str(), options_.file.c_str());
     return 2;
   }
+  // Window statements give origin and size as fractions of the screen.
+  if (GLFWmonitor* mon = glfwGetPrimaryMonitor())
+    if (const GLFWvidmode* mode = glfwGetVideoMode(mon)) {
+      frame_options_.screen_width = mode->width;
+      frame_options_.screen_height = mode->height;
+    }
   auto owned = std::make_unique<WindowDisplay>(*this);
   WindowDisplay* wd = owned.get();
   std::error_code ec;

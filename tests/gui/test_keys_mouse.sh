@@ -2,6 +2,7 @@
 # The viewer's keyboard and mouse controls (slideview --help), driven with real X
 # input (xdotool, XTEST) in a static scene, seen through `import -window`:
 #   w toggles the wireframe overlay (picture changes; a second w restores it exactly),
+#   F1 shows and hides the ImGui overlay the same way,
 #   s writes slideview-1.png (the window's picture) into the scene's folder,
 #   a left drag rotates (trackball), Home resets the view exactly, the wheel zooms,
 #   Esc quits with status 0.
@@ -46,6 +47,12 @@ xdotool key w
 until_differs wire start
 xdotool key w
 until_same unwire start
+
+# F1 shows the Dear ImGui overlay (panels over the picture); F1 again hides it.
+xdotool key F1
+until_differs overlay start
+xdotool key F1
+until_same nooverlay start
 
 xdotool key s
 for i in $(seq 50); do [ -f "$WORK/slideview-1.png" ] && break; sleep 0.2; done
