@@ -52,6 +52,8 @@ const Case kCases[] = {
     {"annulus_cdt", "annulus.slf", "--set oGeneralFace(shading)=1 --set oGeneralFace(drawcontours)=1"},
     {"annulus_voronoi", "annulus.slf", "--set oGeneralFace(voronoi)=1 --set oGeneralFace(drawCDT)=0 --set oGeneralFace(drawcontours)=1"},
     {"annulus_offsets", "annulus.slf", "--set oGeneralFace(offsets)=4 --set oGeneralFace(offsetmin)=0.1 --set oGeneralFace(offsetmax)=0.4 --set oGeneralFace(drawoffset)=1 --set oGeneralFace(drawCDT)=0 --set oGeneralFace(drawcontours)=1"},
+    {"letter_b", "generalface-letter.slf", ""},
+    {"offset_animation_t4", "generalface-offset-animation.slf", "--frames 40 --dt 0.1"},
     {"offset_angular", "offset-octahedron.slf", "--set oOffset(type)=0 --set oOffset(height)=0.3"},
     {"offset_rounded", "offset-octahedron.slf", "--set oOffset(type)=1 --set oOffset(height)=0.3"},
     {"offset_perforated", "offset-octahedron.slf", "--set oOffset(type)=2 --set oOffset(height)=0.15 --set oOffset(width)=0.12"},
