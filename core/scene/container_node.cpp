@@ -29,14 +29,6 @@ void ContainerNode::resolve(Scene& s, Diagnostics& d) {
   tsig_ = 0;  // targets may have changed: merge again
 }
 
-void ContainerNode::warn_unimplemented(const slf::Statement& st, std::initializer_list<const char*> fields,
-                                       Diagnostics& d) {
-  for (const char* f : fields)
-    if (const slf::Field* fld = st.field(f))
-      if (d.once(keyword() + ":unimplemented:" + f))
-        d.warning(fld->loc, keyword() + " field '" + f + "' is parsed and kept but not implemented; it has no effect");
-}
-
 void ContainerNode::merge(RefreshContext& ctx) {
   pieces_.clear();
   for (const MergeInputPiece& g : gathered_) {

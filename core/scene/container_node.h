@@ -42,9 +42,6 @@ class ContainerNode : public GeometryNode {
   // Subdivision and dual expect a closed control mesh: their boundary edges are
   // warned about and drawn red. Offset and mirror take open surfaces as normal input.
   virtual bool needs_closed() const { return true; }
-  // Warns once, for each field the statement sets that slideview parses but does not
-  // implement for this node.
-  void warn_unimplemented(const slf::Statement& st, std::initializer_list<const char*> fields, Diagnostics& d);
   std::string what() const { return keyword() + " " + id(); }
 
  private:

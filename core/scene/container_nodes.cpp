@@ -129,10 +129,7 @@ class OffsetNode : public ContainerNode {
   static double finite(double v) { return std::isfinite(v) ? v : 0.0; }
   void report(RefreshContext& ctx) {
     size_t si = off_.stats().self_intersections;
-    auto it = std::find_if(stats_.extra.begin(), stats_.extra.end(), [](auto& p) { return p.first == "self_intersections"; });
-    double v = si == static_cast<size_t>(-1) ? -1.0 : static_cast<double>(si);
-    if (it == stats_.extra.end()) stats_.extra.emplace_back("self_intersections", v);
-    else it->second = v;
+    set_extra(stats_, "self_intersections", si == static_cast<size_t>(-1) ? -1.0 : static_cast<double>(si));
     if (si != static_cast<size_t>(-1) && si > 0 && ctx.diags().once(what() + ":selfx"))
       ctx.diags().warning(loc(), what() + ": the offset surface intersects itself (" + std::to_string(si) +
                                      " facet pairs); offsets are naive (seed)");

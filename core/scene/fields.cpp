@@ -54,6 +54,13 @@ Slot read_word_slot(const slf::Statement& st, std::string_view name) {
   return s;
 }
 
+void warn_unimplemented(const slf::Statement& st, std::initializer_list<const char*> fields, Diagnostics& d) {
+  for (const char* f : fields)
+    if (const slf::Field* fld = st.field(f))
+      if (d.once(st.keyword + ":unimplemented:" + f))
+        d.warning(fld->loc, st.keyword + " field '" + f + "' is parsed and kept but not implemented; it has no effect");
+}
+
 std::vector<std::string> list_words(const slf::Arg& a) {
   std::vector<std::string> out;
   for (const slf::Scalar& s : a.elems) out.push_back(s.text);

@@ -8,6 +8,7 @@
 
 #include "scene/slot.h"
 #include "slf/ast.h"
+#include "util/diagnostics.h"
 
 namespace slv::scene {
 
@@ -26,6 +27,15 @@ Slot read_scalar(const slf::Statement& st, std::string_view name, double def);
 // read as "".
 std::string read_word(const slf::Statement& st, std::string_view name);
 Slot read_word_slot(const slf::Statement& st, std::string_view name);
+
+// Warns once per statement kind and field, for each of `fields` the statement sets:
+// fields slideview parses and keeps (the 2015 viewer's extras) but does not implement.
+void warn_unimplemented(const slf::Statement& st, std::initializer_list<const char*> fields, Diagnostics& d);
+
+// The 2015 viewer's extra terrain/generalface fields (spec 11.3).
+inline constexpr std::initializer_list<const char*> kExtraTerrainFields = {
+    "cleanupcontour", "millingcontour", "individualvoronoimin", "individualvoronoimax",
+    "drawindividualvoronoi", "drawvoronoi", "drawheight", "drawmillingcontour"};
 
 // The words of a list argument (`( p0 p1 p2 )`), e.g. a face's points.
 std::vector<std::string> list_words(const slf::Arg& a);

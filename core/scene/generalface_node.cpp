@@ -19,15 +19,6 @@ namespace slv::scene {
 
 namespace {
 
-void set_extra(NodeStats& s, const std::string& key, double v) {
-  for (auto& [k, x] : s.extra)
-    if (k == key) {
-      x = v;
-      return;
-    }
-  s.extra.emplace_back(key, v);
-}
-
 Overlay loops_overlay(OverlayKind kind, glm::vec4 color, float width,
                       const std::vector<std::vector<glm::dvec3>>& loops) {
   Overlay o;
@@ -70,11 +61,7 @@ class GeneralFaceNode : public GeometryNode {
     drawvertices_ = read_scalar(st, "drawvertices", 0.0);
     drawcdt_ = read_scalar(st, "drawCDT", 1.0);
     drawoffset_ = read_scalar(st, "drawoffset", 0.0);
-    for (const char* f : {"cleanupcontour", "millingcontour", "individualvoronoimin", "individualvoronoimax",
-                          "drawindividualvoronoi", "drawvoronoi", "drawheight", "drawmillingcontour"})
-      if (const slf::Field* fld = st.field(f))
-        if (d.once(std::string("generalface:unimplemented:") + f))
-          d.warning(fld->loc, std::string("generalface field '") + f + "' is parsed and kept but not implemented");
+    warn_unimplemented(st, kExtraTerrainFields, d);
   }
   void collect_slots(SlotTable& t) override {
     GeometryNode::collect_slots(t);

@@ -86,6 +86,15 @@ Overlay facet_wire_overlay(const FacetSet& f, OverlayKind kind, glm::vec4 color,
   return o;
 }
 
+void set_extra(NodeStats& stats, const std::string& key, double value) {
+  for (auto& [k, v] : stats.extra)
+    if (k == key) {
+      v = value;
+      return;
+    }
+  stats.extra.emplace_back(key, value);
+}
+
 void set_overlay(std::vector<Overlay>& list, Overlay o) {
   clear_overlay(list, o.kind);
   list.push_back(std::move(o));

@@ -28,6 +28,9 @@ class MeshPublisher {
   nodes::Tessellator tess_;
 };
 
+// Sets a node-specific counter in stats.extra (added the first time).
+void set_extra(NodeStats& stats, const std::string& key, double value);
+
 // Replaces the overlays of kind `kind` in `list` with `o`.
 void set_overlay(std::vector<Overlay>& list, Overlay o);
 void clear_overlay(std::vector<Overlay>& list, OverlayKind kind);

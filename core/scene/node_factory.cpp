@@ -4,7 +4,9 @@
 
 #include "scene/basic_nodes.h"
 #include "scene/group_node.h"
-#include "scene/mesh_nodes.h"
+#include "scene/container_node.h"
+#include "scene/mesh_node.h"
+#include "scene/point_cloud_nodes.h"
 #include "scene/object_node.h"
 
 namespace slv::scene {
@@ -27,6 +29,11 @@ constexpr Entry kFactories[] = {
     {"camera", make<CameraNode>},     {"light", make<LightNode>},
     {"window", make<WindowNode>},     {"viewport", make<ViewportNode>},
     {"render", make<RenderNode>},
+    // The mesh family (seed chapter "Mesh Nodes").
+    {"mesh", make<MeshNode>},               {"convexhull", make_convexhull_node},
+    {"terrain", make_terrain_node},          {"generalface", make_generalface_node},
+    {"subdivision", make_subdivision_node},  {"offset", make_offset_node},
+    {"dual", make_dual_node},               {"mirror", make_mirror_node},
     // Parsed, drawn by a later issue: primitives, curves, sweeps, CSG, fog.
     {"sphere", make<UnsupportedNode>},      {"cylinder", make<UnsupportedNode>},
     {"cone", make<UnsupportedNode>},        {"disk", make<UnsupportedNode>},
@@ -43,7 +50,6 @@ constexpr Entry kFactories[] = {
 }  // namespace
 
 NodeFactory find_node_factory(std::string_view keyword) {
-  if (NodeFactory f = find_mesh_node_factory(keyword)) return f;
   for (const Entry& e : kFactories)
     if (e.keyword == keyword) return e.factory;
   return nullptr;

@@ -28,15 +28,6 @@ geom::Accuracy accuracy_of(const Slot& s) {
   return static_cast<geom::Accuracy>(a);
 }
 
-void set_extra(NodeStats& s, const std::string& key, double v) {
-  for (auto& [k, x] : s.extra)
-    if (k == key) {
-      x = v;
-      return;
-    }
-  s.extra.emplace_back(key, v);
-}
-
 void report_once(Diagnostics& d, SourceLoc loc, const std::string& who, const std::vector<std::string>& msgs,
                  bool error) {
   for (const std::string& m : msgs) {
@@ -113,11 +104,7 @@ class TerrainNode : public GeometryNode {
     random_ = read_scalar(st, "random", 0.0);
     drawdelaunay_ = read_scalar(st, "drawdelaunay", 1.0);
     drawvertices_ = read_scalar(st, "drawvertices", 0.0);
-    for (const char* f : {"cleanupcontour", "millingcontour", "individualvoronoimin", "individualvoronoimax",
-                          "drawindividualvoronoi", "drawvoronoi", "drawheight", "drawmillingcontour"})
-      if (const slf::Field* fld = st.field(f))
-        if (d.once(std::string("terrain:unimplemented:") + f))
-          d.warning(fld->loc, std::string("terrain field '") + f + "' is parsed and kept but not implemented");
+    warn_unimplemented(st, kExtraTerrainFields, d);
   }
   void collect_slots(SlotTable& t) override {
     GeometryNode::collect_slots(t);
