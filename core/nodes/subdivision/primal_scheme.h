@@ -51,5 +51,9 @@ void crease_four_point(const Level&, uint32_t e, RowWriter&);
 // table row per child vertex. Child vertex order: Quad: parent vertices, face points,
 // edge points; Triangle: parent vertices, edge points. Parent needs incidence.
 void refine_primal(const Level& parent, const PrimalScheme& scheme, Level& child, StencilTable& table);
+// Its two halves: the child topology alone, and the table rows alone (which need only
+// the parent, so the last level's rows are written without building that level).
+void split_primal(const Level& parent, Split split, Level& child);
+void primal_rows(const Level& parent, const PrimalScheme& scheme, StencilTable& table);
 
 }  // namespace slv::nodes::subdiv

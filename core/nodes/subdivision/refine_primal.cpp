@@ -225,16 +225,19 @@ void write_edge_row(const Level& p, const PrimalScheme& s, uint32_t e, RowWriter
 
 }  // namespace
 
-void refine_primal(const Level& p, const PrimalScheme& s, Level& c, StencilTable& t) {
+void split_primal(const Level& p, Split split, Level& c) {
+  if (split == Split::Quad) split_quads(p, c); else split_triangles(p, c);
+}
+
+void primal_rows(const Level& p, const PrimalScheme& s, StencilTable& t) {
   const uint32_t nv = p.vertex_count, nf = p.face_count(), ne = p.edge_count();
   const bool quads = s.split() == Split::Quad;
-  if (quads) split_quads(p, c); else split_triangles(p, c);
-
+  const size_t rows = size_t(nv) + (quads ? nf : 0) + ne;
   t.clear();
   const size_t expect = quads ? (size_t(nv) * 9 + size_t(nf) * 4 + size_t(ne) * 6) : (size_t(nv) * 7 + size_t(ne) * 4);
-  qe::reserve_big(t.offsets, size_t(c.vertex_count) + 1);
+  qe::reserve_big(t.offsets, rows + 1);
   qe::reserve_big(t.indices, expect);
-  qe::reserve_big(t.weights, expect);
+  qe::reserve_big(t.wstart, rows);
   RowWriter w(t);
   VertexRows vrows(p, s);
   for (uint32_t v = 0; v < nv; ++v) {
@@ -250,6 +253,11 @@ void refine_primal(const Level& p, const PrimalScheme& s, Level& c, StencilTable
     write_edge_row(p, s, e, w);
     w.end_row();
   }
+}
+
+void refine_primal(const Level& p, const PrimalScheme& s, Level& c, StencilTable& t) {
+  split_primal(p, s.split(), c);
+  primal_rows(p, s, t);
 }
 
 void crease_midpoint(const Level& p, uint32_t e, RowWriter& w) {

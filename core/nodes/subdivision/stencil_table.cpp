@@ -11,12 +11,15 @@ namespace {
 void sweep_rows(const StencilTable& t, const glm::dvec3* src, glm::dvec3* dst, uint32_t r0, uint32_t r1) {
   const uint32_t* off = t.offsets.data();
   const uint32_t* idx = t.indices.data();
-  const double* w = t.weights.data();
+  const uint32_t* ws = t.wstart.data();
+  const double* pool = t.pool.data();
   for (uint32_t r = r0; r < r1; ++r) {
     double x = 0, y = 0, z = 0;
-    for (uint32_t k = off[r], end = off[r + 1]; k < end; ++k) {
+    const uint32_t b = off[r], end = off[r + 1];
+    const double* w = pool + ws[r];
+    for (uint32_t k = b; k < end; ++k) {
       const glm::dvec3& p = src[idx[k]];
-      const double wk = w[k];
+      const double wk = w[k - b];
       x += wk * p.x;
       y += wk * p.y;
       z += wk * p.z;

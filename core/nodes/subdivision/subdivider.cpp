@@ -8,6 +8,7 @@
 #include "nodes/subdivision/control_level.h"
 #include "nodes/subdivision/level_mesh.h"
 #include "nodes/subdivision/other_refiners.h"
+#include "nodes/subdivision/primal_child_mesh.h"
 #include "nodes/subdivision/primal_scheme.h"
 #include "nodes/subdivision/subdivision.h"
 
@@ -20,6 +21,8 @@ struct SubdivisionEngine {
   SubdivisionOptions options;
   size_t control_vertices = 0;
   std::vector<StencilTable> tables;                 // level l -> l + 1
+  std::vector<Level> levels;                        // 0 .. levels-1 (the last one is never built
+                                                    // when its mesh is written from its parent)
   std::vector<std::vector<glm::dvec3>> buffers;     // positions of levels 1 .. levels-1
   std::vector<uint32_t> copy_sources;               // output vertices beyond the last level (bow-tie copies)
   size_t last_level_vertices = 0;
@@ -114,7 +117,10 @@ void Subdivider::rebuild(const qe::Mesh& control, const SubdivisionOptions& opti
   }
 
   subdiv::ControlLevelReport rep;
-  Level cur = subdiv::control_level(control, options.boundary, triangle_only(options.scheme), rep);
+  // Levels are kept in the engine between rebuilds (like the tables) so that a rebuild
+  // of the same node writes into memory it already has.
+  if (E.levels.size() < size_t(options.levels) + 1) E.levels.resize(options.levels + 1);
+  E.levels[0] = subdiv::control_level(control, options.boundary, triangle_only(options.scheme), rep);
   if (rep.triangulated_facets)
     warnings_.push_back("triangulated " + std::to_string(rep.triangulated_facets) + " non-triangle facet" +
                         (rep.triangulated_facets == 1 ? "" : "s") + " for " + scheme_name(options.scheme));
@@ -125,22 +131,34 @@ void Subdivider::rebuild(const qe::Mesh& control, const SubdivisionOptions& opti
 
   const auto primal = primal_scheme(options.scheme);
   E.tables.resize(options.levels);
-  Level next;
+  bool mesh_written = false;
   for (int l = 0; l < options.levels; ++l) {
+    Level& cur = E.levels[l];
+    Level& next = E.levels[l + 1];
     subdiv::build_incidence(cur);
-    next = Level();
-    if (primal) subdiv::refine_primal(cur, *primal, next, E.tables[l]);
-    else if (options.scheme == Scheme::DooSabin) subdiv::refine_doo_sabin(cur, next, E.tables[l]);
-    else subdiv::refine_sqrt3(cur, next, E.tables[l]);
-    std::swap(cur, next);
+    if (primal) {
+      subdiv::primal_rows(cur, *primal, E.tables[l]);
+      // The last level goes straight into the output mesh when it can.
+      if (l + 1 == options.levels && subdiv::primal_child_mesh(cur, primal->split(), result_)) {
+        mesh_written = true;
+        break;
+      }
+      subdiv::split_primal(cur, primal->split(), next);
+    } else if (options.scheme == Scheme::DooSabin) {
+      subdiv::refine_doo_sabin(cur, next, E.tables[l]);
+    } else {
+      subdiv::refine_sqrt3(cur, next, E.tables[l]);
+    }
   }
   E.buffers.resize(options.levels - 1);
   for (int l = 0; l + 1 < options.levels; ++l) subdiv::big_resize(E.buffers[l], E.tables[l].rows());
-  E.last_level_vertices = cur.vertex_count;
+  E.last_level_vertices = E.tables.back().rows();
 
-  std::string repair;
-  E.copy_sources = subdiv::level_to_mesh(cur, result_, repair);
-  if (!repair.empty()) warnings_.push_back("refined mesh: " + repair);
+  if (!mesh_written) {
+    std::string repair;
+    E.copy_sources = subdiv::level_to_mesh(E.levels[options.levels], result_, repair);
+    if (!repair.empty()) warnings_.push_back("refined mesh: " + repair);
+  }
   run_tables(control.position);
   stats_.build_ms = ms_since(t0);
 }

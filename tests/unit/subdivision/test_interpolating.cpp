@@ -51,7 +51,7 @@ std::map<uint32_t, double> edge_row(const qe::PolygonSoup& soup, std::unique_ptr
   std::map<uint32_t, double> row;
   const uint32_t r = p.vertex_count + e;
   for (uint32_t k = t.offsets[r]; k < t.offsets[r + 1]; ++k)
-    if (t.weights[k] != 0.0) row[t.indices[k]] += t.weights[k];
+    if (t.weight(r, k) != 0.0) row[t.indices[k]] += t.weight(r, k);
   return row;
 }
 

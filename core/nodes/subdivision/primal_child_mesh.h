@@ -1,0 +1,23 @@
+// The last level of a primal split (Catmull-Clark's quads, the 1-to-4 triangle split)
+// written as a qe::Mesh straight from its parent level, without building the child
+// Level first. Every child vertex, edge and face has a fixed index computed from the
+// parent (the numbering of refine_primal's split), and so does every quarter-edge of
+// every child face, so origins, Onext links and left faces follow in one pass over the
+// parent corners: no pairing, no splicing, no hashing. At a million faces this skips
+// writing and re-reading the child's face, edge and sharpness arrays (about 70 MB).
+#pragma once
+
+#include "nodes/subdivision/level.h"
+#include "nodes/subdivision/primal_scheme.h"
+#include "quadedge/mesh.h"
+
+namespace slv::nodes::subdiv {
+
+// Replaces `out` with the child of `parent` by `split` (positions sized, zero). Returns
+// false, leaving `out` unspecified, when the direct path does not apply (faces dropped
+// as holes, a boundary vertex with two boundary fans, a non-triangle under the
+// triangle split): the caller then splits the level and uses level_to_mesh. Reuses the
+// capacity of `out`'s arrays.
+bool primal_child_mesh(const Level& parent, Split split, qe::Mesh& out);
+
+}  // namespace slv::nodes::subdiv

@@ -1,0 +1,73 @@
+// The last level's mesh written straight from its parent (primal_child_mesh) must be
+// the very mesh that splitting the level and converting it (split_primal +
+// level_to_mesh) gives: same origin and Onext for every quarter-edge, same holes and
+// attributes. Closed, open, creased and mixed-face inputs, both splits.
+#include <gtest/gtest.h>
+
+#include "nodes/subdivision/control_level.h"
+#include "nodes/subdivision/level_mesh.h"
+#include "nodes/subdivision/primal_child_mesh.h"
+#include "nodes/subdivision/primal_scheme.h"
+#include "quadedge/checks.h"
+#include "shapes.h"
+
+namespace slv {
+namespace {
+
+using namespace nodes::subdiv;
+
+void expect_same_meshes(const qe::PolygonSoup& soup, Split split, int levels) {
+  ControlLevelReport rep;
+  Level p = control_level(test::to_mesh(soup), nodes::BoundaryInterpolation::EdgeOnly, split == Split::Triangle, rep);
+  for (int l = 1; l < levels; ++l) {  // a few ordinary splits first: sharpness decays on the way
+    Level c;
+    split_primal(p, split, c);
+    p = std::move(c);
+  }
+  Level child;
+  split_primal(p, split, child);
+  qe::Mesh via_level, direct;
+  std::string warning;
+  ASSERT_TRUE(level_to_mesh(child, via_level, warning).empty());
+  ASSERT_TRUE(primal_child_mesh(p, split, direct));
+  EXPECT_TRUE(qe::check_mesh(direct).empty()) << qe::check_mesh(direct).front();
+  ASSERT_EQ(direct.vertex_count(), via_level.vertex_count());
+  ASSERT_EQ(direct.edge_capacity(), via_level.edge_capacity());
+  ASSERT_EQ(direct.face_count(), via_level.face_count());
+  for (qe::QEdge q = 0; q < 4 * direct.edge_capacity(); ++q) {
+    ASSERT_EQ(direct.org(q), via_level.org(q)) << q;
+    ASSERT_EQ(direct.onext(q), via_level.onext(q)) << q;
+  }
+  EXPECT_EQ(direct.face_hole, via_level.face_hole);
+  EXPECT_EQ(direct.edge_sharpness, via_level.edge_sharpness);
+  EXPECT_EQ(direct.vertex_sharpness, via_level.vertex_sharpness);
+  EXPECT_EQ(direct.vertex_corner, via_level.vertex_corner);
+}
+
+TEST(SubdivisionChildMesh, QuadSplitEqualsLevelMesh) {
+  qe::PolygonSoup creased = test::torus(8, 6);
+  creased.edge_tags = {{0, 6, 2.5f}, {6, 12, 10.0f}, {12, 18, 0.5f}};
+  creased.vertex_corner.assign(creased.positions.size(), 0);
+  creased.vertex_corner[30] = 1;
+  for (const auto& soup : {creased, test::open_grid(3), test::prism(5), test::genus2(), test::seed_tetrahedron(),
+                           test::fan_disk(5)})
+    for (int levels : {1, 2, 3}) expect_same_meshes(soup, Split::Quad, levels);
+}
+
+TEST(SubdivisionChildMesh, TriangleSplitEqualsLevelMesh) {
+  for (const auto& soup : {test::octahedron(), test::triangulated(test::open_grid(3)), test::regular_triangle_grid(4),
+                           test::triangulated(test::genus2()), test::seed_tetrahedron()})
+    for (int levels : {1, 2, 3}) expect_same_meshes(soup, Split::Triangle, levels);
+}
+
+// A parent with faces dropped as holes is not for the direct path (the builder drops
+// them); the caller falls back.
+TEST(SubdivisionChildMesh, RefusesHoles) {
+  ControlLevelReport rep;
+  Level p = control_level(test::to_mesh(test::open_grid(3)), nodes::BoundaryInterpolation::None, false, rep);
+  qe::Mesh m;
+  EXPECT_FALSE(primal_child_mesh(p, Split::Quad, m));
+}
+
+}  // namespace
+}  // namespace slv
