@@ -4,6 +4,7 @@
 #include <atomic>
 #include <cmath>
 #include <limits>
+#include <thread>
 
 #include <glm/geometric.hpp>
 
@@ -19,6 +20,11 @@ inline float fast_acos(float x) {
   const float a = std::fabs(x);
   const float r = std::sqrt(1.0f - a) * (1.5707288f + a * (-0.2121144f + a * (0.0742610f - 0.0187293f * a)));
   return x < 0 ? 3.14159265f - r : r;
+}
+
+inline glm::vec3 unit_or_z(const glm::vec3& n) {
+  const float len = glm::length(n);
+  return len > 0 ? n / len : glm::vec3(0.0f, 0.0f, 1.0f);
 }
 }  // namespace
 
@@ -92,46 +98,81 @@ void Tessellator::compute_geometry(const qe::Mesh& mesh, scene::MeshBuffers& out
   out.bbox_min = lo;
   out.bbox_max = hi;
 
-  out.normals.assign(nv, glm::vec3(0.0f));
+  out.normals.resize(nv);
   if (mesh.normal.size() == nv && nv > 0) {
     for (size_t v = 0; v < nv; ++v) out.normals[v] = glm::vec3(mesh.normal[v]);
     return;
   }
-  // Angle-weighted facet normals; the facet normal by Newell's method (robust for
-  // non-planar polygons). Each edge vector and its length are computed once per facet
-  // (a corner's angle is between its two edges), and the angle comes from a polynomial
-  // acos (Abramowitz-Stegun 4.4.45, error below 7e-5 rad): weights need no more, and
-  // this loop is the per-frame cost of a moving mesh.
   const size_t nf = loop_start_.empty() ? 0 : loop_start_.size() - 1;
-  std::vector<glm::dvec3> edge;
-  std::vector<double> len;
-  for (size_t f = 0; f < nf; ++f) {
-    const uint32_t b = loop_start_[f], e = loop_start_[f + 1], n = e - b;
+  // Large meshes (a subdivision surface being dragged): the facets are split between
+  // two threads, each summing into its own buffer, and the buffers are added while
+  // normalising. Below the threshold a thread costs more than it saves.
+  if (nf >= kParallelFacets && std::thread::hardware_concurrency() >= 2) {
+    second_sum_.resize(nv);
+    std::thread other([&] {
+      std::fill(second_sum_.begin(), second_sum_.end(), glm::vec3(0.0f));
+      accumulate_normals(out.positions, nf / 2, nf, second_sum_);
+    });
+    std::fill(out.normals.begin(), out.normals.end(), glm::vec3(0.0f));
+    accumulate_normals(out.positions, 0, nf / 2, out.normals);
+    other.join();
+    auto finish = [&](size_t lo_v, size_t hi_v) {
+      for (size_t v = lo_v; v < hi_v; ++v) out.normals[v] = unit_or_z(out.normals[v] + second_sum_[v]);
+    };
+    std::thread half(finish, nv / 2, nv);
+    finish(0, nv / 2);
+    half.join();
+    return;
+  }
+  std::fill(out.normals.begin(), out.normals.end(), glm::vec3(0.0f));
+  accumulate_normals(out.positions, 0, nf, out.normals);
+  for (glm::vec3& n : out.normals) n = unit_or_z(n);
+}
+
+// Angle-weighted facet normals of facets [f0, f1), added into sum. The facet normal is
+// Newell's (robust for non-planar polygons), taken about the facet's first corner so
+// that float precision is relative to the facet's size, not to its distance from the
+// origin. Each edge vector is computed once per facet (a corner's angle is between its
+// two edges) and the angle comes from a polynomial acos (Abramowitz-Stegun 4.4.45,
+// error below 7e-5 rad): weights need no more, and this loop is the per-frame cost of
+// a moving mesh. Floats: the inputs are the float positions the renderer draws.
+void Tessellator::accumulate_normals(const std::vector<glm::vec3>& pos, size_t f0, size_t f1,
+                                     std::vector<glm::vec3>& sum) const {
+  constexpr uint32_t kSmall = 16;  // facets up to this size need no heap scratch
+  glm::vec3 edge_small[kSmall];
+  float len_small[kSmall];
+  std::vector<glm::vec3> edge_big;
+  std::vector<float> len_big;
+  for (size_t f = f0; f < f1; ++f) {
+    const uint32_t b = loop_start_[f], n = loop_start_[f + 1] - b;
     const uint32_t* L = loop_vertex_.data() + b;
-    edge.resize(n);
-    len.resize(n);
-    glm::dvec3 fn(0.0);
-    for (uint32_t i = 0; i < n; ++i) {
-      const glm::dvec3& p = mesh.position[L[i]];
-      const glm::dvec3& q = mesh.position[L[i + 1 == n ? 0 : i + 1]];
-      fn += glm::dvec3((p.y - q.y) * (p.z + q.z), (p.z - q.z) * (p.x + q.x), (p.x - q.x) * (p.y + q.y));
-      edge[i] = q - p;
-      len[i] = glm::length(edge[i]);
+    glm::vec3* edge = edge_small;
+    float* len = len_small;
+    if (n > kSmall) {
+      edge_big.resize(n);
+      len_big.resize(n);
+      edge = edge_big.data();
+      len = len_big.data();
     }
-    const double flen = glm::length(fn);
+    const glm::vec3 origin = pos[L[0]];
+    glm::vec3 fn(0.0f), prev(0.0f);  // prev: the previous corner relative to origin
+    for (uint32_t i = 0; i < n; ++i) {
+      const glm::vec3 q = pos[L[i + 1 == n ? 0 : i + 1]] - origin;
+      fn += glm::cross(prev, q);
+      edge[i] = q - prev;
+      len[i] = glm::length(edge[i]);
+      prev = q;
+    }
+    const float flen = glm::length(fn);
     if (!(flen > 0)) continue;
-    const glm::vec3 unit(fn / flen);
+    const glm::vec3 unit = fn / flen;
     for (uint32_t i = 0; i < n; ++i) {
       const uint32_t ip = i == 0 ? n - 1 : i - 1;  // edges ip (into the corner) and i (out of it)
-      const double l = len[ip] * len[i];
+      const float l = len[ip] * len[i];
       if (!(l > 0)) continue;
-      const double c = std::clamp(-glm::dot(edge[ip], edge[i]) / l, -1.0, 1.0);
-      out.normals[L[i]] += fast_acos(float(c)) * unit;
+      const float c = std::clamp(-glm::dot(edge[ip], edge[i]) / l, -1.0f, 1.0f);
+      sum[L[i]] += fast_acos(c) * unit;
     }
-  }
-  for (glm::vec3& n : out.normals) {
-    const float len = glm::length(n);
-    n = len > 0 ? n / len : glm::vec3(0.0f, 0.0f, 1.0f);
   }
 }
 

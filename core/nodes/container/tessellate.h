@@ -9,8 +9,9 @@
 //
 // A Tessellator remembers the facet loops in flat arrays, so when only positions
 // change (a dynamic vertex coordinate, a subdivision sweep) update_positions rewrites
-// positions, normals and the bounding box in one linear pass, keeps the index buffers
-// and bumps only geometry_version: the renderer then re-uploads vertices only.
+// positions, normals and the bounding box in one linear pass (the normal sums split
+// between two threads on large meshes), keeps the index buffers and bumps only
+// geometry_version: the renderer then re-uploads vertices only.
 #pragma once
 
 #include <vector>
@@ -32,10 +33,15 @@ class Tessellator {
   bool update_positions(const qe::Mesh& mesh, scene::MeshBuffers& out);
 
  private:
+  // Facets from which compute_geometry splits the normal sums between two threads.
+  static constexpr size_t kParallelFacets = 50000;
   void compute_geometry(const qe::Mesh& mesh, scene::MeshBuffers& out);
+  void accumulate_normals(const std::vector<glm::vec3>& pos, size_t f0, size_t f1,
+                          std::vector<glm::vec3>& sum) const;
   std::vector<uint32_t> loop_start_;   // per facet, into loop_vertex_
   std::vector<uint32_t> loop_vertex_;  // facet corners in order
   size_t vertices_ = 0;
+  std::vector<glm::vec3> second_sum_;  // the second thread's normal sums (kept between frames)
 };
 
 // One-shot convenience: Tessellator().build(mesh, out).

@@ -41,6 +41,20 @@ double seconds(const std::function<void()>& f, int repeats) {
   return best;
 }
 
+// Wall-clock time, best of `repeats`: for the tessellation update, which uses two
+// threads on large meshes (CPU time would add both threads up).
+double wall_seconds(const std::function<void()>& f, int repeats) {
+  double best = 1e30;
+  for (int r = 0; r < repeats; ++r) {
+    timespec a, b;
+    clock_gettime(CLOCK_MONOTONIC, &a);
+    f();
+    clock_gettime(CLOCK_MONOTONIC, &b);
+    best = std::min(best, double(b.tv_sec - a.tv_sec) + 1e-9 * double(b.tv_nsec - a.tv_nsec));
+  }
+  return best;
+}
+
 qe::PolygonSoup torus(int n) {
   qe::PolygonSoup s;
   s.positions.reserve(size_t(n) * n);
@@ -126,9 +140,10 @@ int main(int argc, char** argv) {
     qe::update_positions(moved, report, m);
   }, repeats);
   const double t_tess = seconds([&] { tess.update_positions(m, buffers); }, repeats);
+  const double w_tess = wall_seconds([&] { tess.update_positions(m, buffers); }, repeats);
   std::printf("\n%-44s %10s\n", "position-only update (1 frame)", "cpu s");
   std::printf("%-44s %10.4f\n", "soup edit + qe::update_positions", t_copy);
-  std::printf("%-44s %10.4f\n", "Tessellator::update_positions", t_tess);
+  std::printf("%-44s %10.4f  (wall %.4f s, 2 threads)\n", "Tessellator::update_positions", t_tess, w_tess);
   std::printf("%-44s %10.4f\n", "(Tessellator::build, for comparison)", t_tess_build);
   std::printf("%zu vertices, %zu triangles, geometry_version %llu\n", buffers.positions.size(), buffers.triangles.size() / 3,
               (unsigned long long)buffers.geometry_version);
