@@ -16,21 +16,42 @@ inline uint32_t half_at(const Level& p, uint32_t e, uint32_t v) {
   return 2 * e + (p.edge_verts[2 * e] == v ? 0u : 1u);
 }
 
+// Sizes v to n without clearing it first: when a rebuild of the same node finds the
+// arrays at their size already, nothing is reset, and every entry is overwritten below
+// (a memset of the ~110 MB of a million-face mesh costs about as much as writing it).
+template <class T>
+void size_to(std::vector<T>& v, size_t n) {
+  if (v.size() == n) return;
+  if (v.capacity() < n) {
+    std::vector<T>().swap(v);
+    qe::reserve_big(v, n);
+  }
+  v.resize(n);
+}
+
 struct Writer {
   QEdge* onext;
   uint32_t* org;
-  QEdge* vedge;
-  QEdge* fedge;
-  // One child face: corner i starts at vertex v[i] along quarter-edge q[i].
+  // One child face: corner i starts at vertex v[i] along quarter-edge q[i]. Writes the
+  // primal Onext (Lprev(e) = Sym(Onext(e))), the dual one that follows from it
+  // (Onext(Rot(n)) = InvRot(p) for n = Onext(p), MeshAccess::derive_dual_onext), the
+  // origins and the left face.
   template <int N>
   void face(uint32_t f, const uint32_t (&v)[N], const QEdge (&q)[N]) const {
     for (int i = 0; i < N; ++i) {
+      const QEdge n = qe::sym(q[(i + N - 1) % N]);
       org[q[i]] = v[i];
-      onext[q[i]] = qe::sym(q[(i + N - 1) % N]);  // Lprev(e) = Sym(Onext(e))
-      org[qe::invrot(q[i])] = f;                   // left face
-      vedge[v[i]] = q[i];
+      onext[q[i]] = n;
+      onext[qe::rot(n)] = qe::invrot(q[i]);
+      org[qe::invrot(q[i])] = f;
     }
-    fedge[f] = q[0];
+  }
+  // A boundary quarter-edge p (its left face is the hole) leaving v, followed by n.
+  void boundary(QEdge p, uint32_t v, QEdge n) const {
+    org[p] = v;
+    onext[p] = n;
+    onext[qe::rot(n)] = qe::invrot(p);
+    org[qe::invrot(p)] = qe::kNone;  // the hole, assigned below
   }
 };
 
@@ -68,18 +89,24 @@ bool primal_child_mesh(const Level& p, Split split, qe::Mesh& out) {
   const uint32_t ce = quads ? 2 * ne + nc : 2 * ne + 3 * nf;
   const uint32_t cf = quads ? nc : 4 * nf;
 
-  out.clear();
-  MeshAccess::allocate_edges(out, ce);
-  Writer w{MeshAccess::onext(out).data(), MeshAccess::org(out).data(), nullptr, nullptr};
+  // Every quarter-edge, vertex and face entry is written below, so arrays already at
+  // their size are overwritten in place. A mesh with freed records (not one of ours)
+  // is cleared properly first.
+  if (MeshAccess::live_edges(out) != out.edge_capacity()) out.clear();
+  out.normal.clear();
+  out.texcoord.clear();
+  if (out.edge_capacity() != ce) MeshAccess::allocate_edges(out, ce);
+  MeshAccess::live_edges(out) = ce;
+  size_to(out.position, cv);  // values: the caller runs the tables into them
   auto& vedge = MeshAccess::vertex_edge(out);
   auto& fedge = MeshAccess::face_edge(out);
-  big_assign(out.position, cv, glm::dvec3(0.0));
-  big_assign(vedge, cv, qe::kNone);
-  big_assign(fedge, cf, qe::kNone);
-  big_assign(out.face_hole, cf, uint8_t(0));
-  big_assign(out.face_surface, cf, int32_t(-1));
-  w.vedge = vedge.data();
-  w.fedge = fedge.data();
+  size_to(vedge, cv);
+  size_to(out.vertex_corner, cv);
+  size_to(out.vertex_sharpness, cv);
+  size_to(fedge, cf);
+  size_to(out.face_hole, cf);
+  size_to(out.face_surface, cf);
+  const Writer w{MeshAccess::onext(out).data(), MeshAccess::org(out).data()};
 
   // The child face of parent corner c, and its first (leaving the corner's vertex) and
   // last (entering it) quarter-edges, both along the parent edges.
@@ -93,6 +120,9 @@ bool primal_child_mesh(const Level& p, Split split, qe::Mesh& out) {
     return qe::sym(qe::primal(half_at(p, p.face_edges[prev_corner(c, f)], p.face_verts[c])));
   };
 
+  uint8_t* hole = out.face_hole.data();
+  int32_t* surface = out.face_surface.data();
+  QEdge* fe = fedge.data();
   if (quads) {
     for (uint32_t f = 0; f < nf; ++f) {
       const uint32_t b = p.face_begin[f], n = p.face_size(f);
@@ -100,10 +130,14 @@ bool primal_child_mesh(const Level& p, Split split, qe::Mesh& out) {
         const uint32_t k = b + i, kp = b + (i + n - 1) % n;
         const uint32_t v = p.face_verts[k], e = p.face_edges[k], ep = p.face_edges[kp];
         // v -> edge point of e -> face point -> edge point of ep -> v.
+        const QEdge q0 = qe::primal(half_at(p, e, v));
         w.face<4>(k, {v, E0 + e, F0 + f, E0 + ep},
-                  {qe::primal(half_at(p, e, v)), qe::primal(I0 + k), qe::sym(qe::primal(I0 + kp)),
-                   qe::sym(qe::primal(half_at(p, ep, v)))});
+                  {q0, qe::primal(I0 + k), qe::sym(qe::primal(I0 + kp)), qe::sym(qe::primal(half_at(p, ep, v)))});
+        fe[k] = q0;
+        hole[k] = 0;
+        surface[k] = -1;
       }
+      vedge[F0 + f] = qe::sym(qe::primal(I0 + b));  // interior edge (edge point, face point)
     }
   } else {
     for (uint32_t f = 0; f < nf; ++f) {
@@ -113,51 +147,61 @@ bool primal_child_mesh(const Level& p, Split split, qe::Mesh& out) {
       const uint32_t i0 = I0 + 3 * f;  // interior edge i0 + k joins the edge points of e[k] and e[k-1]
       for (uint32_t k = 0; k < 3; ++k) {
         const uint32_t kp = (k + 2) % 3;
+        const QEdge q0 = qe::primal(half_at(p, e[k], v[k]));
         w.face<3>(4 * f + k, {v[k], E0 + e[k], E0 + e[kp]},
-                  {qe::primal(half_at(p, e[k], v[k])), qe::primal(i0 + k), qe::sym(qe::primal(half_at(p, e[kp], v[k])))});
+                  {q0, qe::primal(i0 + k), qe::sym(qe::primal(half_at(p, e[kp], v[k])))});
+        fe[4 * f + k] = q0;
       }
       w.face<3>(4 * f + 3, {E0 + e[0], E0 + e[1], E0 + e[2]},
                 {qe::sym(qe::primal(i0 + 1)), qe::sym(qe::primal(i0 + 2)), qe::sym(qe::primal(i0))});
+      fe[4 * f + 3] = qe::sym(qe::primal(i0 + 1));
+      for (uint32_t k = 0; k < 4; ++k) {
+        hole[4 * f + k] = 0;
+        surface[4 * f + k] = -1;
+      }
     }
+  }
+  // Vertex edges by formula (not "the last corner written"), so the result does not
+  // depend on the order of the passes: an edge point leaves along its half 2e + 1's
+  // reverse, a parent vertex along the half of its first incident edge.
+  float* esharp = out.edge_sharpness.data();
+  for (uint32_t e = 0; e < ne; ++e) {
+    vedge[E0 + e] = qe::sym(qe::primal(2 * e));
+    const float s = p.is_boundary_edge(e) ? 0.0f : decay(p.edge_sharpness[e]);
+    esharp[2 * e] = esharp[2 * e + 1] = s;
+  }
+  for (uint32_t k = 2 * ne; k < ce; ++k) esharp[k] = 0.0f;
+  for (uint32_t v = 0; v < nv; ++v) {
+    vedge[v] = p.valence(v) == 0 ? qe::kNone : qe::primal(half_at(p, p.vedges[p.vedge_begin[v]], v));
+    out.vertex_corner[v] = p.vertex_corner[v];
+    out.vertex_sharpness[v] = decay(p.vertex_sharpness[v]);
+  }
+  for (uint32_t v = nv; v < cv; ++v) {
+    out.vertex_corner[v] = 0;
+    out.vertex_sharpness[v] = 0.0f;
   }
 
   // Boundary: the reverse of the in-edge leaves v with the hole on its left; across the
   // hole, counter-clockwise, comes the out-edge (as level_to_mesh.cpp).
-  auto& onext = MeshAccess::onext(out);
-  auto& org = MeshAccess::org(out);
   for (uint32_t v = 0; v < bout.size(); ++v) {
     if (bout[v] == kNoIndex) continue;
     const uint32_t c = bout[v], f = p.edge_faces[2 * p.face_edges[c]], cn = next_corner(c, f);
     const uint32_t cin = bin[v], fin = p.edge_faces[2 * p.face_edges[cin]];
-    const QEdge in_rev = qe::sym(q_last(next_corner(cin, fin), fin));  // the parent vertex
-    org[in_rev] = v;
-    onext[in_rev] = q_first(c);
-    const QEdge mid_rev = qe::sym(q_first(c));  // the edge point of the boundary edge leaving v
-    org[mid_rev] = E0 + p.face_edges[c];
-    onext[mid_rev] = q_last(cn, f);
+    w.boundary(qe::sym(q_last(next_corner(cin, fin), fin)), v, q_first(c));            // at the parent vertex
+    w.boundary(qe::sym(q_first(c)), E0 + p.face_edges[c], q_last(cn, f));  // at the edge point of v's out-edge
   }
-  MeshAccess::derive_dual_onext(out);
-
-  out.vertex_corner.assign(cv, 0);
-  out.vertex_sharpness.assign(cv, 0.0f);
-  for (uint32_t v = 0; v < nv; ++v) {
-    out.vertex_corner[v] = p.vertex_corner[v];
-    out.vertex_sharpness[v] = decay(p.vertex_sharpness[v]);
-  }
-  for (uint32_t e = 0; e < ne; ++e)
-    if (!p.is_boundary_edge(e)) out.edge_sharpness[2 * e] = out.edge_sharpness[2 * e + 1] = decay(p.edge_sharpness[e]);
-
+  auto& org = MeshAccess::org(out);
   for (uint32_t v = 0; v < bout.size(); ++v) {  // one hole per boundary loop
     if (bout[v] == kNoIndex) continue;
     const QEdge s = qe::sym(q_first(bout[v]));
     if (org[qe::invrot(s)] != qe::kNone) continue;
-    const qe::Index hole = out.add_face(true);
+    const qe::Index h = out.add_face(true);
     QEdge e = s;
     do {
-      org[qe::invrot(e)] = hole;
+      org[qe::invrot(e)] = h;
       e = out.lnext(e);
     } while (e != s);
-    fedge[hole] = s;
+    fedge[h] = s;
   }
   return true;
 }

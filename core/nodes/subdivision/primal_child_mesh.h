@@ -13,7 +13,8 @@
 
 namespace slv::nodes::subdiv {
 
-// Replaces `out` with the child of `parent` by `split` (positions sized, zero). Returns
+// Replaces `out` with the child of `parent` by `split` (positions sized, not set: the
+// caller runs the tables into them). The parent needs incidence (build_incidence). Returns
 // false, leaving `out` unspecified, when the direct path does not apply (faces dropped
 // as holes, a boundary vertex with two boundary fans, a non-triangle under the
 // triangle split): the caller then splits the level and uses level_to_mesh. Reuses the

@@ -16,7 +16,9 @@ namespace {
 
 using namespace nodes::subdiv;
 
-void expect_same_meshes(const qe::PolygonSoup& soup, Split split, int levels) {
+// `direct` is reused from call to call, as the Subdivider reuses its result: stale
+// arrays of another shape, or of the same shape at the same size, must not leak through.
+void expect_same_meshes(const qe::PolygonSoup& soup, Split split, int levels, qe::Mesh& direct) {
   ControlLevelReport rep;
   Level p = control_level(test::to_mesh(soup), nodes::BoundaryInterpolation::EdgeOnly, split == Split::Triangle, rep);
   for (int l = 1; l < levels; ++l) {  // a few ordinary splits first: sharpness decays on the way
@@ -26,11 +28,13 @@ void expect_same_meshes(const qe::PolygonSoup& soup, Split split, int levels) {
   }
   Level child;
   split_primal(p, split, child);
-  qe::Mesh via_level, direct;
+  qe::Mesh via_level;
   std::string warning;
   ASSERT_TRUE(level_to_mesh(child, via_level, warning).empty());
+  build_incidence(p);
   ASSERT_TRUE(primal_child_mesh(p, split, direct));
-  EXPECT_TRUE(qe::check_mesh(direct).empty()) << qe::check_mesh(direct).front();
+  const auto problems = qe::check_mesh(direct);
+  EXPECT_TRUE(problems.empty()) << (problems.empty() ? "" : problems.front());
   ASSERT_EQ(direct.vertex_count(), via_level.vertex_count());
   ASSERT_EQ(direct.edge_capacity(), via_level.edge_capacity());
   ASSERT_EQ(direct.face_count(), via_level.face_count());
@@ -49,15 +53,17 @@ TEST(SubdivisionChildMesh, QuadSplitEqualsLevelMesh) {
   creased.edge_tags = {{0, 6, 2.5f}, {6, 12, 10.0f}, {12, 18, 0.5f}};
   creased.vertex_corner.assign(creased.positions.size(), 0);
   creased.vertex_corner[30] = 1;
+  qe::Mesh reused;
   for (const auto& soup : {creased, test::open_grid(3), test::prism(5), test::genus2(), test::seed_tetrahedron(),
                            test::fan_disk(5)})
-    for (int levels : {1, 2, 3}) expect_same_meshes(soup, Split::Quad, levels);
+    for (int levels : {1, 2, 3, 3}) expect_same_meshes(soup, Split::Quad, levels, reused);
 }
 
 TEST(SubdivisionChildMesh, TriangleSplitEqualsLevelMesh) {
+  qe::Mesh reused = test::to_mesh(test::cube());  // not one of ours to start with
   for (const auto& soup : {test::octahedron(), test::triangulated(test::open_grid(3)), test::regular_triangle_grid(4),
                            test::triangulated(test::genus2()), test::seed_tetrahedron()})
-    for (int levels : {1, 2, 3}) expect_same_meshes(soup, Split::Triangle, levels);
+    for (int levels : {1, 2, 3, 3}) expect_same_meshes(soup, Split::Triangle, levels, reused);
 }
 
 // A parent with faces dropped as holes is not for the direct path (the builder drops
