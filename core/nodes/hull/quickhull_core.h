@@ -30,6 +30,8 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
+#include <new>
 #include <random>
 #include <vector>
 
@@ -58,7 +60,34 @@ struct Result {
   bool inconsistent = false;        // a non-simple horizon was met (FloatNaive only)
 };
 
-template <class Geo>
+// Seeding (kPlaneFilter geometries with at least kSeedMin points): the hull is started
+// from the hull of the extreme points in 26 directions instead of a tetrahedron, and
+// one sequential pass drops every point inside that polytope (most of a cube or a ball)
+// with a vectorisable plane test, before any conflict list exists.
+inline constexpr uint32_t kSeedMin = 4096;
+
+// A per-point map to a face id, kNo by default, over zero-filled memory (value stored
+// xor kNo): calloc hands out untouched pages, so only the pages of hull vertices are
+// ever faulted in, instead of an n-sized fill per run.
+class VertexMap {
+ public:
+  VertexMap() = default;
+  VertexMap(const VertexMap&) = delete;
+  VertexMap& operator=(const VertexMap&) = delete;
+  ~VertexMap() { std::free(a_); }
+  void reset(size_t n) {
+    std::free(a_);
+    a_ = static_cast<uint32_t*>(std::calloc(n ? n : 1, sizeof(uint32_t)));
+    if (!a_) throw std::bad_alloc();
+  }
+  uint32_t get(uint32_t i) const { return a_[i] ^ kNo; }
+  void set(uint32_t i, uint32_t v) { a_[i] = v ^ kNo; }
+
+ private:
+  uint32_t* a_ = nullptr;
+};
+
+template <class Geo, bool kSeedable = true>
 class Quickhull {
  public:
   Quickhull(const Geo& geo, uint64_t seed) : g_(geo), seed_(seed) {}
@@ -67,9 +96,15 @@ class Quickhull {
     Result r;
     const uint32_t n = static_cast<uint32_t>(g_.size());
     if (n == 0) return r;
-    if (!initial_simplex(r)) return r;
+    bool seeded = false;
+    if constexpr (kSeedable && Geo::kPlaneFilter) {
+      if (n >= kSeedMin) seeded = seed_polytope(r);
+    }
+    if (!seeded) {
+      if (!initial_simplex(r)) return r;
+      assign_initial(n);
+    }
     r.shape = Shape::Polyhedron;
-    assign_initial(n);
     loop(r);
     collect(r);
     r.orient_tests = tests_;
@@ -235,6 +270,111 @@ class Quickhull {
     return true;
   }
 
+  // The geometry seen through a subset of the points (the seed candidates).
+  struct SubGeo {
+    static constexpr bool kPlaneFilter = Geo::kPlaneFilter;
+    static constexpr bool kNaive = Geo::kNaive;
+    const Geo& g;
+    const std::vector<uint32_t>& id;
+    size_t size() const { return id.size(); }
+    glm::dvec3 pos(uint32_t i) const { return g.pos(id[i]); }
+    int orient(uint32_t a, uint32_t b, uint32_t c, uint32_t d) const {
+      return g.orient(id[a], id[b], id[c], id[d]);
+    }
+    bool collinear(uint32_t a, uint32_t b, uint32_t c) const {
+      return g.collinear(id[a], id[b], id[c]);
+    }
+  };
+
+  // Starts the hull from the hull of the extreme points in the 26 directions
+  // {-1, 0, 1}^3 \ {0} (found by double dot products: a heuristic, any choice of
+  // input points is correct) and files every point outside it; the points inside are
+  // dropped here, each with one pass over the (at most 48) seed planes. Returns false,
+  // having changed nothing, when those points do not span space (then the tetrahedron
+  // start sorts out the degenerate shapes) or naive signs contradict each other.
+  bool seed_polytope(Result& r) {
+    const uint32_t n = static_cast<uint32_t>(g_.size());
+    constexpr int kAxes = 13;
+    double hi[kAxes], lo[kAxes];
+    uint32_t ihi[kAxes], ilo[kAxes];
+    auto dots = [](const glm::dvec3& p, double* v) {
+      const double xy = p.x + p.y, xmy = p.x - p.y;
+      v[0] = p.x; v[1] = p.y; v[2] = p.z;
+      v[3] = xy; v[4] = xmy; v[5] = p.x + p.z; v[6] = p.x - p.z;
+      v[7] = p.y + p.z; v[8] = p.y - p.z;
+      v[9] = xy + p.z; v[10] = xy - p.z; v[11] = xmy + p.z; v[12] = xmy - p.z;
+    };
+    dots(g_.pos(0), hi);
+    for (int k = 0; k < kAxes; ++k) { lo[k] = hi[k]; ihi[k] = ilo[k] = 0; }
+    for (uint32_t i = 1; i < n; ++i) {
+      double v[kAxes];
+      dots(g_.pos(i), v);
+      for (int k = 0; k < kAxes; ++k) {
+        if (v[k] > hi[k]) { hi[k] = v[k]; ihi[k] = i; }
+        if (v[k] < lo[k]) { lo[k] = v[k]; ilo[k] = i; }
+      }
+    }
+    std::vector<uint32_t> ids(ihi, ihi + kAxes);
+    ids.insert(ids.end(), ilo, ilo + kAxes);
+    std::sort(ids.begin(), ids.end());
+    ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+    const SubGeo sg{g_, ids};
+    Quickhull<SubGeo, false> sub(sg, seed_);
+    Result sr = sub.run();
+    if (sr.shape != Shape::Polyhedron || sr.inconsistent) return false;
+    tests_ += sr.orient_tests;
+    const size_t nf = sr.tris.v.size();
+    for (size_t t = 0; t < nf; ++t) {
+      const auto& v = sr.tris.v[t];
+      new_face(ids[v[0]], ids[v[1]], ids[v[2]]);
+      faces_[t].n = sr.tris.nbr[t];
+    }
+    r.simplex = {ids[sr.tris.v[0][0]], ids[sr.tris.v[0][1]], ids[sr.tris.v[0][2]], kNo};
+
+    // The plane pass. lim[f] is the filter bound of orient() with max|p - a| replaced
+    // by its largest value over the bounding box (lo/hi of the three axes are the box,
+    // and rounding is monotone, so it bounds the computed max|p - a| of every point):
+    // det < -lim[f] is then a certified "p is not above f" by the same argument as in
+    // orient(), the range conditions included (|det| <= 6 mpr max|p-a| forces
+    // max|p-a| >= 8.5e-16 M >= 1e-97 for M >= 1e-80). Anything else goes to orient().
+    struct Plane { double ax, ay, az, m01, m02, m12, nlim; };
+    std::array<Plane, 64> pl;
+    for (size_t f = 0; f < nf; ++f) {
+      const Face& fc = faces_[f];
+      const double m = std::max({hi[0] - fc.a.x, fc.a.x - lo[0], hi[1] - fc.a.y,
+                                 fc.a.y - lo[1], hi[2] - fc.a.z, fc.a.z - lo[2]});
+      const bool ok = !Geo::kNaive && fc.in_range && m >= 1e-80 && m <= 1e102;
+      pl[f] = {fc.a.x, fc.a.y, fc.a.z, fc.m01, fc.m02, fc.m12,
+               ok ? -(5.1107127829973299e-15 * fc.mpr * m) : -HUGE_VAL};
+    }
+    tests_ += size_t(n) * nf;
+    double det[64];
+    for (uint32_t i = 0; i < n; ++i) {
+      const glm::dvec3 p = g_.pos(i);
+      bool maybe = false;
+      for (size_t f = 0; f < nf; ++f) {
+        const Plane& q = pl[f];
+        const double dx = p.x - q.ax, dy = p.y - q.ay, dz = p.z - q.az;
+        det[f] = q.m01 * dz - q.m02 * dy + q.m12 * dx;  // the expression of orient()
+        maybe |= !(det[f] < q.nlim);
+      }
+      if (!maybe) continue;
+      if (std::binary_search(ids.begin(), ids.end(), i)) continue;  // a seed point
+      const Conflict c{p, i};
+      for (size_t f = 0; f < nf; ++f) {
+        if (det[f] < pl[f].nlim) continue;
+        double d;
+        if (orient(faces_[f], c, &d) > 0) {
+          add_conflict(uint32_t(f), c, d);
+          break;
+        }
+      }
+    }
+    for (uint32_t f = 0; f < nf; ++f)
+      if (!faces_[f].out.empty()) stack_.push_back(f);
+    return true;
+  }
+
   void assign_initial(uint32_t n) {
     // Random order (fixed seed): decides which facet each point is filed under and
     // so the insertion order, which is what gives Quickhull its expected bounds.
@@ -268,11 +408,12 @@ class Quickhull {
     }
     for (uint32_t f = 0; f < 4; ++f)
       if (!faces_[f].out.empty()) stack_.push_back(f);
-    start_.assign(n, kNo);
-    end_.assign(n, kNo);
   }
 
   void loop(Result& r) {
+    const uint32_t n = static_cast<uint32_t>(g_.size());
+    start_.reset(n);
+    end_.reset(n);
     std::vector<uint32_t> visible, fresh;
     std::vector<Conflict> pool;
     std::vector<std::pair<uint32_t, int>> horizon;
@@ -311,26 +452,26 @@ class Quickhull {
       for (size_t k = 0; k < horizon.size(); ++k) {
         const auto [fi, i] = horizon[k];
         const uint32_t u = faces_[fi].v[i], w = faces_[fi].v[(i + 1) % 3];
-        if (start_[u] != kNo || end_[w] != kNo) simple = false;
-        start_[u] = uint32_t(k);
-        end_[w] = 0;
+        if (start_.get(u) != kNo || end_.get(w) != kNo) simple = false;
+        start_.set(u, uint32_t(k));
+        end_.set(w, 0);
       }
       for (auto [fi, i] : horizon)
-        if (end_[faces_[fi].v[i]] == kNo) simple = false;
+        if (end_.get(faces_[fi].v[i]) == kNo) simple = false;
       if (simple) {
         size_t len = 0;
         uint32_t k = 0;
         do {
           const auto [fi, i] = horizon[k];
-          k = start_[faces_[fi].v[(i + 1) % 3]];
+          k = start_.get(faces_[fi].v[(i + 1) % 3]);
           ++len;
         } while (k != 0 && k != kNo && len <= horizon.size());
         simple = k == 0 && len == horizon.size();
       }
       if (!simple) {
         for (auto [fi, i] : horizon) {
-          start_[faces_[fi].v[i]] = kNo;
-          end_[faces_[fi].v[(i + 1) % 3]] = kNo;
+          start_.set(faces_[fi].v[i], kNo);
+          end_.set(faces_[fi].v[(i + 1) % 3], kNo);
         }
         r.inconsistent = true;
         stack_.clear();
@@ -346,18 +487,18 @@ class Quickhull {
         Face& fh = faces_[h];
         for (int j = 0; j < 3; ++j)
           if (fh.n[j] == fi && fh.v[j] == w) fh.n[j] = nf;
-        start_[u] = nf;
-        end_[w] = nf;
+        start_.set(u, nf);
+        end_.set(w, nf);
         fresh.push_back(nf);
       }
       for (uint32_t nf : fresh) {
         Face& f = faces_[nf];
-        f.n[1] = start_[f.v[1]];
-        f.n[2] = end_[f.v[0]];
+        f.n[1] = start_.get(f.v[1]);
+        f.n[2] = end_.get(f.v[0]);
       }
       for (uint32_t nf : fresh) {
-        start_[faces_[nf].v[0]] = kNo;
-        end_[faces_[nf].v[1]] = kNo;
+        start_.set(faces_[nf].v[0], kNo);
+        end_.set(faces_[nf].v[1], kNo);
       }
       // Gather the conflict points of the faces that disappear.
       pool.clear();
@@ -402,7 +543,8 @@ class Quickhull {
   const Geo& g_;
   uint64_t seed_;
   std::vector<Face> faces_;
-  std::vector<uint32_t> free_, stack_, start_, end_;
+  std::vector<uint32_t> free_, stack_;
+  VertexMap start_, end_;  // horizon vertex -> its outgoing / incoming new face
   uint32_t stamp_ = 0;
   size_t tests_ = 0;
 };

@@ -248,3 +248,104 @@ TEST(ConvexHull, RandomDegenerateMixes) {
     }
   }
 }
+
+// Inputs of at least quickhull::kSeedMin points take the seeded start (the hull of the
+// extreme points in 26 directions, the points inside it dropped in one pass): the same
+// properties must hold there, and degenerate large inputs must still fall back.
+class ConvexHullSeeded : public ::testing::TestWithParam<Accuracy> {};
+
+TEST_P(ConvexHullSeeded, LargeCubeAndBallMatchCgal) {
+  for (int shape = 0; shape < 2; ++shape) {
+    auto pts = cube(20000, 19 + shape);
+    if (shape == 1) {  // a ball: keep the points of the cube inside the unit sphere
+      std::vector<glm::dvec3> ball;
+      for (auto& p : pts)
+        if (p.x * p.x + p.y * p.y + p.z * p.z <= 1) ball.push_back(p);
+      pts = ball;
+    }
+    ASSERT_GE(pts.size(), 4096u);
+    slv::qe::Mesh m;
+    HullResult r = convex_hull(pts, GetParam(), m);
+    ASSERT_TRUE(r.ok);
+    EXPECT_EQ(r.shape, HullShape::Polyhedron);
+    expect_valid_polyhedron(pts, m);
+    std::set<std::tuple<double, double, double>> ours;
+    for (auto& p : m.position) ours.insert({p.x, p.y, p.z});
+    EXPECT_EQ(ours, cgal_hull_vertices(pts)) << "shape " << shape;
+  }
+}
+
+TEST_P(ConvexHullSeeded, LargeSphereKeepsEveryPoint) {
+  const auto pts = sphere(6000, 5);
+  slv::qe::Mesh m;
+  HullResult r = convex_hull(pts, GetParam(), m);
+  ASSERT_TRUE(r.ok);
+  expect_valid_polyhedron(pts, m);
+  EXPECT_EQ(m.vertex_count(), cgal_hull_vertices(pts).size());
+  EXPECT_EQ(m.facet_count(), 2 * m.vertex_count() - 4);
+}
+
+INSTANTIATE_TEST_SUITE_P(Accuracies, ConvexHullSeeded,
+                         ::testing::Values(Accuracy::Float, Accuracy::Exact,
+                                           Accuracy::FloatNaive));
+
+TEST(ConvexHullSeeded, LargeGridWithPointsOnFacesAndEdges) {
+  // 20^3 grid points: the 26 extreme directions meet ties everywhere (whole faces and
+  // edges of the box are extreme), 2168 boundary points, 8 vertices.
+  std::vector<glm::dvec3> pts;
+  for (int x = 0; x < 20; ++x)
+    for (int y = 0; y < 20; ++y)
+      for (int z = 0; z < 20; ++z) pts.push_back({x * 0.1, y * 0.1, z * 0.1});
+  slv::qe::Mesh m;
+  HullResult r = convex_hull(pts, Accuracy::Float, m);
+  expect_valid_polyhedron(pts, m);
+  EXPECT_EQ(m.vertex_count(), 8u);
+  EXPECT_EQ(m.facet_count(), 12u);
+}
+
+TEST(ConvexHullSeeded, LargeDuplicatesOfFewPoints) {
+  // 5000 copies of the 8 corners of a box and of its centre: only the corners remain.
+  std::vector<glm::dvec3> pts;
+  for (int k = 0; k < 5000; ++k)
+    for (int c = 0; c < 9; ++c)
+      pts.push_back(c == 8 ? glm::dvec3{0.5, 0.5, 0.5}
+                           : glm::dvec3{double(c & 1), double((c >> 1) & 1), double(c >> 2)});
+  slv::qe::Mesh m;
+  HullResult r = convex_hull(pts, Accuracy::Float, m);
+  expect_valid_polyhedron(pts, m);
+  EXPECT_EQ(m.vertex_count(), 8u);
+}
+
+TEST(ConvexHullSeeded, LargeCoplanarFallsBackToPolygon) {
+  std::vector<glm::dvec3> pts;
+  for (int x = -40; x <= 40; ++x)
+    for (int y = -40; y <= 40; ++y)
+      if (x * x + y * y <= 1600) pts.push_back({double(x), double(y), double(3 * x - y)});
+  ASSERT_GE(pts.size(), 4096u);
+  slv::qe::Mesh m;
+  HullResult r = convex_hull(pts, Accuracy::Float, m);
+  EXPECT_EQ(r.shape, HullShape::Polygon);
+  EXPECT_TRUE(slv::qe::check_mesh(m).empty());
+  EXPECT_EQ(m.facet_count(), 2u);
+}
+
+TEST(ConvexHullSeeded, ExtremesCoplanarButInputNot) {
+  // Random integer points of a disc, exactly on the plane z = 2x + 3y (which no
+  // extreme direction is normal to), with one point just off the plane in the middle:
+  // every one of the 26 extreme directions picks a point of the rim, so the seed hull
+  // is flat and the tetrahedron start must take over (a missed apex would be wrong).
+  std::mt19937 rng(23);
+  std::uniform_int_distribution<int> u(-1000000, 1000000);
+  std::vector<glm::dvec3> pts;
+  while (pts.size() < 6000) {
+    const double x = u(rng), y = u(rng);
+    if (x * x + y * y <= 1e12) pts.push_back({x, y, 2 * x + 3 * y});
+  }
+  pts.push_back({0.5, 0.25, 1.75 + 1e-6});
+  slv::qe::Mesh m;
+  HullResult r = convex_hull(pts, Accuracy::Float, m);
+  EXPECT_EQ(r.shape, HullShape::Polyhedron);
+  expect_valid_polyhedron(pts, m);
+  EXPECT_EQ(m.position.size(), cgal_hull_vertices(pts).size());
+  EXPECT_EQ(r.vertex_input.back(), pts.size() - 1) << "the apex is a vertex";
+}
