@@ -30,7 +30,26 @@ class PrimalScheme {
   virtual void vertex_crease(const Level&, uint32_t v, uint32_t /*e0*/, uint32_t /*e1*/, RowWriter& w) const {
     w.add(v, 1.0);
   }
+
+  // The fast path for the bulk of a level: a child vertex whose rule is the smooth one
+  // on a regular neighbourhood (no sharp vertex or edge around it, every face of the
+  // scheme's own kind) is a whole row whose weights depend only on its length, written
+  // with RowWriter::fixed_row (kinds kVertexRow, kEdgeRow, kFaceRow). Each returns false,
+  // writing nothing, when the general rules above apply; the rows are the same either way.
+  static constexpr uint32_t kVertexRow = 0, kEdgeRow = 1, kFaceRow = 2;
+  virtual bool regular_vertex(const Level&, uint32_t /*v*/, RowWriter&) const { return false; }
+  virtual bool regular_edge(const Level&, uint32_t /*e*/, RowWriter&) const { return false; }
+  virtual bool regular_face(const Level&, uint32_t /*f*/, RowWriter&) const { return false; }
 };
+
+// True when v has a smooth neighbourhood: not sharp, no sharp incident edge (boundary
+// edges are infinitely sharp, so v is interior), and at least one face.
+inline bool smooth_vertex(const Level& p, uint32_t v) {
+  if (p.vertex_sharpness[v] != 0.0f || p.vface_count(v) == 0) return false;
+  for (uint32_t k = p.vedge_begin[v], end = p.vedge_begin[v + 1]; k < end; ++k)
+    if (p.edge_sharpness[p.vedges[k]] != 0.0f) return false;
+  return true;
+}
 
 std::unique_ptr<PrimalScheme> make_catmull_clark();
 std::unique_ptr<PrimalScheme> make_loop();

@@ -236,20 +236,23 @@ void primal_rows(const Level& p, const PrimalScheme& s, StencilTable& t) {
   t.clear();
   const size_t expect = quads ? (size_t(nv) * 9 + size_t(nf) * 4 + size_t(ne) * 6) : (size_t(nv) * 7 + size_t(ne) * 4);
   qe::reserve_big(t.offsets, rows + 1);
-  qe::reserve_big(t.indices, expect);
+  t.presize_terms(expect);
   qe::reserve_big(t.wstart, rows);
   RowWriter w(t);
   VertexRows vrows(p, s);
   for (uint32_t v = 0; v < nv; ++v) {
+    if (s.regular_vertex(p, v, w)) continue;
     vrows.write(v, w);
     w.end_row();
   }
   if (quads)
     for (uint32_t f = 0; f < nf; ++f) {
+      if (s.regular_face(p, f, w)) continue;
       s.face_point(p, f, w);
       w.end_row();
     }
   for (uint32_t e = 0; e < ne; ++e) {
+    if (s.regular_edge(p, e, w)) continue;
     write_edge_row(p, s, e, w);
     w.end_row();
   }

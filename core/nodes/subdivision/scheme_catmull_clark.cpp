@@ -78,6 +78,56 @@ class CatmullClark final : public PrimalScheme {
   void vertex_crease(const Level& p, uint32_t v, uint32_t e0, uint32_t e1, RowWriter& w) const override {
     crease_vertex_cubic(p, v, e0, e1, w);
   }
+
+  // The expanded rows above (vertex_smooth's all-quads case, edge_smooth's two-quads
+  // case, face_point), with the same weights, as fixed rows.
+  bool regular_vertex(const Level& p, uint32_t v, RowWriter& w) const override {
+    const uint32_t n = p.valence(v);
+    if (2 * n + 1 >= RowWriter::kMaxFixed || !smooth_vertex(p, v) || !all_quads(p, v)) return false;
+    uint32_t row[RowWriter::kMaxFixed];
+    row[0] = v;
+    const uint32_t eb = p.vedge_begin[v], fb = p.vface_begin[v];
+    for (uint32_t i = 0; i < n; ++i) row[1 + i] = p.other_vertex(p.vedges[eb + i], v);
+    for (uint32_t i = 0; i < n; ++i) {
+      const uint32_t b = p.face_begin[p.vfaces[fb + i]];
+      const uint32_t* fv = &p.face_verts[b];
+      const uint32_t c = fv[0] == v ? 0 : fv[1] == v ? 1 : fv[2] == v ? 2 : 3;
+      row[1 + n + i] = fv[(c + 2) & 3];
+    }
+    w.fixed_row(kVertexRow, row, 2 * n + 1, [n](double* x) {
+      const double inv2 = 1.0 / (double(n) * n);
+      x[0] = double(n - 2) / n + n * inv2 * 0.25;
+      for (uint32_t i = 0; i < n; ++i) x[1 + i] = inv2 * 1.5;
+      for (uint32_t i = 0; i < n; ++i) x[1 + n + i] = inv2 * 0.25;
+    });
+    return true;
+  }
+  bool regular_edge(const Level& p, uint32_t e, RowWriter& w) const override {
+    const uint32_t f0 = p.edge_faces[2 * e], f1 = p.edge_faces[2 * e + 1];
+    if (p.edge_sharpness[e] != 0.0f || f1 == kNoIndex || p.face_size(f0) != 4 || p.face_size(f1) != 4) return false;
+    uint32_t row[6] = {p.edge_verts[2 * e], p.edge_verts[2 * e + 1]};
+    uint32_t m = 2;
+    for (uint32_t f : {f0, f1}) {
+      const uint32_t b = p.face_begin[f];
+      const uint32_t* fe = &p.face_edges[b];
+      const uint32_t c = fe[0] == e ? 0 : fe[1] == e ? 1 : fe[2] == e ? 2 : 3;
+      row[m++] = p.face_verts[b + ((c + 2) & 3)];
+      row[m++] = p.face_verts[b + ((c + 3) & 3)];
+    }
+    w.fixed_row(kEdgeRow, row, 6, [](double* x) {
+      x[0] = x[1] = 0.375;
+      x[2] = x[3] = x[4] = x[5] = 0.0625;
+    });
+    return true;
+  }
+  bool regular_face(const Level& p, uint32_t f, RowWriter& w) const override {
+    const uint32_t n = p.face_size(f);
+    if (n >= RowWriter::kMaxFixed) return false;
+    w.fixed_row(kFaceRow, &p.face_verts[p.face_begin[f]], n, [n](double* x) {
+      for (uint32_t i = 0; i < n; ++i) x[i] = 1.0 / n;
+    });
+    return true;
+  }
 };
 
 }  // namespace

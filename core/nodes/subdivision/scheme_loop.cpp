@@ -27,20 +27,52 @@ class Loop final : public PrimalScheme {
   }
   void edge_crease(const Level& p, uint32_t e, RowWriter& w) const override { crease_midpoint(p, e, w); }
 
+  static double beta(uint32_t n) {
+    if (n == 6) return 1.0 / 16.0;
+    const double t = 0.375 + 0.25 * std::cos(2.0 * std::numbers::pi / n);
+    return (0.625 - t * t) / n;
+  }
   void vertex_smooth(const Level& p, uint32_t v, RowWriter& w) const override {
     const uint32_t n = p.valence(v);
-    double beta;
-    if (n == 6) {
-      beta = 1.0 / 16.0;
-    } else {
-      const double t = 0.375 + 0.25 * std::cos(2.0 * std::numbers::pi / n);
-      beta = (0.625 - t * t) / n;
-    }
+    const double beta = Loop::beta(n);
     w.push(v, 1.0 - n * beta);  // distinct neighbours: no search
     for (uint32_t k = p.vedge_begin[v]; k < p.vedge_begin[v + 1]; ++k) w.push(p.other_vertex(p.vedges[k], v), beta);
   }
   void vertex_crease(const Level& p, uint32_t v, uint32_t e0, uint32_t e1, RowWriter& w) const override {
     crease_vertex_cubic(p, v, e0, e1, w);
+  }
+
+  // vertex_smooth and edge_smooth as fixed rows (same weights).
+  bool regular_vertex(const Level& p, uint32_t v, RowWriter& w) const override {
+    const uint32_t n = p.valence(v);
+    if (n + 1 >= RowWriter::kMaxFixed || !smooth_vertex(p, v)) return false;
+    uint32_t row[RowWriter::kMaxFixed];
+    row[0] = v;
+    const uint32_t eb = p.vedge_begin[v];
+    for (uint32_t i = 0; i < n; ++i) row[1 + i] = p.other_vertex(p.vedges[eb + i], v);
+    w.fixed_row(kVertexRow, row, n + 1, [n](double* x) {
+      const double b = beta(n);
+      x[0] = 1.0 - n * b;
+      for (uint32_t i = 0; i < n; ++i) x[1 + i] = b;
+    });
+    return true;
+  }
+  bool regular_edge(const Level& p, uint32_t e, RowWriter& w) const override {
+    const uint32_t f0 = p.edge_faces[2 * e], f1 = p.edge_faces[2 * e + 1];
+    if (p.edge_sharpness[e] != 0.0f || f1 == kNoIndex) return false;
+    uint32_t row[4] = {p.edge_verts[2 * e], p.edge_verts[2 * e + 1]};
+    uint32_t m = 2;
+    for (uint32_t f : {f0, f1}) {
+      const uint32_t b = p.face_begin[f];
+      const uint32_t* fe = &p.face_edges[b];
+      const uint32_t c = fe[0] == e ? 0 : fe[1] == e ? 1 : 2;
+      row[m++] = p.face_verts[b + (c + 2) % 3];  // the corner opposite e
+    }
+    w.fixed_row(kEdgeRow, row, 4, [](double* x) {
+      x[0] = x[1] = 0.375;
+      x[2] = x[3] = 0.125;
+    });
+    return true;
   }
 };
 

@@ -1,8 +1,32 @@
 #include "nodes/subdivision/stencil_table.h"
 
+#include <algorithm>
 #include <thread>
 
+#include "quadedge/big_arrays.h"
+
 namespace slv::nodes::subdiv {
+
+void StencilTable::presize_terms(size_t n) {
+  if (indices.size() >= n) return;
+  if (indices.capacity() < n) {
+    std::vector<uint32_t>().swap(indices);  // contents are not kept: call before writing
+    qe::reserve_big(indices, n);
+  }
+  indices.resize(n);
+}
+
+void RowWriter::grow(size_t at_least) {
+  std::vector<uint32_t>& v = t_.indices;
+  const size_t want = std::max({v.size() + at_least, v.size() * 3 / 2, size_t(1024)});
+  if (v.capacity() < want) {
+    std::vector<uint32_t> bigger;
+    qe::reserve_big(bigger, want);
+    bigger.assign(v.begin(), v.begin() + (t_.offsets.back() + w_.size()));
+    v.swap(bigger);
+  }
+  v.resize(want);
+}
 
 namespace {
 

@@ -20,14 +20,17 @@ namespace slv::nodes::subdiv {
 
 struct StencilTable {
   std::vector<uint32_t> offsets{0};  // rows + 1, into indices
-  std::vector<uint32_t> indices;     // parent vertex of each term
+  std::vector<uint32_t> indices;     // parent vertex of each term; may be longer than offsets.back()
   std::vector<uint32_t> wstart;      // per row: where its weights start in pool
   std::vector<double> pool;          // weight patterns, shared between rows
 
   uint32_t rows() const { return static_cast<uint32_t>(offsets.size() - 1); }
-  // Keeps the capacity: a rebuild of the same node writes into warm memory.
-  void clear() { offsets.assign(1, 0); indices.clear(); wstart.clear(); pool.clear(); }
-  size_t terms() const { return indices.size(); }
+  // Keeps the capacity, and the size of `indices` (the writer overwrites it in place):
+  // a rebuild of the same node writes into warm memory and zeroes nothing first.
+  void clear() { offsets.assign(1, 0); wstart.clear(); pool.clear(); }
+  size_t terms() const { return offsets.back(); }
+  // Makes room for about n terms up front (the writer grows the array otherwise).
+  void presize_terms(size_t n);
   // The weight of term k (offsets[r] <= k < offsets[r + 1]) of row r.
   double weight(uint32_t r, uint32_t k) const { return pool[wstart[r] + (k - offsets[r])]; }
   size_t memory_bytes() const {
@@ -47,7 +50,7 @@ class PatternCache {
   uint32_t intern(std::vector<double>& pool, const double* w, uint32_t n) {
     if (n < kMaxCached) {
       const uint32_t at = last_[n];
-      if (at != kNone && std::memcmp(pool.data() + at, w, n * sizeof(double)) == 0) return at;
+      if (at != kNone && same(pool.data() + at, w, n)) return at;
     }
     const uint32_t at = static_cast<uint32_t>(pool.size());
     pool.insert(pool.end(), w, w + n);
@@ -56,51 +59,88 @@ class PatternCache {
   }
 
  private:
+  static bool same(const double* a, const double* b, uint32_t n) {
+    for (uint32_t i = 0; i < n; ++i)
+      if (a[i] != b[i]) return false;
+    return true;
+  }
   static constexpr uint32_t kNone = 0xffffffffu;
   uint32_t last_[kMaxCached];
 };
 
-// A row being written: terms collect in a small scratch row; adding a parent that is
-// already in the row merges the weights (rows are short: a linear search). end_row()
-// moves the indices into the table and interns the weights.
+// A row being written: indices go straight into the table (in place), weights into a
+// small scratch row; adding a parent that is already in the row merges the weights
+// (rows are short: a linear search). end_row() interns the weights.
 class RowWriter {
  public:
   explicit RowWriter(StencilTable& t) : t_(t) {
-    idx_.reserve(64);
     w_.reserve(64);
+    std::memset(fixed_, 0xff, sizeof fixed_);
   }
   void add(uint32_t parent, double w) {
     w *= scale_;
-    for (size_t k = 0; k < idx_.size(); ++k)
-      if (idx_[k] == parent) { w_[k] += w; return; }
-    idx_.push_back(parent);
-    w_.push_back(w);
+    const size_t b = t_.offsets.back();
+    for (size_t k = 0; k < w_.size(); ++k)
+      if (t_.indices[b + k] == parent) { w_[k] += w; return; }
+    append(parent, w);
   }
   // Appends a term known not to be in the row yet (no search).
-  void push(uint32_t parent, double w) {
-    idx_.push_back(parent);
-    w_.push_back(w * scale_);
-  }
+  void push(uint32_t parent, double w) { append(parent, w * scale_); }
   // Every weight added from now on is multiplied by s (to blend two rules:
   // set_scale(w), the sharp mask, set_scale(1 - w), the smooth mask).
   void set_scale(double s) { scale_ = s; }
   void end_row() {
-    const uint32_t n = static_cast<uint32_t>(idx_.size());
-    t_.indices.insert(t_.indices.end(), idx_.begin(), idx_.end());
+    const uint32_t n = static_cast<uint32_t>(w_.size());
+    if (t_.rows() == 0) forget();
     t_.wstart.push_back(cache_.intern(t_.pool, w_.data(), n));
-    t_.offsets.push_back(static_cast<uint32_t>(t_.indices.size()));
-    idx_.clear();
+    t_.offsets.push_back(t_.offsets.back() + n);
     w_.clear();
     scale_ = 1.0;
+  }
+
+  // A whole row whose weights are a fixed pattern of its kind and length (a regular
+  // smooth vertex, edge or face): the parents, and a function filling the weights,
+  // called once per kind and length.
+  static constexpr uint32_t kFixedKinds = 3, kMaxFixed = 128;
+  template <class Weights>
+  void fixed_row(uint32_t kind, const uint32_t* parents, uint32_t n, Weights&& weights) {
+    if (t_.rows() == 0) forget();
+    uint32_t& pat = fixed_[kind][n];
+    if (pat == kNone) {
+      pat = static_cast<uint32_t>(t_.pool.size());
+      t_.pool.resize(t_.pool.size() + n);
+      weights(t_.pool.data() + pat);
+    }
+    const size_t b = t_.offsets.back();
+    if (b + n > t_.indices.size()) grow(n);
+    uint32_t* out = t_.indices.data() + b;
+    for (uint32_t i = 0; i < n; ++i) out[i] = parents[i];
+    t_.wstart.push_back(pat);
+    t_.offsets.push_back(static_cast<uint32_t>(b + n));
   }
   StencilTable& table() { return t_; }
 
  private:
+  static constexpr uint32_t kNone = 0xffffffffu;
+  void append(uint32_t parent, double w) {
+    const size_t k = t_.offsets.back() + w_.size();  // the row's terms so far are w_'s
+    if (k == t_.indices.size()) grow(1);
+    t_.indices[k] = parent;
+    w_.push_back(w);
+  }
+  void grow(size_t at_least);
+  // A table cleared after this writer was made (its pool emptied): patterns remembered
+  // from before are gone.
+  void forget() {
+    cache_.reset();
+    std::memset(fixed_, 0xff, sizeof fixed_);
+  }
+
   StencilTable& t_;
-  std::vector<uint32_t> idx_;
   std::vector<double> w_;
   PatternCache cache_;
   double scale_ = 1.0;
+  uint32_t fixed_[kFixedKinds][kMaxFixed];
 };
 
 // dst[r] = sum of weights * src[indices] for every row r; threads = 1 or 2.
