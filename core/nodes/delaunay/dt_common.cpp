@@ -193,7 +193,11 @@ DelaunayResult delaunay(const std::vector<glm::dvec2>& pts, DelaunayType type,
       return res;
     }
   }
-  out.reserve(pts.size(), 3 * pts.size(), 2 * pts.size());
+  // Divide and conquer writes its edges in one go (FlatMesh::write_to), which sizes the
+  // edge arrays itself, on huge pages: reserving them here would take plain pages.
+  const bool bulk_edges = type == DelaunayType::DivideAndConquer ||
+                          type == DelaunayType::DivideAndConquerAlternating;
+  out.reserve(pts.size(), bulk_edges ? 0 : 3 * pts.size(), 2 * pts.size());
   for (const auto& p : pts) out.add_vertex({p.x, p.y, 0.0});
   Job job;
   job.pts = &pts;

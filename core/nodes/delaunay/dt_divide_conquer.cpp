@@ -14,20 +14,32 @@
 // invariant under rotation, so the merge code is shared; only "leftmost/rightmost"
 // change meaning, and the hull handles a child returns are re-found along the
 // parent's axis by walking the child's convex hull.
+//
+// Both run on FlatMesh (dt_flat_mesh.h: half-edges in one pre-reserved array, primal
+// rings only), written into the output mesh once at the end; the class is a template
+// over the mesh type so it also runs on qe::Mesh.
 #include <algorithm>
+#include <type_traits>
 
+#include "nodes/delaunay/dt_flat_mesh.h"
 #include "nodes/delaunay/dt_internal.h"
 
 namespace slv::nodes::dt {
 namespace {
 
-template <geom::Accuracy A>
+template <geom::Accuracy A, class M>
 class DivideConquer {
  public:
-  DivideConquer(const std::vector<glm::dvec2>& pts, qe::Mesh& m)
+  DivideConquer(const std::vector<glm::dvec2>& pts, M& m)
       : p_(pts), m_(m), g_{pts.data()}, cap_(4 * pts.size() + 64) {}
 
   bool broken = false;  // a cap was hit (contradictory naive signs)
+
+  // The reverse half: xor 2 on qe::Mesh quarter-edges, xor 1 on FlatMesh half-edges.
+  static QEdge sym(QEdge e) {
+    if constexpr (std::is_same_v<M, qe::Mesh>) return qe::sym(e);
+    else return M::sym(e);
+  }
 
   struct Handles {
     QEdge le, re;  // ccw hull edge out of the minimum, cw hull edge out of the maximum
@@ -72,7 +84,7 @@ class DivideConquer {
       if (less(axis, m_.dest(into_hi), m_.dest(e))) into_hi = e;
       e = m_.rprev(e);
     } while (e != start);
-    return {lo, qe::sym(into_hi)};
+    return {lo, sym(into_hi)};
   }
 
   Handles base(uint32_t* s, size_t n) {
@@ -80,10 +92,10 @@ class DivideConquer {
       const QEdge a = m_.make_edge();
       m_.set_org(a, s[0]);
       m_.set_dest(a, s[1]);
-      return {a, qe::sym(a)};
+      return {a, sym(a)};
     }
     const QEdge a = m_.make_edge(), b = m_.make_edge();
-    m_.splice(qe::sym(a), b);
+    m_.splice(sym(a), b);
     m_.set_org(a, s[0]);
     m_.set_dest(a, s[1]);
     m_.set_org(b, s[1]);
@@ -91,34 +103,36 @@ class DivideConquer {
     const int o = g_.orient(s[0], s[1], s[2]);
     if (o > 0) {
       m_.connect(b, a);
-      return {a, qe::sym(b)};
+      return {a, sym(b)};
     }
     if (o < 0) {
       const QEdge c = m_.connect(b, a);
-      return {qe::sym(c), c};
+      return {sym(c), c};
     }
-    return {a, qe::sym(b)};  // collinear: a chain
+    return {a, sym(b)};  // collinear: a chain
   }
 
-  bool valid(QEdge e, QEdge basel) const { return g_.rightof(m_.dest(e), m_, basel); }
+  bool rightof(uint32_t x, QEdge e) const { return g_.ccw(x, m_.dest(e), m_.org(e)); }
+  bool leftof(uint32_t x, QEdge e) const { return g_.ccw(x, m_.org(e), m_.dest(e)); }
+  bool valid(QEdge e, QEdge basel) const { return rightof(m_.dest(e), basel); }
 
   Handles merge(QEdge ldo, QEdge ldi, QEdge rdi, QEdge rdo) {
     // The lower common tangent. With exact signs both loops below end after O(n)
     // steps; the caps only stop contradictory naive signs from cycling.
     for (size_t k = 0;; ++k) {
       if (k > cap_) { broken = true; break; }
-      if (g_.leftof(m_.org(rdi), m_, ldi)) ldi = m_.lnext(ldi);
-      else if (g_.rightof(m_.org(ldi), m_, rdi)) rdi = m_.rprev(rdi);
+      if (leftof(m_.org(rdi), ldi)) ldi = m_.lnext(ldi);
+      else if (rightof(m_.org(ldi), rdi)) rdi = m_.rprev(rdi);
       else break;
     }
-    QEdge basel = m_.connect(qe::sym(rdi), ldi);
-    if (m_.org(ldi) == m_.org(ldo)) ldo = qe::sym(basel);
+    QEdge basel = m_.connect(sym(rdi), ldi);
+    if (m_.org(ldi) == m_.org(ldo)) ldo = sym(basel);
     if (m_.org(rdi) == m_.org(rdo)) rdo = basel;
     // The rising bubble: add cross edges bottom-up, deleting left and right edges that
     // fail the circle test against the current base.
     for (size_t k = 0;; ++k) {
       if (k > cap_) { broken = true; break; }
-      QEdge lcand = m_.onext(qe::sym(basel));
+      QEdge lcand = m_.onext(sym(basel));
       if (valid(lcand, basel)) {
         while (g_.incircle(m_.dest(basel), m_.org(basel), m_.dest(lcand),
                            m_.dest(m_.onext(lcand)))) {
@@ -140,15 +154,15 @@ class DivideConquer {
       if (!lv && !rv) break;
       if (!lv || (rv && g_.incircle(m_.dest(lcand), m_.org(lcand), m_.org(rcand),
                                     m_.dest(rcand))))
-        basel = m_.connect(rcand, qe::sym(basel));
+        basel = m_.connect(rcand, sym(basel));
       else
-        basel = m_.connect(qe::sym(basel), qe::sym(lcand));
+        basel = m_.connect(sym(basel), sym(lcand));
     }
     return {ldo, rdo};
   }
 
   const std::vector<glm::dvec2>& p_;
-  qe::Mesh& m_;
+  M& m_;
   Geo<A> g_;
   size_t cap_;
 };
@@ -162,16 +176,16 @@ void divide_and_conquer(Job& job, qe::Mesh& out, bool alternating) {
   // Local ids 0..m-1 = the distinct points in lexicographic order, stored contiguously.
   std::vector<glm::dvec2> local(m);
   for (size_t i = 0; i < m; ++i) local[i] = (*job.pts)[job.distinct[i]];
-  qe::Mesh w;
-  w.reserve(m, 3 * m, 0);
-  for (size_t i = 0; i < m; ++i) w.add_vertex({local[i].x, local[i].y, 0});
+  // A triangulation has at most 3m edges; the merges delete edges as they go and the
+  // free list reuses them, so 3m + a margin covers the peak.
+  FlatMesh w(3 * m + 64);
   std::vector<uint32_t> ids(m);
   for (uint32_t i = 0; i < m; ++i) ids[i] = i;
-  DivideConquer<A> dc(local, w);
+  DivideConquer<A, FlatMesh> dc(local, w);
   if (alternating) dc.alternating(ids.data(), m, 0);
   else dc.plain(ids.data(), m);
   if (dc.broken) job.inconsistent("a merge did not end");
-  copy_edges(w, job.distinct, out);
+  w.write_to(out, job.distinct);
 }
 
 template void divide_and_conquer<geom::Accuracy::FloatNaive>(Job&, qe::Mesh&, bool);
