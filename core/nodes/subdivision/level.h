@@ -24,6 +24,19 @@ void big_resize(std::vector<T>& v, size_t n) {
   }
   v.resize(n);
 }
+// Sizes v to n without clearing it first: when a rebuild of the same node finds an
+// array at its size already, nothing is reset (kept entries are stale: the caller
+// overwrites every one; a memset of the ~110 MB of a million-face mesh costs about as
+// much as writing it).
+template <class T>
+void size_to(std::vector<T>& v, size_t n) {
+  if (v.size() == n) return;
+  if (v.capacity() < n) {
+    std::vector<T>().swap(v);
+    qe::reserve_big(v, n);
+  }
+  v.resize(n);
+}
 template <class T>
 void big_assign(std::vector<T>& v, size_t n, const T& x) {
   qe::assign_big(v, n, x);

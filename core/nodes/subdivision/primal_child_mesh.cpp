@@ -16,19 +16,6 @@ inline uint32_t half_at(const Level& p, uint32_t e, uint32_t v) {
   return 2 * e + (p.edge_verts[2 * e] == v ? 0u : 1u);
 }
 
-// Sizes v to n without clearing it first: when a rebuild of the same node finds the
-// arrays at their size already, nothing is reset, and every entry is overwritten below
-// (a memset of the ~110 MB of a million-face mesh costs about as much as writing it).
-template <class T>
-void size_to(std::vector<T>& v, size_t n) {
-  if (v.size() == n) return;
-  if (v.capacity() < n) {
-    std::vector<T>().swap(v);
-    qe::reserve_big(v, n);
-  }
-  v.resize(n);
-}
-
 struct Writer {
   QEdge* onext;
   uint32_t* org;
@@ -57,74 +44,79 @@ struct Writer {
 
 }  // namespace
 
-bool primal_child_mesh(const Level& p, Split split, qe::Mesh& out) {
+ChildMeshWriter::ChildMeshWriter(const Level& parent, Split split, qe::Mesh& out)
+    : p_(parent), out_(out), quads_(split == Split::Quad) {}
+
+bool ChildMeshWriter::prepare() {
+  const Level& p = p_;
+  qe::Mesh& out = out_;
   for (uint8_t h : p.face_hole)
     if (h) return false;
   const uint32_t nv = p.vertex_count, nf = p.face_count(), ne = p.edge_count();
   const uint32_t nc = static_cast<uint32_t>(p.face_verts.size());
-  const bool quads = split == Split::Quad;
-  if (!quads && nc != 3 * nf) return false;
+  if (!quads_ && nc != 3 * nf) return false;
 
   // Parent boundary: the corner whose edge leaves (bout) and enters (bin) each vertex
   // along its face. A vertex with two boundary fans (a bow-tie) takes the fallback.
-  std::vector<uint32_t> bout, bin;
+  bout_.clear();
+  bin_.clear();
   for (uint32_t e = 0; e < ne; ++e) {
     if (!p.is_boundary_edge(e)) continue;
-    if (bout.empty()) {
-      bout.assign(nv, kNoIndex);
-      bin.assign(nv, kNoIndex);
+    if (bout_.empty()) {
+      bout_.assign(nv, kNoIndex);
+      bin_.assign(nv, kNoIndex);
     }
     const uint32_t f = p.edge_faces[2 * e], c = p.corner_of_edge(f, e);
     const uint32_t u = p.face_verts[c], w = p.other_vertex(e, u);
-    if (bout[u] != kNoIndex || bin[w] != kNoIndex) return false;
-    bout[u] = c;
-    bin[w] = c;
+    if (bout_[u] != kNoIndex || bin_[w] != kNoIndex) return false;
+    bout_[u] = c;
+    bin_[w] = c;
   }
 
   // Child numbering (refine_primal.cpp): vertices = parent vertices, [quads: face
   // points,] edge points; edges = the two halves of each parent edge, then the edges
   // inside each parent face; faces = one per parent corner [triangles: + the middle].
-  const uint32_t F0 = nv, E0 = quads ? nv + nf : nv, I0 = 2 * ne;
-  const uint32_t cv = quads ? nv + nf + ne : nv + ne;
-  const uint32_t ce = quads ? 2 * ne + nc : 2 * ne + 3 * nf;
-  const uint32_t cf = quads ? nc : 4 * nf;
+  F0_ = nv;
+  E0_ = quads_ ? nv + nf : nv;
+  I0_ = 2 * ne;
+  cv_ = quads_ ? nv + nf + ne : nv + ne;
+  ce_ = quads_ ? 2 * ne + nc : 2 * ne + 3 * nf;
+  cf_ = quads_ ? nc : 4 * nf;
 
   // Every quarter-edge, vertex and face entry is written below, so arrays already at
   // their size are overwritten in place. A mesh with freed records (not one of ours)
-  // is cleared properly first.
-  if (MeshAccess::live_edges(out) != out.edge_capacity()) out.clear();
+  // gets fresh edge arrays.
   out.normal.clear();
   out.texcoord.clear();
-  if (out.edge_capacity() != ce) MeshAccess::allocate_edges(out, ce);
-  MeshAccess::live_edges(out) = ce;
-  size_to(out.position, cv);  // values: the caller runs the tables into them
-  auto& vedge = MeshAccess::vertex_edge(out);
-  auto& fedge = MeshAccess::face_edge(out);
-  size_to(vedge, cv);
-  size_to(out.vertex_corner, cv);
-  size_to(out.vertex_sharpness, cv);
-  size_to(fedge, cf);
-  size_to(out.face_hole, cf);
-  size_to(out.face_surface, cf);
+  if (out.edge_capacity() != ce_ || MeshAccess::live_edges(out) != ce_) MeshAccess::allocate_edges(out, ce_);
+  size_to(MeshAccess::vertex_edge(out), cv_);
+  size_to(out.vertex_corner, cv_);
+  size_to(out.vertex_sharpness, cv_);
+  size_to(MeshAccess::face_edge(out), cf_);
+  size_to(out.face_hole, cf_);
+  size_to(out.face_surface, cf_);
+  return true;
+}
+
+void ChildMeshWriter::write(uint32_t part, uint32_t parts) {
+  const Level& p = p_;
+  qe::Mesh& out = out_;
+  const uint32_t nv = p.vertex_count, nf = p.face_count(), ne = p.edge_count();
+  const uint32_t F0 = F0_, E0 = E0_, I0 = I0_;
+  auto range = [&](uint32_t n, uint32_t& lo, uint32_t& hi) {
+    lo = uint32_t(uint64_t(n) * part / parts);
+    hi = uint32_t(uint64_t(n) * (part + 1) / parts);
+  };
   const Writer w{MeshAccess::onext(out).data(), MeshAccess::org(out).data()};
-
-  // The child face of parent corner c, and its first (leaving the corner's vertex) and
-  // last (entering it) quarter-edges, both along the parent edges.
-  auto prev_corner = [&](uint32_t c, uint32_t f) {
-    const uint32_t b = p.face_begin[f];
-    return c == b ? p.face_begin[f + 1] - 1 : c - 1;
-  };
-  auto next_corner = [&](uint32_t c, uint32_t f) { return c + 1 == p.face_begin[f + 1] ? p.face_begin[f] : c + 1; };
-  auto q_first = [&](uint32_t c) { return qe::primal(half_at(p, p.face_edges[c], p.face_verts[c])); };
-  auto q_last = [&](uint32_t c, uint32_t f) {
-    return qe::sym(qe::primal(half_at(p, p.face_edges[prev_corner(c, f)], p.face_verts[c])));
-  };
-
+  QEdge* vedge = MeshAccess::vertex_edge(out).data();
+  QEdge* fe = MeshAccess::face_edge(out).data();
   uint8_t* hole = out.face_hole.data();
   int32_t* surface = out.face_surface.data();
-  QEdge* fe = fedge.data();
-  if (quads) {
-    for (uint32_t f = 0; f < nf; ++f) {
+
+  uint32_t lo, hi;
+  range(nf, lo, hi);
+  if (quads_) {
+    for (uint32_t f = lo; f < hi; ++f) {
       const uint32_t b = p.face_begin[f], n = p.face_size(f);
       for (uint32_t i = 0; i < n; ++i) {
         const uint32_t k = b + i, kp = b + (i + n - 1) % n;
@@ -140,7 +132,7 @@ bool primal_child_mesh(const Level& p, Split split, qe::Mesh& out) {
       vedge[F0 + f] = qe::sym(qe::primal(I0 + b));  // interior edge (edge point, face point)
     }
   } else {
-    for (uint32_t f = 0; f < nf; ++f) {
+    for (uint32_t f = lo; f < hi; ++f) {
       const uint32_t b = p.face_begin[f];
       const uint32_t v[3] = {p.face_verts[b], p.face_verts[b + 1], p.face_verts[b + 2]};
       const uint32_t e[3] = {p.face_edges[b], p.face_edges[b + 1], p.face_edges[b + 2]};
@@ -162,38 +154,59 @@ bool primal_child_mesh(const Level& p, Split split, qe::Mesh& out) {
     }
   }
   // Vertex edges by formula (not "the last corner written"), so the result does not
-  // depend on the order of the passes: an edge point leaves along its half 2e + 1's
-  // reverse, a parent vertex along the half of its first incident edge.
+  // depend on how the work is split: an edge point leaves along its half 2e's reverse,
+  // a parent vertex along the half of its first incident edge.
   float* esharp = out.edge_sharpness.data();
-  for (uint32_t e = 0; e < ne; ++e) {
+  range(ne, lo, hi);
+  for (uint32_t e = lo; e < hi; ++e) {
     vedge[E0 + e] = qe::sym(qe::primal(2 * e));
     const float s = p.is_boundary_edge(e) ? 0.0f : decay(p.edge_sharpness[e]);
     esharp[2 * e] = esharp[2 * e + 1] = s;
   }
-  for (uint32_t k = 2 * ne; k < ce; ++k) esharp[k] = 0.0f;
-  for (uint32_t v = 0; v < nv; ++v) {
+  range(ce_ - 2 * ne, lo, hi);
+  for (uint32_t k = 2 * ne + lo; k < 2 * ne + hi; ++k) esharp[k] = 0.0f;
+  range(nv, lo, hi);
+  for (uint32_t v = lo; v < hi; ++v) {
     vedge[v] = p.valence(v) == 0 ? qe::kNone : qe::primal(half_at(p, p.vedges[p.vedge_begin[v]], v));
     out.vertex_corner[v] = p.vertex_corner[v];
     out.vertex_sharpness[v] = decay(p.vertex_sharpness[v]);
   }
-  for (uint32_t v = nv; v < cv; ++v) {
+  range(cv_ - nv, lo, hi);
+  for (uint32_t v = nv + lo; v < nv + hi; ++v) {
     out.vertex_corner[v] = 0;
     out.vertex_sharpness[v] = 0.0f;
   }
+}
 
+void ChildMeshWriter::finish() {
+  const Level& p = p_;
+  qe::Mesh& out = out_;
+  const Writer w{MeshAccess::onext(out).data(), MeshAccess::org(out).data()};
+  // The child face of parent corner c, and its first (leaving the corner's vertex) and
+  // last (entering it) quarter-edges, both along the parent edges.
+  auto prev_corner = [&](uint32_t c, uint32_t f) {
+    const uint32_t b = p.face_begin[f];
+    return c == b ? p.face_begin[f + 1] - 1 : c - 1;
+  };
+  auto next_corner = [&](uint32_t c, uint32_t f) { return c + 1 == p.face_begin[f + 1] ? p.face_begin[f] : c + 1; };
+  auto q_first = [&](uint32_t c) { return qe::primal(half_at(p, p.face_edges[c], p.face_verts[c])); };
+  auto q_last = [&](uint32_t c, uint32_t f) {
+    return qe::sym(qe::primal(half_at(p, p.face_edges[prev_corner(c, f)], p.face_verts[c])));
+  };
   // Boundary: the reverse of the in-edge leaves v with the hole on its left; across the
   // hole, counter-clockwise, comes the out-edge (as level_to_mesh.cpp).
-  for (uint32_t v = 0; v < bout.size(); ++v) {
-    if (bout[v] == kNoIndex) continue;
-    const uint32_t c = bout[v], f = p.edge_faces[2 * p.face_edges[c]], cn = next_corner(c, f);
-    const uint32_t cin = bin[v], fin = p.edge_faces[2 * p.face_edges[cin]];
-    w.boundary(qe::sym(q_last(next_corner(cin, fin), fin)), v, q_first(c));            // at the parent vertex
-    w.boundary(qe::sym(q_first(c)), E0 + p.face_edges[c], q_last(cn, f));  // at the edge point of v's out-edge
+  for (uint32_t v = 0; v < bout_.size(); ++v) {
+    if (bout_[v] == kNoIndex) continue;
+    const uint32_t c = bout_[v], f = p.edge_faces[2 * p.face_edges[c]], cn = next_corner(c, f);
+    const uint32_t cin = bin_[v], fin = p.edge_faces[2 * p.face_edges[cin]];
+    w.boundary(qe::sym(q_last(next_corner(cin, fin), fin)), v, q_first(c));  // at the parent vertex
+    w.boundary(qe::sym(q_first(c)), E0_ + p.face_edges[c], q_last(cn, f));    // at the edge point of v's out-edge
   }
   auto& org = MeshAccess::org(out);
-  for (uint32_t v = 0; v < bout.size(); ++v) {  // one hole per boundary loop
-    if (bout[v] == kNoIndex) continue;
-    const QEdge s = qe::sym(q_first(bout[v]));
+  auto& fedge = MeshAccess::face_edge(out);
+  for (uint32_t v = 0; v < bout_.size(); ++v) {  // one hole per boundary loop
+    if (bout_[v] == kNoIndex) continue;
+    const QEdge s = qe::sym(q_first(bout_[v]));
     if (org[qe::invrot(s)] != qe::kNone) continue;
     const qe::Index h = out.add_face(true);
     QEdge e = s;
@@ -203,6 +216,14 @@ bool primal_child_mesh(const Level& p, Split split, qe::Mesh& out) {
     } while (e != s);
     fedge[h] = s;
   }
+}
+
+bool primal_child_mesh(const Level& parent, Split split, qe::Mesh& out) {
+  ChildMeshWriter m(parent, split, out);
+  if (!m.prepare()) return false;
+  size_to(out.position, m.child_vertices());
+  m.write(0, 1);
+  m.finish();
   return true;
 }
 

@@ -21,4 +21,23 @@ namespace slv::nodes::subdiv {
 // capacity of `out`'s arrays.
 bool primal_child_mesh(const Level& parent, Split split, qe::Mesh& out);
 
+// The same in steps, for two threads: prepare() (checks and sizes; false = not
+// applicable), write(part, parts) for every part (disjoint entries: parts may run at
+// the same time), finish() (boundary links and holes). Positions are not touched.
+class ChildMeshWriter {
+ public:
+  ChildMeshWriter(const Level& parent, Split split, qe::Mesh& out);
+  bool prepare();
+  void write(uint32_t part, uint32_t parts);
+  void finish();
+  uint32_t child_vertices() const { return cv_; }
+
+ private:
+  const Level& p_;
+  qe::Mesh& out_;
+  bool quads_;
+  std::vector<uint32_t> bout_, bin_;
+  uint32_t F0_ = 0, E0_ = 0, I0_ = 0, cv_ = 0, ce_ = 0, cf_ = 0;
+};
+
 }  // namespace slv::nodes::subdiv

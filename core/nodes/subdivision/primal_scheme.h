@@ -73,6 +73,14 @@ void refine_primal(const Level& parent, const PrimalScheme& scheme, Level& child
 // Its two halves: the child topology alone, and the table rows alone (which need only
 // the parent, so the last level's rows are written without building that level).
 void split_primal(const Level& parent, Split split, Level& child);
-void primal_rows(const Level& parent, const PrimalScheme& scheme, StencilTable& table);
+// The rows of child vertices [r0, r1) into `table` (its row 0 is child vertex r0). With
+// dst, each row is also evaluated as it is written: dst[r - r0] from the parent
+// positions src (bit-identical to a later sweep of the same rows).
+void primal_rows(const Level& parent, const PrimalScheme& scheme, StencilTable& table, uint32_t r0 = 0,
+                 uint32_t r1 = kNoIndex, const glm::dvec3* src = nullptr, glm::dvec3* dst = nullptr);
+// The child's vertex count, and a row that splits the rows into two halves of about the
+// same work (for two threads).
+uint32_t primal_child_vertices(const Level& parent, Split split);
+uint32_t primal_middle_row(const Level& parent, Split split);
 
 }  // namespace slv::nodes::subdiv

@@ -1,6 +1,7 @@
 // The primal refiner: Catmull-Clark's quad split and the 1-to-4 triangle split, built
 // directly from the parent arrays (every child edge and face has a fixed place, so
 // no pairing or hashing), plus one table row per child vertex from the scheme.
+#include <algorithm>
 #include <array>
 
 #include "nodes/subdivision/crease.h"
@@ -141,17 +142,20 @@ void split_triangles(const Level& p, Level& c) {
 // Scheme::ComputeVertexVertexMask).
 class VertexRows {
  public:
-  VertexRows(const Level& p, const PrimalScheme& s) : p_(p), s_(s) {
-    // A level without any sharpness (the common smooth model, and every level after
-    // the semi-sharp ones ran out) needs no rule per vertex.
-    for (float x : p.edge_sharpness) any_sharp_ |= x > 0.0f;
-    for (float x : p.vertex_sharpness) any_sharp_ |= x > 0.0f;
-  }
+  VertexRows(const Level& p, const PrimalScheme& s) : p_(p), s_(s) {}
 
   void write(uint32_t v, RowWriter& w) {
     if (s_.interpolating() || p_.vface_count(v) == 0) {
       w.add(v, 1.0);
       return;
+    }
+    if (any_sharp_ < 0) {
+      // A level without any sharpness (the common smooth model, and every level after
+      // the semi-sharp ones ran out) needs no rule per vertex. Looked at once, when the
+      // first vertex off the fast path comes.
+      any_sharp_ = 0;
+      for (float x : p_.edge_sharpness) any_sharp_ |= x > 0.0f;
+      for (float x : p_.vertex_sharpness) any_sharp_ |= x > 0.0f;
     }
     if (!any_sharp_) {
       s_.vertex_smooth(p_, v, w);
@@ -204,7 +208,7 @@ class VertexRows {
   const Level& p_;
   const PrimalScheme& s_;
   std::vector<float> ps_, cs_;
-  bool any_sharp_ = false;
+  int any_sharp_ = -1;  // not looked at yet
 };
 
 // An edge of sharpness s: smooth if s = 0, the crease rule while s >= 1, and
@@ -229,31 +233,60 @@ void split_primal(const Level& p, Split split, Level& c) {
   if (split == Split::Quad) split_quads(p, c); else split_triangles(p, c);
 }
 
-void primal_rows(const Level& p, const PrimalScheme& s, StencilTable& t) {
+uint32_t primal_child_vertices(const Level& p, Split split) {
+  return p.vertex_count + (split == Split::Quad ? p.face_count() : 0) + p.edge_count();
+}
+
+namespace {
+// Rough terms per row of each kind (regular case), to balance parts.
+struct RowCosts {
+  double vertex, face, edge;
+};
+RowCosts row_costs(Split split) { return split == Split::Quad ? RowCosts{9, 4, 6} : RowCosts{7, 0, 4}; }
+}  // namespace
+
+uint32_t primal_middle_row(const Level& p, Split split) {
+  const RowCosts c = row_costs(split);
+  const double nv = p.vertex_count, nf = split == Split::Quad ? p.face_count() : 0, ne = p.edge_count();
+  double half = (c.vertex * nv + c.face * nf + c.edge * ne) / 2;
+  if (half <= c.vertex * nv) return uint32_t(half / c.vertex);
+  half -= c.vertex * nv;
+  if (half <= c.face * nf) return uint32_t(nv + half / c.face);
+  half -= c.face * nf;
+  return uint32_t(nv + nf + half / c.edge);
+}
+
+void primal_rows(const Level& p, const PrimalScheme& s, StencilTable& t, uint32_t r0, uint32_t r1,
+                 const glm::dvec3* src, glm::dvec3* dst) {
   const uint32_t nv = p.vertex_count, nf = p.face_count(), ne = p.edge_count();
-  const bool quads = s.split() == Split::Quad;
-  const size_t rows = size_t(nv) + (quads ? nf : 0) + ne;
+  const uint32_t F0 = nv, E0 = s.split() == Split::Quad ? nv + nf : nv, end = E0 + ne;
+  r1 = std::min(r1, end);
+  r0 = std::min(r0, r1);
   t.clear();
-  const size_t expect = quads ? (size_t(nv) * 9 + size_t(nf) * 4 + size_t(ne) * 6) : (size_t(nv) * 7 + size_t(ne) * 4);
-  qe::reserve_big(t.offsets, rows + 1);
-  t.presize_terms(expect);
-  qe::reserve_big(t.wstart, rows);
+  const RowCosts c = row_costs(s.split());
+  auto count = [&](uint32_t lo, uint32_t hi) { return hi > lo ? size_t(hi - lo) : size_t(0); };
+  const size_t nvr = count(r0, std::min(r1, F0)), nfr = count(std::max(r0, F0), std::min(r1, E0)),
+               ner = count(std::max(r0, E0), r1);
+  t.presize_terms(size_t(c.vertex * nvr + c.face * nfr + c.edge * ner) + 64);
+  qe::reserve_big(t.offsets, size_t(r1 - r0) + 1);
+  qe::reserve_big(t.wstart, size_t(r1 - r0));
   RowWriter w(t);
+  if (dst) w.evaluate_into(src, dst);
   VertexRows vrows(p, s);
-  for (uint32_t v = 0; v < nv; ++v) {
+  for (uint32_t v = r0; v < std::min(r1, F0); ++v) {
     if (s.regular_vertex(p, v, w)) continue;
     vrows.write(v, w);
     w.end_row();
   }
-  if (quads)
-    for (uint32_t f = 0; f < nf; ++f) {
-      if (s.regular_face(p, f, w)) continue;
-      s.face_point(p, f, w);
-      w.end_row();
-    }
-  for (uint32_t e = 0; e < ne; ++e) {
-    if (s.regular_edge(p, e, w)) continue;
-    write_edge_row(p, s, e, w);
+  const uint32_t f0 = std::max(r0, F0), f1 = std::min(r1, E0);  // face rows [F0, E0) (none for triangles)
+  for (uint32_t r = f0; r < f1; ++r) {
+    if (s.regular_face(p, r - F0, w)) continue;
+    s.face_point(p, r - F0, w);
+    w.end_row();
+  }
+  for (uint32_t r = std::max(r0, E0); r < r1; ++r) {  // edge rows [E0, end)
+    if (s.regular_edge(p, r - E0, w)) continue;
+    write_edge_row(p, s, r - E0, w);
     w.end_row();
   }
 }

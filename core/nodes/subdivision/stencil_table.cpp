@@ -37,19 +37,7 @@ void sweep_rows(const StencilTable& t, const glm::dvec3* src, glm::dvec3* dst, u
   const uint32_t* idx = t.indices.data();
   const uint32_t* ws = t.wstart.data();
   const double* pool = t.pool.data();
-  for (uint32_t r = r0; r < r1; ++r) {
-    double x = 0, y = 0, z = 0;
-    const uint32_t b = off[r], end = off[r + 1];
-    const double* w = pool + ws[r];
-    for (uint32_t k = b; k < end; ++k) {
-      const glm::dvec3& p = src[idx[k]];
-      const double wk = w[k - b];
-      x += wk * p.x;
-      y += wk * p.y;
-      z += wk * p.z;
-    }
-    dst[r] = glm::dvec3(x, y, z);
-  }
+  for (uint32_t r = r0; r < r1; ++r) dst[r] = row_value(idx + off[r], pool + ws[r], off[r + 1] - off[r], src);
 }
 
 }  // namespace
@@ -71,6 +59,20 @@ void sweep(const StencilTable& t, const glm::dvec3* src, glm::dvec3* dst, int th
   std::thread other(sweep_rows, std::cref(t), src, dst, lo, n);
   sweep_rows(t, src, dst, 0, lo);
   other.join();
+}
+
+}  // namespace slv::nodes::subdiv
+
+namespace slv::nodes::subdiv {
+
+void sweep(const LevelTable& t, const glm::dvec3* src, glm::dvec3* dst, int threads) {
+  if (threads >= 2 && t.parts.size() == 2 && t.parts[0].rows() > 0 && t.parts[1].rows() > 0) {
+    std::thread other([&] { sweep(t.parts[1], src, dst + t.first_row[1], 1); });
+    sweep(t.parts[0], src, dst + t.first_row[0], 1);
+    other.join();
+    return;
+  }
+  for (size_t i = 0; i < t.parts.size(); ++i) sweep(t.parts[i], src, dst + t.first_row[i], threads);
 }
 
 }  // namespace slv::nodes::subdiv

@@ -38,6 +38,20 @@ struct StencilTable {
   }
 };
 
+// One row's value: sum over its terms of weight * src[index], in term order. The sweep
+// and the writer's evaluation (RowWriter::evaluate_into) both use this, so a rebuild
+// and a later update compute bit-identical points.
+inline glm::dvec3 row_value(const uint32_t* idx, const double* w, uint32_t n, const glm::dvec3* src) {
+  double x = 0, y = 0, z = 0;
+  for (uint32_t k = 0; k < n; ++k) {
+    const glm::dvec3& p = src[idx[k]];
+    x += w[k] * p.x;
+    y += w[k] * p.y;
+    z += w[k] * p.z;
+  }
+  return glm::dvec3(x, y, z);
+}
+
 // Finds a row's weight sequence in the pool or appends it. It remembers the last
 // pattern of each short length, which catches the runs of equal rows a refiner writes
 // (all vertex rows of one valence, all face points, all smooth edges); a miss only
@@ -96,6 +110,14 @@ class RowWriter {
     t_.offsets.push_back(t_.offsets.back() + n);
     w_.clear();
     scale_ = 1.0;
+    evaluate_last();
+  }
+  // From now on every finished row r is also evaluated: dst[r] = its value over src
+  // (the positions of the parent level), while its terms are still in cache. Row r is
+  // the table's row r, so dst points at the child position of the table's first row.
+  void evaluate_into(const glm::dvec3* src, glm::dvec3* dst) {
+    src_ = src;
+    dst_ = dst;
   }
 
   // A whole row whose weights are a fixed pattern of its kind and length (a regular
@@ -117,6 +139,7 @@ class RowWriter {
     for (uint32_t i = 0; i < n; ++i) out[i] = parents[i];
     t_.wstart.push_back(pat);
     t_.offsets.push_back(static_cast<uint32_t>(b + n));
+    evaluate_last();
   }
   StencilTable& table() { return t_; }
 
@@ -129,6 +152,11 @@ class RowWriter {
     w_.push_back(w);
   }
   void grow(size_t at_least);
+  void evaluate_last() {
+    if (!dst_) return;
+    const uint32_t r = t_.rows() - 1, b = t_.offsets[r];
+    dst_[r] = row_value(t_.indices.data() + b, t_.pool.data() + t_.wstart[r], t_.offsets[r + 1] - b, src_);
+  }
   // A table cleared after this writer was made (its pool emptied): patterns remembered
   // from before are gone.
   void forget() {
@@ -140,10 +168,34 @@ class RowWriter {
   std::vector<double> w_;
   PatternCache cache_;
   double scale_ = 1.0;
+  const glm::dvec3* src_ = nullptr;
+  glm::dvec3* dst_ = nullptr;
   uint32_t fixed_[kFixedKinds][kMaxFixed];
+};
+
+// One level's table, possibly written in parts (contiguous row ranges, in order) by
+// different threads; part i covers rows first_row[i] .. first_row[i] + parts[i].rows().
+struct LevelTable {
+  std::vector<StencilTable> parts;
+  std::vector<uint32_t> first_row;
+
+  uint32_t rows() const { return parts.empty() ? 0 : first_row.back() + parts.back().rows(); }
+  size_t terms() const {
+    size_t n = 0;
+    for (const auto& p : parts) n += p.terms();
+    return n;
+  }
+  // n parts (capacity of the parts kept), all empty.
+  void reset(size_t n) {
+    parts.resize(n);
+    first_row.assign(n, 0);
+    for (auto& p : parts) p.clear();
+  }
 };
 
 // dst[r] = sum of weights * src[indices] for every row r; threads = 1 or 2.
 void sweep(const StencilTable& table, const glm::dvec3* src, glm::dvec3* dst, int threads);
+// The same over every part of a level (two parts on two threads: one each).
+void sweep(const LevelTable& table, const glm::dvec3* src, glm::dvec3* dst, int threads);
 
 }  // namespace slv::nodes::subdiv

@@ -15,12 +15,13 @@
 namespace slv::nodes {
 
 using subdiv::Level;
+using subdiv::LevelTable;
 using subdiv::StencilTable;
 
 struct SubdivisionEngine {
   SubdivisionOptions options;
   size_t control_vertices = 0;
-  std::vector<StencilTable> tables;                 // level l -> l + 1
+  std::vector<LevelTable> tables;                   // level l -> l + 1
   std::vector<Level> levels;                        // 0 .. levels-1 (the last one is never built
                                                     // when its mesh is written from its parent)
   std::vector<std::vector<glm::dvec3>> buffers;     // positions of levels 1 .. levels-1
@@ -130,36 +131,79 @@ void Subdivider::rebuild(const qe::Mesh& control, const SubdivisionOptions& opti
     warnings_.push_back(std::to_string(rep.unpaired_edges) + " control edges are non-manifold and were cut open");
 
   const auto primal = primal_scheme(options.scheme);
+  const int threads = thread_count(threads_);
   E.tables.resize(options.levels);
-  bool mesh_written = false;
+  E.buffers.resize(options.levels - 1);
+  // Positions are computed level by level as the rows are written (primal schemes) or
+  // by a sweep right after (the others); each level's points feed the next level's rows.
+  const glm::dvec3* src = control.position.data();
   for (int l = 0; l < options.levels; ++l) {
     Level& cur = E.levels[l];
     Level& next = E.levels[l + 1];
+    LevelTable& T = E.tables[l];
+    const bool last = l + 1 == options.levels;
     subdiv::build_incidence(cur);
+    glm::dvec3* dst = nullptr;
     if (primal) {
-      subdiv::primal_rows(cur, *primal, E.tables[l]);
+      const subdiv::Split split = primal->split();
+      const uint32_t cv = subdiv::primal_child_vertices(cur, split);
       // The last level goes straight into the output mesh when it can.
-      if (l + 1 == options.levels && subdiv::primal_child_mesh(cur, primal->split(), result_)) {
-        mesh_written = true;
-        break;
+      subdiv::ChildMeshWriter mesh(cur, split, result_);
+      const bool direct = last && mesh.prepare();
+      if (last && !direct) {
+        subdiv::split_primal(cur, split, next);
+        std::string repair;
+        E.copy_sources = subdiv::level_to_mesh(next, result_, repair);
+        if (!repair.empty()) warnings_.push_back("refined mesh: " + repair);
       }
-      subdiv::split_primal(cur, primal->split(), next);
-    } else if (options.scheme == Scheme::DooSabin) {
-      subdiv::refine_doo_sabin(cur, next, E.tables[l]);
+      if (last) {
+        if (direct) subdiv::size_to(result_.position, cv);
+        dst = result_.position.data();
+      } else {
+        subdiv::big_resize(E.buffers[l], cv);
+        dst = E.buffers[l].data();
+      }
+      // Two threads on a big level: each writes (and evaluates) half of the rows and
+      // half of the mesh; the split of the level's topology goes with the second half.
+      constexpr uint32_t kParallelRows = 1u << 16;
+      const uint32_t parts = threads >= 2 && cv >= kParallelRows ? 2 : 1;
+      const uint32_t mid = parts == 2 ? subdiv::primal_middle_row(cur, split) : cv;
+      T.reset(parts);
+      if (parts == 2) T.first_row[1] = mid;
+      auto work = [&, src, dst](uint32_t part) {
+        const uint32_t r0 = part == 0 ? 0 : mid, r1 = part == 0 ? mid : cv;
+        subdiv::primal_rows(cur, *primal, T.parts[part], r0, r1, src, dst + r0);
+        if (direct) mesh.write(part, parts);
+        else if (!last && part + 1 == parts) subdiv::split_primal(cur, split, next);
+      };
+      if (parts == 2) {
+        std::thread other(work, 1u);
+        work(0);
+        other.join();
+      } else {
+        work(0);
+      }
+      if (direct) mesh.finish();
     } else {
-      subdiv::refine_sqrt3(cur, next, E.tables[l]);
+      T.reset(1);
+      if (options.scheme == Scheme::DooSabin) subdiv::refine_doo_sabin(cur, next, T.parts[0]);
+      else subdiv::refine_sqrt3(cur, next, T.parts[0]);
+      if (last) {
+        std::string repair;
+        E.copy_sources = subdiv::level_to_mesh(next, result_, repair);
+        if (!repair.empty()) warnings_.push_back("refined mesh: " + repair);
+        dst = result_.position.data();
+      } else {
+        subdiv::big_resize(E.buffers[l], T.rows());
+        dst = E.buffers[l].data();
+      }
+      subdiv::sweep(T, src, dst, threads);
     }
+    src = dst;
   }
-  E.buffers.resize(options.levels - 1);
-  for (int l = 0; l + 1 < options.levels; ++l) subdiv::big_resize(E.buffers[l], E.tables[l].rows());
   E.last_level_vertices = E.tables.back().rows();
-
-  if (!mesh_written) {
-    std::string repair;
-    E.copy_sources = subdiv::level_to_mesh(E.levels[options.levels], result_, repair);
-    if (!repair.empty()) warnings_.push_back("refined mesh: " + repair);
-  }
-  run_tables(control.position);
+  for (size_t i = 0; i < E.copy_sources.size(); ++i)
+    result_.position[E.last_level_vertices + i] = result_.position[E.copy_sources[i]];
   stats_.build_ms = ms_since(t0);
 }
 
