@@ -46,12 +46,15 @@ void dedupe(const std::vector<glm::dvec2>& pts, Job& job) {
   job.res->representative.assign(n, 0);
   job.distinct.clear();
   job.distinct.reserve(n);
+  job.sorted.clear();
+  job.sorted.reserve(n);
   for (size_t k = 0; k < n; ++k) {
     const uint32_t i = keys[k].id;
     if (k > 0 && keys[k].x == keys[k - 1].x && keys[k].y == keys[k - 1].y) {
       job.res->representative[i] = job.distinct.back();  // the smallest id of the group
     } else {
       job.distinct.push_back(i);
+      job.sorted.push_back({keys[k].x, keys[k].y});
       job.res->representative[i] = i;
     }
   }
@@ -107,22 +110,24 @@ void build_chain(const std::vector<uint32_t>& chain, qe::Mesh& m) {
 
 template <geom::Accuracy A>
 void mark_hull(Job& job) {
-  const auto& p = *job.pts;
-  const auto& ids = job.distinct;
-  job.on_hull.assign(p.size(), 0);
-  std::vector<uint32_t> h(ids.size() + 1);
-  auto chain = [&](auto begin, auto end) {
+  // On the contiguous sorted copy (positions k of `sorted`, not input ids): the scan
+  // then reads memory in order instead of gathering from the whole input.
+  const auto& p = job.sorted;
+  const uint32_t m = uint32_t(p.size());
+  job.on_hull.assign(job.pts->size(), 0);
+  std::vector<uint32_t> h(m + 1);
+  auto chain = [&](uint32_t first, int step) {
     size_t k = 0;
-    for (auto it = begin; it != end; ++it) {
-      while (k >= 2 && geom::orient2d_t<A>(p[h[k - 2]], p[h[k - 1]], p[*it]) < 0) --k;
-      h[k++] = *it;
+    for (uint32_t j = 0, i = first; j < m; ++j, i += step) {
+      while (k >= 2 && geom::orient2d_t<A>(p[h[k - 2]], p[h[k - 1]], p[i]) < 0) --k;
+      h[k++] = i;
     }
-    for (size_t i = 0; i < k; ++i) job.on_hull[h[i]] = 1;
+    for (size_t i = 0; i < k; ++i) job.on_hull[job.distinct[h[i]]] = 1;
   };
-  chain(ids.begin(), ids.end());
-  chain(ids.rbegin(), ids.rend());
+  chain(0, 1);
+  chain(m - 1, -1);
   job.hull_count = 0;
-  for (uint32_t i : ids) job.hull_count += job.on_hull[i];
+  for (uint32_t i : job.distinct) job.hull_count += job.on_hull[i];
 }
 template void mark_hull<geom::Accuracy::FloatNaive>(Job&);
 template void mark_hull<geom::Accuracy::Float>(Job&);
@@ -239,7 +244,7 @@ DelaunayResult delaunay(const std::vector<glm::dvec2>& pts, DelaunayType type,
         case DelaunayType::ConvexHull: lifted_hull<A>(job, out); break;
       }
       Geo<A> g{pts.data()};
-      make_faces(out, g);
+      if (!bulk_edges) make_faces(out, g);  // divide and conquer wrote its faces
     };
     if (naive) run(std::integral_constant<geom::Accuracy, geom::Accuracy::FloatNaive>{});
     else run(std::integral_constant<geom::Accuracy, geom::Accuracy::Float>{});

@@ -53,13 +53,32 @@ class DivideConquer {
     return merge(l.le, l.re, r.le, r.re);
   }
 
+  // ids[0, n) must be in lexicographic (x, y) order (true of 0..m-1, and kept below):
+  // an x-cut is then a split at the middle index, and a y-cut selects the median in
+  // (y, -x) order on a copy and partitions stably around it, so both halves stay in
+  // x order for the x-cuts below them. One selection per two levels, none for x.
   Handles alternating(uint32_t* ids, size_t n, int axis) {
     if (n <= 3) {
       std::sort(ids, ids + n, [&](uint32_t a, uint32_t b) { return less(axis, a, b); });
       return base(ids, n);
     }
     const size_t h = n / 2;
-    std::nth_element(ids, ids + h, ids + n, [&](uint32_t a, uint32_t b) { return less(axis, a, b); });
+    if (axis == 1) {
+      scratch_.assign(ids, ids + n);
+      std::nth_element(scratch_.begin(), scratch_.begin() + h, scratch_.end(),
+                       [&](uint32_t a, uint32_t b) { return less(1, a, b); });
+      const uint32_t med = scratch_[h];
+      size_t lo = 0, hi = 0;
+      for (size_t i = 0; i < n; ++i) {  // branch-free: the outcome is a coin toss
+        const uint32_t id = ids[i];
+        const bool left = less(1, id, med);
+        ids[lo] = id;
+        scratch_[hi] = id;
+        lo += left;
+        hi += !left;
+      }
+      std::copy(scratch_.begin(), scratch_.begin() + hi, ids + lo);
+    }
     Handles l = alternating(ids, h, 1 - axis);
     Handles r = alternating(ids + h, n - h, 1 - axis);
     l = rehandle(l.le, axis);
@@ -165,6 +184,7 @@ class DivideConquer {
   M& m_;
   Geo<A> g_;
   size_t cap_;
+  std::vector<uint32_t> scratch_;  // the y-cut's selection and partition buffer
 };
 
 }  // namespace
@@ -174,8 +194,7 @@ void divide_and_conquer(Job& job, qe::Mesh& out, bool alternating) {
   const size_t m = job.distinct.size();
   if (m < 2) return;
   // Local ids 0..m-1 = the distinct points in lexicographic order, stored contiguously.
-  std::vector<glm::dvec2> local(m);
-  for (size_t i = 0; i < m; ++i) local[i] = (*job.pts)[job.distinct[i]];
+  const std::vector<glm::dvec2>& local = job.sorted;
   // A triangulation has at most 3m edges; the merges delete edges as they go and the
   // free list reuses them, so 3m + a margin covers the peak.
   FlatMesh w(3 * m + 64);
@@ -185,7 +204,8 @@ void divide_and_conquer(Job& job, qe::Mesh& out, bool alternating) {
   if (alternating) dc.alternating(ids.data(), m, 0);
   else dc.plain(ids.data(), m);
   if (dc.broken) job.inconsistent("a merge did not end");
-  w.write_to(out, job.distinct);
+  const Geo<A> g{local.data()};
+  w.write_to(out, job.distinct, [&](uint32_t a, uint32_t b, uint32_t c) { return g.ccw(a, b, c); });
 }
 
 template void divide_and_conquer<geom::Accuracy::FloatNaive>(Job&, qe::Mesh&, bool);

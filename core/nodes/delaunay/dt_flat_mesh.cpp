@@ -7,11 +7,12 @@ namespace slv::nodes::dt {
 
 FlatMesh::FlatMesh(size_t edges_hint) { qe::reserve_big(rec_, 2 * edges_hint); }
 
-void FlatMesh::write_to(qe::Mesh& out, const std::vector<uint32_t>& vmap) const {
+void FlatMesh::write_edges(qe::Mesh& out, const std::vector<uint32_t>& vmap,
+                           std::vector<uint32_t>& dense) const {
   using qe::MeshAccess;
   const uint32_t cap = uint32_t(rec_.size() / 2);
   // Dense output ids for the live records (the free list leaves a few gaps).
-  std::vector<uint32_t> dense(cap);
+  dense.resize(cap);
   uint32_t k = 0;
   for (uint32_t e = 0; e < cap; ++e) dense[e] = rec_[2 * e].onext != kNil ? k++ : kNil;
   MeshAccess::allocate_edges(out, k);

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "quadedge/mesh.h"
+#include "quadedge/mesh_access.h"
 
 namespace slv::nodes::dt {
 
@@ -86,10 +87,26 @@ class FlatMesh {
   size_t live_edges() const { return live_; }
 
   // Writes the edges into `out` (no edges yet; its vertices exist), vertex v becoming
-  // vmap[v]. Faces are left to rebuild_faces.
-  void write_to(qe::Mesh& out, const std::vector<uint32_t>& vmap) const;
+  // vmap[v], and its faces: every Lnext orbit one face, a facet when it is a triangle
+  // with ccw(org, dest, apex) over local ids, else a hole. Edge, face and ring order
+  // are those of qe::Mesh::rebuild_faces over the same edges, done here because the
+  // orbits are cheaper to walk in these compact records than in the kernel's.
+  template <class Ccw>
+  void write_to(qe::Mesh& out, const std::vector<uint32_t>& vmap, Ccw&& ccw) const {
+    std::vector<uint32_t> dense;
+    write_edges(out, vmap, dense);
+    write_faces(out, dense, [&](H e) {
+      const H e1 = lnext(e), e2 = lnext(e1);
+      return lnext(e2) == e && ccw(org(e), dest(e), dest(e1));
+    });
+  }
 
  private:
+  void write_edges(qe::Mesh& out, const std::vector<uint32_t>& vmap,
+                   std::vector<uint32_t>& dense) const;
+  template <class IsFacet>
+  void write_faces(qe::Mesh& out, const std::vector<uint32_t>& dense, IsFacet&& is_facet) const;
+
   struct Rec {
     H onext = kNil, oprev = kNil;
     uint32_t org = kNil;
@@ -98,5 +115,28 @@ class FlatMesh {
   uint32_t free_ = kNil;
   size_t live_ = 0;
 };
+
+template <class IsFacet>
+void FlatMesh::write_faces(qe::Mesh& out, const std::vector<uint32_t>& dense,
+                           IsFacet&& is_facet) const {
+  out.face_hole.clear();
+  out.face_surface.clear();
+  qe::MeshAccess::face_edge(out).clear();
+  auto& og = qe::MeshAccess::org(out);
+  auto& fe = qe::MeshAccess::face_edge(out);
+  auto quarter = [&](H h) { return 4 * dense[h >> 1] + 2 * (h & 1); };
+  std::vector<uint8_t> seen(rec_.size(), 0);
+  for (H start = 0; start < rec_.size(); ++start) {
+    if (seen[start] || dense[start >> 1] == kNil) continue;
+    const qe::Index f = out.add_face(!is_facet(start));
+    H e = start;
+    do {
+      seen[e] = 1;
+      og[qe::invrot(quarter(e))] = f;  // the dual half left of e: its face
+      e = lnext(e);
+    } while (e != start);
+    fe[f] = quarter(start);
+  }
+}
 
 }  // namespace slv::nodes::dt

@@ -41,6 +41,7 @@ struct Job {
   const std::vector<glm::dvec2>* pts = nullptr;
   std::vector<uint32_t> distinct;  // input ids of the distinct points (first copies),
                                    // sorted lexicographically (x, then y)
+  std::vector<glm::dvec2> sorted;  // their coordinates in that order, contiguous
   std::vector<uint8_t> on_hull;    // per input id: a distinct point on the hull boundary
   size_t hull_count = 0;           // (collinear boundary points included)
   bool randomize = false;

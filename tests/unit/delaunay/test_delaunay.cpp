@@ -316,3 +316,32 @@ TEST(DelaunayEdgeCases, RandomDegenerateMixesAllTypes) {
     }
   }
 }
+
+TEST(DelaunayEdgeCases, DivideAndConquerFacesEqualRebuildFaces) {
+  // Divide and conquer writes its faces itself (FlatMesh::write_to): they must be
+  // exactly those of rebuild_faces over the same edges (same order, same holes).
+  std::vector<glm::dvec2> grid_pts;
+  for (int y = 0; y < 30; ++y)
+    for (int x = 0; x < 40; ++x) grid_pts.push_back({double(x), double(y)});
+  for (const auto& pts : {random_pts(3000, 9), grid_pts, clustered(2000, 4)}) {
+    for (auto t : {DelaunayType::DivideAndConquer, DelaunayType::DivideAndConquerAlternating}) {
+      slv::qe::Mesh m;
+      slv::nodes::delaunay(pts, t, Accuracy::Float, false, m);
+      slv::qe::Mesh r = m;
+      r.rebuild_faces([&](slv::qe::QEdge e) {
+        const auto e1 = r.lnext(e), e2 = r.lnext(e1);
+        if (r.lnext(e2) != e) return true;
+        const auto &a = r.position[r.org(e)], &b = r.position[r.dest(e)], &c = r.position[r.dest(e1)];
+        return CGAL::orientation(Pt(a.x, a.y), Pt(b.x, b.y), Pt(c.x, c.y)) != CGAL::LEFT_TURN;
+      });
+      ASSERT_EQ(m.face_count(), r.face_count());
+      EXPECT_EQ(m.face_hole, r.face_hole);
+      size_t differ = 0;
+      for (slv::qe::Index ed = 0; ed < m.edge_capacity(); ++ed)
+        for (slv::qe::QEdge e : {slv::qe::primal(ed), slv::qe::sym(slv::qe::primal(ed))})
+          differ += m.left(e) != r.left(e) || m.right(e) != r.right(e);
+      for (size_t f = 0; f < m.face_count(); ++f) differ += m.face_edge(f) != r.face_edge(f);
+      EXPECT_EQ(differ, 0u) << slv::nodes::to_string(t);
+    }
+  }
+}
