@@ -63,8 +63,26 @@ size_t build_edges(Level& L) {
       corner_face[b + i] = f;
     }
   }
-  std::sort(halves.begin(), halves.end(),
-            [](const Half& a, const Half& b) { return a.key != b.key ? a.key < b.key : a.corner < b.corner; });
+  // Sorted by (key, corner) without a comparison sort: bucket by the smaller vertex (a
+  // stable counting sort, halves arrive in corner order), then order each bucket, a
+  // vertex's few half-edges, by the larger one (stable insertion sort).
+  {
+    const uint32_t nv = L.vertex_count;
+    std::vector<uint32_t> start(size_t(nv) + 1, 0);
+    for (const Half& h : halves) ++start[(h.key >> 32) + 1];
+    for (uint32_t v = 0; v < nv; ++v) start[v + 1] += start[v];
+    std::vector<Half> sorted(nc);
+    std::vector<uint32_t> fill(start.begin(), start.end() - 1);
+    for (const Half& h : halves) sorted[fill[h.key >> 32]++] = h;
+    for (uint32_t v = 0; v < nv; ++v)
+      for (uint32_t i = start[v] + 1; i < start[v + 1]; ++i) {
+        const Half h = sorted[i];
+        uint32_t j = i;
+        for (; j > start[v] && sorted[j - 1].key > h.key; --j) sorted[j] = sorted[j - 1];
+        sorted[j] = h;
+      }
+    halves.swap(sorted);
+  }
   L.face_edges.assign(nc, kNoIndex);
   L.edge_verts.clear();
   L.edge_faces.clear();

@@ -16,16 +16,6 @@ inline uint32_t half_at(const Level& p, uint32_t e, uint32_t v) {
   return 2 * e + (p.edge_verts[2 * e] == v ? 0u : 1u);
 }
 
-void fill_edge_faces(Level& c) {
-  big_assign(c.edge_faces, 2 * size_t(c.edge_count()), kNoIndex);
-  const uint32_t nf = c.face_count();
-  for (uint32_t f = 0; f < nf; ++f)
-    for (uint32_t k = c.face_begin[f]; k < c.face_begin[f + 1]; ++k) {
-      const uint32_t e = c.face_edges[k];
-      c.edge_faces[2 * e + (c.edge_faces[2 * e] == kNoIndex ? 0 : 1)] = f;
-    }
-}
-
 // Sharpness and attributes common to both splits: vertex children inherit the decayed
 // vertex sharpness and the corner flag, the halves of a parent edge its decayed
 // sharpness, and new edges inside a face are smooth.
@@ -104,6 +94,7 @@ void split_triangles(const Level& p, Level& c) {
     c.edge_verts[4 * e + 3] = E0 + e;
   }
   big_assign(c.face_hole, 4 * size_t(nf), uint8_t(0));
+  big_assign(c.edge_faces, 2 * (2 * size_t(ne) + 3 * size_t(nf)), kNoIndex);
   const uint32_t I0 = 2 * ne;  // interior edge (f, k) joins the edge points of corner k
   for (uint32_t f = 0; f < nf; ++f) {
     const uint32_t b = p.face_begin[f];
@@ -121,6 +112,12 @@ void split_triangles(const Level& p, Level& c) {
       fe[2] = half_at(p, e[kp], v[k]);
       c.edge_verts[2 * (size_t(I0) + 3 * f + k)] = E0 + e[k];
       c.edge_verts[2 * (size_t(I0) + 3 * f + k) + 1] = E0 + e[kp];
+      // Faces by place (as split_quads): the corner face walks the interior edge in its
+      // direction, the middle face against it; a half of a parent edge is on f's side.
+      c.edge_faces[2 * (size_t(I0) + 3 * f + k)] = 4 * f + k;
+      c.edge_faces[2 * (size_t(I0) + 3 * f + k) + 1] = 4 * f + 3;
+      c.edge_faces[2 * size_t(fe[0]) + (p.edge_faces[2 * e[k]] == f ? 0 : 1)] = 4 * f + k;
+      c.edge_faces[2 * size_t(fe[2]) + (p.edge_faces[2 * e[kp]] == f ? 0 : 1)] = 4 * f + k;
     }
     uint32_t* fv = &c.face_verts[3 * (4 * size_t(f) + 3)];
     uint32_t* fe = &c.face_edges[3 * (4 * size_t(f) + 3)];
@@ -133,7 +130,6 @@ void split_triangles(const Level& p, Level& c) {
     if (!p.face_hole.empty())
       for (uint32_t k = 0; k < 4; ++k) c.face_hole[4 * f + k] = p.face_hole[f];
   }
-  fill_edge_faces(c);
   inherit_attributes(p, c, 3 * nf);
 }
 

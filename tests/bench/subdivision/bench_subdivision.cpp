@@ -3,8 +3,9 @@
 //     the last level) vs TopologyRefinerFactory::Create + RefineUniform + PrimvarRefiner;
 //  2. position-only update: our update_positions (1 and 2 threads) vs
 //     Far::StencilTable::UpdateValues and vs the PrimvarRefiner level sweep;
-//  3. set-up for updates: our refine loop (topology + tables) vs
-//     StencilTableFactory::Create on a refined TopologyRefiner.
+//  3. set-up for updates: our refine loop (topology of the levels above the last +
+//     the tables of every level, one thread) vs StencilTableFactory::Create on an
+//     already refined TopologyRefiner (OpenSubdiv's refinement not counted).
 // Catmull-Clark on a 128x128-quad torus to level 3 (1.05M faces), Loop on the same
 // torus triangulated (2.1M faces), and a 2000-quad cage at level 3 (update time).
 // Plain timers: each figure is the best of several runs (the machine is shared).
@@ -136,20 +137,22 @@ void osd_primvar(Far::TopologyRefiner& r, std::vector<Vtx>& buf, int level) {
   }
 }
 
-// Our refine loop alone (topology + tables, no positions, no output mesh).
+// Our refine loop alone, as the Subdivider runs it but without positions and without
+// the output mesh: the topology of levels 0 .. level-1 and the tables of every level
+// (the last level's rows need only its parent, so that level's topology is not built).
 double our_table_build(const slv::qe::Mesh& control, slv::nodes::Scheme scheme, int level) {
   using namespace slv::nodes::subdiv;
+  auto s = scheme == slv::nodes::Scheme::Loop ? make_loop() : make_catmull_clark();
+  std::vector<Level> levels(level + 1);
+  std::vector<StencilTable> tables(level);  // kept between runs, as the engine keeps them
   return time_ms([&] {
     ControlLevelReport rep;
-    Level cur = control_level(control, slv::nodes::BoundaryInterpolation::EdgeOnly,
+    levels[0] = control_level(control, slv::nodes::BoundaryInterpolation::EdgeOnly,
                               scheme == slv::nodes::Scheme::Loop, rep);
-    auto s = scheme == slv::nodes::Scheme::Loop ? make_loop() : make_catmull_clark();
-    std::vector<StencilTable> tables(level);
     for (int l = 0; l < level; ++l) {
-      build_incidence(cur);
-      Level next;
-      refine_primal(cur, *s, next, tables[l]);
-      std::swap(cur, next);
+      build_incidence(levels[l]);
+      primal_rows(levels[l], *s, tables[l]);
+      if (l + 1 < level) split_primal(levels[l], s->split(), levels[l + 1]);
     }
   }, 5);
 }
