@@ -38,11 +38,32 @@ void dedupe(const std::vector<glm::dvec2>& pts, Job& job) {
     double x, y;
     uint32_t id;
   };
-  std::vector<Key> keys(n);
-  for (uint32_t i = 0; i < n; ++i) keys[i] = {pts[i].x, pts[i].y, i};
-  std::sort(keys.begin(), keys.end(), [](const Key& p, const Key& q) {
+  // Lexicographic sort in two steps: a counting pass into buckets of x (the bucket is a
+  // monotone function of x, so bucket order agrees with x order), then each bucket
+  // sorted on its own, in cache. Uniform input gives buckets of a few points; any
+  // input is sorted correctly (one big bucket at worst: a plain sort).
+  auto before = [](const Key& p, const Key& q) {
     return p.x < q.x || (p.x == q.x && (p.y < q.y || (p.y == q.y && p.id < q.id)));
-  });
+  };
+  double lo = n ? pts[0].x : 0, hi = lo;
+  for (const auto& p : pts) { lo = std::min(lo, p.x); hi = std::max(hi, p.x); }
+  const uint32_t nb = std::max<uint32_t>(1, std::min<uint32_t>(n / 4, 1u << 20));
+  const double ext = hi - lo;
+  const double scale = ext > 0 && std::isfinite(ext) ? nb / ext : 0.0;
+  auto bucket = [&](double x) {
+    return std::min<uint32_t>(nb - 1, uint32_t((x - lo) * scale));
+  };
+  std::vector<uint32_t> start(nb + 1, 0);
+  for (const auto& p : pts) ++start[bucket(p.x) + 1];
+  for (uint32_t b = 0; b < nb; ++b) start[b + 1] += start[b];
+  std::vector<Key> keys(n);
+  {
+    std::vector<uint32_t> at(start.begin(), start.end() - 1);
+    for (uint32_t i = 0; i < n; ++i) keys[at[bucket(pts[i].x)]++] = {pts[i].x, pts[i].y, i};
+  }
+  for (uint32_t b = 0; b < nb; ++b)
+    if (start[b + 1] - start[b] > 1)
+      std::sort(keys.begin() + start[b], keys.begin() + start[b + 1], before);
   job.res->representative.assign(n, 0);
   job.distinct.clear();
   job.distinct.reserve(n);

@@ -57,6 +57,37 @@ class DivideConquer {
   // an x-cut is then a split at the middle index, and a y-cut selects the median in
   // (y, -x) order on a copy and partitions stably around it, so both halves stay in
   // x order for the x-cuts below them. One selection per two levels, none for x.
+  // Dwyer's alternating cuts on quadtree cell boundaries: the points (and ids) are in
+  // the Z order of their quantised coordinates (keys: x and y bits interleaved, x
+  // above y), so every quadtree cell is a contiguous range and its halves along the
+  // next key bit are split by a vertical (x bit) or horizontal (y bit) line. The
+  // quantisation is monotone, so a smaller x (y) bit at the first differing level
+  // means a strictly smaller x (y): the halves are separated as merge() needs.
+  // Points sharing a whole key (closer than the quantum), and cells that would split
+  // off a single point, fall back to median cuts.
+  Handles zorder(uint32_t* ids, const uint64_t* keys, size_t n, int bit) {
+    if (n <= 3) {
+      std::sort(ids, ids + n, [&](uint32_t a, uint32_t b) { return less(0, a, b); });
+      return base(ids, n);
+    }
+    for (; bit >= 0; --bit) {
+      const uint64_t mask = uint64_t(1) << bit;
+      const size_t s = size_t(std::partition_point(keys, keys + n,
+                                                   [&](uint64_t k) { return !(k & mask); }) - keys);
+      if (s == 0 || s == n) continue;  // the cell is empty on one side: no cut here
+      if (s == 1 || s == n - 1) break;  // a lone point has no edge to merge by
+      const int axis = (bit & 1) ? 0 : 1;
+      Handles l = zorder(ids, keys, s, bit - 1);
+      Handles r = zorder(ids + s, keys + s, n - s, bit - 1);
+      l = rehandle(l.le, axis);
+      r = rehandle(r.le, axis);
+      return merge(l.le, l.re, r.le, r.re);
+    }
+    // Median cuts from here (they never leave a side of one point).
+    std::sort(ids, ids + n, [&](uint32_t a, uint32_t b) { return less(0, a, b); });
+    return alternating(ids, n, 0);
+  }
+
   Handles alternating(uint32_t* ids, size_t n, int axis) {
     if (n <= 3) {
       std::sort(ids, ids + n, [&](uint32_t a, uint32_t b) { return less(axis, a, b); });
@@ -189,23 +220,94 @@ class DivideConquer {
 
 }  // namespace
 
+// 22 bits of each coordinate interleaved (x bits odd, y bits even): a 44-bit key.
+constexpr int kZBits = 22;
+uint64_t spread_bits(uint32_t v) {  // bit i -> bit 2i
+  uint64_t x = v;
+  x = (x | (x << 16)) & 0x0000FFFF0000FFFFull;
+  x = (x | (x << 8)) & 0x00FF00FF00FF00FFull;
+  x = (x | (x << 4)) & 0x0F0F0F0F0F0F0F0Full;
+  x = (x | (x << 2)) & 0x3333333333333333ull;
+  x = (x | (x << 1)) & 0x5555555555555555ull;
+  return x;
+}
+
+// Z-order keys of `pts` and the permutation sorting them (LSD radix, 4 x 11 bits).
+void zorder_sort(const std::vector<glm::dvec2>& pts, std::vector<uint64_t>& keys,
+                 std::vector<uint32_t>& order) {
+  const size_t n = pts.size();
+  glm::dvec2 mn = pts[0], mx = pts[0];
+  for (const auto& p : pts) {
+    mn.x = std::min(mn.x, p.x); mn.y = std::min(mn.y, p.y);
+    mx.x = std::max(mx.x, p.x); mx.y = std::max(mx.y, p.y);
+  }
+  constexpr double kTop = double((1u << kZBits) - 1);
+  // Monotone in each coordinate (rounding and truncation are), clamped to the range.
+  auto q = [&](double v, double lo, double hi) {
+    const double ext = hi - lo;
+    if (!(ext > 0)) return uint32_t(0);
+    return uint32_t(std::min(kTop, (v - lo) * (kTop / ext)));
+  };
+  std::vector<uint64_t> k0(n), k1(n);
+  std::vector<uint32_t> o1(n);
+  order.resize(n);
+  for (size_t i = 0; i < n; ++i) {
+    k0[i] = (spread_bits(q(pts[i].x, mn.x, mx.x)) << 1) | spread_bits(q(pts[i].y, mn.y, mx.y));
+    order[i] = uint32_t(i);
+  }
+  constexpr int kDigit = 11, kBuckets = 1 << kDigit;
+  std::vector<uint32_t> count(kBuckets);
+  for (int pass = 0; pass < 4; ++pass) {
+    const int shift = pass * kDigit;
+    std::fill(count.begin(), count.end(), 0);
+    for (size_t i = 0; i < n; ++i) ++count[(k0[i] >> shift) & (kBuckets - 1)];
+    uint32_t sum = 0;
+    for (auto& c : count) { const uint32_t t = c; c = sum; sum += t; }
+    for (size_t i = 0; i < n; ++i) {
+      const uint32_t d = (k0[i] >> shift) & (kBuckets - 1);
+      const uint32_t at = count[d]++;
+      k1[at] = k0[i];
+      o1[at] = order[i];
+    }
+    k0.swap(k1);
+    order.swap(o1);
+  }
+  keys.swap(k0);
+}
+
 template <geom::Accuracy A>
 void divide_and_conquer(Job& job, qe::Mesh& out, bool alternating) {
   const size_t m = job.distinct.size();
   if (m < 2) return;
-  // Local ids 0..m-1 = the distinct points in lexicographic order, stored contiguously.
-  const std::vector<glm::dvec2>& local = job.sorted;
+  // Local ids 0..m-1 = the distinct points in lexicographic order, stored contiguously
+  // (plain), or in Z order (alternating: each quadtree cell then is one stretch of
+  // memory, for the points and for the edges made while merging it).
+  std::vector<glm::dvec2> zlocal;
+  std::vector<uint32_t> zmap;
+  std::vector<uint64_t> keys;
+  if (alternating) {
+    std::vector<uint32_t> order;
+    zorder_sort(job.sorted, keys, order);
+    zlocal.resize(m);
+    zmap.resize(m);
+    for (size_t i = 0; i < m; ++i) {
+      zlocal[i] = job.sorted[order[i]];
+      zmap[i] = job.distinct[order[i]];
+    }
+  }
+  const std::vector<glm::dvec2>& local = alternating ? zlocal : job.sorted;
+  const std::vector<uint32_t>& vmap = alternating ? zmap : job.distinct;
   // A triangulation has at most 3m edges; the merges delete edges as they go and the
   // free list reuses them, so 3m + a margin covers the peak.
   FlatMesh w(3 * m + 64);
   std::vector<uint32_t> ids(m);
   for (uint32_t i = 0; i < m; ++i) ids[i] = i;
   DivideConquer<A, FlatMesh> dc(local, w);
-  if (alternating) dc.alternating(ids.data(), m, 0);
+  if (alternating) dc.zorder(ids.data(), keys.data(), m, 2 * kZBits - 1);
   else dc.plain(ids.data(), m);
   if (dc.broken) job.inconsistent("a merge did not end");
   const Geo<A> g{local.data()};
-  w.write_to(out, job.distinct, [&](uint32_t a, uint32_t b, uint32_t c) { return g.ccw(a, b, c); });
+  w.write_to(out, vmap, [&](uint32_t a, uint32_t b, uint32_t c) { return g.ccw(a, b, c); });
 }
 
 template void divide_and_conquer<geom::Accuracy::FloatNaive>(Job&, qe::Mesh&, bool);
