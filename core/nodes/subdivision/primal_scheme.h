@@ -70,7 +70,8 @@ void crease_four_point(const Level&, uint32_t e, RowWriter&);
 // table row per child vertex. Child vertex order: Quad: parent vertices, face points,
 // edge points; Triangle: parent vertices, edge points. Parent needs incidence.
 void refine_primal(const Level& parent, const PrimalScheme& scheme, Level& child, StencilTable& table);
-// Its two halves: the child topology alone, and the table rows alone (which need only
+// Its two halves: the child topology alone (with its incidence, found by place from
+// the parent's; the parent needs incidence), and the table rows alone (which need only
 // the parent, so the last level's rows are written without building that level).
 void split_primal(const Level& parent, Split split, Level& child);
 // The rows of child vertices [r0, r1) into `table` (its row 0 is child vertex r0). With

@@ -225,8 +225,107 @@ void write_edge_row(const Level& p, const PrimalScheme& s, uint32_t e, RowWriter
 
 }  // namespace
 
+namespace {
+
+// The corner of f whose edge is e, the one after `after` if given (an edge with f on
+// both sides), or kNoIndex.
+uint32_t corner_of(const Level& p, uint32_t f, uint32_t e, uint32_t after = kNoIndex) {
+  for (uint32_t c = after == kNoIndex ? p.face_begin[f] : after + 1; c < p.face_begin[f + 1]; ++c)
+    if (p.face_edges[c] == e) return c;
+  return kNoIndex;
+}
+
+// The child's incidence by place, from the parent's: the same lists build_incidence
+// would find (in another order), without its counting sort over the whole child.
+// Parent vertex v keeps its valence (the halves of its edges) and its face count (the
+// child faces at its corners); a face point has one interior edge and one child face
+// per corner; an edge point has its two halves, then per side the interior edges and
+// child faces that touch it.
+void child_incidence(const Level& p, Split split, Level& c) {
+  const bool quads = split == Split::Quad;
+  const uint32_t nv = p.vertex_count, nf = p.face_count(), ne = p.edge_count();
+  const uint32_t F0 = nv, E0 = quads ? nv + nf : nv, I0 = 2 * ne, cv = c.vertex_count;
+  size_to(c.vedge_begin, size_t(cv) + 1);
+  size_to(c.vface_begin, size_t(cv) + 1);
+  uint32_t* eb = c.vedge_begin.data();
+  uint32_t* fb = c.vface_begin.data();
+  for (uint32_t v = 0; v < nv; ++v) {
+    eb[v] = p.vedge_begin[v];
+    fb[v] = p.vface_begin[v];
+  }
+  uint32_t E = p.vedge_begin[nv], F = p.vface_begin[nv];
+  if (quads)
+    for (uint32_t f = 0; f < nf; ++f) {
+      eb[F0 + f] = E;
+      fb[F0 + f] = F;
+      E += p.face_size(f);
+      F += p.face_size(f);
+    }
+  for (uint32_t e = 0; e < ne; ++e) {
+    const uint32_t sides = p.is_boundary_edge(e) ? 1 : 2;
+    eb[E0 + e] = E;
+    fb[E0 + e] = F;
+    E += quads ? 2 + sides : 2 + 2 * sides;
+    F += quads ? 2 * sides : 3 * sides;
+  }
+  eb[cv] = E;
+  fb[cv] = F;
+  size_to(c.vedges, E);
+  size_to(c.vfaces, F);
+  uint32_t* ve = c.vedges.data();
+  uint32_t* vf = c.vfaces.data();
+  for (uint32_t v = 0; v < nv; ++v) {
+    for (uint32_t k = p.vedge_begin[v]; k < p.vedge_begin[v + 1]; ++k) ve[k] = half_at(p, p.vedges[k], v);
+    uint32_t prev_f = kNoIndex, corner = kNoIndex;
+    for (uint32_t k = p.vface_begin[v]; k < p.vface_begin[v + 1]; ++k) {
+      const uint32_t f = p.vfaces[k], b = p.face_begin[f];
+      // A face listed twice (v at two of its corners) comes twice in a row.
+      uint32_t i = f == prev_f ? corner + 1 : b;
+      while (i < p.face_begin[f + 1] && p.face_verts[i] != v) ++i;
+      corner = i;
+      prev_f = f;
+      vf[k] = quads ? i : 4 * f + (i - b);
+    }
+  }
+  if (quads)
+    for (uint32_t f = 0; f < nf; ++f)
+      for (uint32_t b = p.face_begin[f], i = 0; i < p.face_size(f); ++i) {
+        ve[eb[F0 + f] + i] = I0 + b + i;
+        vf[fb[F0 + f] + i] = b + i;
+      }
+  for (uint32_t e = 0; e < ne; ++e) {
+    uint32_t o = eb[E0 + e], q = fb[E0 + e];
+    ve[o++] = 2 * e;
+    ve[o++] = 2 * e + 1;
+    uint32_t first = kNoIndex;
+    for (uint32_t s = 0; s < (p.is_boundary_edge(e) ? 1u : 2u); ++s) {
+      const uint32_t f = p.edge_faces[2 * e + s], b = p.face_begin[f];
+      const uint32_t cc = corner_of(p, f, e, s == 1 && f == p.edge_faces[2 * e] ? first : kNoIndex);
+      first = cc;
+      const uint32_t nx = cc + 1 == p.face_begin[f + 1] ? b : cc + 1;
+      if (quads) {
+        ve[o++] = I0 + cc;
+        vf[q++] = cc;
+        vf[q++] = nx;
+      } else {
+        ve[o++] = I0 + 3 * f + (cc - b);
+        ve[o++] = I0 + 3 * f + (nx - b);
+        vf[q++] = 4 * f + (cc - b);
+        vf[q++] = 4 * f + (nx - b);
+        vf[q++] = 4 * f + 3;
+      }
+    }
+  }
+}
+
+}  // namespace
+
 void split_primal(const Level& p, Split split, Level& c) {
   if (split == Split::Quad) split_quads(p, c); else split_triangles(p, c);
+  if (p.vedge_begin.size() == size_t(p.vertex_count) + 1 && p.vface_begin.size() == size_t(p.vertex_count) + 1)
+    child_incidence(p, split, c);
+  else
+    build_incidence(c);  // a parent without incidence (a test's level 0)
 }
 
 uint32_t primal_child_vertices(const Level& p, Split split) {

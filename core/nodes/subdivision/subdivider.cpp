@@ -142,7 +142,9 @@ void Subdivider::rebuild(const qe::Mesh& control, const SubdivisionOptions& opti
     Level& next = E.levels[l + 1];
     LevelTable& T = E.tables[l];
     const bool last = l + 1 == options.levels;
-    subdiv::build_incidence(cur);
+    // A primal split leaves its child with incidence; the control level and the other
+    // refiners' levels get it here.
+    if (l == 0 || !primal) subdiv::build_incidence(cur);
     glm::dvec3* dst = nullptr;
     if (primal) {
       const subdiv::Split split = primal->split();

@@ -149,8 +149,8 @@ double our_table_build(const slv::qe::Mesh& control, slv::nodes::Scheme scheme, 
     ControlLevelReport rep;
     levels[0] = control_level(control, slv::nodes::BoundaryInterpolation::EdgeOnly,
                               scheme == slv::nodes::Scheme::Loop, rep);
+    build_incidence(levels[0]);  // the splits give their children incidence
     for (int l = 0; l < level; ++l) {
-      build_incidence(levels[l]);
       primal_rows(levels[l], *s, tables[l]);
       if (l + 1 < level) split_primal(levels[l], s->split(), levels[l + 1]);
     }

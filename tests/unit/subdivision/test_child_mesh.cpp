@@ -4,6 +4,8 @@
 // attributes. Closed, open, creased and mixed-face inputs, both splits.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "nodes/subdivision/control_level.h"
 #include "nodes/subdivision/level_mesh.h"
 #include "nodes/subdivision/primal_child_mesh.h"
@@ -64,6 +66,41 @@ TEST(SubdivisionChildMesh, TriangleSplitEqualsLevelMesh) {
   for (const auto& soup : {test::octahedron(), test::triangulated(test::open_grid(3)), test::regular_triangle_grid(4),
                            test::triangulated(test::genus2()), test::seed_tetrahedron()})
     for (int levels : {1, 2, 3, 3}) expect_same_meshes(soup, Split::Triangle, levels, reused);
+}
+
+// split_primal finds the child's incidence by place; it must list, per vertex, the
+// same edges and faces as build_incidence's counting sort.
+void expect_incidence_as_counted(const qe::PolygonSoup& soup, Split split) {
+  ControlLevelReport rep;
+  Level p = control_level(test::to_mesh(soup), nodes::BoundaryInterpolation::EdgeOnly, split == Split::Triangle, rep);
+  build_incidence(p);
+  for (int l = 0; l < 3; ++l) {
+    Level c;
+    split_primal(p, split, c);
+    Level counted = c;
+    build_incidence(counted);
+    ASSERT_EQ(c.vedge_begin, counted.vedge_begin);
+    ASSERT_EQ(c.vface_begin, counted.vface_begin);
+    for (uint32_t v = 0; v < c.vertex_count; ++v) {
+      auto sorted = [](const std::vector<uint32_t>& a, uint32_t b, uint32_t e) {
+        std::vector<uint32_t> x(a.begin() + b, a.begin() + e);
+        std::sort(x.begin(), x.end());
+        return x;
+      };
+      ASSERT_EQ(sorted(c.vedges, c.vedge_begin[v], c.vedge_begin[v + 1]),
+                sorted(counted.vedges, c.vedge_begin[v], c.vedge_begin[v + 1])) << "level " << l + 1 << " vertex " << v;
+      ASSERT_EQ(sorted(c.vfaces, c.vface_begin[v], c.vface_begin[v + 1]),
+                sorted(counted.vfaces, c.vface_begin[v], c.vface_begin[v + 1])) << "level " << l + 1 << " vertex " << v;
+    }
+    p = std::move(c);
+  }
+}
+
+TEST(SubdivisionChildMesh, IncidenceByPlaceEqualsCounted) {
+  for (const auto& soup : {test::open_grid(3), test::prism(5), test::genus2(), test::seed_tetrahedron(), test::cube()})
+    expect_incidence_as_counted(soup, Split::Quad);
+  for (const auto& soup : {test::octahedron(), test::triangulated(test::open_grid(3)), test::seed_tetrahedron()})
+    expect_incidence_as_counted(soup, Split::Triangle);
 }
 
 // A parent with faces dropped as holes is not for the direct path (the builder drops
