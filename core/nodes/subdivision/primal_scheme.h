@@ -74,11 +74,9 @@ void refine_primal(const Level& parent, const PrimalScheme& scheme, Level& child
 // the parent's; the parent needs incidence), and the table rows alone (which need only
 // the parent, so the last level's rows are written without building that level).
 void split_primal(const Level& parent, Split split, Level& child);
-// The rows of child vertices [r0, r1) into `table` (its row 0 is child vertex r0). With
-// dst, each row is also evaluated as it is written: dst[r - r0] from the parent
-// positions src (bit-identical to a later sweep of the same rows).
+// The rows of child vertices [r0, r1) into `table` (its row 0 is child vertex r0).
 void primal_rows(const Level& parent, const PrimalScheme& scheme, StencilTable& table, uint32_t r0 = 0,
-                 uint32_t r1 = kNoIndex, const glm::dvec3* src = nullptr, glm::dvec3* dst = nullptr);
+                 uint32_t r1 = kNoIndex);
 // The child's vertex count, and a row that splits the rows into two halves of about the
 // same work (for two threads).
 uint32_t primal_child_vertices(const Level& parent, Split split);

@@ -351,8 +351,7 @@ uint32_t primal_middle_row(const Level& p, Split split) {
   return uint32_t(nv + nf + half / c.edge);
 }
 
-void primal_rows(const Level& p, const PrimalScheme& s, StencilTable& t, uint32_t r0, uint32_t r1,
-                 const glm::dvec3* src, glm::dvec3* dst) {
+void primal_rows(const Level& p, const PrimalScheme& s, StencilTable& t, uint32_t r0, uint32_t r1) {
   const uint32_t nv = p.vertex_count, nf = p.face_count(), ne = p.edge_count();
   const uint32_t F0 = nv, E0 = s.split() == Split::Quad ? nv + nf : nv, end = E0 + ne;
   r1 = std::min(r1, end);
@@ -366,7 +365,6 @@ void primal_rows(const Level& p, const PrimalScheme& s, StencilTable& t, uint32_
   qe::reserve_big(t.offsets, size_t(r1 - r0) + 1);
   qe::reserve_big(t.wstart, size_t(r1 - r0));
   RowWriter w(t);
-  if (dst) w.evaluate_into(src, dst);
   VertexRows vrows(p, s);
   for (uint32_t v = r0; v < std::min(r1, F0); ++v) {
     if (s.regular_vertex(p, v, w)) continue;

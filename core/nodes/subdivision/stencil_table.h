@@ -38,9 +38,7 @@ struct StencilTable {
   }
 };
 
-// One row's value: sum over its terms of weight * src[index], in term order. The sweep
-// and the writer's evaluation (RowWriter::evaluate_into) both use this, so a rebuild
-// and a later update compute bit-identical points.
+// One row's value: sum over its terms of weight * src[index], in term order.
 inline glm::dvec3 row_value(const uint32_t* idx, const double* w, uint32_t n, const glm::dvec3* src) {
   double x = 0, y = 0, z = 0;
   for (uint32_t k = 0; k < n; ++k) {
@@ -110,14 +108,6 @@ class RowWriter {
     t_.offsets.push_back(t_.offsets.back() + n);
     w_.clear();
     scale_ = 1.0;
-    evaluate_last();
-  }
-  // From now on every finished row r is also evaluated: dst[r] = its value over src
-  // (the positions of the parent level), while its terms are still in cache. Row r is
-  // the table's row r, so dst points at the child position of the table's first row.
-  void evaluate_into(const glm::dvec3* src, glm::dvec3* dst) {
-    src_ = src;
-    dst_ = dst;
   }
 
   // A whole row whose weights are a fixed pattern of its kind and length (a regular
@@ -139,7 +129,6 @@ class RowWriter {
     for (uint32_t i = 0; i < n; ++i) out[i] = parents[i];
     t_.wstart.push_back(pat);
     t_.offsets.push_back(static_cast<uint32_t>(b + n));
-    evaluate_last();
   }
   StencilTable& table() { return t_; }
 
@@ -152,11 +141,6 @@ class RowWriter {
     w_.push_back(w);
   }
   void grow(size_t at_least);
-  void evaluate_last() {
-    if (!dst_) return;
-    const uint32_t r = t_.rows() - 1, b = t_.offsets[r];
-    dst_[r] = row_value(t_.indices.data() + b, t_.pool.data() + t_.wstart[r], t_.offsets[r + 1] - b, src_);
-  }
   // A table cleared after this writer was made (its pool emptied): patterns remembered
   // from before are gone.
   void forget() {
@@ -168,8 +152,6 @@ class RowWriter {
   std::vector<double> w_;
   PatternCache cache_;
   double scale_ = 1.0;
-  const glm::dvec3* src_ = nullptr;
-  glm::dvec3* dst_ = nullptr;
   uint32_t fixed_[kFixedKinds][kMaxFixed];
 };
 

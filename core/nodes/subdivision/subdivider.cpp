@@ -134,8 +134,9 @@ void Subdivider::rebuild(const qe::Mesh& control, const SubdivisionOptions& opti
   const int threads = thread_count(threads_);
   E.tables.resize(options.levels);
   E.buffers.resize(options.levels - 1);
-  // Positions are computed level by level as the rows are written (primal schemes) or
-  // by a sweep right after (the others); each level's points feed the next level's rows.
+  // Positions are computed level by level by sweeping each table (part) right after it
+  // is written; each level's points are the next level's sources. (Evaluating each row
+  // as it is written was measured slower: the gathers then stall the row writing.)
   const glm::dvec3* src = control.position.data();
   for (int l = 0; l < options.levels; ++l) {
     Level& cur = E.levels[l];
@@ -165,7 +166,7 @@ void Subdivider::rebuild(const qe::Mesh& control, const SubdivisionOptions& opti
         subdiv::big_resize(E.buffers[l], cv);
         dst = E.buffers[l].data();
       }
-      // Two threads on a big level: each writes (and evaluates) half of the rows and
+      // Two threads on a big level: each writes and sweeps half of the rows and writes
       // half of the mesh; the split of the level's topology goes with the second half.
       constexpr uint32_t kParallelRows = 1u << 16;
       const uint32_t parts = threads >= 2 && cv >= kParallelRows ? 2 : 1;
@@ -174,7 +175,8 @@ void Subdivider::rebuild(const qe::Mesh& control, const SubdivisionOptions& opti
       if (parts == 2) T.first_row[1] = mid;
       auto work = [&, src, dst](uint32_t part) {
         const uint32_t r0 = part == 0 ? 0 : mid, r1 = part == 0 ? mid : cv;
-        subdiv::primal_rows(cur, *primal, T.parts[part], r0, r1, src, dst + r0);
+        subdiv::primal_rows(cur, *primal, T.parts[part], r0, r1);
+        subdiv::sweep(T.parts[part], src, dst + r0, 1);
         if (direct) mesh.write(part, parts);
         else if (!last && part + 1 == parts) subdiv::split_primal(cur, split, next);
       };
