@@ -118,16 +118,6 @@ bool all_collinear(const std::vector<glm::dvec2>& pts, const std::vector<uint32_
   return true;
 }
 
-void build_chain(const std::vector<uint32_t>& chain, qe::Mesh& m) {
-  QEdge prev = kNone;
-  for (size_t i = 0; i + 1 < chain.size(); ++i) {
-    const QEdge e = m.make_edge();
-    m.set_org(e, chain[i]);
-    m.set_dest(e, chain[i + 1]);
-    if (prev != kNone) m.splice(qe::sym(prev), e);
-    prev = e;
-  }
-}
 
 template <geom::Accuracy A>
 void mark_hull(Job& job) {
@@ -219,10 +209,10 @@ DelaunayResult delaunay(const std::vector<glm::dvec2>& pts, DelaunayType type,
       return res;
     }
   }
-  // Divide and conquer writes its edges in one go (FlatMesh::write_to), which sizes the
-  // edge arrays itself, on huge pages: reserving them here would take plain pages.
-  const bool bulk_edges = type == DelaunayType::DivideAndConquer ||
-                          type == DelaunayType::DivideAndConquerAlternating;
+  // Divide and conquer and the incremental types write their edges and faces in one go
+  // (FlatMesh::write_to), which sizes the edge arrays itself, on huge pages: reserving
+  // them here would take plain pages.
+  const bool bulk_edges = type != DelaunayType::ConvexHull;
   out.reserve(pts.size(), bulk_edges ? 0 : 3 * pts.size(), 2 * pts.size());
   for (const auto& p : pts) out.add_vertex({p.x, p.y, 0.0});
   Job job;
@@ -265,7 +255,7 @@ DelaunayResult delaunay(const std::vector<glm::dvec2>& pts, DelaunayType type,
         case DelaunayType::ConvexHull: lifted_hull<A>(job, out); break;
       }
       Geo<A> g{pts.data()};
-      if (!bulk_edges) make_faces(out, g);  // divide and conquer wrote its faces
+      if (!bulk_edges) make_faces(out, g);  // the others wrote their faces
     };
     if (naive) run(std::integral_constant<geom::Accuracy, geom::Accuracy::FloatNaive>{});
     else run(std::integral_constant<geom::Accuracy, geom::Accuracy::Float>{});

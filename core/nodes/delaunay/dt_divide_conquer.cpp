@@ -19,7 +19,6 @@
 // rings only), written into the output mesh once at the end; the class is a template
 // over the mesh type so it also runs on qe::Mesh.
 #include <algorithm>
-#include <type_traits>
 
 #include "nodes/delaunay/dt_flat_mesh.h"
 #include "nodes/delaunay/dt_internal.h"
@@ -35,11 +34,7 @@ class DivideConquer {
 
   bool broken = false;  // a cap was hit (contradictory naive signs)
 
-  // The reverse half: xor 2 on qe::Mesh quarter-edges, xor 1 on FlatMesh half-edges.
-  static QEdge sym(QEdge e) {
-    if constexpr (std::is_same_v<M, qe::Mesh>) return qe::sym(e);
-    else return M::sym(e);
-  }
+  static QEdge sym(QEdge e) { return qe::sym(e); }  // FlatMesh names halves alike
 
   struct Handles {
     QEdge le, re;  // ccw hull edge out of the minimum, cw hull edge out of the maximum

@@ -24,7 +24,7 @@ void FlatMesh::write_edges(qe::Mesh& out, const std::vector<uint32_t>& vmap,
     for (uint32_t s = 0; s < 2; ++s) {
       const Rec& r = rec_[2 * e + s];
       const qe::QEdge q = 4 * dense[e] + 2 * s;
-      on[q] = 4 * dense[r.onext >> 1] + 2 * (r.onext & 1);
+      on[q] = 4 * dense[r.onext >> 2] + (r.onext & 2);
       const uint32_t v = vmap[r.org];
       og[q] = v;
       ve[v] = q;

@@ -4,13 +4,14 @@
 // Same operators and names as qe::Mesh (make_edge, splice, connect, delete_edge,
 // onext, oprev, lnext, rprev, org, dest), so the algorithms are templates over either,
 // but it keeps only what a triangulation build needs:
-//   - half-edges h = 2 * edge + side (sym = h ^ 1), no dual quarter-edges: the rings
-//     around vertices are doubly linked (onext and oprev stored), which gives every
-//     walk the build needs: lnext(e) = oprev(sym e), rprev(e) = onext(sym e);
+//   - half-edges only, named like the kernel's primal quarter-edges (h = 4 * edge +
+//     0 or 2, so qe::sym, qe::edge_of and qe::primal apply), no dual quarter-edges: the
+//     rings around vertices are doubly linked (onext and oprev stored), which gives
+//     every walk the build needs: lnext(e) = oprev(sym e), rprev(e) = onext(sym e);
 //   - one flat, pre-reserved array of 12-byte records on huge pages (no per-edge
 //     allocation, no vector growth, few page faults), and a free list threaded
 //     through the records of deleted edges;
-//   - no vertex -> edge map and no faces.
+//   - no vertex -> edge map and no faces (the algorithms keep the edges they need).
 // write_to() then fills the kernel's arrays in one pass (dual rings derived from the
 // primal ones, as the kernel's own bulk builders do).
 #pragma once
@@ -30,7 +31,7 @@ class FlatMesh {
 
   explicit FlatMesh(size_t edges_hint);
 
-  static H sym(H e) { return e ^ 1u; }
+  static H sym(H e) { return e ^ 2u; }
 
   H make_edge() {
     uint32_t e;
@@ -42,49 +43,61 @@ class FlatMesh {
       rec_.emplace_back();
       rec_.emplace_back();
     }
-    const H h = 2 * e;
-    rec_[h].onext = rec_[h].oprev = h;
-    rec_[h + 1].onext = rec_[h + 1].oprev = h + 1;
+    const H h = 4 * e;
+    rec_[2 * e] = {h, h, kNil};
+    rec_[2 * e + 1] = {h + 2, h + 2, kNil};
     ++live_;
     return h;
   }
   // Guibas-Stolfi Splice restricted to the primal rings: exchanges onext(a), onext(b).
   void splice(H a, H b) {
-    const H al = rec_[a].onext, be = rec_[b].onext;
-    rec_[a].onext = be;
-    rec_[b].onext = al;
-    rec_[be].oprev = a;
-    rec_[al].oprev = b;
+    const H al = r(a).onext, be = r(b).onext;
+    r(a).onext = be;
+    r(b).onext = al;
+    r(be).oprev = a;
+    r(al).oprev = b;
   }
   H connect(H a, H b) {
     const H e = make_edge();
-    rec_[e].org = dest(a);
-    rec_[e ^ 1].org = org(b);
+    r(e).org = dest(a);
+    r(sym(e)).org = org(b);
     splice(e, lnext(a));
-    splice(e ^ 1, b);
+    splice(sym(e), b);
     return e;
   }
   void delete_edge(H e) {
     splice(e, oprev(e));
-    splice(e ^ 1, oprev(e ^ 1));
-    const uint32_t ed = e >> 1;
+    splice(sym(e), oprev(sym(e)));
+    const uint32_t ed = e >> 2;
     rec_[2 * ed].onext = kNil;  // marks the record dead
     rec_[2 * ed].oprev = free_;
     free_ = ed;
     --live_;
   }
+  // Flips the diagonal e of the two triangles beside it (qe::Mesh::swap's operations).
+  void swap(H e) {
+    const H a = oprev(e), b = oprev(sym(e));
+    splice(e, a);
+    splice(sym(e), b);
+    splice(e, lnext(a));
+    splice(sym(e), lnext(b));
+    r(e).org = dest(a);
+    r(sym(e)).org = dest(b);
+  }
 
-  H onext(H e) const { return rec_[e].onext; }
-  H oprev(H e) const { return rec_[e].oprev; }
-  H lnext(H e) const { return rec_[e ^ 1].oprev; }
-  H rprev(H e) const { return rec_[e ^ 1].onext; }
-  H lprev(H e) const { return rec_[e].onext ^ 1; }
-  uint32_t org(H e) const { return rec_[e].org; }
-  uint32_t dest(H e) const { return rec_[e ^ 1].org; }
-  void set_org(H e, uint32_t v) { rec_[e].org = v; }
-  void set_dest(H e, uint32_t v) { rec_[e ^ 1].org = v; }
+  H onext(H e) const { return r(e).onext; }
+  H oprev(H e) const { return r(e).oprev; }
+  H lnext(H e) const { return r(sym(e)).oprev; }
+  H rprev(H e) const { return r(sym(e)).onext; }
+  H lprev(H e) const { return sym(r(e).onext); }
+  uint32_t org(H e) const { return r(e).org; }
+  uint32_t dest(H e) const { return r(sym(e)).org; }
+  void set_org(H e, uint32_t v) { r(e).org = v; }
+  void set_dest(H e, uint32_t v) { r(sym(e)).org = v; }
 
   size_t live_edges() const { return live_; }
+  size_t edge_capacity() const { return rec_.size() / 2; }
+  bool edge_alive(uint32_t ed) const { return rec_[2 * size_t(ed)].onext != kNil; }
 
   // Writes the edges into `out` (no edges yet; its vertices exist), vertex v becoming
   // vmap[v], and its faces: every Lnext orbit one face, a facet when it is a triangle
@@ -111,6 +124,8 @@ class FlatMesh {
     H onext = kNil, oprev = kNil;
     uint32_t org = kNil;
   };
+  Rec& r(H h) { return rec_[h >> 1]; }
+  const Rec& r(H h) const { return rec_[h >> 1]; }
   std::vector<Rec> rec_;
   uint32_t free_ = kNil;
   size_t live_ = 0;
@@ -124,14 +139,14 @@ void FlatMesh::write_faces(qe::Mesh& out, const std::vector<uint32_t>& dense,
   qe::MeshAccess::face_edge(out).clear();
   auto& og = qe::MeshAccess::org(out);
   auto& fe = qe::MeshAccess::face_edge(out);
-  auto quarter = [&](H h) { return 4 * dense[h >> 1] + 2 * (h & 1); };
-  std::vector<uint8_t> seen(rec_.size(), 0);
-  for (H start = 0; start < rec_.size(); ++start) {
-    if (seen[start] || dense[start >> 1] == kNil) continue;
+  auto quarter = [&](H h) { return 4 * dense[h >> 2] + (h & 2); };
+  std::vector<uint8_t> seen(rec_.size(), 0);  // per half-edge (h >> 1)
+  for (H start = 0; start < 2 * rec_.size(); start += 2) {
+    if (seen[start >> 1] || dense[start >> 2] == kNil) continue;
     const qe::Index f = out.add_face(!is_facet(start));
     H e = start;
     do {
-      seen[e] = 1;
+      seen[e >> 1] = 1;
       og[qe::invrot(quarter(e))] = f;  // the dual half left of e: its face
       e = lnext(e);
     } while (e != start);

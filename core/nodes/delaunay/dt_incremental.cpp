@@ -15,8 +15,9 @@
 //                      sees; hull edges are never flipped (the infinite vertex is
 //                      outside every circle through the hull).
 //
-// The bounding-triangle variants work in a scratch mesh (input points plus the three
-// bounding vertices) and copy the result into `out`, so `out` holds exactly the input
+// All variants work in a FlatMesh scratch (dt_flat_mesh.h) over a contiguous copy of
+// the points in insertion order, plus the three bounding vertices, and write the
+// result into `out` once (edges and faces), so `out` holds exactly the input
 // vertices. With FloatNaive the walk, the flips and the pocket fill are capped and a
 // contradiction is reported instead of looping.
 #include <algorithm>
@@ -25,15 +26,16 @@
 
 #include <glm/common.hpp>
 
+#include "nodes/delaunay/dt_flat_mesh.h"
 #include "nodes/delaunay/dt_internal.h"
 
 namespace slv::nodes::dt {
 namespace {
 
-template <geom::Accuracy A>
+template <geom::Accuracy A, class M>
 class Inserter {
  public:
-  Inserter(Job& job, qe::Mesh& m, const glm::dvec2* pts, size_t npts, bool naive_locate)
+  Inserter(Job& job, M& m, const glm::dvec2* pts, size_t npts, bool naive_locate)
       : job_(job), m_(m), g_{pts}, naive_(naive_locate),
         flip_cap_(64 * npts + 1024), walk_cap_(4 * npts + 64) {}
 
@@ -41,6 +43,9 @@ class Inserter {
   bool broken = false;
 
   enum class Where { Inside, OnEdge, Outside, Failed };
+
+  // An edge at the point inserted last: where the next walk starts.
+  QEdge last_edge() const { return last_; }
 
   // Inserts x, starting the walk at `hint` (an edge near x).
   void insert(uint32_t x, QEdge hint) {
@@ -135,6 +140,7 @@ class Inserter {
     m_.set_org(base, m_.org(e));
     m_.set_dest(base, x);
     m_.splice(base, e);
+    last_ = base;  // a spoke: flips below never remove it
     const QEdge start = base;
     do {
       base = m_.connect(e, qe::sym(base));
@@ -183,6 +189,7 @@ class Inserter {
     m_.set_org(s, m_.org(first));
     m_.set_dest(s, x);
     m_.splice(s, m_.oprev(first));
+    last_ = s;  // an edge at x that no flip removes (the flips are away from x)
     for (QEdge h : chain_) s = qe::sym(m_.connect(s, qe::sym(h)));
     stack_.assign(chain_.begin(), chain_.end());
     if (!lawson_flips(m_, g_, stack_, flip_cap_ - std::min(flip_cap_, flips), flips)) {
@@ -192,9 +199,10 @@ class Inserter {
   }
 
   Job& job_;
-  qe::Mesh& m_;
+  M& m_;
   Geo<A> g_;
   bool naive_;
+  QEdge last_ = kNone;
   size_t flip_cap_, walk_cap_;
   uint64_t rng_ = 0x9e3779b97f4a7c15ull;
   std::vector<QEdge> chain_, stack_;
@@ -203,11 +211,10 @@ class Inserter {
 // Fills the pockets left between the triangles and the convex hull after the
 // bounding vertices are gone: ear clipping per pocket, then flips. False if a
 // pocket could not be clipped (then the caller falls back).
-template <geom::Accuracy A>
-bool fill_pockets(uint32_t start_v, const std::vector<uint8_t>& on_hull, size_t npts,
-                  qe::Mesh& m, const Geo<A>& g, size_t& flips) {
-  // start_v: a vertex on the hull (the lexicographic minimum).
-  QEdge e0 = m.vertex_edge(start_v);
+template <geom::Accuracy A, class M>
+bool fill_pockets(QEdge e0, const std::vector<uint8_t>& on_hull, size_t npts,
+                  M& m, const Geo<A>& g, size_t& flips) {
+  // e0: an edge out of a vertex on the hull (the lexicographic minimum).
   if (e0 == kNone) return false;
   // An edge out of start_v with the outer face on its right.
   QEdge b = kNone;
@@ -282,9 +289,11 @@ void incremental(Job& job, qe::Mesh& out, bool bounded, bool naive_locate) {
   std::vector<glm::dvec2> local(m);
   for (uint32_t k = 0; k < m; ++k) local[k] = pts[order[k]];
   std::vector<uint32_t> vmap(order);
-  qe::Mesh w;
-  w.reserve(m + 3, 3 * size_t(m) + 9, 0);
-  for (const auto& p : local) w.add_vertex({p.x, p.y, 0});
+  FlatMesh w(3 * size_t(m) + 64);
+  auto write = [&] {
+    const Geo<A> g{local.data()};
+    w.write_to(out, vmap, [&](uint32_t a, uint32_t b, uint32_t c) { return g.ccw(a, b, c); });
+  };
   if (!bounded) {
     // Points collinear with the first two form a chain until the first one off it.
     uint32_t k = 2;
@@ -295,13 +304,13 @@ void incremental(Job& job, qe::Mesh& out, bool bounded, bool naive_locate) {
     std::sort(chain.begin(), chain.end(), [&](uint32_t a, uint32_t b) {
       return local[a].x < local[b].x || (local[a].x == local[b].x && local[a].y < local[b].y);
     });
-    build_chain(chain, w);
-    Inserter<A> ins(job, w, local.data(), m, naive_locate);
-    ins.insert_beside_chain(k, w.vertex_edge(chain[0]));
-    for (uint32_t i = k + 1; i < m && !ins.broken; ++i) ins.insert(i, w.vertex_edge(i - 1));
+    const QEdge first = build_chain(chain, w);
+    Inserter<A, FlatMesh> ins(job, w, local.data(), m, naive_locate);
+    ins.insert_beside_chain(k, first);
+    for (uint32_t i = k + 1; i < m && !ins.broken; ++i) ins.insert(i, ins.last_edge());
     job.res->stats.flips += ins.flips;
     job.res->stats.walk_steps += ins.steps;
-    copy_edges(w, vmap, out);
+    write();
     return;
   }
   // A triangle far around the points (inradius 10x the bounding box size).
@@ -314,32 +323,42 @@ void incremental(Job& job, qe::Mesh& out, bool bounded, bool naive_locate) {
   local.push_back(c + 20.0 * r * glm::dvec2{-0.8660254037844386, -0.5});
   local.push_back(c + 20.0 * r * glm::dvec2{0.8660254037844386, -0.5});
   const uint32_t b0 = m, b1 = m + 1, b2 = m + 2;
-  for (uint32_t b = b0; b <= b2; ++b) {
-    w.add_vertex({local[b].x, local[b].y, 0});
-    vmap.push_back(kNone);
-  }
+  for (uint32_t b = b0; b <= b2; ++b) vmap.push_back(kNone);
+  QEdge e1;
   {
-    const QEdge e1 = w.make_edge(), e2 = w.make_edge();
+    e1 = w.make_edge();
+    const QEdge e2 = w.make_edge();
     w.set_org(e1, b0); w.set_dest(e1, b1);
     w.set_org(e2, b1); w.set_dest(e2, b2);
     w.splice(qe::sym(e1), e2);
     w.connect(e2, e1);
   }
-  Inserter<A> ins(job, w, local.data(), m + 3, naive_locate);
-  for (uint32_t i = 0; i < m && !ins.broken; ++i) ins.insert(i, w.vertex_edge(i == 0 ? b0 : i - 1));
+  Inserter<A, FlatMesh> ins(job, w, local.data(), m + 3, naive_locate);
+  for (uint32_t i = 0; i < m && !ins.broken; ++i) ins.insert(i, i == 0 ? e1 : ins.last_edge());
   job.res->stats.flips += ins.flips;
   job.res->stats.walk_steps += ins.steps;
-  for (uint32_t bv : {b0, b1, b2})
-    while (w.vertex_edge(bv) != kNone) w.delete_edge(w.vertex_edge(bv));
+  // Remove the bounding vertices: every edge touching one (one pass over the records).
+  // On the way, find an edge out of the lexicographic minimum, a hull vertex.
+  uint32_t start_v = 0;
+  for (uint32_t k = 0; k < m; ++k)
+    if (order[k] == job.distinct.front()) start_v = k;
+  for (uint32_t ed = 0; ed < w.edge_capacity(); ++ed) {
+    if (!w.edge_alive(ed)) continue;
+    const QEdge e = qe::primal(ed);
+    if (w.org(e) >= b0 || w.dest(e) >= b0) w.delete_edge(e);
+  }
+  QEdge e0 = kNone;
+  for (uint32_t ed = 0; ed < w.edge_capacity() && e0 == kNone; ++ed) {
+    if (!w.edge_alive(ed)) continue;
+    const QEdge e = qe::primal(ed);
+    if (w.org(e) == start_v) e0 = e;
+    else if (w.dest(e) == start_v) e0 = qe::sym(e);
+  }
   Geo<A> g{local.data()};
   std::vector<uint8_t> on_hull(m + 3, 0);
-  uint32_t start_v = 0;
-  for (uint32_t k = 0; k < m; ++k) {
-    on_hull[k] = job.on_hull[order[k]];
-    if (order[k] == job.distinct.front()) start_v = k;
-  }
+  for (uint32_t k = 0; k < m; ++k) on_hull[k] = job.on_hull[order[k]];
   size_t flips = 0;
-  if (!ins.broken && !fill_pockets(start_v, on_hull, m, w, g, flips)) {
+  if (!ins.broken && !fill_pockets(e0, on_hull, m, w, g, flips)) {
     // A pocket we could not clip (possible only in contrived configurations): build
     // the same triangulation without a bound instead, and say so in the stats.
     ++job.res->stats.fallbacks;
@@ -347,7 +366,7 @@ void incremental(Job& job, qe::Mesh& out, bool bounded, bool naive_locate) {
     return;
   }
   job.res->stats.flips += flips;
-  copy_edges(w, vmap, out);
+  write();
 }
 
 template void incremental<geom::Accuracy::FloatNaive>(Job&, qe::Mesh&, bool, bool);

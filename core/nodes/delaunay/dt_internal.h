@@ -27,8 +27,10 @@ struct Geo {
     return geom::orient2d_t<A>(p[a], p[b], p[c]);
   }
   bool ccw(uint32_t a, uint32_t b, uint32_t c) const { return orient(a, b, c) > 0; }
-  bool rightof(uint32_t x, const qe::Mesh& m, QEdge e) const { return ccw(x, m.dest(e), m.org(e)); }
-  bool leftof(uint32_t x, const qe::Mesh& m, QEdge e) const { return ccw(x, m.org(e), m.dest(e)); }
+  template <class M>
+  bool rightof(uint32_t x, const M& m, QEdge e) const { return ccw(x, m.dest(e), m.org(e)); }
+  template <class M>
+  bool leftof(uint32_t x, const M& m, QEdge e) const { return ccw(x, m.org(e), m.dest(e)); }
   // d strictly inside the circle through a, b, c (counter-clockwise).
   bool incircle(uint32_t a, uint32_t b, uint32_t c, uint32_t d) const {
     if (d == a || d == b || d == c || a == b || b == c || a == c) return false;  // det 0
@@ -50,8 +52,9 @@ struct Job {
 };
 
 // The left face of e is a real (counter-clockwise) triangle, not the outer face.
-template <geom::Accuracy A>
-inline bool left_is_triangle(const qe::Mesh& m, const Geo<A>& g, QEdge e) {
+// M: qe::Mesh or FlatMesh (dt_flat_mesh.h), which share these operator names.
+template <class M, geom::Accuracy A>
+inline bool left_is_triangle(const M& m, const Geo<A>& g, QEdge e) {
   const QEdge e1 = m.lnext(e), e2 = m.lnext(e1);
   if (m.lnext(e2) != e) return false;
   return g.ccw(m.org(e), m.dest(e), m.dest(e1));
@@ -59,8 +62,8 @@ inline bool left_is_triangle(const qe::Mesh& m, const Geo<A>& g, QEdge e) {
 
 // Lawson flips from a stack of suspect edges until every edge is locally Delaunay.
 // Returns false when the cap was hit (only with inconsistent naive signs).
-template <geom::Accuracy A>
-bool lawson_flips(qe::Mesh& m, const Geo<A>& g, std::vector<QEdge>& stack, size_t cap,
+template <class M, geom::Accuracy A>
+bool lawson_flips(M& m, const Geo<A>& g, std::vector<QEdge>& stack, size_t cap,
                   size_t& flips) {
   while (!stack.empty()) {
     const QEdge e = stack.back();
@@ -105,8 +108,21 @@ bool all_collinear(const std::vector<glm::dvec2>& pts, const std::vector<uint32_
 // copy of the points (cache locality matters more than the copy costs) and then
 // write `out`, whose vertices are the input points in input order.
 void copy_edges(const qe::Mesh& from, const std::vector<uint32_t>& vmap, qe::Mesh& to);
-// Edges between consecutive chain points (no faces yet).
-void build_chain(const std::vector<uint32_t>& chain, qe::Mesh& m);
+// Edges between consecutive chain points (no faces yet); returns the first (out of
+// chain[0]), or kNone for fewer than two points.
+template <class M>
+QEdge build_chain(const std::vector<uint32_t>& chain, M& m) {
+  QEdge prev = kNone, first = kNone;
+  for (size_t i = 0; i + 1 < chain.size(); ++i) {
+    const QEdge e = m.make_edge();
+    m.set_org(e, chain[i]);
+    m.set_dest(e, chain[i + 1]);
+    if (prev != kNone) m.splice(qe::sym(prev), e);
+    else first = e;
+    prev = e;
+  }
+  return first;
+}
 
 // The algorithms. Each writes the edges into `out` (which holds the input points as
 // vertices); the caller makes the faces.

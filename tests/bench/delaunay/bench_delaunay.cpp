@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <ctime>
+#include <malloc.h>
 #include <cstdio>
 #include <cstring>
 #include <functional>
@@ -79,6 +80,15 @@ int main(int argc, char** argv) {
     for (int y = 0; y < 1000; ++y)
       for (int x = 0; x < 1000; ++x) grid.push_back({double(x), double(y)});
     run("grid 1000x1000", grid, 2, false);
+    // The same again with the allocator told to keep freed memory, as the viewer runs
+    // (app/main/main.cpp): a rebuild then reuses the previous run's pages instead of
+    // faulting fresh ones in (first-touch faults are expensive on this VM). Both sides
+    // run under the same setting.
+    mallopt(M_MMAP_THRESHOLD, 1 << 30);
+    mallopt(M_TRIM_THRESHOLD, 1 << 30);
+    std::printf("-- allocator keeps freed memory (mallopt M_MMAP_THRESHOLD / M_TRIM_THRESHOLD):\n");
+    run("uniform (warm heap)", uniform(1000000, 3), 3, false);
+    run("grid 1000x1000 (warm heap)", grid, 3, false);
   }
   // A terrain of 1e4 points moving every frame: repair by flips vs rebuild.
   auto pts = uniform(10000, 4);
