@@ -58,7 +58,7 @@ struct Level {
   std::vector<uint32_t> edge_faces;     // 2 per edge; the second is kNoIndex on a boundary
   std::vector<float> edge_sharpness;    // boundary edges are infinite
   std::vector<float> vertex_sharpness;  // SLF_VERTEX_CORNER is infinite
-  std::vector<uint8_t> face_hole;       // faces dropped from the output (BoundaryInterpolation::None)
+  std::vector<uint8_t> face_hole;       // faces dropped from the output (BoundaryInterpolation::None); empty = none
   std::vector<uint8_t> vertex_corner;   // carried to the output mesh
 
   // Vertex incidence (build_incidence): edges and faces around each vertex, unordered.

@@ -1,5 +1,7 @@
 #include "nodes/subdivision/primal_child_mesh.h"
 
+#include <algorithm>
+
 #include "quadedge/mesh_access.h"
 
 namespace slv::nodes::subdiv {
@@ -110,10 +112,11 @@ void ChildMeshWriter::write(uint32_t part, uint32_t parts) {
   const Writer w{MeshAccess::onext(out).data(), MeshAccess::org(out).data()};
   QEdge* vedge = MeshAccess::vertex_edge(out).data();
   QEdge* fe = MeshAccess::face_edge(out).data();
-  uint8_t* hole = out.face_hole.data();
-  int32_t* surface = out.face_surface.data();
-
   uint32_t lo, hi;
+  // Facets, surface "inherit" (-1): plain fills (memset speed, no read of the old data).
+  range(cf_, lo, hi);
+  std::fill(out.face_hole.begin() + lo, out.face_hole.begin() + hi, uint8_t(0));
+  std::fill(out.face_surface.begin() + lo, out.face_surface.begin() + hi, int32_t(-1));
   range(nf, lo, hi);
   if (quads_) {
     for (uint32_t f = lo; f < hi; ++f) {
@@ -126,8 +129,6 @@ void ChildMeshWriter::write(uint32_t part, uint32_t parts) {
         w.face<4>(k, {v, E0 + e, F0 + f, E0 + ep},
                   {q0, qe::primal(I0 + k), qe::sym(qe::primal(I0 + kp)), qe::sym(qe::primal(half_at(p, ep, v)))});
         fe[k] = q0;
-        hole[k] = 0;
-        surface[k] = -1;
       }
       vedge[F0 + f] = qe::sym(qe::primal(I0 + b));  // interior edge (edge point, face point)
     }
@@ -147,10 +148,6 @@ void ChildMeshWriter::write(uint32_t part, uint32_t parts) {
       w.face<3>(4 * f + 3, {E0 + e[0], E0 + e[1], E0 + e[2]},
                 {qe::sym(qe::primal(i0 + 1)), qe::sym(qe::primal(i0 + 2)), qe::sym(qe::primal(i0))});
       fe[4 * f + 3] = qe::sym(qe::primal(i0 + 1));
-      for (uint32_t k = 0; k < 4; ++k) {
-        hole[4 * f + k] = 0;
-        surface[4 * f + k] = -1;
-      }
     }
   }
   // Vertex edges by formula (not "the last corner written"), so the result does not
@@ -164,7 +161,7 @@ void ChildMeshWriter::write(uint32_t part, uint32_t parts) {
     esharp[2 * e] = esharp[2 * e + 1] = s;
   }
   range(ce_ - 2 * ne, lo, hi);
-  for (uint32_t k = 2 * ne + lo; k < 2 * ne + hi; ++k) esharp[k] = 0.0f;
+  std::fill(esharp + 2 * ne + lo, esharp + 2 * ne + hi, 0.0f);
   range(nv, lo, hi);
   for (uint32_t v = lo; v < hi; ++v) {
     vedge[v] = p.valence(v) == 0 ? qe::kNone : qe::primal(half_at(p, p.vedges[p.vedge_begin[v]], v));

@@ -21,14 +21,25 @@ inline uint32_t half_at(const Level& p, uint32_t e, uint32_t v) {
 // sharpness, and new edges inside a face are smooth.
 void inherit_attributes(const Level& p, Level& c, uint32_t interior_edges) {
   const uint32_t nv = p.vertex_count, ne = p.edge_count();
-  big_assign(c.vertex_sharpness, c.vertex_count, 0.0f);
-  big_assign(c.vertex_corner, c.vertex_count, uint8_t(0));
+  size_to(c.vertex_sharpness, c.vertex_count);
+  size_to(c.vertex_corner, c.vertex_count);
   for (uint32_t v = 0; v < nv; ++v) {
     c.vertex_sharpness[v] = decay(p.vertex_sharpness[v]);
     c.vertex_corner[v] = p.vertex_corner[v];
   }
-  big_assign(c.edge_sharpness, 2 * size_t(ne) + interior_edges, 0.0f);
+  std::fill(c.vertex_sharpness.begin() + nv, c.vertex_sharpness.end(), 0.0f);
+  std::fill(c.vertex_corner.begin() + nv, c.vertex_corner.end(), uint8_t(0));
+  size_to(c.edge_sharpness, 2 * size_t(ne) + interior_edges);
   for (uint32_t e = 0; e < ne; ++e) c.edge_sharpness[2 * e] = c.edge_sharpness[2 * e + 1] = decay(p.edge_sharpness[e]);
+  std::fill(c.edge_sharpness.begin() + 2 * size_t(ne), c.edge_sharpness.end(), 0.0f);
+}
+
+// Holes are inherited; a parent without any leaves the child's list empty (= none),
+// which spares a byte per child face on the common closed or open model.
+bool any_hole(const Level& p) {
+  for (uint8_t h : p.face_hole)
+    if (h) return true;
+  return false;
 }
 
 void split_quads(const Level& p, Level& c) {
@@ -41,14 +52,18 @@ void split_quads(const Level& p, Level& c) {
   big_resize(c.face_verts, 4 * size_t(nc));
   big_resize(c.face_edges, 4 * size_t(nc));
   big_resize(c.edge_verts, 2 * (2 * size_t(ne) + nc));
+  // Every interior edge gets both faces below; the halves start without (a boundary
+  // half keeps its second slot empty).
+  size_to(c.edge_faces, 2 * (2 * size_t(ne) + nc));
   for (uint32_t e = 0; e < ne; ++e) {
     c.edge_verts[4 * e + 0] = p.edge_verts[2 * e];
     c.edge_verts[4 * e + 1] = E0 + e;
     c.edge_verts[4 * e + 2] = p.edge_verts[2 * e + 1];
     c.edge_verts[4 * e + 3] = E0 + e;
+    for (uint32_t i = 0; i < 4; ++i) c.edge_faces[4 * size_t(e) + i] = kNoIndex;
   }
-  big_assign(c.face_hole, nc, uint8_t(0));
-  big_assign(c.edge_faces, 2 * (2 * size_t(ne) + nc), kNoIndex);
+  const bool holes = any_hole(p);
+  if (holes) big_assign(c.face_hole, nc, uint8_t(0)); else c.face_hole.clear();
   for (uint32_t f = 0; f < nf; ++f) {
     const uint32_t b = p.face_begin[f], n = p.face_size(f);
     for (uint32_t i = 0; i < n; ++i) {
@@ -72,7 +87,7 @@ void split_quads(const Level& p, Level& c) {
       c.edge_faces[2 * (2 * size_t(ne) + kp) + 1] = k;
       c.edge_faces[2 * size_t(fe[0]) + (p.edge_faces[2 * e] == f ? 0 : 1)] = k;
       c.edge_faces[2 * size_t(fe[3]) + (p.edge_faces[2 * ep] == f ? 0 : 1)] = k;
-      if (!p.face_hole.empty()) c.face_hole[k] = p.face_hole[f];
+      if (holes) c.face_hole[k] = p.face_hole[f];
     }
   }
   inherit_attributes(p, c, nc);
@@ -87,14 +102,16 @@ void split_triangles(const Level& p, Level& c) {
   big_resize(c.face_verts, 12 * size_t(nf));
   big_resize(c.face_edges, 12 * size_t(nf));
   big_resize(c.edge_verts, 2 * (2 * size_t(ne) + 3 * size_t(nf)));
+  size_to(c.edge_faces, 2 * (2 * size_t(ne) + 3 * size_t(nf)));
   for (uint32_t e = 0; e < ne; ++e) {
     c.edge_verts[4 * e + 0] = p.edge_verts[2 * e];
     c.edge_verts[4 * e + 1] = E0 + e;
     c.edge_verts[4 * e + 2] = p.edge_verts[2 * e + 1];
     c.edge_verts[4 * e + 3] = E0 + e;
+    for (uint32_t i = 0; i < 4; ++i) c.edge_faces[4 * size_t(e) + i] = kNoIndex;  // as split_quads
   }
-  big_assign(c.face_hole, 4 * size_t(nf), uint8_t(0));
-  big_assign(c.edge_faces, 2 * (2 * size_t(ne) + 3 * size_t(nf)), kNoIndex);
+  const bool holes = any_hole(p);
+  if (holes) big_assign(c.face_hole, 4 * size_t(nf), uint8_t(0)); else c.face_hole.clear();
   const uint32_t I0 = 2 * ne;  // interior edge (f, k) joins the edge points of corner k
   for (uint32_t f = 0; f < nf; ++f) {
     const uint32_t b = p.face_begin[f];
@@ -127,7 +144,7 @@ void split_triangles(const Level& p, Level& c) {
     fe[0] = I0 + 3 * f + 1;
     fe[1] = I0 + 3 * f + 2;
     fe[2] = I0 + 3 * f + 0;
-    if (!p.face_hole.empty())
+    if (holes)
       for (uint32_t k = 0; k < 4; ++k) c.face_hole[4 * f + k] = p.face_hole[f];
   }
   inherit_attributes(p, c, 3 * nf);

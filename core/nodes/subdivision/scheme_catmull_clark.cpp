@@ -82,14 +82,21 @@ class CatmullClark final : public PrimalScheme {
   // The expanded rows above (vertex_smooth's all-quads case, edge_smooth's two-quads
   // case, face_point), with the same weights, as fixed rows.
   bool regular_vertex(const Level& p, uint32_t v, RowWriter& w) const override {
+    // smooth_vertex and all_quads, checked while the row is gathered (one pass).
     const uint32_t n = p.valence(v);
-    if (2 * n + 1 >= RowWriter::kMaxFixed || !smooth_vertex(p, v) || !all_quads(p, v)) return false;
+    if (2 * n + 1 >= RowWriter::kMaxFixed || p.vertex_sharpness[v] != 0.0f || p.vface_count(v) != n || n == 0)
+      return false;
     uint32_t row[RowWriter::kMaxFixed];
     row[0] = v;
     const uint32_t eb = p.vedge_begin[v], fb = p.vface_begin[v];
-    for (uint32_t i = 0; i < n; ++i) row[1 + i] = p.other_vertex(p.vedges[eb + i], v);
     for (uint32_t i = 0; i < n; ++i) {
-      const uint32_t b = p.face_begin[p.vfaces[fb + i]];
+      const uint32_t e = p.vedges[eb + i];
+      if (p.edge_sharpness[e] != 0.0f) return false;
+      row[1 + i] = p.other_vertex(e, v);
+    }
+    for (uint32_t i = 0; i < n; ++i) {
+      const uint32_t f = p.vfaces[fb + i], b = p.face_begin[f];
+      if (p.face_begin[f + 1] - b != 4) return false;
       const uint32_t* fv = &p.face_verts[b];
       const uint32_t c = fv[0] == v ? 0 : fv[1] == v ? 1 : fv[2] == v ? 2 : 3;
       row[1 + n + i] = fv[(c + 2) & 3];
