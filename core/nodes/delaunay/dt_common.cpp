@@ -143,23 +143,44 @@ void mark_hull(Job& job) {
 template void mark_hull<geom::Accuracy::FloatNaive>(Job&);
 template void mark_hull<geom::Accuracy::Float>(Job&);
 
-// Hilbert curve index of (x, y) on a 2^16 grid (the classic rotate-and-flip loop).
-static uint64_t hilbert_key(uint32_t x, uint32_t y) {
-  uint64_t d = 0;
-  for (uint32_t s = 1u << 15; s > 0; s >>= 1) {
-    const uint32_t rx = (x & s) ? 1 : 0, ry = (y & s) ? 1 : 0;
-    d += uint64_t(s) * s * ((3 * rx) ^ ry);
-    if (ry == 0) {
-      if (rx == 1) { x = s - 1 - x; y = s - 1 - y; }
-      std::swap(x, y);
-    }
+// Hilbert curve index of (x, y) on a 2^16 grid: the classic rotate-and-flip loop
+// (for each level from the top: quadrant digit (3 rx) ^ ry, then for ry = 0 flip both
+// coordinates if rx = 1 and swap them), with the pending flip and swap kept as state
+// applied on the fly instead of rewriting x and y, so the loop has no branches.
+static uint32_t hilbert_key(uint32_t x, uint32_t y) {
+  uint32_t d = 0, swapped = 0, flip = 0;
+  for (int b = 15; b >= 0; --b) {
+    const uint32_t xs = swapped ? y : x, ys = swapped ? x : y;
+    const uint32_t rx = ((xs ^ flip) >> b) & 1u, ry = ((ys ^ flip) >> b) & 1u;
+    d = (d << 2) | ((3u * rx) ^ ry);
+    const uint32_t turn = ry ^ 1u;
+    flip ^= 0u - (turn & rx);
+    swapped ^= turn;
   }
   return d;
 }
 
-void hilbert_sort(const std::vector<glm::dvec2>& pts, std::vector<uint32_t>& ids, size_t lo,
-                  size_t hi) {
-  if (hi - lo < 2) return;
+// Sorts ids[lo, hi) by key[id] (LSD radix, 4 passes of 8 bits; stable).
+static void sort_by_key(const std::vector<uint32_t>& key, std::vector<uint32_t>& ids,
+                        size_t lo, size_t hi, std::vector<uint32_t>& tmp) {
+  const size_t n = hi - lo;
+  tmp.resize(n);
+  uint32_t* a = ids.data() + lo;
+  uint32_t* b = tmp.data();
+  for (int shift = 0; shift < 32; shift += 8) {
+    uint32_t count[257] = {};
+    for (size_t i = 0; i < n; ++i) ++count[((key[a[i]] >> shift) & 255u) + 1];
+    if (count[((key[a[0]] >> shift) & 255u) + 1] == n) continue;  // one digit: no move
+    for (int d = 0; d < 256; ++d) count[d + 1] += count[d];
+    for (size_t i = 0; i < n; ++i) b[count[(key[a[i]] >> shift) & 255u]++] = a[i];
+    std::swap(a, b);
+  }
+  if (a != ids.data() + lo) std::copy(a, a + n, ids.data() + lo);
+}
+
+// Hilbert keys of the points on a 2^16 grid over the bounding box of ids[lo, hi).
+static void hilbert_keys(const std::vector<glm::dvec2>& pts, const std::vector<uint32_t>& ids,
+                         size_t lo, size_t hi, std::vector<uint32_t>& key) {
   glm::dvec2 mn = pts[ids[lo]], mx = mn;
   for (size_t i = lo; i < hi; ++i) {
     mn = glm::min(mn, pts[ids[i]]);
@@ -167,28 +188,38 @@ void hilbert_sort(const std::vector<glm::dvec2>& pts, std::vector<uint32_t>& ids
   }
   const double ext = std::max(mx.x - mn.x, mx.y - mn.y);
   const double scale = ext > 0 ? 65535.0 / ext : 0;
-  std::vector<std::pair<uint64_t, uint32_t>> keyed(hi - lo);
   for (size_t i = lo; i < hi; ++i) {
     const glm::dvec2 q = (pts[ids[i]] - mn) * scale;
-    keyed[i - lo] = {hilbert_key(uint32_t(q.x), uint32_t(q.y)), ids[i]};
+    key[ids[i]] = hilbert_key(uint32_t(q.x), uint32_t(q.y));
   }
-  std::sort(keyed.begin(), keyed.end());
-  for (size_t i = lo; i < hi; ++i) ids[i] = keyed[i - lo].second;
+}
+
+void hilbert_sort(const std::vector<glm::dvec2>& pts, std::vector<uint32_t>& ids, size_t lo,
+                  size_t hi) {
+  if (hi - lo < 2) return;
+  std::vector<uint32_t> key(pts.size()), tmp;
+  hilbert_keys(pts, ids, lo, hi, key);
+  sort_by_key(key, ids, lo, hi, tmp);
 }
 
 void brio_order(const std::vector<glm::dvec2>& pts, std::vector<uint32_t>& ids, uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::shuffle(ids.begin(), ids.end(), rng);
-  // Rounds ..., n/8, n/4, n/2 (the last round is the second half), each Hilbert sorted.
+  if (ids.size() < 2) return;
+  // Rounds ..., n/8, n/4, n/2 (the last round is the second half), each Hilbert sorted
+  // (keys over the bounding box of all the points: the rounds are random samples of
+  // the same set, so they share it).
+  std::vector<uint32_t> key(pts.size()), tmp;
+  hilbert_keys(pts, ids, 0, ids.size(), key);
   std::vector<size_t> ends;
   for (size_t m = ids.size(); m > 64; m /= 2) ends.push_back(m);
   std::reverse(ends.begin(), ends.end());
   size_t lo = 0;
   for (size_t e : ends) {
-    hilbert_sort(pts, ids, lo, e);
+    if (e - lo > 1) sort_by_key(key, ids, lo, e, tmp);
     lo = e;
   }
-  if (ends.empty()) hilbert_sort(pts, ids, 0, ids.size());
+  if (ends.empty()) sort_by_key(key, ids, 0, ids.size(), tmp);
 }
 
 }  // namespace dt

@@ -108,17 +108,14 @@ class FlatMesh {
   void write_to(qe::Mesh& out, const std::vector<uint32_t>& vmap, Ccw&& ccw) const {
     std::vector<uint32_t> dense;
     write_edges(out, vmap, dense);
-    write_faces(out, dense, [&](H e) {
-      const H e1 = lnext(e), e2 = lnext(e1);
-      return lnext(e2) == e && ccw(org(e), dest(e), dest(e1));
-    });
+    write_faces(out, dense, ccw);
   }
 
  private:
   void write_edges(qe::Mesh& out, const std::vector<uint32_t>& vmap,
                    std::vector<uint32_t>& dense) const;
-  template <class IsFacet>
-  void write_faces(qe::Mesh& out, const std::vector<uint32_t>& dense, IsFacet&& is_facet) const;
+  template <class Ccw>
+  void write_faces(qe::Mesh& out, const std::vector<uint32_t>& dense, Ccw&& ccw) const;
 
   struct Rec {
     H onext = kNil, oprev = kNil;
@@ -131,9 +128,9 @@ class FlatMesh {
   size_t live_ = 0;
 };
 
-template <class IsFacet>
+template <class Ccw>
 void FlatMesh::write_faces(qe::Mesh& out, const std::vector<uint32_t>& dense,
-                           IsFacet&& is_facet) const {
+                           Ccw&& ccw) const {
   out.face_hole.clear();
   out.face_surface.clear();
   qe::MeshAccess::face_edge(out).clear();
@@ -143,11 +140,21 @@ void FlatMesh::write_faces(qe::Mesh& out, const std::vector<uint32_t>& dense,
   std::vector<uint8_t> seen(rec_.size(), 0);  // per half-edge (h >> 1)
   for (H start = 0; start < 2 * rec_.size(); start += 2) {
     if (seen[start >> 1] || dense[start >> 2] == kNil) continue;
-    const qe::Index f = out.add_face(!is_facet(start));
+    const H e1 = lnext(start), e2 = lnext(e1);
+    if (lnext(e2) == start) {  // a triangle (almost every orbit): one walk
+      const qe::Index f = out.add_face(!ccw(org(start), dest(start), dest(e1)));
+      for (H e : {start, e1, e2}) {
+        seen[e >> 1] = 1;
+        og[qe::invrot(quarter(e))] = f;  // the dual half left of e: its face
+      }
+      fe[f] = quarter(start);
+      continue;
+    }
+    const qe::Index f = out.add_face(true);
     H e = start;
     do {
       seen[e >> 1] = 1;
-      og[qe::invrot(quarter(e))] = f;  // the dual half left of e: its face
+      og[qe::invrot(quarter(e))] = f;
       e = lnext(e);
     } while (e != start);
     fe[f] = quarter(start);

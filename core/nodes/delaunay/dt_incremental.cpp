@@ -274,7 +274,7 @@ void incremental(Job& job, qe::Mesh& out, bool bounded, bool naive_locate) {
   const auto& pts = *job.pts;
   // Insertion order: input order, or BRIO when randomized.
   std::vector<uint32_t> order = job.distinct;
-  std::sort(order.begin(), order.end());
+  if (!job.randomize || naive_locate) std::sort(order.begin(), order.end());
   if (job.randomize) {
     if (naive_locate) {
       std::mt19937_64 rng(0x5eedULL);
