@@ -166,26 +166,31 @@ void Subdivider::rebuild(const qe::Mesh& control, const SubdivisionOptions& opti
         subdiv::big_resize(E.buffers[l], cv);
         dst = E.buffers[l].data();
       }
-      // Two threads on a big level: each writes and sweeps half of the rows and writes
-      // half of the mesh; the split of the level's topology goes with the second half.
+      // Two threads on a big level. The last level: each thread writes and sweeps half
+      // of the rows and writes half of the mesh. A level above it: one thread writes and
+      // sweeps the rows while the other splits the topology (about the same work).
       constexpr uint32_t kParallelRows = 1u << 16;
-      const uint32_t parts = threads >= 2 && cv >= kParallelRows ? 2 : 1;
+      const bool two = threads >= 2 && cv >= kParallelRows && (direct || !last);
+      const uint32_t parts = two && direct ? 2 : 1;
       const uint32_t mid = parts == 2 ? subdiv::primal_middle_row(cur, split) : cv;
       T.reset(parts);
       if (parts == 2) T.first_row[1] = mid;
-      auto work = [&, src, dst](uint32_t part) {
+      auto rows = [&, src, dst](uint32_t part) {
         const uint32_t r0 = part == 0 ? 0 : mid, r1 = part == 0 ? mid : cv;
         subdiv::primal_rows(cur, *primal, T.parts[part], r0, r1);
         subdiv::sweep(T.parts[part], src, dst + r0, 1);
         if (direct) mesh.write(part, parts);
-        else if (!last && part + 1 == parts) subdiv::split_primal(cur, split, next);
       };
-      if (parts == 2) {
-        std::thread other(work, 1u);
-        work(0);
+      if (two) {
+        std::thread other([&] {
+          if (direct) rows(1);
+          else subdiv::split_primal(cur, split, next);
+        });
+        rows(0);
         other.join();
       } else {
-        work(0);
+        rows(0);
+        if (!last) subdiv::split_primal(cur, split, next);
       }
       if (direct) mesh.finish();
     } else {
