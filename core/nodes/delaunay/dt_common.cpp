@@ -160,66 +160,60 @@ static uint32_t hilbert_key(uint32_t x, uint32_t y) {
   return d;
 }
 
-// Sorts ids[lo, hi) by key[id] (LSD radix, 4 passes of 8 bits; stable).
-static void sort_by_key(const std::vector<uint32_t>& key, std::vector<uint32_t>& ids,
-                        size_t lo, size_t hi, std::vector<uint32_t>& tmp) {
-  const size_t n = hi - lo;
-  tmp.resize(n);
-  uint32_t* a = ids.data() + lo;
-  uint32_t* b = tmp.data();
-  for (int shift = 0; shift < 32; shift += 8) {
-    uint32_t count[257] = {};
-    for (size_t i = 0; i < n; ++i) ++count[((key[a[i]] >> shift) & 255u) + 1];
-    if (count[((key[a[0]] >> shift) & 255u) + 1] == n) continue;  // one digit: no move
-    for (int d = 0; d < 256; ++d) count[d + 1] += count[d];
-    for (size_t i = 0; i < n; ++i) b[count[(key[a[i]] >> shift) & 255u]++] = a[i];
-    std::swap(a, b);
-  }
-  if (a != ids.data() + lo) std::copy(a, a + n, ids.data() + lo);
+// splitmix64: a per-point random number from its index, so that no shuffle (and no
+// random memory access) is needed to draw the rounds.
+static uint64_t mix(uint64_t z) {
+  z += 0x9e3779b97f4a7c15ull;
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+  return z ^ (z >> 31);
 }
 
-// Hilbert keys of the points on a 2^16 grid over the bounding box of ids[lo, hi).
-static void hilbert_keys(const std::vector<glm::dvec2>& pts, const std::vector<uint32_t>& ids,
-                         size_t lo, size_t hi, std::vector<uint32_t>& key) {
-  glm::dvec2 mn = pts[ids[lo]], mx = mn;
-  for (size_t i = lo; i < hi; ++i) {
-    mn = glm::min(mn, pts[ids[i]]);
-    mx = glm::max(mx, pts[ids[i]]);
-  }
+void brio_order(const Job& job, uint64_t seed, std::vector<uint32_t>& order,
+                std::vector<glm::dvec2>& local) {
+  const auto& pts = job.sorted;
+  const size_t n = pts.size();
+  order.resize(n);
+  local.resize(n);
+  if (n == 0) return;
+  // Rounds ..., n/8, n/4, n/2 of Amenta, Choi and Rote's BRIO: a point is in the last
+  // round with probability 1/2, the one before with 1/4, ..., the first round taking
+  // what is left (about 64 points). Key = round above the Hilbert index on a 2^16 grid
+  // over the bounding box, so one sort gives the rounds in order, each along the curve.
+  int rounds = 0;
+  for (size_t m = n; m > 64; m /= 2) ++rounds;
+  glm::dvec2 mn = pts[0], mx = mn;
+  for (const auto& p : pts) { mn = glm::min(mn, p); mx = glm::max(mx, p); }
   const double ext = std::max(mx.x - mn.x, mx.y - mn.y);
   const double scale = ext > 0 ? 65535.0 / ext : 0;
-  for (size_t i = lo; i < hi; ++i) {
-    const glm::dvec2 q = (pts[ids[i]] - mn) * scale;
-    key[ids[i]] = hilbert_key(uint32_t(q.x), uint32_t(q.y));
+  // Records carry the coordinates, so the sorted order comes out with its points
+  // contiguous and nothing is gathered from random places afterwards.
+  struct Rec {
+    uint64_t key;
+    glm::dvec2 p;
+    uint32_t id;
+  };
+  std::vector<Rec> a(n), b(n);
+  for (size_t k = 0; k < n; ++k) {
+    const glm::dvec2 q = (pts[k] - mn) * scale;
+    const int from_last = __builtin_ctzll(mix(seed ^ (uint64_t(k) * 0x2545f4914f6cdd1dull)) | (1ull << 62));
+    const uint64_t round = uint64_t(std::max(0, rounds - 1 - from_last));
+    a[k] = {(round << 32) | hilbert_key(uint32_t(q.x), uint32_t(q.y)), pts[k], job.distinct[k]};
   }
-}
-
-void hilbert_sort(const std::vector<glm::dvec2>& pts, std::vector<uint32_t>& ids, size_t lo,
-                  size_t hi) {
-  if (hi - lo < 2) return;
-  std::vector<uint32_t> key(pts.size()), tmp;
-  hilbert_keys(pts, ids, lo, hi, key);
-  sort_by_key(key, ids, lo, hi, tmp);
-}
-
-void brio_order(const std::vector<glm::dvec2>& pts, std::vector<uint32_t>& ids, uint64_t seed) {
-  std::mt19937_64 rng(seed);
-  std::shuffle(ids.begin(), ids.end(), rng);
-  if (ids.size() < 2) return;
-  // Rounds ..., n/8, n/4, n/2 (the last round is the second half), each Hilbert sorted
-  // (keys over the bounding box of all the points: the rounds are random samples of
-  // the same set, so they share it).
-  std::vector<uint32_t> key(pts.size()), tmp;
-  hilbert_keys(pts, ids, 0, ids.size(), key);
-  std::vector<size_t> ends;
-  for (size_t m = ids.size(); m > 64; m /= 2) ends.push_back(m);
-  std::reverse(ends.begin(), ends.end());
-  size_t lo = 0;
-  for (size_t e : ends) {
-    if (e - lo > 1) sort_by_key(key, ids, lo, e, tmp);
-    lo = e;
+  // LSD radix sort, 8 bits a pass, over the 32 key bits and the round bits (stable).
+  const int top = 32 + (rounds > 0 ? 64 - __builtin_clzll(uint64_t(rounds)) : 0);
+  for (int shift = 0; shift < top; shift += 8) {
+    size_t count[257] = {};
+    for (const Rec& r : a) ++count[((r.key >> shift) & 255u) + 1];
+    if (count[((a[0].key >> shift) & 255u) + 1] == n) continue;  // one digit: no move
+    for (int d = 0; d < 256; ++d) count[d + 1] += count[d];
+    for (const Rec& r : a) b[count[(r.key >> shift) & 255u]++] = r;
+    a.swap(b);
   }
-  if (ends.empty()) sort_by_key(key, ids, 0, ids.size(), tmp);
+  for (size_t k = 0; k < n; ++k) {
+    order[k] = a[k].id;
+    local[k] = a[k].p;
+  }
 }
 
 }  // namespace dt

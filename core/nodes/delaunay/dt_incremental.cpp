@@ -273,21 +273,23 @@ template <geom::Accuracy A>
 void incremental(Job& job, qe::Mesh& out, bool bounded, bool naive_locate) {
   const auto& pts = *job.pts;
   // Insertion order: input order, or BRIO when randomized.
-  std::vector<uint32_t> order = job.distinct;
-  if (!job.randomize || naive_locate) std::sort(order.begin(), order.end());
-  if (job.randomize) {
-    if (naive_locate) {
-      std::mt19937_64 rng(0x5eedULL);
-      std::shuffle(order.begin(), order.end(), rng);
-    } else {
-      brio_order(pts, order, 0x5eedULL);
-    }
-  }
   // Local id k = the k-th point inserted, stored contiguously (the walk and the flips
   // then touch memory in insertion order); vmap takes them back to input ids.
+  std::vector<uint32_t> order;
+  std::vector<glm::dvec2> local;
+  if (job.randomize && !naive_locate) {
+    brio_order(job, 0x5eedULL, order, local);
+  } else {
+    order = job.distinct;
+    std::sort(order.begin(), order.end());
+    if (job.randomize) {
+      std::mt19937_64 rng(0x5eedULL);
+      std::shuffle(order.begin(), order.end(), rng);
+    }
+    local.resize(order.size());
+    for (size_t k = 0; k < order.size(); ++k) local[k] = pts[order[k]];
+  }
   const uint32_t m = uint32_t(order.size());
-  std::vector<glm::dvec2> local(m);
-  for (uint32_t k = 0; k < m; ++k) local[k] = pts[order[k]];
   std::vector<uint32_t> vmap(order);
   FlatMesh w(3 * size_t(m) + 64);
   auto write = [&] {

@@ -131,7 +131,9 @@ template <geom::Accuracy A> void incremental(Job& job, qe::Mesh& out, bool bound
 template <geom::Accuracy A> void lifted_hull(Job& job, qe::Mesh& out);
 
 // Insertion orders.
-void hilbert_sort(const std::vector<glm::dvec2>& pts, std::vector<uint32_t>& ids, size_t lo, size_t hi);
-void brio_order(const std::vector<glm::dvec2>& pts, std::vector<uint32_t>& ids, uint64_t seed);
+// Biased randomized insertion order of the distinct points (job.sorted, job.distinct):
+// order = input ids, local = their coordinates, in insertion order.
+void brio_order(const Job& job, uint64_t seed, std::vector<uint32_t>& order,
+                std::vector<glm::dvec2>& local);
 
 }  // namespace slv::nodes::dt
