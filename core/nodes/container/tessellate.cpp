@@ -4,11 +4,11 @@
 #include <atomic>
 #include <cmath>
 #include <limits>
-#include <thread>
 
 #include <glm/geometric.hpp>
 
 #include "quadedge/traverse.h"
+#include "util/parallel.h"
 
 namespace slv::nodes {
 
@@ -106,22 +106,18 @@ void Tessellator::compute_geometry(const qe::Mesh& mesh, scene::MeshBuffers& out
   const size_t nf = loop_start_.empty() ? 0 : loop_start_.size() - 1;
   // Large meshes (a subdivision surface being dragged): the facets are split between
   // two threads, each summing into its own buffer, and the buffers are added while
-  // normalising. Below the threshold a thread costs more than it saves.
-  if (nf >= kParallelFacets && std::thread::hardware_concurrency() >= 2) {
+  // normalising.
+  if (util::use_two_threads(nf, kParallelFacets)) {
     second_sum_.resize(nv);
-    std::thread other([&] {
-      std::fill(second_sum_.begin(), second_sum_.end(), glm::vec3(0.0f));
-      accumulate_normals(out.positions, nf / 2, nf, second_sum_);
-    });
-    std::fill(out.normals.begin(), out.normals.end(), glm::vec3(0.0f));
-    accumulate_normals(out.positions, 0, nf / 2, out.normals);
-    other.join();
-    auto finish = [&](size_t lo_v, size_t hi_v) {
-      for (size_t v = lo_v; v < hi_v; ++v) out.normals[v] = unit_or_z(out.normals[v] + second_sum_[v]);
+    auto sum_half = [&](std::vector<glm::vec3>& sum, size_t f0, size_t f1) {
+      std::fill(sum.begin(), sum.end(), glm::vec3(0.0f));
+      accumulate_normals(out.positions, f0, f1, sum);
     };
-    std::thread half(finish, nv / 2, nv);
-    finish(0, nv / 2);
-    half.join();
+    util::run_both([&] { sum_half(out.normals, 0, nf / 2); },
+                   [&] { sum_half(second_sum_, nf / 2, nf); });
+    util::parallel_halves(nv, 0, [&](size_t lo_v, size_t hi_v) {
+      for (size_t v = lo_v; v < hi_v; ++v) out.normals[v] = unit_or_z(out.normals[v] + second_sum_[v]);
+    });
     return;
   }
   std::fill(out.normals.begin(), out.normals.end(), glm::vec3(0.0f));

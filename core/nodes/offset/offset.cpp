@@ -18,6 +18,7 @@
 
 #include "nodes/offset/offset_geometry.h"
 #include "nodes/offset/self_intersections.h"
+#include "util/parallel.h"
 
 namespace slv::nodes {
 
@@ -100,7 +101,7 @@ void Offsetter::update(const qe::Mesh& input, double height, double width) {
 bool Offsetter::refresh_input(const qe::Mesh& input) {
   if (input.position == input_position_) return false;
   input_position_ = input.position;
-  vertex_normals(input_position_, topo_, vertex_normal_);
+  vertex_normals(input_position_, topo_, vertex_normal_, normal_scratch_);
   if (type_ == OffsetType::Perforated) {
     inset_mitres(input_position_, topo_, inset_mitre_, corner_ok_, facet_normal_);
     rim_mitre_.clear();
@@ -115,17 +116,22 @@ bool Offsetter::refresh_input(const qe::Mesh& input) {
 
 bool Offsetter::classify_holes() {
   const size_t nf = topo_.facet_count();
-  bool changed = facet_hole_.size() != nf;
+  const bool resized = facet_hole_.size() != nf;
   facet_hole_.resize(nf, 0);
-  HoleScratch scratch;
-  for (size_t f = 0; f < nf; ++f) {
-    const uint8_t h = hole_fits(input_position_, topo_, f, inset_mitre_, corner_ok_, facet_normal_,
-                                width_, scratch);
-    if (h != facet_hole_[f]) changed = true;
-    facet_hole_[f] = h;
-  }
+  bool changed_half[2] = {false, false};
+  util::parallel_halves(nf, kParallelItems, [&](size_t f0, size_t f1) {
+    HoleScratch scratch;
+    bool changed = false;
+    for (size_t f = f0; f < f1; ++f) {
+      const uint8_t h = hole_fits(input_position_, topo_, f, inset_mitre_, corner_ok_,
+                                  facet_normal_, width_, scratch);
+      if (h != facet_hole_[f]) changed = true;
+      facet_hole_[f] = h;
+    }
+    changed_half[f0 == 0 ? 0 : 1] = changed;
+  });
   classified_width_ = width_;
-  return changed;
+  return resized || changed_half[0] || changed_half[1];
 }
 
 void Offsetter::build_topology() {
@@ -219,12 +225,16 @@ void Offsetter::evaluate_positions() {
   const std::vector<dvec3>& p = input_position_;
   const std::vector<dvec3>& n = vertex_normal_;
   const uint32_t used = used_vertices_;
-  for (size_t v = 0; v < t.vertex_count; ++v) {
-    const uint32_t o = out_of_vertex_[v];
-    if (o == qe::kNone) continue;
-    out[o] = p[v] + hh * n[v];
-    out[o + used] = p[v] - hh * n[v];
-  }
+  // Every loop below writes each output vertex from one input element: the halves of
+  // a loop never write the same place.
+  util::parallel_halves(t.vertex_count, kParallelItems, [&](size_t v0, size_t v1) {
+    for (size_t v = v0; v < v1; ++v) {
+      const uint32_t o = out_of_vertex_[v];
+      if (o == qe::kNone) continue;
+      out[o] = p[v] + hh * n[v];
+      out[o + used] = p[v] - hh * n[v];
+    }
+  });
   const int S = rim_segments(type_);
   if (S > 1) {
     for (uint32_t c = 0; c < t.loop_vertex.size(); ++c) {
@@ -241,14 +251,16 @@ void Offsetter::evaluate_positions() {
     }
   }
   if (type_ == OffsetType::Perforated) {
-    for (uint32_t c = 0; c < t.facet_vertex.size(); ++c) {
-      const uint32_t o = inner_of_corner_[c];
-      if (o == qe::kNone) continue;
-      const qe::Index v = t.facet_vertex[c];
-      const dvec3 q = p[v] + w * inset_mitre_[c];
-      out[o] = q + hh * n[v];
-      out[o + 1] = q - hh * n[v];
-    }
+    util::parallel_halves(t.facet_vertex.size(), kParallelItems, [&](size_t c0, size_t c1) {
+      for (size_t c = c0; c < c1; ++c) {
+        const uint32_t o = inner_of_corner_[c];
+        if (o == qe::kNone) continue;
+        const qe::Index v = t.facet_vertex[c];
+        const dvec3 q = p[v] + w * inset_mitre_[c];
+        out[o] = q + hh * n[v];
+        out[o + 1] = q - hh * n[v];
+      }
+    });
   }
   const size_t first_copy = out.size() - report_.vertex_source.size();
   for (size_t i = 0; i < report_.vertex_source.size(); ++i)

@@ -94,6 +94,7 @@ class Offsetter {
   std::vector<glm::dvec3> input_position_;  // the input positions last evaluated
   std::vector<int32_t> face_surface_;       // the input's per-face surface ids
   std::vector<glm::dvec3> vertex_normal_;   // per input vertex, unit
+  std::vector<glm::dvec3> normal_scratch_;  // vertex_normals' second-thread sums
   std::vector<glm::dvec3> rim_mitre_;       // per boundary corner: outward, unit width
   std::vector<glm::dvec3> inset_mitre_;     // per facet corner: inward, unit width
   std::vector<uint8_t> corner_ok_;          // per facet corner: inset mitre defined

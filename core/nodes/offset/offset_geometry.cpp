@@ -6,6 +6,8 @@
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
 
+#include "util/parallel.h"
+
 namespace slv::nodes::offset_detail {
 
 using glm::dvec2;
@@ -54,20 +56,33 @@ bool inside_polygon(const std::vector<dvec2>& poly, const dvec2& p) {
 }  // namespace
 
 void vertex_normals(const std::vector<dvec3>& pos, const InputTopology& t,
-                    std::vector<dvec3>& normal) {
-  normal.assign(t.vertex_count, dvec3(0.0));
-  const size_t nf = t.facet_count();
-  for (size_t f = 0; f < nf; ++f) {
-    const uint32_t s = t.facet_start[f], e = t.facet_start[f + 1];
-    for (uint32_t i = s; i < e; ++i) {
-      const qe::Index v = t.facet_vertex[i];
-      const dvec3& p = pos[v];
-      const dvec3 a = pos[t.facet_vertex[i + 1 < e ? i + 1 : s]] - p;  // to next
-      const dvec3 b = pos[t.facet_vertex[i > s ? i - 1 : e - 1]] - p;  // to previous
-      const dvec3 c = glm::cross(a, b);
-      const double len = glm::length(c);
-      if (len > 0) normal[v] += c * (std::atan2(len, glm::dot(a, b)) / len);
+                    std::vector<dvec3>& normal, std::vector<dvec3>& second_sum) {
+  // Each corner adds its normal weighted by its angle, atan2(|a x b|, a . b): accurate
+  // for every angle (the offset's geometry depends on it, unlike shading normals).
+  auto sum_facets = [&](std::vector<dvec3>& sum, size_t f0, size_t f1) {
+    sum.assign(t.vertex_count, dvec3(0.0));
+    for (size_t f = f0; f < f1; ++f) {
+      const uint32_t s = t.facet_start[f], e = t.facet_start[f + 1];
+      for (uint32_t i = s; i < e; ++i) {
+        const qe::Index v = t.facet_vertex[i];
+        const dvec3& p = pos[v];
+        const dvec3 a = pos[t.facet_vertex[i + 1 < e ? i + 1 : s]] - p;  // to next
+        const dvec3 b = pos[t.facet_vertex[i > s ? i - 1 : e - 1]] - p;  // to previous
+        const dvec3 c = glm::cross(a, b);
+        const double len = glm::length(c);
+        if (len > 0) sum[v] += c * (std::atan2(len, glm::dot(a, b)) / len);
+      }
     }
+  };
+  const size_t nf = t.facet_count();
+  if (util::use_two_threads(nf, kParallelItems)) {
+    util::run_both([&] { sum_facets(normal, 0, nf / 2); },
+                   [&] { sum_facets(second_sum, nf / 2, nf); });
+    util::parallel_halves(t.vertex_count, 0, [&](size_t lo, size_t hi) {
+      for (size_t v = lo; v < hi; ++v) normal[v] += second_sum[v];
+    });
+  } else {
+    sum_facets(normal, 0, nf);
   }
   // Vertices whose corner normals cancel (or are all degenerate): area-weighted instead.
   std::vector<qe::Index> bad;
@@ -125,29 +140,32 @@ void inset_mitres(const std::vector<dvec3>& pos, const InputTopology& t,
   mitre.resize(t.facet_vertex.size());  // every element is written below
   ok.resize(t.facet_vertex.size());
   facet_normal.resize(t.facet_count());
-  for (size_t f = 0; f < t.facet_count(); ++f) {
-    const dvec3 n = safe_normalize(newell_normal(pos, t, f));
-    facet_normal[f] = n;
-    const uint32_t s = t.facet_start[f], e = t.facet_start[f + 1];
-    // Inward perpendicular of each edge (left of it, counter-clockwise about n: n x d),
-    // computed once per edge and shared by the edge's two corners.
-    auto inward = [&](uint32_t i) {  // of the edge from corner i to the next
-      const dvec3 d = pos[t.facet_vertex[i + 1 < e ? i + 1 : s]] - pos[t.facet_vertex[i]];
-      return safe_normalize(glm::cross(n, d));
-    };
-    dvec3 in1 = inward(e - 1);
-    for (uint32_t i = s; i < e; ++i) {
-      const dvec3 in2 = inward(i);
-      mitre[i] = dvec3(0.0);
-      ok[i] = 0;
-      const double c = 1.0 + glm::dot(in1, in2);
-      if (n != dvec3(0.0) && in1 != dvec3(0.0) && in2 != dvec3(0.0) && c >= 1e-9) {
-        mitre[i] = (in1 + in2) / c;
-        ok[i] = 1;
+  // Facets are independent: each writes only its own corners and normal.
+  util::parallel_halves(t.facet_count(), kParallelItems, [&](size_t f0, size_t f1) {
+    for (size_t f = f0; f < f1; ++f) {
+      const dvec3 n = safe_normalize(newell_normal(pos, t, f));
+      facet_normal[f] = n;
+      const uint32_t s = t.facet_start[f], e = t.facet_start[f + 1];
+      // Inward perpendicular of each edge (left of it, counter-clockwise about n: n x d),
+      // computed once per edge and shared by the edge's two corners.
+      auto inward = [&](uint32_t i) {  // of the edge from corner i to the next
+        const dvec3 d = pos[t.facet_vertex[i + 1 < e ? i + 1 : s]] - pos[t.facet_vertex[i]];
+        return safe_normalize(glm::cross(n, d));
+      };
+      dvec3 in1 = inward(e - 1);
+      for (uint32_t i = s; i < e; ++i) {
+        const dvec3 in2 = inward(i);
+        mitre[i] = dvec3(0.0);
+        ok[i] = 0;
+        const double c = 1.0 + glm::dot(in1, in2);
+        if (n != dvec3(0.0) && in1 != dvec3(0.0) && in2 != dvec3(0.0) && c >= 1e-9) {
+          mitre[i] = (in1 + in2) / c;
+          ok[i] = 1;
+        }
+        in1 = in2;
       }
-      in1 = in2;
     }
-  }
+  });
 }
 
 bool hole_fits(const std::vector<dvec3>& pos, const InputTopology& t, size_t f,

@@ -15,8 +15,10 @@ namespace slv::nodes::offset_detail {
 // Angle-weighted vertex normals (each facet corner contributes its corner normal
 // weighted by the corner angle; Thuermer and Wuethrich 1998). A vertex whose weights
 // cancel falls back to its area-weighted normal, then to +Z. Vertices on no facet get 0.
+// Large inputs sum half the facets in a second thread, into `second_sum` (scratch kept
+// by the caller between frames).
 void vertex_normals(const std::vector<glm::dvec3>& pos, const InputTopology& t,
-                    std::vector<glm::dvec3>& normal);
+                    std::vector<glm::dvec3>& normal, std::vector<glm::dvec3>& second_sum);
 
 // Per boundary corner: the outward mitre direction in the vertex's tangent plane, scaled
 // so that pos + w * mitre lies at distance w from both boundary edges' outward offset
@@ -46,5 +48,8 @@ bool hole_fits(const std::vector<glm::dvec3>& pos, const InputTopology& t, size_
                HoleScratch& scratch);
 
 inline constexpr double kMitreLimit = 4.0;
+
+// Items (facets, vertices) from which the per-frame loops split between two threads.
+inline constexpr size_t kParallelItems = 20000;
 
 }  // namespace slv::nodes::offset_detail

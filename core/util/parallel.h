@@ -1,0 +1,39 @@
+// Splitting a loop between two threads: the machine this viewer targets has few cores,
+// and the per-frame loops (normals, offsets) are memory-bound, so two halves is all
+// that pays. Below `min_items` a thread costs more than it saves (about 50 us to start),
+// and the loop runs on the caller's thread alone.
+#pragma once
+
+#include <cstddef>
+#include <thread>
+
+namespace slv::util {
+
+// True if parallel_halves would use a second thread for n items.
+inline bool use_two_threads(size_t n, size_t min_items) {
+  static const bool two_cores = std::thread::hardware_concurrency() >= 2;
+  return two_cores && n >= min_items;
+}
+
+// Calls body(lo, hi) on [0, n/2) here and on [n/2, n) in a second thread (or body(0, n)
+// once, when that does not pay). body must not write what the other half reads.
+template <class Body>
+void parallel_halves(size_t n, size_t min_items, Body&& body) {
+  if (!use_two_threads(n, min_items)) {
+    body(size_t(0), n);
+    return;
+  }
+  std::thread other([&] { body(n / 2, n); });
+  body(size_t(0), n / 2);
+  other.join();
+}
+
+// Runs first() here and second() in another thread, and returns when both are done.
+template <class First, class Second>
+void run_both(First&& first, Second&& second) {
+  std::thread other([&] { second(); });
+  first();
+  other.join();
+}
+
+}  // namespace slv::util
