@@ -137,23 +137,24 @@ void FlatMesh::write_faces(qe::Mesh& out, const std::vector<uint32_t>& dense,
   auto& og = qe::MeshAccess::org(out);
   auto& fe = qe::MeshAccess::face_edge(out);
   auto quarter = [&](H h) { return 4 * dense[h >> 2] + (h & 2); };
-  std::vector<uint8_t> seen(rec_.size(), 0);  // per half-edge (h >> 1)
-  for (H start = 0; start < 2 * rec_.size(); start += 2) {
-    if (seen[start >> 1] || dense[start >> 2] == kNil) continue;
+  // A half-edge already has its face when its dual quarter-edge has an origin
+  // (allocate_edges left them all kNone): no separate "seen" array.
+  const H end = H(2 * rec_.size());
+  constexpr H kAhead = 2 * 16;  // half-edges: the orbit walks are cache misses
+  for (H start = 0; start < end; start += 2) {
+    if (start + kAhead < end && edge_alive((start + kAhead) >> 2))
+      __builtin_prefetch(&rec_[lnext(start + kAhead) >> 1]);
+    if (dense[start >> 2] == kNil || og[qe::invrot(quarter(start))] != qe::kNone) continue;
     const H e1 = lnext(start), e2 = lnext(e1);
     if (lnext(e2) == start) {  // a triangle (almost every orbit): one walk
       const qe::Index f = out.add_face(!ccw(org(start), dest(start), dest(e1)));
-      for (H e : {start, e1, e2}) {
-        seen[e >> 1] = 1;
-        og[qe::invrot(quarter(e))] = f;  // the dual half left of e: its face
-      }
+      for (H e : {start, e1, e2}) og[qe::invrot(quarter(e))] = f;  // e's left face
       fe[f] = quarter(start);
       continue;
     }
     const qe::Index f = out.add_face(true);
     H e = start;
     do {
-      seen[e >> 1] = 1;
       og[qe::invrot(quarter(e))] = f;
       e = lnext(e);
     } while (e != start);
