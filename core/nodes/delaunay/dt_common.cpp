@@ -8,6 +8,7 @@
 #include <glm/common.hpp>
 
 #include "nodes/delaunay/dt_internal.h"
+#include "quadedge/mesh_access.h"
 
 namespace slv::nodes {
 
@@ -239,7 +240,10 @@ DelaunayResult delaunay(const std::vector<glm::dvec2>& pts, DelaunayType type,
   // them here would take plain pages.
   const bool bulk_edges = type != DelaunayType::ConvexHull;
   out.reserve(pts.size(), bulk_edges ? 0 : 3 * pts.size(), 2 * pts.size());
-  for (const auto& p : pts) out.add_vertex({p.x, p.y, 0.0});
+  // All vertices at once (add_vertex per point grows five arrays one by one).
+  out.position.resize(pts.size());
+  for (size_t i = 0; i < pts.size(); ++i) out.position[i] = {pts[i].x, pts[i].y, 0.0};
+  qe::MeshAccess::size_vertices(out);
   Job job;
   job.pts = &pts;
   job.res = &res;

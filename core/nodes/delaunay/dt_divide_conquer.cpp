@@ -302,7 +302,8 @@ void divide_and_conquer(Job& job, qe::Mesh& out, bool alternating) {
   else dc.plain(ids.data(), m);
   if (dc.broken) job.inconsistent("a merge did not end");
   const Geo<A> g{local.data()};
-  w.write_to(out, vmap, [&](uint32_t a, uint32_t b, uint32_t c) { return g.ccw(a, b, c); });
+  w.write_to(out, vmap, [&](uint32_t a, uint32_t b, uint32_t c) { return g.ccw(a, b, c); },
+               local.data(), sizeof(glm::dvec2));
 }
 
 template void divide_and_conquer<geom::Accuracy::FloatNaive>(Job&, qe::Mesh&, bool);

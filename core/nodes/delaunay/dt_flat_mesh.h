@@ -104,18 +104,21 @@ class FlatMesh {
   // with ccw(org, dest, apex) over local ids, else a hole. Edge, face and ring order
   // are those of qe::Mesh::rebuild_faces over the same edges, done here because the
   // orbits are cheaper to walk in these compact records than in the kernel's.
+  // `pts` (local ids) is only prefetched from, ahead of the ccw tests.
   template <class Ccw>
-  void write_to(qe::Mesh& out, const std::vector<uint32_t>& vmap, Ccw&& ccw) const {
+  void write_to(qe::Mesh& out, const std::vector<uint32_t>& vmap, Ccw&& ccw,
+                const void* pts = nullptr, size_t pt_size = 0) const {
     std::vector<uint32_t> dense;
     write_edges(out, vmap, dense);
-    write_faces(out, dense, ccw);
+    write_faces(out, dense, ccw, static_cast<const char*>(pts), pt_size);
   }
 
  private:
   void write_edges(qe::Mesh& out, const std::vector<uint32_t>& vmap,
                    std::vector<uint32_t>& dense) const;
   template <class Ccw>
-  void write_faces(qe::Mesh& out, const std::vector<uint32_t>& dense, Ccw&& ccw) const;
+  void write_faces(qe::Mesh& out, const std::vector<uint32_t>& dense, Ccw&& ccw,
+                   const char* pts, size_t pt_size) const;
 
   struct Rec {
     H onext = kNil, oprev = kNil;
@@ -130,7 +133,7 @@ class FlatMesh {
 
 template <class Ccw>
 void FlatMesh::write_faces(qe::Mesh& out, const std::vector<uint32_t>& dense,
-                           Ccw&& ccw) const {
+                           Ccw&& ccw, const char* pts, size_t pt_size) const {
   out.face_hole.clear();
   out.face_surface.clear();
   qe::MeshAccess::face_edge(out).clear();
@@ -142,8 +145,14 @@ void FlatMesh::write_faces(qe::Mesh& out, const std::vector<uint32_t>& dense,
   const H end = H(2 * rec_.size());
   constexpr H kAhead = 2 * 16;  // half-edges: the orbit walks are cache misses
   for (H start = 0; start < end; start += 2) {
-    if (start + kAhead < end && edge_alive((start + kAhead) >> 2))
-      __builtin_prefetch(&rec_[lnext(start + kAhead) >> 1]);
+    if (start + kAhead < end && edge_alive((start + kAhead) >> 2)) {
+      const H ahead = start + kAhead;
+      __builtin_prefetch(&rec_[lnext(ahead) >> 1]);
+      if (pts) {
+        __builtin_prefetch(pts + size_t(org(ahead)) * pt_size);
+        __builtin_prefetch(pts + size_t(dest(ahead)) * pt_size);
+      }
+    }
     if (dense[start >> 2] == kNil || og[qe::invrot(quarter(start))] != qe::kNone) continue;
     const H e1 = lnext(start), e2 = lnext(e1);
     if (lnext(e2) == start) {  // a triangle (almost every orbit): one walk

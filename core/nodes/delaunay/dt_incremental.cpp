@@ -294,7 +294,8 @@ void incremental(Job& job, qe::Mesh& out, bool bounded, bool naive_locate) {
   FlatMesh w(3 * size_t(m) + 64);
   auto write = [&] {
     const Geo<A> g{local.data()};
-    w.write_to(out, vmap, [&](uint32_t a, uint32_t b, uint32_t c) { return g.ccw(a, b, c); });
+    w.write_to(out, vmap, [&](uint32_t a, uint32_t b, uint32_t c) { return g.ccw(a, b, c); },
+               local.data(), sizeof(glm::dvec2));
   };
   if (!bounded) {
     // Points collinear with the first two form a chain until the first one off it.
