@@ -35,8 +35,9 @@ namespace {
 template <geom::Accuracy A, class M>
 class Inserter {
  public:
-  Inserter(Job& job, M& m, const glm::dvec2* pts, size_t npts, bool naive_locate)
-      : job_(job), m_(m), g_{pts}, naive_(naive_locate),
+  Inserter(Job& job, M& m, const glm::dvec2* pts, size_t npts, bool naive_locate,
+           bool bounded)
+      : job_(job), m_(m), g_{pts}, naive_(naive_locate), bounded_(bounded),
         flip_cap_(64 * npts + 1024), walk_cap_(4 * npts + 64) {}
 
   size_t flips = 0, steps = 0;
@@ -77,6 +78,10 @@ class Inserter {
  private:
   bool right_strict(uint32_t x, QEdge e) const { return g_.rightof(x, m_, e); }
 
+  // The three signs of the last triangle are kept, so the walk ends knowing whether x
+  // is inside or on an edge without testing again. With the bounding triangle every
+  // point is inside it, so crossing an edge always leads into a triangle: the check
+  // for the outer face is needed only without the bound.
   Where walk(uint32_t x, QEdge& e) {
     if (!left_is_triangle(m_, g_, e)) e = qe::sym(e);
     if (!left_is_triangle(m_, g_, e)) return Where::Failed;
@@ -86,15 +91,23 @@ class Inserter {
       rng_ = rng_ * 6364136223846793005ull + 1442695040888963407ull;
       const int r = int((rng_ >> 33) % 3);
       bool moved = false;
+      int on = -1;
       for (int i = 0; i < 3 && !moved; ++i) {
         const QEdge f = es[(r + i) % 3];
-        if (right_strict(x, f)) {
-          if (!left_is_triangle(m_, g_, qe::sym(f))) { e = f; return Where::Outside; }
+        const int o = g_.orient(x, m_.dest(f), m_.org(f));  // > 0: x right of f
+        if (o > 0) {
+          if (!bounded_ && !left_is_triangle(m_, g_, qe::sym(f))) { e = f; return Where::Outside; }
           e = qe::sym(f);
           moved = true;
+        } else if (o == 0) {
+          on = (r + i) % 3;
         }
       }
-      if (!moved) return classify(x, e);
+      if (!moved) {
+        if (on < 0) return Where::Inside;
+        e = es[on];  // x is on the line of one edge, within the closed triangle
+        return Where::OnEdge;
+      }
     }
     job_.inconsistent("point location walk did not end");
     return Where::Failed;
@@ -201,7 +214,7 @@ class Inserter {
   Job& job_;
   M& m_;
   Geo<A> g_;
-  bool naive_;
+  bool naive_, bounded_;
   QEdge last_ = kNone;
   size_t flip_cap_, walk_cap_;
   uint64_t rng_ = 0x9e3779b97f4a7c15ull;
@@ -308,7 +321,7 @@ void incremental(Job& job, qe::Mesh& out, bool bounded, bool naive_locate) {
       return local[a].x < local[b].x || (local[a].x == local[b].x && local[a].y < local[b].y);
     });
     const QEdge first = build_chain(chain, w);
-    Inserter<A, FlatMesh> ins(job, w, local.data(), m, naive_locate);
+    Inserter<A, FlatMesh> ins(job, w, local.data(), m, naive_locate, false);
     ins.insert_beside_chain(k, first);
     for (uint32_t i = k + 1; i < m && !ins.broken; ++i) ins.insert(i, ins.last_edge());
     job.res->stats.flips += ins.flips;
@@ -336,7 +349,7 @@ void incremental(Job& job, qe::Mesh& out, bool bounded, bool naive_locate) {
     w.splice(qe::sym(e1), e2);
     w.connect(e2, e1);
   }
-  Inserter<A, FlatMesh> ins(job, w, local.data(), m + 3, naive_locate);
+  Inserter<A, FlatMesh> ins(job, w, local.data(), m + 3, naive_locate, true);
   for (uint32_t i = 0; i < m && !ins.broken; ++i) ins.insert(i, i == 0 ? e1 : ins.last_edge());
   job.res->stats.flips += ins.flips;
   job.res->stats.walk_steps += ins.steps;
