@@ -201,14 +201,18 @@ void brio_order(const Job& job, uint64_t seed, std::vector<uint32_t>& order,
     const uint64_t round = uint64_t(std::max(0, rounds - 1 - from_last));
     a[k] = {(round << 32) | hilbert_key(uint32_t(q.x), uint32_t(q.y)), pts[k], job.distinct[k]};
   }
-  // LSD radix sort, 8 bits a pass, over the 32 key bits and the round bits (stable).
+  // LSD radix sort, 10 bits a pass, over the 32 key bits and the round bits (stable;
+  // 4 passes for up to 2^8 rounds: the records are big, so the passes are what costs).
+  constexpr int kDigit = 10;
+  constexpr uint64_t kMask = (1u << kDigit) - 1;
   const int top = 32 + (rounds > 0 ? 64 - __builtin_clzll(uint64_t(rounds)) : 0);
-  for (int shift = 0; shift < top; shift += 8) {
-    size_t count[257] = {};
-    for (const Rec& r : a) ++count[((r.key >> shift) & 255u) + 1];
-    if (count[((a[0].key >> shift) & 255u) + 1] == n) continue;  // one digit: no move
-    for (int d = 0; d < 256; ++d) count[d + 1] += count[d];
-    for (const Rec& r : a) b[count[(r.key >> shift) & 255u]++] = r;
+  std::vector<size_t> count(kMask + 2);
+  for (int shift = 0; shift < top; shift += kDigit) {
+    std::fill(count.begin(), count.end(), 0);
+    for (const Rec& r : a) ++count[((r.key >> shift) & kMask) + 1];
+    if (count[((a[0].key >> shift) & kMask) + 1] == n) continue;  // one digit: no move
+    for (uint64_t d = 0; d <= kMask; ++d) count[d + 1] += count[d];
+    for (const Rec& r : a) b[count[(r.key >> shift) & kMask]++] = r;
     a.swap(b);
   }
   for (size_t k = 0; k < n; ++k) {
