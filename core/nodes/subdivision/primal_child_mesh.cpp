@@ -91,6 +91,7 @@ bool ChildMeshWriter::prepare() {
   out.normal.clear();
   out.texcoord.clear();
   if (out.edge_capacity() != ce_ || MeshAccess::live_edges(out) != ce_) MeshAccess::allocate_edges(out, ce_);
+  size_to(out.edge_sharpness, ce_);
   size_to(MeshAccess::vertex_edge(out), cv_);
   size_to(out.vertex_corner, cv_);
   size_to(out.vertex_sharpness, cv_);

@@ -86,7 +86,7 @@ class CatmullClark final : public PrimalScheme {
     const uint32_t n = p.valence(v);
     if (2 * n + 1 >= RowWriter::kMaxFixed || p.vertex_sharpness[v] != 0.0f || p.vface_count(v) != n || n == 0)
       return false;
-    uint32_t row[RowWriter::kMaxFixed];
+    uint32_t* row = w.fixed_begin(2 * n + 1);
     row[0] = v;
     const uint32_t eb = p.vedge_begin[v], fb = p.vface_begin[v];
     for (uint32_t i = 0; i < n; ++i) {
@@ -101,7 +101,7 @@ class CatmullClark final : public PrimalScheme {
       const uint32_t c = fv[0] == v ? 0 : fv[1] == v ? 1 : fv[2] == v ? 2 : 3;
       row[1 + n + i] = fv[(c + 2) & 3];
     }
-    w.fixed_row(kVertexRow, row, 2 * n + 1, [n](double* x) {
+    w.fixed_end(kVertexRow, 2 * n + 1, [n](double* x) {
       const double inv2 = 1.0 / (double(n) * n);
       x[0] = double(n - 2) / n + n * inv2 * 0.25;
       for (uint32_t i = 0; i < n; ++i) x[1 + i] = inv2 * 1.5;
@@ -112,7 +112,9 @@ class CatmullClark final : public PrimalScheme {
   bool regular_edge(const Level& p, uint32_t e, RowWriter& w) const override {
     const uint32_t f0 = p.edge_faces[2 * e], f1 = p.edge_faces[2 * e + 1];
     if (p.edge_sharpness[e] != 0.0f || f1 == kNoIndex || p.face_size(f0) != 4 || p.face_size(f1) != 4) return false;
-    uint32_t row[6] = {p.edge_verts[2 * e], p.edge_verts[2 * e + 1]};
+    uint32_t* row = w.fixed_begin(6);
+    row[0] = p.edge_verts[2 * e];
+    row[1] = p.edge_verts[2 * e + 1];
     uint32_t m = 2;
     for (uint32_t f : {f0, f1}) {
       const uint32_t b = p.face_begin[f];
@@ -121,7 +123,7 @@ class CatmullClark final : public PrimalScheme {
       row[m++] = p.face_verts[b + ((c + 2) & 3)];
       row[m++] = p.face_verts[b + ((c + 3) & 3)];
     }
-    w.fixed_row(kEdgeRow, row, 6, [](double* x) {
+    w.fixed_end(kEdgeRow, 6, [](double* x) {
       x[0] = x[1] = 0.375;
       x[2] = x[3] = x[4] = x[5] = 0.0625;
     });

@@ -44,13 +44,18 @@ class Loop final : public PrimalScheme {
 
   // vertex_smooth and edge_smooth as fixed rows (same weights).
   bool regular_vertex(const Level& p, uint32_t v, RowWriter& w) const override {
+    // smooth_vertex, checked while the row is gathered (one pass over the edges).
     const uint32_t n = p.valence(v);
-    if (n + 1 >= RowWriter::kMaxFixed || !smooth_vertex(p, v)) return false;
-    uint32_t row[RowWriter::kMaxFixed];
+    if (n + 1 >= RowWriter::kMaxFixed || n == 0 || p.vertex_sharpness[v] != 0.0f || p.vface_count(v) == 0) return false;
+    uint32_t* row = w.fixed_begin(n + 1);
     row[0] = v;
     const uint32_t eb = p.vedge_begin[v];
-    for (uint32_t i = 0; i < n; ++i) row[1 + i] = p.other_vertex(p.vedges[eb + i], v);
-    w.fixed_row(kVertexRow, row, n + 1, [n](double* x) {
+    for (uint32_t i = 0; i < n; ++i) {
+      const uint32_t e = p.vedges[eb + i];
+      if (p.edge_sharpness[e] != 0.0f) return false;
+      row[1 + i] = p.other_vertex(e, v);
+    }
+    w.fixed_end(kVertexRow, n + 1, [n](double* x) {
       const double b = beta(n);
       x[0] = 1.0 - n * b;
       for (uint32_t i = 0; i < n; ++i) x[1 + i] = b;
@@ -60,15 +65,20 @@ class Loop final : public PrimalScheme {
   bool regular_edge(const Level& p, uint32_t e, RowWriter& w) const override {
     const uint32_t f0 = p.edge_faces[2 * e], f1 = p.edge_faces[2 * e + 1];
     if (p.edge_sharpness[e] != 0.0f || f1 == kNoIndex) return false;
-    uint32_t row[4] = {p.edge_verts[2 * e], p.edge_verts[2 * e + 1]};
+    uint32_t* row = w.fixed_begin(4);
+    row[0] = p.edge_verts[2 * e];
+    row[1] = p.edge_verts[2 * e + 1];
     uint32_t m = 2;
+    // Every Loop level is all triangles (control_level triangulates): face f starts at
+    // 3f, which spares a random read per face.
+    const bool triangles = p.face_verts.size() == 3 * size_t(p.face_count());
     for (uint32_t f : {f0, f1}) {
-      const uint32_t b = p.face_begin[f];
+      const uint32_t b = triangles ? 3 * f : p.face_begin[f];
       const uint32_t* fe = &p.face_edges[b];
       const uint32_t c = fe[0] == e ? 0 : fe[1] == e ? 1 : 2;
       row[m++] = p.face_verts[b + (c + 2) % 3];  // the corner opposite e
     }
-    w.fixed_row(kEdgeRow, row, 4, [](double* x) {
+    w.fixed_end(kEdgeRow, 4, [](double* x) {
       x[0] = x[1] = 0.375;
       x[2] = x[3] = 0.125;
     });

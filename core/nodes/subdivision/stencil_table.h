@@ -111,11 +111,18 @@ class RowWriter {
   }
 
   // A whole row whose weights are a fixed pattern of its kind and length (a regular
-  // smooth vertex, edge or face): the parents, and a function filling the weights,
-  // called once per kind and length.
+  // smooth vertex, edge or face), gathered straight into the table: fixed_begin(max)
+  // gives room for up to `max` parents; fixed_end(kind, n, weights) keeps the first n,
+  // with `weights` filling the pattern, called once per kind and length. A row given up
+  // half-way is simply not ended (the room is reused).
   static constexpr uint32_t kFixedKinds = 3, kMaxFixed = 128;
+  uint32_t* fixed_begin(uint32_t max) {
+    const size_t b = t_.offsets.back();
+    if (b + max > t_.indices.size()) grow(b + max - t_.indices.size());
+    return t_.indices.data() + b;
+  }
   template <class Weights>
-  void fixed_row(uint32_t kind, const uint32_t* parents, uint32_t n, Weights&& weights) {
+  void fixed_end(uint32_t kind, uint32_t n, Weights&& weights) {
     if (t_.rows() == 0) forget();
     uint32_t& pat = fixed_[kind][n];
     if (pat == kNone) {
@@ -123,12 +130,14 @@ class RowWriter {
       t_.pool.resize(t_.pool.size() + n);
       weights(t_.pool.data() + pat);
     }
-    const size_t b = t_.offsets.back();
-    if (b + n > t_.indices.size()) grow(n);
-    uint32_t* out = t_.indices.data() + b;
-    for (uint32_t i = 0; i < n; ++i) out[i] = parents[i];
     t_.wstart.push_back(pat);
-    t_.offsets.push_back(static_cast<uint32_t>(b + n));
+    t_.offsets.push_back(t_.offsets.back() + n);
+  }
+  template <class Weights>
+  void fixed_row(uint32_t kind, const uint32_t* parents, uint32_t n, Weights&& weights) {
+    uint32_t* out = fixed_begin(n);
+    for (uint32_t i = 0; i < n; ++i) out[i] = parents[i];
+    fixed_end(kind, n, weights);
   }
   StencilTable& table() { return t_; }
 
