@@ -302,8 +302,12 @@ void divide_and_conquer(Job& job, qe::Mesh& out, bool alternating) {
   else dc.plain(ids.data(), m);
   if (dc.broken) job.inconsistent("a merge did not end");
   const Geo<A> g{local.data()};
-  w.write_to(out, vmap, [&](uint32_t a, uint32_t b, uint32_t c) { return g.ccw(a, b, c); },
-               local.data(), sizeof(glm::dvec2));
+  // With exact signs the result is a triangulation, whose only 3-cycle that is not
+  // one of its ccw triangles is the outer face of a 3-vertex hull: otherwise no test.
+  const bool trusted = A != geom::Accuracy::FloatNaive && job.hull_count > 3;
+  w.write_to(out, vmap,
+             [&](uint32_t a, uint32_t b, uint32_t c) { return trusted || g.ccw(a, b, c); },
+             trusted ? nullptr : local.data(), sizeof(glm::dvec2));
 }
 
 template void divide_and_conquer<geom::Accuracy::FloatNaive>(Job&, qe::Mesh&, bool);
