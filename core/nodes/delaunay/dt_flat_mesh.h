@@ -105,20 +105,22 @@ class FlatMesh {
   // are those of qe::Mesh::rebuild_faces over the same edges, done here because the
   // orbits are cheaper to walk in these compact records than in the kernel's.
   // `pts` (local ids) is only prefetched from, ahead of the ccw tests.
+  // Compacts the records first (so this consumes the scratch's free list).
   template <class Ccw>
   void write_to(qe::Mesh& out, const std::vector<uint32_t>& vmap, Ccw&& ccw,
-                const void* pts = nullptr, size_t pt_size = 0) const {
-    std::vector<uint32_t> dense;
-    write_edges(out, vmap, dense);
-    write_faces(out, dense, ccw, static_cast<const char*>(pts), pt_size);
+                const void* pts = nullptr, size_t pt_size = 0) {
+    compact();
+    write_edges(out, vmap);
+    write_faces(out, ccw, static_cast<const char*>(pts), pt_size);
   }
 
  private:
-  void write_edges(qe::Mesh& out, const std::vector<uint32_t>& vmap,
-                   std::vector<uint32_t>& dense) const;
+  // Moves the last live records into the holes of deleted ones, so that the live
+  // edges are 0..live-1 and every half-edge's name is its quarter-edge in the output.
+  void compact();
+  void write_edges(qe::Mesh& out, const std::vector<uint32_t>& vmap) const;
   template <class Ccw>
-  void write_faces(qe::Mesh& out, const std::vector<uint32_t>& dense, Ccw&& ccw,
-                   const char* pts, size_t pt_size) const;
+  void write_faces(qe::Mesh& out, Ccw&& ccw, const char* pts, size_t pt_size) const;
 
   struct Rec {
     H onext = kNil, oprev = kNil;
@@ -132,20 +134,18 @@ class FlatMesh {
 };
 
 template <class Ccw>
-void FlatMesh::write_faces(qe::Mesh& out, const std::vector<uint32_t>& dense,
-                           Ccw&& ccw, const char* pts, size_t pt_size) const {
+void FlatMesh::write_faces(qe::Mesh& out, Ccw&& ccw, const char* pts, size_t pt_size) const {
   out.face_hole.clear();
   out.face_surface.clear();
   qe::MeshAccess::face_edge(out).clear();
   auto& og = qe::MeshAccess::org(out);
   auto& fe = qe::MeshAccess::face_edge(out);
-  auto quarter = [&](H h) { return 4 * dense[h >> 2] + (h & 2); };
   // A half-edge already has its face when its dual quarter-edge has an origin
   // (allocate_edges left them all kNone): no separate "seen" array.
   const H end = H(2 * rec_.size());
   constexpr H kAhead = 2 * 16;  // half-edges: the orbit walks are cache misses
   for (H start = 0; start < end; start += 2) {
-    if (start + kAhead < end && edge_alive((start + kAhead) >> 2)) {
+    if (start + kAhead < end) {
       const H ahead = start + kAhead;
       __builtin_prefetch(&rec_[lnext(ahead) >> 1]);
       if (pts) {
@@ -153,21 +153,21 @@ void FlatMesh::write_faces(qe::Mesh& out, const std::vector<uint32_t>& dense,
         __builtin_prefetch(pts + size_t(dest(ahead)) * pt_size);
       }
     }
-    if (dense[start >> 2] == kNil || og[qe::invrot(quarter(start))] != qe::kNone) continue;
+    if (og[qe::invrot(start)] != qe::kNone) continue;
     const H e1 = lnext(start), e2 = lnext(e1);
     if (lnext(e2) == start) {  // a triangle (almost every orbit): one walk
       const qe::Index f = out.add_face(!ccw(org(start), dest(start), dest(e1)));
-      for (H e : {start, e1, e2}) og[qe::invrot(quarter(e))] = f;  // e's left face
-      fe[f] = quarter(start);
+      for (H e : {start, e1, e2}) og[qe::invrot(e)] = f;  // e's left face
+      fe[f] = start;
       continue;
     }
     const qe::Index f = out.add_face(true);
     H e = start;
     do {
-      og[qe::invrot(quarter(e))] = f;
+      og[qe::invrot(e)] = f;
       e = lnext(e);
     } while (e != start);
-    fe[f] = quarter(start);
+    fe[f] = start;
   }
 }
 
