@@ -177,25 +177,33 @@ class DivideConquer {
     // fail the circle test against the current base.
     for (size_t k = 0;; ++k) {
       if (k > cap_) { broken = true; break; }
+      // (A candidate's validity is tested again only when deletions changed it.)
       QEdge lcand = m_.onext(sym(basel));
-      if (valid(lcand, basel)) {
+      bool lv = valid(lcand, basel);
+      if (lv) {
+        bool deleted = false;
         while (g_.incircle(m_.dest(basel), m_.org(basel), m_.dest(lcand),
                            m_.dest(m_.onext(lcand)))) {
           const QEdge t = m_.onext(lcand);
           m_.delete_edge(lcand);
           lcand = t;
+          deleted = true;
         }
+        if (deleted) lv = valid(lcand, basel);
       }
       QEdge rcand = m_.oprev(basel);
-      if (valid(rcand, basel)) {
+      bool rv = valid(rcand, basel);
+      if (rv) {
+        bool deleted = false;
         while (g_.incircle(m_.dest(basel), m_.org(basel), m_.dest(rcand),
                            m_.dest(m_.oprev(rcand)))) {
           const QEdge t = m_.oprev(rcand);
           m_.delete_edge(rcand);
           rcand = t;
+          deleted = true;
         }
+        if (deleted) rv = valid(rcand, basel);
       }
-      const bool lv = valid(lcand, basel), rv = valid(rcand, basel);
       if (!lv && !rv) break;
       if (!lv || (rv && g_.incircle(m_.dest(lcand), m_.org(lcand), m_.org(rcand),
                                     m_.dest(rcand))))
