@@ -179,8 +179,10 @@ void brio_order(const Job& job, uint64_t seed, std::vector<uint32_t>& order,
   if (n == 0) return;
   // Rounds ..., n/8, n/4, n/2 of Amenta, Choi and Rote's BRIO: a point is in the last
   // round with probability 1/2, the one before with 1/4, ..., the first round taking
-  // what is left (about 64 points). Key = round above the Hilbert index on a 2^16 grid
-  // over the bounding box, so one sort gives the rounds in order, each along the curve.
+  // what is left (about 64 points). Key = round above the Hilbert index on a 2^12 grid
+  // over the bounding box (the top 24 bits of the 2^16 one: cells far smaller than the
+  // point spacing up to ~10^7 points), so one sort gives the rounds in order, each
+  // along the curve, and the key fits 32 bits.
   int rounds = 0;
   for (size_t m = n; m > 64; m /= 2) ++rounds;
   glm::dvec2 mn = pts[0], mx = mn;
@@ -190,28 +192,28 @@ void brio_order(const Job& job, uint64_t seed, std::vector<uint32_t>& order,
   // Records carry the coordinates, so the sorted order comes out with its points
   // contiguous and nothing is gathered from random places afterwards.
   struct Rec {
-    uint64_t key;
     glm::dvec2 p;
-    uint32_t id;
+    uint32_t key, id;
   };
   std::vector<Rec> a(n), b(n);
   for (size_t k = 0; k < n; ++k) {
     const glm::dvec2 q = (pts[k] - mn) * scale;
     const int from_last = __builtin_ctzll(mix(seed ^ (uint64_t(k) * 0x2545f4914f6cdd1dull)) | (1ull << 62));
-    const uint64_t round = uint64_t(std::max(0, rounds - 1 - from_last));
-    a[k] = {(round << 32) | hilbert_key(uint32_t(q.x), uint32_t(q.y)), pts[k], job.distinct[k]};
+    const uint32_t round = uint32_t(std::max(0, rounds - 1 - from_last));
+    a[k] = {pts[k], (round << 24) | (hilbert_key(uint32_t(q.x), uint32_t(q.y)) >> 8),
+            job.distinct[k]};
   }
-  // LSD radix sort, 10 bits a pass, over the 32 key bits and the round bits (stable;
-  // 4 passes for up to 2^8 rounds: the records are big, so the passes are what costs).
+  // LSD radix sort, 10 bits a pass, over the 24 curve bits and the round bits (stable;
+  // 3 passes for up to 2^6 rounds: the records are big, so the passes are what costs).
   constexpr int kDigit = 10;
-  constexpr uint64_t kMask = (1u << kDigit) - 1;
-  const int top = 32 + (rounds > 0 ? 64 - __builtin_clzll(uint64_t(rounds)) : 0);
+  constexpr uint32_t kMask = (1u << kDigit) - 1;
+  const int top = 24 + (rounds > 0 ? 32 - __builtin_clz(uint32_t(rounds)) : 0);
   std::vector<size_t> count(kMask + 2);
   for (int shift = 0; shift < top; shift += kDigit) {
     std::fill(count.begin(), count.end(), 0);
     for (const Rec& r : a) ++count[((r.key >> shift) & kMask) + 1];
     if (count[((a[0].key >> shift) & kMask) + 1] == n) continue;  // one digit: no move
-    for (uint64_t d = 0; d <= kMask; ++d) count[d + 1] += count[d];
+    for (uint32_t d = 0; d <= kMask; ++d) count[d + 1] += count[d];
     for (const Rec& r : a) b[count[(r.key >> shift) & kMask]++] = r;
     a.swap(b);
   }
