@@ -35,9 +35,11 @@ namespace {
 template <geom::Accuracy A, class M>
 class Inserter {
  public:
+  // bounded: the last three of the npts points are the bounding triangle.
   Inserter(Job& job, M& m, const glm::dvec2* pts, size_t npts, bool naive_locate,
            bool bounded)
       : job_(job), m_(m), g_{pts}, naive_(naive_locate), bounded_(bounded),
+        first_bound_(bounded ? uint32_t(npts - 3) : kNone),
         flip_cap_(64 * npts + 1024), walk_cap_(4 * npts + 64) {}
 
   size_t flips = 0, steps = 0;
@@ -93,14 +95,17 @@ class Inserter {
       bool moved = false;
       int on = -1;
       for (int i = 0; i < 3 && !moved; ++i) {
-        const QEdge f = es[(r + i) % 3];
+        const int j = (r + i) % 3;
+        // We came in across es[0]: x is strictly left of it (tested last step).
+        if (j == 0 && k > 0) continue;
+        const QEdge f = es[j];
         const int o = g_.orient(x, m_.dest(f), m_.org(f));  // > 0: x right of f
         if (o > 0) {
           if (!bounded_ && !left_is_triangle(m_, g_, qe::sym(f))) { e = f; return Where::Outside; }
           e = qe::sym(f);
           moved = true;
         } else if (o == 0) {
-          on = (r + i) % 3;
+          on = j;
         }
       }
       if (!moved) {
@@ -165,7 +170,11 @@ class Inserter {
       const QEdge t = m_.oprev(e);
       // With exact signs a hull edge never passes the first test (the hull is convex),
       // so only naive signs need the explicit check that a real triangle is behind e.
-      if (right_strict(m_.dest(t), e) &&
+      // The first test can only fail on the hull: inside the bounding triangle, an edge
+      // not between two bounding vertices has a triangle behind it and passes.
+      const bool may_fail = A == geom::Accuracy::FloatNaive || !bounded_ ||
+                            (m_.org(e) >= first_bound_ && m_.dest(e) >= first_bound_);
+      if ((!may_fail || right_strict(m_.dest(t), e)) &&
           (A != geom::Accuracy::FloatNaive || left_is_triangle(m_, g_, qe::sym(e))) &&
           g_.incircle(m_.org(e), m_.dest(t), m_.dest(e), x)) {
         if (flips >= flip_cap_) { job_.inconsistent("too many flips"); broken = true; return; }
@@ -215,6 +224,7 @@ class Inserter {
   M& m_;
   Geo<A> g_;
   bool naive_, bounded_;
+  uint32_t first_bound_;
   QEdge last_ = kNone;
   size_t flip_cap_, walk_cap_;
   uint64_t rng_ = 0x9e3779b97f4a7c15ull;
