@@ -48,8 +48,10 @@ void FlatMesh::write_edges(qe::Mesh& out, const std::vector<uint32_t>& vmap) con
   for (H q = 0; q < 4 * cap; q += 2) {
     const Rec& rc = r(q);
     on[q] = rc.onext;
-    // The dual ring follows (MeshAccess::derive_dual_onext): Onext(Rot(n)) = InvRot(q).
-    on[qe::rot(rc.onext)] = qe::invrot(q);
+    // The dual rings follow from Oprev(e) = Rot(Onext(Rot(e))), i.e. Onext(Rot(e)) =
+    // InvRot(Oprev(e)); oprev is stored, so every edge's four entries are written from
+    // its own records, in order (derive_dual_onext scatters them instead).
+    on[qe::rot(q)] = qe::invrot(rc.oprev);
     const uint32_t v = vmap[rc.org];
     og[q] = v;
     ve[v] = q;
