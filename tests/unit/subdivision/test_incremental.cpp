@@ -96,3 +96,43 @@ TEST(SubdivisionIncremental, LevelZeroIsTheControlMesh) {
 
 }  // namespace
 }  // namespace slv
+
+namespace slv {
+namespace {
+
+// Two threads split the last level's rows, sweep and mesh in halves and run the split
+// beside the rows on the level above: on an open grid with creases (boundary links,
+// general rows among the fast ones) the mesh and the points must be those of one thread.
+TEST(SubdivisionIncremental, TwoThreadsSameMeshOnOpenCreasedInput) {
+  qe::PolygonSoup soup = test::open_grid(64);
+  for (uint32_t i = 0; i + 1 < 60; ++i) soup.edge_tags.push_back({65 * 20 + i, 65 * 20 + i + 1, i % 3 == 0 ? 10.0f : 1.5f});
+  soup.vertex_corner.assign(soup.positions.size(), 0);
+  soup.vertex_corner[65 * 30 + 30] = 1;
+  for (const auto& [scheme, input] : {std::pair{Scheme::CatmullClark, soup}, std::pair{Scheme::Loop, test::triangulated(soup)}}) {
+    SCOPED_TRACE(nodes::scheme_name(scheme));
+    const qe::Mesh control = test::to_mesh(input);
+    nodes::Subdivider one, two;
+    one.set_threads(1);
+    two.set_threads(2);
+    one.rebuild(control, {scheme, 3, BoundaryInterpolation::EdgeOnly});
+    two.rebuild(control, {scheme, 3, BoundaryInterpolation::EdgeOnly});
+    const qe::Mesh& a = one.result();
+    const qe::Mesh& b = two.result();
+    ASSERT_GT(a.vertex_count(), 65536u);
+    ASSERT_EQ(a.edge_capacity(), b.edge_capacity());
+    for (qe::QEdge q = 0; q < 4 * a.edge_capacity(); ++q) {
+      ASSERT_EQ(a.onext(q), b.onext(q)) << q;
+      ASSERT_EQ(a.org(q), b.org(q)) << q;
+    }
+    EXPECT_EQ(a.face_hole, b.face_hole);
+    EXPECT_EQ(a.edge_sharpness, b.edge_sharpness);
+    EXPECT_EQ(a.position, b.position);  // bit for bit
+    const auto p = moved(control.position, 0.3);
+    one.update_positions(p);
+    two.update_positions(p);
+    EXPECT_EQ(a.position, b.position);
+  }
+}
+
+}  // namespace
+}  // namespace slv
