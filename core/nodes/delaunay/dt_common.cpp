@@ -57,7 +57,8 @@ void dedupe(const std::vector<glm::dvec2>& pts, Job& job) {
   std::vector<uint32_t> start(nb + 1, 0);
   for (const auto& p : pts) ++start[bucket(p.x) + 1];
   for (uint32_t b = 0; b < nb; ++b) start[b + 1] += start[b];
-  std::vector<Key> keys(n);
+  std::vector<Key> keys;
+  big_resize(keys, n);
   {
     std::vector<uint32_t> at(start.begin(), start.end() - 1);
     for (uint32_t i = 0; i < n; ++i) keys[at[bucket(pts[i].x)]++] = {pts[i].x, pts[i].y, i};
@@ -65,11 +66,11 @@ void dedupe(const std::vector<glm::dvec2>& pts, Job& job) {
   for (uint32_t b = 0; b < nb; ++b)
     if (start[b + 1] - start[b] > 1)
       std::sort(keys.begin() + start[b], keys.begin() + start[b + 1], before);
-  job.res->representative.assign(n, 0);
+  big_resize(job.res->representative, n);
   job.distinct.clear();
-  job.distinct.reserve(n);
+  qe::reserve_big(job.distinct, n);
   job.sorted.clear();
-  job.sorted.reserve(n);
+  qe::reserve_big(job.sorted, n);
   for (size_t k = 0; k < n; ++k) {
     const uint32_t i = keys[k].id;
     if (k > 0 && keys[k].x == keys[k - 1].x && keys[k].y == keys[k - 1].y) {
@@ -174,8 +175,8 @@ void brio_order(const Job& job, uint64_t seed, std::vector<uint32_t>& order,
                 std::vector<glm::dvec2>& local) {
   const auto& pts = job.sorted;
   const size_t n = pts.size();
-  order.resize(n);
-  local.resize(n);
+  big_resize(order, n);
+  big_resize(local, n);
   if (n == 0) return;
   // Rounds ..., n/8, n/4, n/2 of Amenta, Choi and Rote's BRIO: a point is in the last
   // round with probability 1/2, the one before with 1/4, ..., the first round taking
@@ -195,7 +196,9 @@ void brio_order(const Job& job, uint64_t seed, std::vector<uint32_t>& order,
     glm::dvec2 p;
     uint32_t key, id;
   };
-  std::vector<Rec> a(n), b(n);
+  std::vector<Rec> a, b;
+  big_resize(a, n);
+  big_resize(b, n);
   for (size_t k = 0; k < n; ++k) {
     const glm::dvec2 q = (pts[k] - mn) * scale;
     const int from_last = __builtin_ctzll(mix(seed ^ (uint64_t(k) * 0x2545f4914f6cdd1dull)) | (1ull << 62));
@@ -245,7 +248,15 @@ DelaunayResult delaunay(const std::vector<glm::dvec2>& pts, DelaunayType type,
   // (FlatMesh::write_to), which sizes the edge arrays itself, on huge pages: reserving
   // them here would take plain pages.
   const bool bulk_edges = type != DelaunayType::ConvexHull;
-  out.reserve(pts.size(), bulk_edges ? 0 : 3 * pts.size(), 2 * pts.size());
+  if (!bulk_edges) out.reserve(0, 3 * pts.size(), 0);
+  const size_t n = pts.size();
+  qe::reserve_big(out.position, n);
+  qe::reserve_big(qe::MeshAccess::vertex_edge(out), n);
+  qe::reserve_big(out.vertex_corner, n);
+  qe::reserve_big(out.vertex_sharpness, n);
+  qe::reserve_big(out.face_hole, 2 * n);
+  qe::reserve_big(out.face_surface, 2 * n);
+  qe::reserve_big(qe::MeshAccess::face_edge(out), 2 * n);
   // All vertices at once (add_vertex per point grows five arrays one by one).
   out.position.resize(pts.size());
   for (size_t i = 0; i < pts.size(); ++i) out.position[i] = {pts[i].x, pts[i].y, 0.0};

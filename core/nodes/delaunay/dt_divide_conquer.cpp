@@ -251,9 +251,12 @@ void zorder_sort(const std::vector<glm::dvec2>& pts, std::vector<uint64_t>& keys
     if (!(ext > 0)) return uint32_t(0);
     return uint32_t(std::min(kTop, (v - lo) * (kTop / ext)));
   };
-  std::vector<uint64_t> k0(n), k1(n);
-  std::vector<uint32_t> o1(n);
-  order.resize(n);
+  std::vector<uint64_t> k0, k1;
+  std::vector<uint32_t> o1;
+  big_resize(k0, n);
+  big_resize(k1, n);
+  big_resize(o1, n);
+  big_resize(order, n);
   for (size_t i = 0; i < n; ++i) {
     k0[i] = (spread_bits(q(pts[i].x, mn.x, mx.x)) << 1) | spread_bits(q(pts[i].y, mn.y, mx.y));
     order[i] = uint32_t(i);
@@ -291,8 +294,8 @@ void divide_and_conquer(Job& job, qe::Mesh& out, bool alternating) {
   if (alternating) {
     std::vector<uint32_t> order;
     zorder_sort(job.sorted, keys, order);
-    zlocal.resize(m);
-    zmap.resize(m);
+    big_resize(zlocal, m);
+    big_resize(zmap, m);
     for (size_t i = 0; i < m; ++i) {
       zlocal[i] = job.sorted[order[i]];
       zmap[i] = job.distinct[order[i]];
@@ -303,7 +306,8 @@ void divide_and_conquer(Job& job, qe::Mesh& out, bool alternating) {
   // A triangulation has at most 3m edges; the merges delete edges as they go and the
   // free list reuses them, so 3m + a margin covers the peak.
   FlatMesh w(3 * m + 64);
-  std::vector<uint32_t> ids(m);
+  std::vector<uint32_t> ids;
+  big_resize(ids, m);
   for (uint32_t i = 0; i < m; ++i) ids[i] = i;
   DivideConquer<A, FlatMesh> dc(local, w);
   if (alternating) dc.zorder(ids.data(), keys.data(), m, 2 * kZBits - 1);

@@ -309,7 +309,7 @@ void incremental(Job& job, qe::Mesh& out, bool bounded, bool naive_locate) {
       std::mt19937_64 rng(0x5eedULL);
       std::shuffle(order.begin(), order.end(), rng);
     }
-    local.resize(order.size());
+    big_resize(local, order.size());
     for (size_t k = 0; k < order.size(); ++k) local[k] = pts[order[k]];
   }
   const uint32_t m = uint32_t(order.size());

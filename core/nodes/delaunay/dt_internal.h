@@ -8,12 +8,25 @@
 
 #include "geom/predicates_inline.h"
 #include "nodes/delaunay/delaunay.h"
+#include "quadedge/big_arrays.h"
 #include "quadedge/mesh.h"
 
 namespace slv::nodes::dt {
 
 using qe::kNone;
 using qe::QEdge;
+
+// v resized to n on transparent huge pages when large (quadedge/big_arrays.h): the
+// first touch of fresh 4 KB pages costs more than the work done in them on this kind
+// of machine (a first run, before the allocator has memory to reuse).
+template <class T>
+void big_resize(std::vector<T>& v, size_t n) {
+  if (v.capacity() < n) {
+    std::vector<T>().swap(v);
+    qe::reserve_big(v, n);
+  }
+  v.resize(n);
+}
 
 // Predicates over vertex ids of one point array, at one accuracy.
 template <geom::Accuracy A>
