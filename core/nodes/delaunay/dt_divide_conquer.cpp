@@ -74,8 +74,8 @@ class DivideConquer {
       const int axis = (bit & 1) ? 0 : 1;
       Handles l = zorder(ids, keys, s, bit - 1);
       Handles r = zorder(ids + s, keys + s, n - s, bit - 1);
-      l = rehandle(l.le, axis);
-      r = rehandle(r.le, axis);
+      l = rehandle_from(l, axis);
+      r = rehandle_from(r, axis);
       return merge(l.le, l.re, r.le, r.re);
     }
     // Median cuts from here (they never leave a side of one point).
@@ -118,6 +118,24 @@ class DivideConquer {
     const glm::dvec2 &pa = p_[a], &pb = p_[b];
     if (axis == 0) return pa.x < pb.x || (pa.x == pb.x && pa.y < pb.y);
     return pa.y < pb.y || (pa.y == pb.y && pa.x > pb.x);
+  }
+
+  // The handles of `axis` from those of a child (of any axis): a linear order is
+  // unimodal around a convex hull (collinear chains included), so walking from the
+  // child's minimum (maximum) towards smaller (larger) values reaches the new one,
+  // about a quarter of the hull away, where rehandle() walks all of it.
+  // Counter-clockwise hull edges have the outer face on the right: the next one is
+  // Rprev(e), the previous one Sym(Oprev(e)).
+  Handles rehandle_from(Handles h, int axis) {
+    auto extreme = [&](QEdge e, bool lowest) {  // ccw hull edge out of the extreme
+      auto better = [&](uint32_t a, uint32_t b) { return lowest ? less(axis, a, b) : less(axis, b, a); };
+      for (QEdge nx = m_.rprev(e); better(m_.org(nx), m_.org(e)); nx = m_.rprev(e)) e = nx;
+      for (QEdge pv = sym(m_.oprev(e)); better(m_.org(pv), m_.org(e)); pv = sym(m_.oprev(e))) e = pv;
+      return e;
+    };
+    const QEdge lo = extreme(h.le, true);
+    const QEdge hi = extreme(m_.rprev(sym(h.re)), false);
+    return {lo, m_.oprev(hi)};
   }
 
   // Walks the hull (counter-clockwise hull edges have the outer face on the right;
