@@ -66,13 +66,13 @@ void sweep(const StencilTable& t, const glm::dvec3* src, glm::dvec3* dst, int th
 namespace slv::nodes::subdiv {
 
 void sweep(const LevelTable& t, const glm::dvec3* src, glm::dvec3* dst, int threads) {
-  if (threads >= 2 && t.parts.size() == 2 && t.parts[0].rows() > 0 && t.parts[1].rows() > 0) {
+  if (threads >= 2 && t.count == 2 && t.parts[0].rows() > 0 && t.parts[1].rows() > 0) {
     std::thread other([&] { sweep(t.parts[1], src, dst + t.first_row[1], 1); });
     sweep(t.parts[0], src, dst + t.first_row[0], 1);
     other.join();
     return;
   }
-  for (size_t i = 0; i < t.parts.size(); ++i) sweep(t.parts[i], src, dst + t.first_row[i], threads);
+  for (size_t i = 0; i < t.count; ++i) sweep(t.parts[i], src, dst + t.first_row[i], threads);
 }
 
 }  // namespace slv::nodes::subdiv

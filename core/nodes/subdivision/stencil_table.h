@@ -165,22 +165,25 @@ class RowWriter {
 };
 
 // One level's table, possibly written in parts (contiguous row ranges, in order) by
-// different threads; part i covers rows first_row[i] .. first_row[i] + parts[i].rows().
+// different threads; part i < count covers rows first_row[i] .. + parts[i].rows(). Parts
+// beyond count are spare (kept with their memory for a later rebuild that uses them).
 struct LevelTable {
   std::vector<StencilTable> parts;
   std::vector<uint32_t> first_row;
+  size_t count = 0;
 
-  uint32_t rows() const { return parts.empty() ? 0 : first_row.back() + parts.back().rows(); }
+  uint32_t rows() const { return count == 0 ? 0 : first_row[count - 1] + parts[count - 1].rows(); }
   size_t terms() const {
     size_t n = 0;
-    for (const auto& p : parts) n += p.terms();
+    for (size_t i = 0; i < count; ++i) n += parts[i].terms();
     return n;
   }
-  // n parts (capacity of the parts kept), all empty.
+  // n parts, all empty (their capacity kept).
   void reset(size_t n) {
-    parts.resize(n);
-    first_row.assign(n, 0);
-    for (auto& p : parts) p.clear();
+    if (parts.size() < n) parts.resize(n);
+    first_row.assign(parts.size(), 0);
+    count = n;
+    for (size_t i = 0; i < n; ++i) parts[i].clear();
   }
 };
 
