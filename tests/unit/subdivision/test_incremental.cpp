@@ -8,6 +8,7 @@
 #include <glm/glm.hpp>
 
 #include "nodes/subdivision/subdivision.h"
+#include "quadedge/checks.h"
 #include "shapes.h"
 
 namespace slv {
@@ -126,6 +127,8 @@ TEST(SubdivisionIncremental, TwoThreadsSameMeshOnOpenCreasedInput) {
     }
     EXPECT_EQ(a.face_hole, b.face_hole);
     EXPECT_EQ(a.edge_sharpness, b.edge_sharpness);
+    const auto problems = qe::check_mesh(b);
+    EXPECT_TRUE(problems.empty()) << (problems.empty() ? "" : problems.front());
     EXPECT_EQ(a.position, b.position);  // bit for bit
     const auto p = moved(control.position, 0.3);
     one.update_positions(p);
