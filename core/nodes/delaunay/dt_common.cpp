@@ -128,7 +128,8 @@ void mark_hull(Job& job) {
   const auto& p = job.sorted;
   const uint32_t m = uint32_t(p.size());
   job.on_hull.assign(job.pts->size(), 0);
-  std::vector<uint32_t> h(m + 1);
+  std::vector<uint32_t> h;
+  big_resize(h, m + 1);
   auto chain = [&](uint32_t first, int step) {
     size_t k = 0;
     for (uint32_t j = 0, i = first; j < m; ++j, i += step) {
