@@ -43,6 +43,9 @@ Level control_level(const qe::Mesh& m, BoundaryInterpolation boundary, bool tria
       L.face_begin.push_back(static_cast<uint32_t>(L.face_verts.size()));
     }
   }
+  L.uniform_face_size = L.face_count() ? L.face_size(0) : 0;
+  for (uint32_t f = 1; f < L.face_count() && L.uniform_face_size; ++f)
+    if (L.face_size(f) != L.uniform_face_size) L.uniform_face_size = 0;
   rep.unpaired_edges = build_edges(L);
   for (size_t c = 0; c < corner_rec.size(); ++c) {
     const uint32_t rec = corner_rec[c];

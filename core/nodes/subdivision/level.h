@@ -60,6 +60,10 @@ struct Level {
   std::vector<float> vertex_sharpness;  // SLF_VERTEX_CORNER is infinite
   std::vector<uint8_t> face_hole;       // faces dropped from the output (BoundaryInterpolation::None); empty = none
   std::vector<uint8_t> vertex_corner;   // carried to the output mesh
+  // The size of every face when they all have the same (then face f starts at
+  // face_begin[f] = size * f); 0 = mixed or not known. The primal splits set it, and
+  // control_level.
+  uint32_t uniform_face_size = 0;
 
   // Vertex incidence (build_incidence): edges and faces around each vertex, unordered.
   std::vector<uint32_t> vedge_begin, vedges;

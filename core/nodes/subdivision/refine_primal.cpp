@@ -47,6 +47,7 @@ void split_quads(const Level& p, Level& c) {
   const uint32_t nc = static_cast<uint32_t>(p.face_verts.size());
   const uint32_t F0 = nv, E0 = nv + nf;
   c.vertex_count = nv + nf + ne;
+  c.uniform_face_size = 4;
   big_resize(c.face_begin, size_t(nc) + 1);
   for (uint32_t k = 0; k <= nc; ++k) c.face_begin[k] = 4 * k;
   big_resize(c.face_verts, 4 * size_t(nc));
@@ -97,6 +98,7 @@ void split_triangles(const Level& p, Level& c) {
   const uint32_t nv = p.vertex_count, nf = p.face_count(), ne = p.edge_count();
   const uint32_t E0 = nv;
   c.vertex_count = nv + ne;
+  c.uniform_face_size = 3;
   big_resize(c.face_begin, 4 * size_t(nf) + 1);
   for (uint32_t k = 0; k <= 4 * nf; ++k) c.face_begin[k] = 3 * k;
   big_resize(c.face_verts, 12 * size_t(nf));

@@ -24,6 +24,10 @@ bool all_quads(const Level& p, uint32_t v) {
   return true;
 }
 
+// Every level after the first is all quads: face f then starts at 4f and has four
+// corners, which spares the random reads of face_begin in the rows below.
+inline bool all_quad_level(const Level& p) { return p.uniform_face_size == 4; }
+
 class CatmullClark final : public PrimalScheme {
  public:
   Split split() const override { return Split::Quad; }
@@ -94,9 +98,10 @@ class CatmullClark final : public PrimalScheme {
       if (p.edge_sharpness[e] != 0.0f) return false;
       row[1 + i] = p.other_vertex(e, v);
     }
+    const bool quads = all_quad_level(p);
     for (uint32_t i = 0; i < n; ++i) {
-      const uint32_t f = p.vfaces[fb + i], b = p.face_begin[f];
-      if (p.face_begin[f + 1] - b != 4) return false;
+      const uint32_t f = p.vfaces[fb + i], b = quads ? 4 * f : p.face_begin[f];
+      if (!quads && p.face_begin[f + 1] - b != 4) return false;
       const uint32_t* fv = &p.face_verts[b];
       const uint32_t c = fv[0] == v ? 0 : fv[1] == v ? 1 : fv[2] == v ? 2 : 3;
       row[1 + n + i] = fv[(c + 2) & 3];
@@ -111,13 +116,15 @@ class CatmullClark final : public PrimalScheme {
   }
   bool regular_edge(const Level& p, uint32_t e, RowWriter& w) const override {
     const uint32_t f0 = p.edge_faces[2 * e], f1 = p.edge_faces[2 * e + 1];
-    if (p.edge_sharpness[e] != 0.0f || f1 == kNoIndex || p.face_size(f0) != 4 || p.face_size(f1) != 4) return false;
+    const bool quads = all_quad_level(p);
+    if (p.edge_sharpness[e] != 0.0f || f1 == kNoIndex) return false;
+    if (!quads && (p.face_size(f0) != 4 || p.face_size(f1) != 4)) return false;
     uint32_t* row = w.fixed_begin(6);
     row[0] = p.edge_verts[2 * e];
     row[1] = p.edge_verts[2 * e + 1];
     uint32_t m = 2;
     for (uint32_t f : {f0, f1}) {
-      const uint32_t b = p.face_begin[f];
+      const uint32_t b = quads ? 4 * f : p.face_begin[f];
       const uint32_t* fe = &p.face_edges[b];
       const uint32_t c = fe[0] == e ? 0 : fe[1] == e ? 1 : fe[2] == e ? 2 : 3;
       row[m++] = p.face_verts[b + ((c + 2) & 3)];

@@ -71,7 +71,7 @@ class Loop final : public PrimalScheme {
     uint32_t m = 2;
     // Every Loop level is all triangles (control_level triangulates): face f starts at
     // 3f, which spares a random read per face.
-    const bool triangles = p.face_verts.size() == 3 * size_t(p.face_count());
+    const bool triangles = p.uniform_face_size == 3;
     for (uint32_t f : {f0, f1}) {
       const uint32_t b = triangles ? 3 * f : p.face_begin[f];
       const uint32_t* fe = &p.face_edges[b];

@@ -57,6 +57,17 @@ TEST(SubdivisionVsOpenSubdiv, EdgeAndCornerBoundary) {
   }
 }
 
+// A pentagon and a triangle: 8 corners on 2 faces, four per face on average though no
+// face is a quad. The fast rows must not take such a level for an all-quad one.
+TEST(SubdivisionVsOpenSubdiv, MixedFacesAveragingFourCorners) {
+  qe::PolygonSoup s;
+  s.positions = {{0, 0, 0}, {2, 0, 0.1}, {2.5, 1.5, 0}, {1, 2.5, 0.2}, {-0.5, 1.5, 0}, {3.5, 0.5, 0.3}};
+  s.add_facet({0, 1, 2, 3, 4});
+  s.add_facet({1, 5, 2});
+  const test::Shape shape{"pentagon_triangle", s};
+  for (int level = 1; level <= 3; ++level) expect_matches_osd(shape, Scheme::CatmullClark, test::OsdScheme::Catmark, level);
+}
+
 // EDGE_ONLY and EDGE_AND_CORNER differ exactly at the grid's four corner vertices.
 TEST(SubdivisionVsOpenSubdiv, BoundaryModesDiffer) {
   const qe::Mesh control = test::to_mesh(test::open_grid(3));
