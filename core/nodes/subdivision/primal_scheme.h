@@ -40,6 +40,22 @@ class PrimalScheme {
   virtual bool regular_vertex(const Level&, uint32_t /*v*/, RowWriter&) const { return false; }
   virtual bool regular_edge(const Level&, uint32_t /*e*/, RowWriter&) const { return false; }
   virtual bool regular_face(const Level&, uint32_t /*f*/, RowWriter&) const { return false; }
+  // Runs of them: writes the rows of vertices (edges, faces) i = from, from + 1, ... while
+  // they are regular and i < to; returns the first i not written. One call per run
+  // instead of one per row: the schemes override these with loops over their own inline
+  // rules.
+  virtual uint32_t regular_vertices(const Level& p, uint32_t from, uint32_t to, RowWriter& w) const {
+    while (from < to && regular_vertex(p, from, w)) ++from;
+    return from;
+  }
+  virtual uint32_t regular_edges(const Level& p, uint32_t from, uint32_t to, RowWriter& w) const {
+    while (from < to && regular_edge(p, from, w)) ++from;
+    return from;
+  }
+  virtual uint32_t regular_faces(const Level& p, uint32_t from, uint32_t to, RowWriter& w) const {
+    while (from < to && regular_face(p, from, w)) ++from;
+    return from;
+  }
 };
 
 // True when v has a smooth neighbourhood: not sharp, no sharp incident edge (boundary

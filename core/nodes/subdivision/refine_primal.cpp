@@ -385,20 +385,24 @@ void primal_rows(const Level& p, const PrimalScheme& s, StencilTable& t, uint32_
   qe::reserve_big(t.wstart, size_t(r1 - r0));
   RowWriter w(t);
   VertexRows vrows(p, s);
-  for (uint32_t v = r0; v < std::min(r1, F0); ++v) {
-    if (s.regular_vertex(p, v, w)) continue;
+  // Runs of regular rows, each broken by one row through the general rules.
+  for (uint32_t v = r0, end = std::min(r1, F0); v < end; ++v) {
+    v = s.regular_vertices(p, v, end, w);
+    if (v == end) break;
     vrows.write(v, w);
     w.end_row();
   }
-  const uint32_t f0 = std::max(r0, F0), f1 = std::min(r1, E0);  // face rows [F0, E0) (none for triangles)
-  for (uint32_t r = f0; r < f1; ++r) {
-    if (s.regular_face(p, r - F0, w)) continue;
-    s.face_point(p, r - F0, w);
-    w.end_row();
-  }
-  for (uint32_t r = std::max(r0, E0); r < r1; ++r) {  // edge rows [E0, end)
-    if (s.regular_edge(p, r - E0, w)) continue;
-    write_edge_row(p, s, r - E0, w);
+  if (F0 < E0)  // face rows [F0, E0) (none for triangles)
+    for (uint32_t f = std::max(r0, F0) - F0, end = std::max(std::min(r1, E0), F0) - F0; f < end; ++f) {
+      f = s.regular_faces(p, f, end, w);
+      if (f == end) break;
+      s.face_point(p, f, w);
+      w.end_row();
+    }
+  for (uint32_t e = std::max(r0, E0) - E0, end = std::max(r1, E0) - E0; e < end; ++e) {  // edge rows [E0, end)
+    e = s.regular_edges(p, e, end, w);
+    if (e == end) break;
+    write_edge_row(p, s, e, w);
     w.end_row();
   }
 }

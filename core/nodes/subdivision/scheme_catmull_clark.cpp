@@ -85,7 +85,8 @@ class CatmullClark final : public PrimalScheme {
 
   // The expanded rows above (vertex_smooth's all-quads case, edge_smooth's two-quads
   // case, face_point), with the same weights, as fixed rows.
-  bool regular_vertex(const Level& p, uint32_t v, RowWriter& w) const override {
+  bool regular_vertex(const Level& p, uint32_t v, RowWriter& w) const override { return vertex_row(p, v, w); }
+  static bool vertex_row(const Level& p, uint32_t v, RowWriter& w) {
     // smooth_vertex and all_quads, checked while the row is gathered (one pass).
     const uint32_t n = p.valence(v);
     if (2 * n + 1 >= RowWriter::kMaxFixed || p.vertex_sharpness[v] != 0.0f || p.vface_count(v) != n || n == 0)
@@ -114,7 +115,8 @@ class CatmullClark final : public PrimalScheme {
     });
     return true;
   }
-  bool regular_edge(const Level& p, uint32_t e, RowWriter& w) const override {
+  bool regular_edge(const Level& p, uint32_t e, RowWriter& w) const override { return edge_row(p, e, w); }
+  static bool edge_row(const Level& p, uint32_t e, RowWriter& w) {
     const uint32_t f0 = p.edge_faces[2 * e], f1 = p.edge_faces[2 * e + 1];
     const bool quads = all_quad_level(p);
     if (p.edge_sharpness[e] != 0.0f || f1 == kNoIndex) return false;
@@ -136,13 +138,26 @@ class CatmullClark final : public PrimalScheme {
     });
     return true;
   }
-  bool regular_face(const Level& p, uint32_t f, RowWriter& w) const override {
+  bool regular_face(const Level& p, uint32_t f, RowWriter& w) const override { return face_row(p, f, w); }
+  static bool face_row(const Level& p, uint32_t f, RowWriter& w) {
     const uint32_t n = p.face_size(f);
     if (n >= RowWriter::kMaxFixed) return false;
     w.fixed_row(kFaceRow, &p.face_verts[p.face_begin[f]], n, [n](double* x) {
       for (uint32_t i = 0; i < n; ++i) x[i] = 1.0 / n;
     });
     return true;
+  }
+  uint32_t regular_vertices(const Level& p, uint32_t from, uint32_t to, RowWriter& w) const override {
+    while (from < to && vertex_row(p, from, w)) ++from;
+    return from;
+  }
+  uint32_t regular_edges(const Level& p, uint32_t from, uint32_t to, RowWriter& w) const override {
+    while (from < to && edge_row(p, from, w)) ++from;
+    return from;
+  }
+  uint32_t regular_faces(const Level& p, uint32_t from, uint32_t to, RowWriter& w) const override {
+    while (from < to && face_row(p, from, w)) ++from;
+    return from;
   }
 };
 

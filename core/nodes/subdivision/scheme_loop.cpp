@@ -43,7 +43,8 @@ class Loop final : public PrimalScheme {
   }
 
   // vertex_smooth and edge_smooth as fixed rows (same weights).
-  bool regular_vertex(const Level& p, uint32_t v, RowWriter& w) const override {
+  bool regular_vertex(const Level& p, uint32_t v, RowWriter& w) const override { return vertex_row(p, v, w); }
+  static bool vertex_row(const Level& p, uint32_t v, RowWriter& w) {
     // smooth_vertex, checked while the row is gathered (one pass over the edges).
     const uint32_t n = p.valence(v);
     if (n + 1 >= RowWriter::kMaxFixed || n == 0 || p.vertex_sharpness[v] != 0.0f || p.vface_count(v) == 0) return false;
@@ -62,7 +63,8 @@ class Loop final : public PrimalScheme {
     });
     return true;
   }
-  bool regular_edge(const Level& p, uint32_t e, RowWriter& w) const override {
+  bool regular_edge(const Level& p, uint32_t e, RowWriter& w) const override { return edge_row(p, e, w); }
+  static bool edge_row(const Level& p, uint32_t e, RowWriter& w) {
     const uint32_t f0 = p.edge_faces[2 * e], f1 = p.edge_faces[2 * e + 1];
     if (p.edge_sharpness[e] != 0.0f || f1 == kNoIndex) return false;
     uint32_t* row = w.fixed_begin(4);
@@ -83,6 +85,14 @@ class Loop final : public PrimalScheme {
       x[2] = x[3] = 0.125;
     });
     return true;
+  }
+  uint32_t regular_vertices(const Level& p, uint32_t from, uint32_t to, RowWriter& w) const override {
+    while (from < to && vertex_row(p, from, w)) ++from;
+    return from;
+  }
+  uint32_t regular_edges(const Level& p, uint32_t from, uint32_t to, RowWriter& w) const override {
+    while (from < to && edge_row(p, from, w)) ++from;
+    return from;
   }
 };
 
