@@ -122,9 +122,10 @@ class RowWriter {
     if (b + max > t_.indices.size()) grow(b + max - t_.indices.size());
     return t_.indices.data() + b;
   }
+  // (Unlike end_row, this does not check for a table cleared after the writer was made:
+  // the refiners that do that, Doo-Sabin's, write no fixed rows.)
   template <class Weights>
   void fixed_end(uint32_t kind, uint32_t n, Weights&& weights) {
-    if (t_.rows() == 0) forget();
     uint32_t& pat = fixed_[kind][n];
     if (pat == kNone) {
       pat = static_cast<uint32_t>(t_.pool.size());
