@@ -290,9 +290,13 @@ DelaunayResult delaunay(const std::vector<glm::dvec2>& pts, DelaunayType type,
     Geo<geom::Accuracy::Float> g{pts.data()};
     make_faces(out, g);
   } else {
+    const bool dc = type == DelaunayType::DivideAndConquer ||
+                    type == DelaunayType::DivideAndConquerAlternating;
     auto run = [&](auto tag) {
       constexpr geom::Accuracy A = decltype(tag)::value;
-      mark_hull<A>(job);
+      // Divide and conquer reads the hull off its result (its outer face); the others
+      // need the hull points beforehand (pocket filling, cocircular fan).
+      if (!dc) mark_hull<A>(job);
       switch (type) {
         case DelaunayType::Incremental: incremental<A>(job, out, true, false); break;
         case DelaunayType::IncrementalSlow: incremental<A>(job, out, true, true); break;

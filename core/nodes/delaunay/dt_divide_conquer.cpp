@@ -328,9 +328,17 @@ void divide_and_conquer(Job& job, qe::Mesh& out, bool alternating) {
   big_resize(ids, m);
   for (uint32_t i = 0; i < m; ++i) ids[i] = i;
   DivideConquer<A, FlatMesh> dc(local, w);
-  if (alternating) dc.zorder(ids.data(), keys.data(), m, 2 * kZBits - 1);
-  else dc.plain(ids.data(), m);
+  const auto root = alternating ? dc.zorder(ids.data(), keys.data(), m, 2 * kZBits - 1)
+                                : dc.plain(ids.data(), m);
   if (dc.broken) job.inconsistent("a merge did not end");
+  // The hull size, from the result: the outer face is the orbit of the handle (a ccw
+  // hull edge, outer face on its right). The caller skips its own hull scan for D&C.
+  job.hull_count = 0;
+  for (QEdge e = root.le; job.hull_count <= 4 * size_t(m) + 8;) {
+    ++job.hull_count;
+    e = w.rprev(e);
+    if (e == root.le) break;
+  }
   const Geo<A> g{local.data()};
   // With exact signs the result is a triangulation, whose only 3-cycle that is not
   // one of its ccw triangles is the outer face of a 3-vertex hull: otherwise no test.
