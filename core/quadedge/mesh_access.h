@@ -1,6 +1,7 @@
 // Raw access to qe::Mesh's arrays for the bulk builders of this kernel (builder.cpp,
-// the dual in nodes/container). They write onext/org for every quarter-edge at once
-// and must leave the invariants of checks.h holding; nothing else should use this.
+// the dual in nodes/container, the Delaunay scratch writer nodes/delaunay/
+// dt_flat_mesh). They write onext/org for every quarter-edge at once and must leave
+// the invariants of checks.h holding; nothing else should use this.
 #pragma once
 
 #include <vector>
