@@ -83,30 +83,6 @@ void dedupe(const std::vector<glm::dvec2>& pts, Job& job) {
   }
 }
 
-void copy_edges(const qe::Mesh& from, const std::vector<uint32_t>& vmap, qe::Mesh& to) {
-  std::vector<QEdge> map(from.edge_capacity(), kNone);
-  for (qe::Index ed = 0; ed < from.edge_capacity(); ++ed) {
-    if (!from.edge_alive(ed)) continue;
-    const QEdge e = qe::primal(ed);
-    const uint32_t a = vmap[from.org(e)], b = vmap[from.dest(e)];
-    if (a == kNone || b == kNone) continue;
-    const QEdge q = to.make_edge();
-    to.set_org(q, a);
-    to.set_dest(q, b);
-    map[ed] = q;
-  }
-  for (qe::Index v = 0; v < from.vertex_count(); ++v) {
-    const QEdge e0 = from.vertex_edge(v);
-    if (e0 == kNone || vmap[v] == kNone) continue;
-    for (QEdge e = e0;;) {
-      const QEdge f = from.onext(e);
-      if (f == e0) break;
-      to.splice(map[qe::edge_of(e)] | (e & 3u), map[qe::edge_of(f)] | (f & 3u));
-      e = f;
-    }
-  }
-}
-
 bool all_collinear(const std::vector<glm::dvec2>& pts, const std::vector<uint32_t>& ids,
                    std::vector<uint32_t>& chain) {
   if (ids.size() < 3) {

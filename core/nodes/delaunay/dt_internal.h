@@ -115,12 +115,6 @@ template <geom::Accuracy A> void mark_hull(Job& job);
 // along the line.
 bool all_collinear(const std::vector<glm::dvec2>& pts, const std::vector<uint32_t>& ids,
                    std::vector<uint32_t>& chain);
-// Copies the edges of `from` into `to`, vertex v becoming vmap[v] (edges touching a
-// vertex with vmap == kNone are left out; the rings of the others must not contain
-// them). The algorithms work in a scratch mesh over a contiguous, spatially ordered
-// copy of the points (cache locality matters more than the copy costs) and then
-// write `out`, whose vertices are the input points in input order.
-void copy_edges(const qe::Mesh& from, const std::vector<uint32_t>& vmap, qe::Mesh& to);
 // Edges between consecutive chain points (no faces yet); returns the first (out of
 // chain[0]), or kNone for fewer than two points.
 template <class M>
