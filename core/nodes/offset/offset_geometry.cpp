@@ -183,10 +183,12 @@ bool hole_fits(const std::vector<dvec3>& pos, const InputTopology& t, size_t f,
   // plane only removes the component along n, and the mitres have none).
   {
     const dvec3& origin = pos[t.facet_vertex[s]];
-    double diameter = 0;
-    for (uint32_t i = s + 1; i < e; ++i)
-      diameter = std::max(diameter, glm::length(pos[t.facet_vertex[i]] - origin));
-    const double tol = 1e-9 * diameter;
+    double diameter2 = 0;  // squared: one square root per facet, not one per corner
+    for (uint32_t i = s + 1; i < e; ++i) {
+      const dvec3 d = pos[t.facet_vertex[i]] - origin;
+      diameter2 = std::max(diameter2, glm::dot(d, d));
+    }
+    const double tol = 1e-9 * std::sqrt(diameter2);
     bool convex = true;
     double area = 0;
     for (uint32_t i = s; i < e; ++i) {
