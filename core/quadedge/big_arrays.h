@@ -28,6 +28,18 @@ void reserve_big(std::vector<T>& v, size_t n) {
 #endif
 }
 
+// v resized to n, on huge pages when large: the storage is renewed (not grown in
+// place) when it is too small, so a node's scratch array that is reused between
+// rebuilds keeps its capacity and new capacity gets the hint.
+template <class T>
+void big_resize(std::vector<T>& v, size_t n) {
+  if (v.capacity() < n) {
+    std::vector<T>().swap(v);
+    reserve_big(v, n);
+  }
+  v.resize(n);
+}
+
 // v = n copies of x, on huge pages when large.
 template <class T>
 void assign_big(std::vector<T>& v, size_t n, const T& x) {

@@ -16,17 +16,9 @@ namespace slv::nodes::dt {
 using qe::kNone;
 using qe::QEdge;
 
-// v resized to n on transparent huge pages when large (quadedge/big_arrays.h): the
-// first touch of fresh 4 KB pages costs more than the work done in them on this kind
-// of machine (a first run, before the allocator has memory to reuse).
-template <class T>
-void big_resize(std::vector<T>& v, size_t n) {
-  if (v.capacity() < n) {
-    std::vector<T>().swap(v);
-    qe::reserve_big(v, n);
-  }
-  v.resize(n);
-}
+// Large arrays on transparent huge pages (quadedge/big_arrays.h): the first touch of
+// fresh 4 KB pages costs more than the work done in them on this kind of machine.
+using qe::big_resize;
 
 // Predicates over vertex ids of one point array, at one accuracy.
 template <geom::Accuracy A>

@@ -16,14 +16,7 @@ namespace slv::nodes::subdiv {
 // Large arrays on transparent huge pages (quadedge/big_arrays.h): a million-face level
 // touches a few hundred MB of fresh memory, and with 4 KB pages the page faults cost
 // more than the refinement itself on a virtual machine.
-template <class T>
-void big_resize(std::vector<T>& v, size_t n) {
-  if (v.capacity() < n) {
-    std::vector<T>().swap(v);
-    qe::reserve_big(v, n);
-  }
-  v.resize(n);
-}
+using qe::big_resize;
 // Sizes v to n without clearing it first: when a rebuild of the same node finds an
 // array at its size already, nothing is reset (kept entries are stale: the caller
 // overwrites every one; a memset of the ~110 MB of a million-face mesh costs about as
