@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <thread>
+#include <vector>
 
 namespace slv::util {
 
@@ -34,6 +35,27 @@ void run_both(First&& first, Second&& second) {
   std::thread other([&] { second(); });
   first();
   other.join();
+}
+
+// Scatter sums (per-vertex normals from facets, say) over items [0, n): sum is resized
+// to m and zeroed, and add(sum, lo, hi) adds the contributions of items [lo, hi) into
+// it. With two threads the second half is summed into `scratch` (kept by the caller
+// between frames, so it is not reallocated) and then added into `sum`.
+template <class T, class Add>
+void parallel_sum(size_t n, size_t min_items, size_t m, std::vector<T>& sum,
+                  std::vector<T>& scratch, Add&& add) {
+  auto sum_range = [&](std::vector<T>& into, size_t lo, size_t hi) {
+    into.assign(m, T(0));
+    add(into, lo, hi);
+  };
+  if (!use_two_threads(n, min_items)) {
+    sum_range(sum, 0, n);
+    return;
+  }
+  run_both([&] { sum_range(sum, 0, n / 2); }, [&] { sum_range(scratch, n / 2, n); });
+  parallel_halves(m, 0, [&](size_t lo, size_t hi) {
+    for (size_t i = lo; i < hi; ++i) sum[i] += scratch[i];
+  });
 }
 
 }  // namespace slv::util

@@ -98,31 +98,21 @@ void Tessellator::compute_geometry(const qe::Mesh& mesh, scene::MeshBuffers& out
   out.bbox_min = lo;
   out.bbox_max = hi;
 
-  out.normals.resize(nv);
   if (mesh.normal.size() == nv && nv > 0) {
+    out.normals.resize(nv);
     for (size_t v = 0; v < nv; ++v) out.normals[v] = glm::vec3(mesh.normal[v]);
     return;
   }
   const size_t nf = loop_start_.empty() ? 0 : loop_start_.size() - 1;
   // Large meshes (a subdivision surface being dragged): the facets are split between
-  // two threads, each summing into its own buffer, and the buffers are added while
-  // normalising.
-  if (util::use_two_threads(nf, kParallelFacets)) {
-    second_sum_.resize(nv);
-    auto sum_half = [&](std::vector<glm::vec3>& sum, size_t f0, size_t f1) {
-      std::fill(sum.begin(), sum.end(), glm::vec3(0.0f));
-      accumulate_normals(out.positions, f0, f1, sum);
-    };
-    util::run_both([&] { sum_half(out.normals, 0, nf / 2); },
-                   [&] { sum_half(second_sum_, nf / 2, nf); });
-    util::parallel_halves(nv, 0, [&](size_t lo_v, size_t hi_v) {
-      for (size_t v = lo_v; v < hi_v; ++v) out.normals[v] = unit_or_z(out.normals[v] + second_sum_[v]);
-    });
-    return;
-  }
-  std::fill(out.normals.begin(), out.normals.end(), glm::vec3(0.0f));
-  accumulate_normals(out.positions, 0, nf, out.normals);
-  for (glm::vec3& n : out.normals) n = unit_or_z(n);
+  // two threads, and so is the normalisation.
+  util::parallel_sum(nf, kParallelFacets, nv, out.normals, second_sum_,
+                     [&](std::vector<glm::vec3>& sum, size_t f0, size_t f1) {
+                       accumulate_normals(out.positions, f0, f1, sum);
+                     });
+  util::parallel_halves(nv, kParallelFacets, [&](size_t v0, size_t v1) {
+    for (size_t v = v0; v < v1; ++v) out.normals[v] = unit_or_z(out.normals[v]);
+  });
 }
 
 // Angle-weighted facet normals of facets [f0, f1), added into sum. The facet normal is

@@ -59,8 +59,7 @@ void vertex_normals(const std::vector<dvec3>& pos, const InputTopology& t,
                     std::vector<dvec3>& normal, std::vector<dvec3>& second_sum) {
   // Each corner adds its normal weighted by its angle, atan2(|a x b|, a . b): accurate
   // for every angle (the offset's geometry depends on it, unlike shading normals).
-  auto sum_facets = [&](std::vector<dvec3>& sum, size_t f0, size_t f1) {
-    sum.assign(t.vertex_count, dvec3(0.0));
+  auto add_facets = [&](std::vector<dvec3>& sum, size_t f0, size_t f1) {
     for (size_t f = f0; f < f1; ++f) {
       const uint32_t s = t.facet_start[f], e = t.facet_start[f + 1];
       for (uint32_t i = s; i < e; ++i) {
@@ -74,16 +73,7 @@ void vertex_normals(const std::vector<dvec3>& pos, const InputTopology& t,
       }
     }
   };
-  const size_t nf = t.facet_count();
-  if (util::use_two_threads(nf, kParallelItems)) {
-    util::run_both([&] { sum_facets(normal, 0, nf / 2); },
-                   [&] { sum_facets(second_sum, nf / 2, nf); });
-    util::parallel_halves(t.vertex_count, 0, [&](size_t lo, size_t hi) {
-      for (size_t v = lo; v < hi; ++v) normal[v] += second_sum[v];
-    });
-  } else {
-    sum_facets(normal, 0, nf);
-  }
+  util::parallel_sum(t.facet_count(), kParallelItems, t.vertex_count, normal, second_sum, add_facets);
   // Vertices whose corner normals cancel (or are all degenerate): area-weighted instead.
   std::vector<qe::Index> bad;
   for (qe::Index v = 0; v < t.vertex_count; ++v) {
@@ -93,7 +83,7 @@ void vertex_normals(const std::vector<dvec3>& pos, const InputTopology& t,
   }
   if (bad.empty()) return;
   std::vector<dvec3> area(t.vertex_count, dvec3(0.0));
-  for (size_t f = 0; f < nf; ++f) {
+  for (size_t f = 0; f < t.facet_count(); ++f) {
     const dvec3 n = newell_normal(pos, t, f);
     for (uint32_t i = t.facet_start[f]; i < t.facet_start[f + 1]; ++i)
       area[t.facet_vertex[i]] += n;

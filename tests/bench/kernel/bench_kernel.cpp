@@ -23,34 +23,22 @@ using namespace slv;
 
 namespace {
 
-// Process CPU time (user + system, page faults included): the machine is shared, so
-// wall-clock time mostly measures the other tenants. Everything timed is one thread.
-double cpu_now() {
+double clock_seconds(clockid_t clock) {
   timespec ts;
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  clock_gettime(clock, &ts);
   return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
 }
 
-double seconds(const std::function<void()>& f, int repeats) {
+// Best of `repeats` on `clock`. Default: process CPU time (user + system, page faults
+// included), because the machine is shared and wall-clock time mostly measures the
+// other tenants. CLOCK_MONOTONIC for the tessellation update, which uses two threads on
+// large meshes (CPU time would add both threads up).
+double seconds(const std::function<void()>& f, int repeats, clockid_t clock = CLOCK_PROCESS_CPUTIME_ID) {
   double best = 1e30;
   for (int r = 0; r < repeats; ++r) {
-    const double t0 = cpu_now();
+    const double t0 = clock_seconds(clock);
     f();
-    best = std::min(best, cpu_now() - t0);
-  }
-  return best;
-}
-
-// Wall-clock time, best of `repeats`: for the tessellation update, which uses two
-// threads on large meshes (CPU time would add both threads up).
-double wall_seconds(const std::function<void()>& f, int repeats) {
-  double best = 1e30;
-  for (int r = 0; r < repeats; ++r) {
-    timespec a, b;
-    clock_gettime(CLOCK_MONOTONIC, &a);
-    f();
-    clock_gettime(CLOCK_MONOTONIC, &b);
-    best = std::min(best, double(b.tv_sec - a.tv_sec) + 1e-9 * double(b.tv_nsec - a.tv_nsec));
+    best = std::min(best, clock_seconds(clock) - t0);
   }
   return best;
 }
@@ -140,7 +128,7 @@ int main(int argc, char** argv) {
     qe::update_positions(moved, report, m);
   }, repeats);
   const double t_tess = seconds([&] { tess.update_positions(m, buffers); }, repeats);
-  const double w_tess = wall_seconds([&] { tess.update_positions(m, buffers); }, repeats);
+  const double w_tess = seconds([&] { tess.update_positions(m, buffers); }, repeats, CLOCK_MONOTONIC);
   std::printf("\n%-44s %10s\n", "position-only update (1 frame)", "cpu s");
   std::printf("%-44s %10.4f\n", "soup edit + qe::update_positions", t_copy);
   std::printf("%-44s %10.4f  (wall %.4f s, 2 threads)\n", "Tessellator::update_positions", t_tess, w_tess);
