@@ -10,10 +10,17 @@
 
 namespace slv::util {
 
+// Whether these helpers may use a second thread: by default when the machine has two
+// cores or more. Set once at start-up (or by a test comparing one and two threads);
+// not meant to change while a loop runs.
+inline bool& second_thread_allowed() {
+  static bool allowed = std::thread::hardware_concurrency() >= 2;
+  return allowed;
+}
+
 // True if parallel_halves would use a second thread for n items.
 inline bool use_two_threads(size_t n, size_t min_items) {
-  static const bool two_cores = std::thread::hardware_concurrency() >= 2;
-  return two_cores && n >= min_items;
+  return second_thread_allowed() && n >= min_items;
 }
 
 // Calls body(lo, hi) on [0, n/2) here and on [n/2, n) in a second thread (or body(0, n)

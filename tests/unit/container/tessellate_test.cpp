@@ -1,8 +1,14 @@
 // Tessellation into scene::MeshBuffers and its position-only update.
+#include <algorithm>
+#include <cmath>
+
 #include <gtest/gtest.h>
+
+#include <glm/geometric.hpp>
 
 #include "nodes/container/tessellate.h"
 #include "pieces.h"
+#include "util/parallel.h"
 
 namespace slv::nodes {
 namespace {
@@ -139,6 +145,40 @@ TEST(Tessellate, EmptyMesh) {
   tessellate(m, b);
   EXPECT_TRUE(b.triangles.empty());
   EXPECT_EQ(b.bbox_min, glm::vec3(0.0f));
+}
+
+// Above 50k facets the normal sums and the normalisation split between two threads;
+// the normals must be those of one thread (float summation order aside). A torus: a
+// vertex whose sum lost the other thread's half would lean by several degrees.
+TEST(Tessellate, TwoThreadNormalsMatchOneThread) {
+  qe::PolygonSoup s;
+  const int nu = 300, nv = 200;
+  for (int j = 0; j < nv; ++j)
+    for (int i = 0; i < nu; ++i) {
+      const double u = 2 * M_PI * i / nu, v = 2 * M_PI * j / nv;
+      s.positions.push_back({(2 + std::cos(v)) * std::cos(u), (2 + std::cos(v)) * std::sin(u), std::sin(v)});
+    }
+  auto id = [&](int i, int j) { return uint32_t((j % nv) * nu + (i % nu)); };
+  for (int j = 0; j < nv; ++j)
+    for (int i = 0; i < nu; ++i) s.add_facet({id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)});
+  qe::Mesh m;
+  qe::build_mesh(s, m);
+  bool& allowed = util::second_thread_allowed();
+  const bool saved = allowed;
+  scene::MeshBuffers one, two;
+  allowed = false;
+  Tessellator().build(m, one);
+  allowed = true;
+  Tessellator t;
+  t.build(m, two);
+  for (auto& p : m.position) p *= 1.5;  // and the position-only path
+  ASSERT_TRUE(t.update_positions(m, two));
+  allowed = saved;
+  ASSERT_EQ(one.normals.size(), two.normals.size());
+  float worst = 0;
+  for (size_t v = 0; v < one.normals.size(); ++v)
+    worst = std::max(worst, glm::length(one.normals[v] - two.normals[v]));
+  EXPECT_LT(worst, 1e-5f);
 }
 
 }  // namespace

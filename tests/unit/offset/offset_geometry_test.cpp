@@ -1,13 +1,16 @@
 // Positions of the offsets, position-only updates, and bad or degenerate input.
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 
 #include <gtest/gtest.h>
 
+#include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
 
 #include "nodes/offset/offset.h"
+#include "util/parallel.h"
 #include "test_meshes.h"
 
 namespace slv::test {
@@ -278,6 +281,38 @@ TEST(OffsetInput, EmptyAndDegenerateInputs) {
   d.rebuild(build(s), OffsetType::Angular, 0.2, 0.1);
   for (const glm::dvec3& p : d.result().position)
     EXPECT_TRUE(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z));
+}
+
+// Above the two-thread thresholds (20k items) the per-frame loops split in halves; the
+// result must be the one a single thread gives (up to summation order), on a curved
+// input where a lost half of a vertex's normal sum would tilt its normal.
+TEST(OffsetThreads, TwoThreadsGiveTheSingleThreadResult) {
+  qe::Mesh input = grid_mesh(160, 140);  // 22,400 facets
+  for (auto& p : input.position) p.z = 3.0 * std::sin(0.05 * p.x) * std::cos(0.07 * p.y);
+  bool& allowed = util::second_thread_allowed();
+  const bool saved = allowed;
+  for (OffsetType type : {OffsetType::Angular, OffsetType::Perforated}) {
+    SCOPED_TRACE(static_cast<int>(type));
+    Offsetter one, two;
+    one.set_auto_check_limit(0);
+    two.set_auto_check_limit(0);
+    qe::Mesh moved = input;
+    for (auto& p : moved.position) p.z += 0.01 * std::sin(p.x + p.y);
+    allowed = false;
+    one.rebuild(input, type, 0.2, 0.1);
+    one.update(moved, 0.2, 0.1);
+    allowed = true;
+    two.rebuild(input, type, 0.2, 0.1);
+    two.update(moved, 0.2, 0.1);
+    allowed = saved;
+    ASSERT_EQ(one.result().vertex_count(), two.result().vertex_count());
+    ASSERT_EQ(one.result().facet_count(), two.result().facet_count());
+    EXPECT_EQ(one.stats().topology_builds, two.stats().topology_builds);
+    double worst = 0;
+    for (size_t v = 0; v < one.result().position.size(); ++v)
+      worst = std::max(worst, glm::length(one.result().position[v] - two.result().position[v]));
+    EXPECT_LT(worst, 1e-12);
+  }
 }
 
 }  // namespace
