@@ -34,38 +34,38 @@ class PrimalScheme {
   // The fast path for the bulk of a level: a child vertex whose rule is the smooth one
   // on a regular neighbourhood (no sharp vertex or edge around it, every face of the
   // scheme's own kind) is a whole row whose weights depend only on its length, written
-  // with RowWriter::fixed_row (kinds kVertexRow, kEdgeRow, kFaceRow). Each returns false,
-  // writing nothing, when the general rules above apply; the rows are the same either way.
+  // with RowWriter::fixed_row (kinds kVertexRow, kEdgeRow, kFaceRow). Each writes the
+  // rows of vertices (edges, faces) i = from, from + 1, ... while they are regular and
+  // i < to, and returns the first i not written (the general rules above take it); the
+  // rows are the same either way. One virtual call per run, not per row: schemes with
+  // fast rows derive from InlineRunScheme below.
   static constexpr uint32_t kVertexRow = 0, kEdgeRow = 1, kFaceRow = 2;
-  virtual bool regular_vertex(const Level&, uint32_t /*v*/, RowWriter&) const { return false; }
-  virtual bool regular_edge(const Level&, uint32_t /*e*/, RowWriter&) const { return false; }
-  virtual bool regular_face(const Level&, uint32_t /*f*/, RowWriter&) const { return false; }
-  // Runs of them: writes the rows of vertices (edges, faces) i = from, from + 1, ... while
-  // they are regular and i < to; returns the first i not written. One call per run
-  // instead of one per row: the schemes override these with loops over their own inline
-  // rules.
-  virtual uint32_t regular_vertices(const Level& p, uint32_t from, uint32_t to, RowWriter& w) const {
-    while (from < to && regular_vertex(p, from, w)) ++from;
+  virtual uint32_t regular_vertices(const Level&, uint32_t from, uint32_t /*to*/, RowWriter&) const { return from; }
+  virtual uint32_t regular_edges(const Level&, uint32_t from, uint32_t /*to*/, RowWriter&) const { return from; }
+  virtual uint32_t regular_faces(const Level&, uint32_t from, uint32_t /*to*/, RowWriter&) const { return from; }
+};
+
+// The run loops over a scheme's own row rules: Rules (the scheme itself, CRTP) has
+// static bool vertex_row, edge_row and optionally face_row (Level, index, RowWriter),
+// each writing one fixed row or returning false without writing. Calling them through
+// the template keeps them inlined in the loop, which is what makes the runs fast.
+template <class Rules>
+class InlineRunScheme : public PrimalScheme {
+ public:
+  uint32_t regular_vertices(const Level& p, uint32_t from, uint32_t to, RowWriter& w) const final {
+    while (from < to && Rules::vertex_row(p, from, w)) ++from;
     return from;
   }
-  virtual uint32_t regular_edges(const Level& p, uint32_t from, uint32_t to, RowWriter& w) const {
-    while (from < to && regular_edge(p, from, w)) ++from;
+  uint32_t regular_edges(const Level& p, uint32_t from, uint32_t to, RowWriter& w) const final {
+    while (from < to && Rules::edge_row(p, from, w)) ++from;
     return from;
   }
-  virtual uint32_t regular_faces(const Level& p, uint32_t from, uint32_t to, RowWriter& w) const {
-    while (from < to && regular_face(p, from, w)) ++from;
+  uint32_t regular_faces(const Level& p, uint32_t from, uint32_t to, RowWriter& w) const final {
+    if constexpr (requires { Rules::face_row(p, from, w); })
+      while (from < to && Rules::face_row(p, from, w)) ++from;
     return from;
   }
 };
-
-// True when v has a smooth neighbourhood: not sharp, no sharp incident edge (boundary
-// edges are infinitely sharp, so v is interior), and at least one face.
-inline bool smooth_vertex(const Level& p, uint32_t v) {
-  if (p.vertex_sharpness[v] != 0.0f || p.vface_count(v) == 0) return false;
-  for (uint32_t k = p.vedge_begin[v], end = p.vedge_begin[v + 1]; k < end; ++k)
-    if (p.edge_sharpness[p.vedges[k]] != 0.0f) return false;
-  return true;
-}
 
 std::unique_ptr<PrimalScheme> make_catmull_clark();
 std::unique_ptr<PrimalScheme> make_loop();

@@ -28,7 +28,7 @@ bool all_quads(const Level& p, uint32_t v) {
 // corners, which spares the random reads of face_begin in the rows below.
 inline bool all_quad_level(const Level& p) { return p.uniform_face_size == 4; }
 
-class CatmullClark final : public PrimalScheme {
+class CatmullClark final : public InlineRunScheme<CatmullClark> {
  public:
   Split split() const override { return Split::Quad; }
   bool interpolating() const override { return false; }
@@ -84,10 +84,10 @@ class CatmullClark final : public PrimalScheme {
   }
 
   // The expanded rows above (vertex_smooth's all-quads case, edge_smooth's two-quads
-  // case, face_point), with the same weights, as fixed rows.
-  bool regular_vertex(const Level& p, uint32_t v, RowWriter& w) const override { return vertex_row(p, v, w); }
+  // case, face_point), with the same weights, as fixed rows (InlineRunScheme's rules).
   static bool vertex_row(const Level& p, uint32_t v, RowWriter& w) {
-    // smooth_vertex and all_quads, checked while the row is gathered (one pass).
+    // Smooth (no sharp vertex or incident edge; boundary edges are infinitely sharp, so
+    // v is interior) with all faces quads, checked while the row is gathered (one pass).
     const uint32_t n = p.valence(v);
     if (2 * n + 1 >= RowWriter::kMaxFixed || p.vertex_sharpness[v] != 0.0f || p.vface_count(v) != n || n == 0)
       return false;
@@ -115,7 +115,6 @@ class CatmullClark final : public PrimalScheme {
     });
     return true;
   }
-  bool regular_edge(const Level& p, uint32_t e, RowWriter& w) const override { return edge_row(p, e, w); }
   static bool edge_row(const Level& p, uint32_t e, RowWriter& w) {
     const uint32_t f0 = p.edge_faces[2 * e], f1 = p.edge_faces[2 * e + 1];
     const bool quads = all_quad_level(p);
@@ -138,7 +137,6 @@ class CatmullClark final : public PrimalScheme {
     });
     return true;
   }
-  bool regular_face(const Level& p, uint32_t f, RowWriter& w) const override { return face_row(p, f, w); }
   static bool face_row(const Level& p, uint32_t f, RowWriter& w) {
     const uint32_t n = p.face_size(f);
     if (n >= RowWriter::kMaxFixed) return false;
@@ -146,18 +144,6 @@ class CatmullClark final : public PrimalScheme {
       for (uint32_t i = 0; i < n; ++i) x[i] = 1.0 / n;
     });
     return true;
-  }
-  uint32_t regular_vertices(const Level& p, uint32_t from, uint32_t to, RowWriter& w) const override {
-    while (from < to && vertex_row(p, from, w)) ++from;
-    return from;
-  }
-  uint32_t regular_edges(const Level& p, uint32_t from, uint32_t to, RowWriter& w) const override {
-    while (from < to && edge_row(p, from, w)) ++from;
-    return from;
-  }
-  uint32_t regular_faces(const Level& p, uint32_t from, uint32_t to, RowWriter& w) const override {
-    while (from < to && face_row(p, from, w)) ++from;
-    return from;
   }
 };
 

@@ -11,7 +11,7 @@ namespace slv::nodes::subdiv {
 
 namespace {
 
-class Loop final : public PrimalScheme {
+class Loop final : public InlineRunScheme<Loop> {
  public:
   Split split() const override { return Split::Triangle; }
   bool interpolating() const override { return false; }
@@ -42,10 +42,11 @@ class Loop final : public PrimalScheme {
     crease_vertex_cubic(p, v, e0, e1, w);
   }
 
-  // vertex_smooth and edge_smooth as fixed rows (same weights).
-  bool regular_vertex(const Level& p, uint32_t v, RowWriter& w) const override { return vertex_row(p, v, w); }
+  // vertex_smooth and edge_smooth as fixed rows, same weights (InlineRunScheme's rules;
+  // a triangle split has no face points).
   static bool vertex_row(const Level& p, uint32_t v, RowWriter& w) {
-    // smooth_vertex, checked while the row is gathered (one pass over the edges).
+    // Smooth (no sharp vertex or incident edge; boundary edges are infinitely sharp, so
+    // v is interior), checked while the row is gathered (one pass over the edges).
     const uint32_t n = p.valence(v);
     if (n + 1 >= RowWriter::kMaxFixed || n == 0 || p.vertex_sharpness[v] != 0.0f || p.vface_count(v) == 0) return false;
     uint32_t* row = w.fixed_begin(n + 1);
@@ -63,7 +64,6 @@ class Loop final : public PrimalScheme {
     });
     return true;
   }
-  bool regular_edge(const Level& p, uint32_t e, RowWriter& w) const override { return edge_row(p, e, w); }
   static bool edge_row(const Level& p, uint32_t e, RowWriter& w) {
     const uint32_t f0 = p.edge_faces[2 * e], f1 = p.edge_faces[2 * e + 1];
     if (p.edge_sharpness[e] != 0.0f || f1 == kNoIndex) return false;
@@ -85,14 +85,6 @@ class Loop final : public PrimalScheme {
       x[2] = x[3] = 0.125;
     });
     return true;
-  }
-  uint32_t regular_vertices(const Level& p, uint32_t from, uint32_t to, RowWriter& w) const override {
-    while (from < to && vertex_row(p, from, w)) ++from;
-    return from;
-  }
-  uint32_t regular_edges(const Level& p, uint32_t from, uint32_t to, RowWriter& w) const override {
-    while (from < to && edge_row(p, from, w)) ++from;
-    return from;
   }
 };
 
