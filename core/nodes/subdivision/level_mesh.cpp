@@ -107,21 +107,23 @@ std::vector<uint32_t> level_to_mesh(const Level& L, qe::Mesh& out, std::string& 
   big_assign(out.face_surface, nf, int32_t(-1));
   big_assign(fedge, nf, qe::kNone);
   for (uint32_t f = 0; f < nf; ++f) fedge[f] = qc(L.face_begin[f]);
-  for (uint32_t v = 0; v < bout.size(); ++v) {  // one hole per boundary loop
-    if (bout[v] == kNoIndex) continue;
-    const QEdge s = qe::sym(qc(bout[v]));
-    if (org[qe::invrot(s)] != qe::kNone) continue;
-    const qe::Index hole = out.add_face(true);
-    QEdge e = s;
-    do {
-      org[qe::invrot(e)] = hole;
-      e = out.lnext(e);
-    } while (e != s);
-    fedge[hole] = s;
-  }
+  for (uint32_t v = 0; v < bout.size(); ++v)  // one hole per boundary loop
+    if (bout[v] != kNoIndex) close_boundary_loop(out, qe::sym(qc(bout[v])));
   for (uint32_t e = 0; e < ne; ++e)
     if (!L.is_boundary_edge(e)) out.edge_sharpness[e] = L.edge_sharpness[e];
   return {};
+}
+
+void close_boundary_loop(qe::Mesh& out, QEdge s) {
+  auto& org = MeshAccess::org(out);
+  if (org[qe::invrot(s)] != qe::kNone) return;
+  const qe::Index hole = out.add_face(true);
+  QEdge e = s;
+  do {
+    org[qe::invrot(e)] = hole;
+    e = out.lnext(e);
+  } while (e != s);
+  MeshAccess::face_edge(out)[hole] = s;
 }
 
 }  // namespace slv::nodes::subdiv

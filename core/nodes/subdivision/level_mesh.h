@@ -18,4 +18,10 @@ namespace slv::nodes::subdiv {
 // the builder, else empty; a repair summary goes to `warning` (empty if none).
 std::vector<uint32_t> level_to_mesh(const Level& level, qe::Mesh& out, std::string& warning);
 
+// The hole face of the boundary loop whose quarter-edge s has the hole on its left:
+// added, and set as the left face of every quarter-edge of the loop, unless s already
+// has a left face (the loop was closed from another of its vertices). Onext and the
+// origins of the loop must be written. Shared by level_to_mesh and primal_child_mesh.
+void close_boundary_loop(qe::Mesh& out, qe::QEdge s);
+
 }  // namespace slv::nodes::subdiv

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "nodes/subdivision/level_mesh.h"
 #include "quadedge/mesh_access.h"
 
 namespace slv::nodes::subdiv {
@@ -200,20 +201,8 @@ void ChildMeshWriter::finish() {
     w.boundary(qe::sym(q_last(next_corner(cin, fin), fin)), v, q_first(c));  // at the parent vertex
     w.boundary(qe::sym(q_first(c)), E0_ + p.face_edges[c], q_last(cn, f));    // at the edge point of v's out-edge
   }
-  auto& org = MeshAccess::org(out);
-  auto& fedge = MeshAccess::face_edge(out);
-  for (uint32_t v = 0; v < bout_.size(); ++v) {  // one hole per boundary loop
-    if (bout_[v] == kNoIndex) continue;
-    const QEdge s = qe::sym(q_first(bout_[v]));
-    if (org[qe::invrot(s)] != qe::kNone) continue;
-    const qe::Index h = out.add_face(true);
-    QEdge e = s;
-    do {
-      org[qe::invrot(e)] = h;
-      e = out.lnext(e);
-    } while (e != s);
-    fedge[h] = s;
-  }
+  for (uint32_t v = 0; v < bout_.size(); ++v)  // one hole per boundary loop
+    if (bout_[v] != kNoIndex) close_boundary_loop(out, qe::sym(q_first(bout_[v])));
 }
 
 bool primal_child_mesh(const Level& parent, Split split, qe::Mesh& out) {
