@@ -15,21 +15,11 @@ namespace slv::nodes::subdiv {
 
 // Large arrays on transparent huge pages (quadedge/big_arrays.h): a million-face level
 // touches a few hundred MB of fresh memory, and with 4 KB pages the page faults cost
-// more than the refinement itself on a virtual machine.
+// more than the refinement itself on a virtual machine. big_resize does not clear what
+// it keeps: when a rebuild of the same node finds an array at its size already, nothing
+// is reset (kept entries are stale, so the callers overwrite every one; a memset of the
+// ~110 MB of a million-face mesh costs about as much as writing it).
 using qe::big_resize;
-// Sizes v to n without clearing it first: when a rebuild of the same node finds an
-// array at its size already, nothing is reset (kept entries are stale: the caller
-// overwrites every one; a memset of the ~110 MB of a million-face mesh costs about as
-// much as writing it).
-template <class T>
-void size_to(std::vector<T>& v, size_t n) {
-  if (v.size() == n) return;
-  if (v.capacity() < n) {
-    std::vector<T>().swap(v);
-    qe::reserve_big(v, n);
-  }
-  v.resize(n);
-}
 template <class T>
 void big_assign(std::vector<T>& v, size_t n, const T& x) {
   qe::assign_big(v, n, x);

@@ -92,13 +92,13 @@ bool ChildMeshWriter::prepare() {
   out.normal.clear();
   out.texcoord.clear();
   if (out.edge_capacity() != ce_ || MeshAccess::live_edges(out) != ce_) MeshAccess::allocate_edges(out, ce_);
-  size_to(out.edge_sharpness, ce_);
-  size_to(MeshAccess::vertex_edge(out), cv_);
-  size_to(out.vertex_corner, cv_);
-  size_to(out.vertex_sharpness, cv_);
-  size_to(MeshAccess::face_edge(out), cf_);
-  size_to(out.face_hole, cf_);
-  size_to(out.face_surface, cf_);
+  big_resize(out.edge_sharpness, ce_);
+  big_resize(MeshAccess::vertex_edge(out), cv_);
+  big_resize(out.vertex_corner, cv_);
+  big_resize(out.vertex_sharpness, cv_);
+  big_resize(MeshAccess::face_edge(out), cf_);
+  big_resize(out.face_hole, cf_);
+  big_resize(out.face_surface, cf_);
   return true;
 }
 
@@ -208,7 +208,7 @@ void ChildMeshWriter::finish() {
 bool primal_child_mesh(const Level& parent, Split split, qe::Mesh& out) {
   ChildMeshWriter m(parent, split, out);
   if (!m.prepare()) return false;
-  size_to(out.position, m.child_vertices());
+  big_resize(out.position, m.child_vertices());
   m.write(0, 1);
   m.finish();
   return true;

@@ -21,15 +21,15 @@ inline uint32_t half_at(const Level& p, uint32_t e, uint32_t v) {
 // sharpness, and new edges inside a face are smooth.
 void inherit_attributes(const Level& p, Level& c, uint32_t interior_edges) {
   const uint32_t nv = p.vertex_count, ne = p.edge_count();
-  size_to(c.vertex_sharpness, c.vertex_count);
-  size_to(c.vertex_corner, c.vertex_count);
+  big_resize(c.vertex_sharpness, c.vertex_count);
+  big_resize(c.vertex_corner, c.vertex_count);
   for (uint32_t v = 0; v < nv; ++v) {
     c.vertex_sharpness[v] = decay(p.vertex_sharpness[v]);
     c.vertex_corner[v] = p.vertex_corner[v];
   }
   std::fill(c.vertex_sharpness.begin() + nv, c.vertex_sharpness.end(), 0.0f);
   std::fill(c.vertex_corner.begin() + nv, c.vertex_corner.end(), uint8_t(0));
-  size_to(c.edge_sharpness, 2 * size_t(ne) + interior_edges);
+  big_resize(c.edge_sharpness, 2 * size_t(ne) + interior_edges);
   for (uint32_t e = 0; e < ne; ++e) c.edge_sharpness[2 * e] = c.edge_sharpness[2 * e + 1] = decay(p.edge_sharpness[e]);
   std::fill(c.edge_sharpness.begin() + 2 * size_t(ne), c.edge_sharpness.end(), 0.0f);
 }
@@ -55,7 +55,7 @@ void split_quads(const Level& p, Level& c) {
   big_resize(c.edge_verts, 2 * (2 * size_t(ne) + nc));
   // Every interior edge gets both faces below; the halves start without (a boundary
   // half keeps its second slot empty).
-  size_to(c.edge_faces, 2 * (2 * size_t(ne) + nc));
+  big_resize(c.edge_faces, 2 * (2 * size_t(ne) + nc));
   for (uint32_t e = 0; e < ne; ++e) {
     c.edge_verts[4 * e + 0] = p.edge_verts[2 * e];
     c.edge_verts[4 * e + 1] = E0 + e;
@@ -104,7 +104,7 @@ void split_triangles(const Level& p, Level& c) {
   big_resize(c.face_verts, 12 * size_t(nf));
   big_resize(c.face_edges, 12 * size_t(nf));
   big_resize(c.edge_verts, 2 * (2 * size_t(ne) + 3 * size_t(nf)));
-  size_to(c.edge_faces, 2 * (2 * size_t(ne) + 3 * size_t(nf)));
+  big_resize(c.edge_faces, 2 * (2 * size_t(ne) + 3 * size_t(nf)));
   for (uint32_t e = 0; e < ne; ++e) {
     c.edge_verts[4 * e + 0] = p.edge_verts[2 * e];
     c.edge_verts[4 * e + 1] = E0 + e;
@@ -264,8 +264,8 @@ void child_incidence(const Level& p, Split split, Level& c) {
   const bool quads = split == Split::Quad;
   const uint32_t nv = p.vertex_count, nf = p.face_count(), ne = p.edge_count();
   const uint32_t F0 = nv, E0 = quads ? nv + nf : nv, I0 = 2 * ne, cv = c.vertex_count;
-  size_to(c.vedge_begin, size_t(cv) + 1);
-  size_to(c.vface_begin, size_t(cv) + 1);
+  big_resize(c.vedge_begin, size_t(cv) + 1);
+  big_resize(c.vface_begin, size_t(cv) + 1);
   uint32_t* eb = c.vedge_begin.data();
   uint32_t* fb = c.vface_begin.data();
   for (uint32_t v = 0; v < nv; ++v) {
@@ -289,8 +289,8 @@ void child_incidence(const Level& p, Split split, Level& c) {
   }
   eb[cv] = E;
   fb[cv] = F;
-  size_to(c.vedges, E);
-  size_to(c.vfaces, F);
+  big_resize(c.vedges, E);
+  big_resize(c.vfaces, F);
   uint32_t* ve = c.vedges.data();
   uint32_t* vf = c.vfaces.data();
   for (uint32_t v = 0; v < nv; ++v) {

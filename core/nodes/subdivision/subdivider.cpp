@@ -160,7 +160,7 @@ void Subdivider::rebuild(const qe::Mesh& control, const SubdivisionOptions& opti
         if (!repair.empty()) warnings_.push_back("refined mesh: " + repair);
       }
       if (last) {
-        if (direct) subdiv::size_to(result_.position, cv);
+        if (direct) subdiv::big_resize(result_.position, cv);
         dst = result_.position.data();
       } else {
         subdiv::big_resize(E.buffers[l], cv);
