@@ -79,6 +79,20 @@ void expect_valid_polyhedron(const std::vector<glm::dvec3>& pts, const slv::qe::
   EXPECT_EQ(violations, 0u) << "points outside a facet plane";
 }
 
+// The hull of the k x k x k grid of spacing 0.1 is the box: 8 vertices, 12 triangles,
+// whatever the points on its faces and edges (coplanar neighbours everywhere).
+void expect_grid_hull_is_box(int k) {
+  std::vector<glm::dvec3> pts;
+  for (int x = 0; x < k; ++x)
+    for (int y = 0; y < k; ++y)
+      for (int z = 0; z < k; ++z) pts.push_back({x * 0.1, y * 0.1, z * 0.1});
+  slv::qe::Mesh m;
+  convex_hull(pts, Accuracy::Float, m);
+  expect_valid_polyhedron(pts, m);
+  EXPECT_EQ(m.vertex_count(), 8u);
+  EXPECT_EQ(m.facet_count(), 12u);
+}
+
 }  // namespace
 
 class ConvexHullGeneral : public ::testing::TestWithParam<Accuracy> {};
@@ -125,15 +139,8 @@ TEST(ConvexHull, DuplicatesAreMerged) {
 TEST(ConvexHull, CubeWithPointsOnFacesAndEdgesHasEightVertices) {
   // A 5x5x5 integer grid: 98 points on the boundary, only 8 are vertices; every facet
   // of the answer is coplanar with its neighbours (maximally degenerate for orient3d).
-  std::vector<glm::dvec3> pts;
-  for (int x = 0; x < 5; ++x)
-    for (int y = 0; y < 5; ++y)
-      for (int z = 0; z < 5; ++z) pts.push_back({x * 0.1, y * 0.1, z * 0.1});
-  slv::qe::Mesh m;
-  HullResult r = convex_hull(pts, Accuracy::Float, m);
-  expect_valid_polyhedron(pts, m);
-  EXPECT_EQ(m.vertex_count(), 8u);
-  EXPECT_EQ(m.facet_count(), 12u);
+  // 125 points: below kSeedMin, so the unseeded Quickhull.
+  expect_grid_hull_is_box(5);
 }
 
 TEST(ConvexHull, CoplanarIsATwoSidedPolygon) {
@@ -290,17 +297,10 @@ INSTANTIATE_TEST_SUITE_P(Accuracies, ConvexHullSeeded,
                                            Accuracy::FloatNaive));
 
 TEST(ConvexHullSeeded, LargeGridWithPointsOnFacesAndEdges) {
-  // 20^3 grid points: the 26 extreme directions meet ties everywhere (whole faces and
-  // edges of the box are extreme), 2168 boundary points, 8 vertices.
-  std::vector<glm::dvec3> pts;
-  for (int x = 0; x < 20; ++x)
-    for (int y = 0; y < 20; ++y)
-      for (int z = 0; z < 20; ++z) pts.push_back({x * 0.1, y * 0.1, z * 0.1});
-  slv::qe::Mesh m;
-  HullResult r = convex_hull(pts, Accuracy::Float, m);
-  expect_valid_polyhedron(pts, m);
-  EXPECT_EQ(m.vertex_count(), 8u);
-  EXPECT_EQ(m.facet_count(), 12u);
+  // 20^3 grid points (at least kSeedMin: seeded): the 26 extreme directions meet ties
+  // everywhere (whole faces and edges of the box are extreme), 2168 boundary points,
+  // 8 vertices.
+  expect_grid_hull_is_box(20);
 }
 
 TEST(ConvexHullSeeded, LargeDuplicatesOfFewPoints) {
