@@ -58,8 +58,7 @@ inline glm::dvec3 row_value(const uint32_t* idx, const double* w, uint32_t n, co
 class PatternCache {
  public:
   static constexpr uint32_t kMaxCached = 64;
-  void reset() { std::memset(last_, 0xff, sizeof last_); }
-  PatternCache() { reset(); }
+  PatternCache() { std::memset(last_, 0xff, sizeof last_); }
   uint32_t intern(std::vector<double>& pool, const double* w, uint32_t n) {
     if (n < kMaxCached) {
       const uint32_t at = last_[n];
@@ -83,7 +82,10 @@ class PatternCache {
 
 // A row being written: indices go straight into the table (in place), weights into a
 // small scratch row; adding a parent that is already in the row merges the weights
-// (rows are short: a linear search). end_row() interns the weights.
+// (rows are short: a linear search). end_row() interns the weights. The writer
+// remembers where its patterns are in the pool: the table must not be cleared once rows
+// have been written through it (clearing before the first row, as every refiner does,
+// is fine).
 class RowWriter {
  public:
   explicit RowWriter(StencilTable& t) : t_(t) {
@@ -104,7 +106,6 @@ class RowWriter {
   void set_scale(double s) { scale_ = s; }
   void end_row() {
     const uint32_t n = static_cast<uint32_t>(w_.size());
-    if (t_.rows() == 0) forget();
     t_.wstart.push_back(cache_.intern(t_.pool, w_.data(), n));
     t_.offsets.push_back(t_.offsets.back() + n);
     w_.clear();
@@ -122,8 +123,6 @@ class RowWriter {
     if (b + max > t_.indices.size()) grow(b + max - t_.indices.size());
     return t_.indices.data() + b;
   }
-  // (Unlike end_row, this does not check for a table cleared after the writer was made:
-  // the refiners that do that, Doo-Sabin's, write no fixed rows.)
   template <class Weights>
   void fixed_end(uint32_t kind, uint32_t n, Weights&& weights) {
     uint32_t& pat = fixed_[kind][n];
@@ -152,12 +151,6 @@ class RowWriter {
     w_.push_back(w);
   }
   void grow(size_t at_least);
-  // A table cleared after this writer was made (its pool emptied): patterns remembered
-  // from before are gone.
-  void forget() {
-    cache_.reset();
-    std::memset(fixed_, 0xff, sizeof fixed_);
-  }
 
   StencilTable& t_;
   std::vector<double> w_;
