@@ -34,8 +34,6 @@ class DivideConquer {
 
   bool broken = false;  // a cap was hit (contradictory naive signs)
 
-  static QEdge sym(QEdge e) { return qe::sym(e); }  // FlatMesh names halves alike
-
   struct Handles {
     QEdge le, re;  // ccw hull edge out of the minimum, cw hull edge out of the maximum
   };
@@ -130,11 +128,11 @@ class DivideConquer {
     auto extreme = [&](QEdge e, bool lowest) {  // ccw hull edge out of the extreme
       auto better = [&](uint32_t a, uint32_t b) { return lowest ? less(axis, a, b) : less(axis, b, a); };
       for (QEdge nx = m_.rprev(e); better(m_.org(nx), m_.org(e)); nx = m_.rprev(e)) e = nx;
-      for (QEdge pv = sym(m_.oprev(e)); better(m_.org(pv), m_.org(e)); pv = sym(m_.oprev(e))) e = pv;
+      for (QEdge pv = qe::sym(m_.oprev(e)); better(m_.org(pv), m_.org(e)); pv = qe::sym(m_.oprev(e))) e = pv;
       return e;
     };
     const QEdge lo = extreme(h.le, true);
-    const QEdge hi = extreme(m_.rprev(sym(h.re)), false);
+    const QEdge hi = extreme(m_.rprev(qe::sym(h.re)), false);
     return {lo, m_.oprev(hi)};
   }
 
@@ -147,7 +145,7 @@ class DivideConquer {
       if (less(axis, m_.dest(into_hi), m_.dest(e))) into_hi = e;
       e = m_.rprev(e);
     } while (e != start);
-    return {lo, sym(into_hi)};
+    return {lo, qe::sym(into_hi)};
   }
 
   Handles base(uint32_t* s, size_t n) {
@@ -155,10 +153,10 @@ class DivideConquer {
       const QEdge a = m_.make_edge();
       m_.set_org(a, s[0]);
       m_.set_dest(a, s[1]);
-      return {a, sym(a)};
+      return {a, qe::sym(a)};
     }
     const QEdge a = m_.make_edge(), b = m_.make_edge();
-    m_.splice(sym(a), b);
+    m_.splice(qe::sym(a), b);
     m_.set_org(a, s[0]);
     m_.set_dest(a, s[1]);
     m_.set_org(b, s[1]);
@@ -166,37 +164,35 @@ class DivideConquer {
     const int o = g_.orient(s[0], s[1], s[2]);
     if (o > 0) {
       m_.connect(b, a);
-      return {a, sym(b)};
+      return {a, qe::sym(b)};
     }
     if (o < 0) {
       const QEdge c = m_.connect(b, a);
-      return {sym(c), c};
+      return {qe::sym(c), c};
     }
-    return {a, sym(b)};  // collinear: a chain
+    return {a, qe::sym(b)};  // collinear: a chain
   }
 
-  bool rightof(uint32_t x, QEdge e) const { return g_.ccw(x, m_.dest(e), m_.org(e)); }
-  bool leftof(uint32_t x, QEdge e) const { return g_.ccw(x, m_.org(e), m_.dest(e)); }
-  bool valid(QEdge e, QEdge basel) const { return rightof(m_.dest(e), basel); }
+  bool valid(QEdge e, QEdge basel) const { return g_.rightof(m_.dest(e), m_, basel); }
 
   Handles merge(QEdge ldo, QEdge ldi, QEdge rdi, QEdge rdo) {
     // The lower common tangent. With exact signs both loops below end after O(n)
     // steps; the caps only stop contradictory naive signs from cycling.
     for (size_t k = 0;; ++k) {
       if (k > cap_) { broken = true; break; }
-      if (leftof(m_.org(rdi), ldi)) ldi = m_.lnext(ldi);
-      else if (rightof(m_.org(ldi), rdi)) rdi = m_.rprev(rdi);
+      if (g_.leftof(m_.org(rdi), m_, ldi)) ldi = m_.lnext(ldi);
+      else if (g_.rightof(m_.org(ldi), m_, rdi)) rdi = m_.rprev(rdi);
       else break;
     }
-    QEdge basel = m_.connect(sym(rdi), ldi);
-    if (m_.org(ldi) == m_.org(ldo)) ldo = sym(basel);
+    QEdge basel = m_.connect(qe::sym(rdi), ldi);
+    if (m_.org(ldi) == m_.org(ldo)) ldo = qe::sym(basel);
     if (m_.org(rdi) == m_.org(rdo)) rdo = basel;
     // The rising bubble: add cross edges bottom-up, deleting left and right edges that
     // fail the circle test against the current base.
     for (size_t k = 0;; ++k) {
       if (k > cap_) { broken = true; break; }
       // (A candidate's validity is tested again only when deletions changed it.)
-      QEdge lcand = m_.onext(sym(basel));
+      QEdge lcand = m_.onext(qe::sym(basel));
       bool lv = valid(lcand, basel);
       if (lv) {
         bool deleted = false;
@@ -225,9 +221,9 @@ class DivideConquer {
       if (!lv && !rv) break;
       if (!lv || (rv && g_.incircle(m_.dest(lcand), m_.org(lcand), m_.org(rcand),
                                     m_.dest(rcand))))
-        basel = m_.connect(rcand, sym(basel));
+        basel = m_.connect(rcand, qe::sym(basel));
       else
-        basel = m_.connect(sym(basel), sym(lcand));
+        basel = m_.connect(qe::sym(basel), qe::sym(lcand));
     }
     return {ldo, rdo};
   }

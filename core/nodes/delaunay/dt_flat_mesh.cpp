@@ -16,7 +16,7 @@ void FlatMesh::compact() {
     // Move edge hi - 1 into the hole at lo. Its half-edges are referenced exactly by
     // onext of their oprev and oprev of their onext (the rings are doubly linked).
     const uint32_t from = hi - 1, to = lo;
-    auto moved = [&](H x) { return (x >> 2) == from ? 4 * to + (x & 2) : x; };
+    auto moved = [&](H x) { return qe::edge_of(x) == from ? qe::primal(to) | (x & 2) : x; };
     rec_[2 * to] = rec_[2 * from];
     rec_[2 * to + 1] = rec_[2 * from + 1];
     for (uint32_t s = 0; s < 2; ++s) {
@@ -25,7 +25,7 @@ void FlatMesh::compact() {
       q.oprev = moved(q.oprev);
     }
     for (uint32_t s = 0; s < 2; ++s) {
-      const H h = 4 * to + 2 * s;
+      const H h = qe::primal(to) + 2 * s;
       const Rec q = rec_[2 * to + s];
       r(q.onext).oprev = h;
       r(q.oprev).onext = h;

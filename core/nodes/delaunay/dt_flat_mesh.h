@@ -26,12 +26,10 @@ namespace slv::nodes::dt {
 
 class FlatMesh {
  public:
-  using H = uint32_t;  // a half-edge
-  static constexpr H kNil = 0xffffffffu;
+  using H = qe::QEdge;  // a half-edge: a primal quarter-edge name (qe::sym applies)
+  static constexpr H kNil = qe::kNone;
 
   explicit FlatMesh(size_t edges_hint);
-
-  static H sym(H e) { return e ^ 2u; }
 
   H make_edge() {
     uint32_t e;
@@ -39,11 +37,11 @@ class FlatMesh {
       e = free_;
       free_ = rec_[2 * e].oprev;
     } else {
-      e = uint32_t(rec_.size() / 2);
+      e = qe::Index(rec_.size() / 2);
       rec_.emplace_back();
       rec_.emplace_back();
     }
-    const H h = 4 * e;
+    const H h = qe::primal(e);
     rec_[2 * e] = {h, h, kNil};
     rec_[2 * e + 1] = {h + 2, h + 2, kNil};
     ++live_;
@@ -60,15 +58,15 @@ class FlatMesh {
   H connect(H a, H b) {
     const H e = make_edge();
     r(e).org = dest(a);
-    r(sym(e)).org = org(b);
+    r(qe::sym(e)).org = org(b);
     splice(e, lnext(a));
-    splice(sym(e), b);
+    splice(qe::sym(e), b);
     return e;
   }
   void delete_edge(H e) {
     splice(e, oprev(e));
-    splice(sym(e), oprev(sym(e)));
-    const uint32_t ed = e >> 2;
+    splice(qe::sym(e), oprev(qe::sym(e)));
+    const qe::Index ed = qe::edge_of(e);
     rec_[2 * ed].onext = kNil;  // marks the record dead
     rec_[2 * ed].oprev = free_;
     free_ = ed;
@@ -76,24 +74,24 @@ class FlatMesh {
   }
   // Flips the diagonal e of the two triangles beside it (qe::Mesh::swap's operations).
   void swap(H e) {
-    const H a = oprev(e), b = oprev(sym(e));
+    const H a = oprev(e), b = oprev(qe::sym(e));
     splice(e, a);
-    splice(sym(e), b);
+    splice(qe::sym(e), b);
     splice(e, lnext(a));
-    splice(sym(e), lnext(b));
+    splice(qe::sym(e), lnext(b));
     r(e).org = dest(a);
-    r(sym(e)).org = dest(b);
+    r(qe::sym(e)).org = dest(b);
   }
 
   H onext(H e) const { return r(e).onext; }
   H oprev(H e) const { return r(e).oprev; }
-  H lnext(H e) const { return r(sym(e)).oprev; }
-  H rprev(H e) const { return r(sym(e)).onext; }
-  H lprev(H e) const { return sym(r(e).onext); }
+  H lnext(H e) const { return r(qe::sym(e)).oprev; }
+  H rprev(H e) const { return r(qe::sym(e)).onext; }
+  H lprev(H e) const { return qe::sym(r(e).onext); }
   uint32_t org(H e) const { return r(e).org; }
-  uint32_t dest(H e) const { return r(sym(e)).org; }
+  uint32_t dest(H e) const { return r(qe::sym(e)).org; }
   void set_org(H e, uint32_t v) { r(e).org = v; }
-  void set_dest(H e, uint32_t v) { r(sym(e)).org = v; }
+  void set_dest(H e, uint32_t v) { r(qe::sym(e)).org = v; }
 
   size_t live_edges() const { return live_; }
   size_t edge_capacity() const { return rec_.size() / 2; }
