@@ -46,10 +46,6 @@ class DivideConquer {
     return merge(l.le, l.re, r.le, r.re);
   }
 
-  // ids[0, n) must be in lexicographic (x, y) order (true of 0..m-1, and kept below):
-  // an x-cut is then a split at the middle index, and a y-cut selects the median in
-  // (y, -x) order on a copy and partitions stably around it, so both halves stay in
-  // x order for the x-cuts below them. One selection per two levels, none for x.
   // Dwyer's alternating cuts on quadtree cell boundaries: the points (and ids) are in
   // the Z order of their quantised coordinates (keys: x and y bits interleaved, x
   // above y), so every quadtree cell is a contiguous range and its halves along the
@@ -81,6 +77,10 @@ class DivideConquer {
     return alternating(ids, n, 0);
   }
 
+  // ids[0, n) must be in lexicographic (x, y) order (true of 0..m-1, and kept below):
+  // an x-cut is then a split at the middle index, and a y-cut selects the median in
+  // (y, -x) order on a copy and partitions stably around it, so both halves stay in
+  // x order for the x-cuts below them. One selection per two levels, none for x.
   Handles alternating(uint32_t* ids, size_t n, int axis) {
     if (n <= 3) {
       std::sort(ids, ids + n, [&](uint32_t a, uint32_t b) { return less(axis, a, b); });
@@ -235,8 +235,6 @@ class DivideConquer {
   std::vector<uint32_t> scratch_;  // the y-cut's selection and partition buffer
 };
 
-}  // namespace
-
 // 22 bits of each coordinate interleaved (x bits odd, y bits even): a 44-bit key.
 constexpr int kZBits = 22;
 uint64_t spread_bits(uint32_t v) {  // bit i -> bit 2i
@@ -294,6 +292,8 @@ void zorder_sort(const std::vector<glm::dvec2>& pts, std::vector<uint64_t>& keys
   }
   keys.swap(k0);
 }
+
+}  // namespace
 
 template <geom::Accuracy A>
 void divide_and_conquer(Job& job, qe::Mesh& out, bool alternating) {
