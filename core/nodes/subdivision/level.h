@@ -61,6 +61,11 @@ struct Level {
   }
   uint32_t valence(uint32_t v) const { return vedge_begin[v + 1] - vedge_begin[v]; }
   uint32_t vface_count(uint32_t v) const { return vface_begin[v + 1] - vface_begin[v]; }
+  bool has_holes() const {
+    for (uint8_t h : face_hole)
+      if (h) return true;
+    return false;
+  }
   // Corner index (into face_verts) of edge e in face f, or kNoIndex.
   uint32_t corner_of_edge(uint32_t f, uint32_t e) const;
   // The edge between u and w, or kNoIndex (needs incidence).

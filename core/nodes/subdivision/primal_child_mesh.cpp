@@ -12,13 +12,6 @@ namespace {
 using qe::MeshAccess;
 using qe::QEdge;
 
-// The child edge (a half of parent edge e) that ends at parent vertex v, as in
-// refine_primal.cpp: halves 2e (from edge_verts[2e]) and 2e + 1 (from edge_verts[2e+1]),
-// both directed from the parent vertex to the edge point.
-inline uint32_t half_at(const Level& p, uint32_t e, uint32_t v) {
-  return 2 * e + (p.edge_verts[2 * e] == v ? 0u : 1u);
-}
-
 struct Writer {
   QEdge* onext;
   uint32_t* org;
@@ -53,8 +46,7 @@ ChildMeshWriter::ChildMeshWriter(const Level& parent, Split split, qe::Mesh& out
 bool ChildMeshWriter::prepare() {
   const Level& p = p_;
   qe::Mesh& out = out_;
-  for (uint8_t h : p.face_hole)
-    if (h) return false;
+  if (p.has_holes()) return false;
   const uint32_t nv = p.vertex_count, nf = p.face_count(), ne = p.edge_count();
   const uint32_t nc = static_cast<uint32_t>(p.face_verts.size());
   if (!quads_ && nc != 3 * nf) return false;

@@ -97,5 +97,11 @@ void primal_rows(const Level& parent, const PrimalScheme& scheme, StencilTable& 
 // same work (for two threads).
 uint32_t primal_child_vertices(const Level& parent, Split split);
 uint32_t primal_middle_row(const Level& parent, Split split);
+// The child edge (a half of parent edge e) that ends at parent vertex v: halves 2e
+// (from edge_verts[2e]) and 2e + 1 (from edge_verts[2e + 1]), both directed from the
+// parent vertex to the edge point. The split and the direct child-mesh writer share it.
+inline uint32_t half_at(const Level& p, uint32_t e, uint32_t v) {
+  return 2 * e + (p.edge_verts[2 * e] == v ? 0u : 1u);
+}
 
 }  // namespace slv::nodes::subdiv

@@ -11,11 +11,6 @@ namespace slv::nodes::subdiv {
 
 namespace {
 
-// The child of parent edge e that ends at parent vertex v.
-inline uint32_t half_at(const Level& p, uint32_t e, uint32_t v) {
-  return 2 * e + (p.edge_verts[2 * e] == v ? 0u : 1u);
-}
-
 // Sharpness and attributes common to both splits: vertex children inherit the decayed
 // vertex sharpness and the corner flag, the halves of a parent edge its decayed
 // sharpness, and new edges inside a face are smooth.
@@ -34,13 +29,6 @@ void inherit_attributes(const Level& p, Level& c, uint32_t interior_edges) {
   std::fill(c.edge_sharpness.begin() + 2 * size_t(ne), c.edge_sharpness.end(), 0.0f);
 }
 
-// Holes are inherited; a parent without any leaves the child's list empty (= none),
-// which spares a byte per child face on the common closed or open model.
-bool any_hole(const Level& p) {
-  for (uint8_t h : p.face_hole)
-    if (h) return true;
-  return false;
-}
 
 void split_quads(const Level& p, Level& c) {
   const uint32_t nv = p.vertex_count, nf = p.face_count(), ne = p.edge_count();
@@ -63,7 +51,9 @@ void split_quads(const Level& p, Level& c) {
     c.edge_verts[4 * e + 3] = E0 + e;
     for (uint32_t i = 0; i < 4; ++i) c.edge_faces[4 * size_t(e) + i] = kNoIndex;
   }
-  const bool holes = any_hole(p);
+  // Holes are inherited; a parent without any leaves the child's list empty (= none),
+  // which spares a byte per child face on the common closed or open model.
+  const bool holes = p.has_holes();
   if (holes) big_assign(c.face_hole, nc, uint8_t(0)); else c.face_hole.clear();
   for (uint32_t f = 0; f < nf; ++f) {
     const uint32_t b = p.face_begin[f], n = p.face_size(f);
@@ -112,7 +102,7 @@ void split_triangles(const Level& p, Level& c) {
     c.edge_verts[4 * e + 3] = E0 + e;
     for (uint32_t i = 0; i < 4; ++i) c.edge_faces[4 * size_t(e) + i] = kNoIndex;  // as split_quads
   }
-  const bool holes = any_hole(p);
+  const bool holes = p.has_holes();
   if (holes) big_assign(c.face_hole, 4 * size_t(nf), uint8_t(0)); else c.face_hole.clear();
   const uint32_t I0 = 2 * ne;  // interior edge (f, k) joins the edge points of corner k
   for (uint32_t f = 0; f < nf; ++f) {
