@@ -43,6 +43,11 @@ inline int orient2d_t(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2
   } else {
     const double bound = detail::kCcwBound * (std::fabs(l) + std::fabs(r));
     if ((det > bound || -det > bound) && bound > detail::kTiny) return detail::sign_of(det);
+    // A repeated point makes the determinant exactly 0, which no error bound can
+    // certify: answered here, not by the exact fallback (Delaunay's merges and flips
+    // ask such questions all the time around vertices of degree 2). Only filter
+    // failures pay for the test. FloatNaive needs none: its products cancel exactly.
+    if (a == b || b == c || a == c) return 0;
     return detail::orient2d_exact(a, b, c);
   }
 }
@@ -69,6 +74,8 @@ inline int incircle_t(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2
                         (std::fabs(adxbdy) + std::fabs(bdxady)) * clift;
     const double bound = detail::kIccBound * perm;
     if ((det > bound || -det > bound) && bound > detail::kTiny) return detail::sign_of(det);
+    // A repeated point: two equal rows, determinant exactly 0 (see orient2d_t).
+    if (a == b || a == c || a == d || b == c || b == d || c == d) return 0;
     return detail::incircle_exact(a, b, c, d);
   }
 }

@@ -24,13 +24,9 @@ using qe::big_resize;
 template <geom::Accuracy A>
 struct Geo {
   const glm::dvec2* p;
-  // A repeated vertex makes the determinant exactly 0: answered here, because the
-  // float filter cannot certify a zero and would send it to the exact fallback (the
-  // merges and flips ask such questions all the time near vertices of degree 2).
-  int orient(uint32_t a, uint32_t b, uint32_t c) const {
-    if (a == b || b == c || a == c) return 0;
-    return geom::orient2d_t<A>(p[a], p[b], p[c]);
-  }
+  // (A repeated vertex is answered 0 by the predicates themselves, without the exact
+  // fallback, for every caller: geom/predicates_inline.h.)
+  int orient(uint32_t a, uint32_t b, uint32_t c) const { return geom::orient2d_t<A>(p[a], p[b], p[c]); }
   bool ccw(uint32_t a, uint32_t b, uint32_t c) const { return orient(a, b, c) > 0; }
   template <class M>
   bool rightof(uint32_t x, const M& m, QEdge e) const { return ccw(x, m.dest(e), m.org(e)); }
@@ -38,7 +34,6 @@ struct Geo {
   bool leftof(uint32_t x, const M& m, QEdge e) const { return ccw(x, m.org(e), m.dest(e)); }
   // d strictly inside the circle through a, b, c (counter-clockwise).
   bool incircle(uint32_t a, uint32_t b, uint32_t c, uint32_t d) const {
-    if (d == a || d == b || d == c || a == b || b == c || a == c) return false;  // det 0
     return geom::incircle_t<A>(p[a], p[b], p[c], p[d]) > 0;
   }
 };

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <type_traits>
 #include <vector>
 
 #include "geom/predicates.h"
@@ -163,6 +164,41 @@ TEST(GeomPredicates, RandomAgreeWithExact) {
     EXPECT_EQ(slv::geom::orient3d(A, B, C, D, Accuracy::Float), exact_orient3d(A, B, C, D));
     EXPECT_EQ(slv::geom::orient3d(A, B, C, D, Accuracy::FloatNaive),
               exact_orient3d(A, B, C, D));
+  }
+}
+
+TEST(GeomPredicates, RepeatedPointIsZeroAtEveryAccuracy) {
+  // A repeated point makes the determinant exactly 0. Float and Exact answer it
+  // before the exact fallback (the filter cannot certify a zero); FloatNaive has no
+  // such test and relies on its products cancelling exactly, which this checks too.
+  // Large, offset coordinates so that the products are rounded.
+  uint64_t s = 777;
+  auto rnd = [&] {
+    s = s * 6364136223846793005ull + 1442695040888963407ull;
+    return 1e6 + double(s >> 11) * 0x1.0p-53 * 3.7;
+  };
+  using slv::geom::incircle_t;
+  using slv::geom::orient2d_t;
+  for (int k = 0; k < 500; ++k) {
+    const glm::dvec2 a{rnd(), rnd()}, b{rnd(), rnd()}, c{rnd(), rnd()};
+    int nonzero = 0;
+    auto all = [&](auto f) {
+      nonzero += f(std::integral_constant<Accuracy, Accuracy::FloatNaive>{}) != 0;
+      nonzero += f(std::integral_constant<Accuracy, Accuracy::Float>{}) != 0;
+      nonzero += f(std::integral_constant<Accuracy, Accuracy::Exact>{}) != 0;
+    };
+    all([&](auto t) { return orient2d_t<decltype(t)::value>(a, a, b); });
+    all([&](auto t) { return orient2d_t<decltype(t)::value>(a, b, b); });
+    all([&](auto t) { return orient2d_t<decltype(t)::value>(a, b, a); });
+    all([&](auto t) { return incircle_t<decltype(t)::value>(a, a, b, c); });
+    all([&](auto t) { return incircle_t<decltype(t)::value>(a, b, b, c); });
+    all([&](auto t) { return incircle_t<decltype(t)::value>(a, b, c, c); });
+    all([&](auto t) { return incircle_t<decltype(t)::value>(a, b, a, c); });
+    all([&](auto t) { return incircle_t<decltype(t)::value>(a, b, c, a); });
+    all([&](auto t) { return incircle_t<decltype(t)::value>(a, b, c, b); });
+    EXPECT_EQ(nonzero, 0) << k;
+    // The distinct triple still gets its exact sign (the shortcut is only for repeats).
+    EXPECT_EQ(orient2d_t<Accuracy::Float>(a, b, c), exact_orient2d(a, b, c));
   }
 }
 
