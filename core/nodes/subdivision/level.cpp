@@ -63,9 +63,11 @@ size_t build_edges(Level& L) {
       corner_face[b + i] = f;
     }
   }
-  // Sorted by (key, corner) without a comparison sort: bucket by the smaller vertex (a
-  // stable counting sort, halves arrive in corner order), then order each bucket, a
-  // vertex's few half-edges, by the larger one (stable insertion sort).
+  // Sorted by (key, corner): bucket by the smaller vertex (a stable counting sort,
+  // halves arrive in corner order), then order each bucket, usually a vertex's few
+  // half-edges, by the larger one: a stable insertion sort, or a comparison sort for a
+  // big bucket (a hub vertex of a fan: insertion sort is quadratic there, measured 1 s
+  // for a 40000-triangle fan), as the quad-edge builder does.
   {
     const uint32_t nv = L.vertex_count;
     std::vector<uint32_t> start(size_t(nv) + 1, 0);
@@ -74,13 +76,20 @@ size_t build_edges(Level& L) {
     std::vector<Half> sorted(nc);
     std::vector<uint32_t> fill(start.begin(), start.end() - 1);
     for (const Half& h : halves) sorted[fill[h.key >> 32]++] = h;
-    for (uint32_t v = 0; v < nv; ++v)
+    constexpr uint32_t kInsertionSortMax = 16;
+    for (uint32_t v = 0; v < nv; ++v) {
+      if (start[v + 1] - start[v] > kInsertionSortMax) {
+        std::sort(sorted.begin() + start[v], sorted.begin() + start[v + 1],
+                  [](const Half& a, const Half& b) { return a.key != b.key ? a.key < b.key : a.corner < b.corner; });
+        continue;
+      }
       for (uint32_t i = start[v] + 1; i < start[v + 1]; ++i) {
         const Half h = sorted[i];
         uint32_t j = i;
         for (; j > start[v] && sorted[j - 1].key > h.key; --j) sorted[j] = sorted[j - 1];
         sorted[j] = h;
       }
+    }
     halves.swap(sorted);
   }
   L.face_edges.assign(nc, kNoIndex);

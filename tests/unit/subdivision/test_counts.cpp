@@ -2,6 +2,8 @@
 // 5 subdivisions, from each split's counting rule, and Euler characteristic 2.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "nodes/subdivision/subdivision.h"
 #include "shapes.h"
 
@@ -132,6 +134,33 @@ TEST(SubdivisionCounts, ResultPassesKernelChecks) {
             EXPECT_EQ(t.holes, t0.holes);
           }
         }
+}
+
+// A hub of valence 200 whose rim vertices are numbered out of order: its half-edges
+// form one big unsorted bucket in the control level's edge pairing (the comparison-sort
+// branch of build_edges). Every edge must pair: no cut-open warning, exact counts.
+TEST(SubdivisionCounts, HighValenceHubWithShuffledRimPairsEveryEdge) {
+  constexpr uint32_t n = 200;
+  std::vector<uint32_t> rim(n);  // rim vertex at angle i: index 1 + (i * 73) % n
+  for (uint32_t i = 0; i < n; ++i) rim[i] = 1 + (i * 73) % n;
+  qe::PolygonSoup s;
+  s.positions.assign(n + 1, {0, 0, 0.5});
+  for (uint32_t i = 0; i < n; ++i) {
+    const double a = 2 * 3.14159265358979 * i / n;
+    s.positions[rim[i]] = {std::cos(a), std::sin(a), 0.0};
+  }
+  for (uint32_t i = 0; i < n; ++i) s.add_facet({0, rim[i], rim[(i + 1) % n]});
+  nodes::Subdivider d;
+  d.rebuild(test::to_mesh(s), {Scheme::Loop, 1, nodes::BoundaryInterpolation::EdgeOnly});
+  EXPECT_TRUE(d.warnings().empty()) << d.warnings().front();
+  const auto problems = qe::check_mesh(d.result());
+  EXPECT_TRUE(problems.empty()) << (problems.empty() ? "" : problems.front());
+  // V = n + 1, E = 2n, F = n: one Loop step gives V + E vertices, 2E + 3F edges, 4F faces.
+  const qe::Topology t = qe::topology(d.result());
+  EXPECT_EQ(t.vertices, size_t(n + 1 + 2 * n));
+  EXPECT_EQ(t.edges, size_t(2 * 2 * n + 3 * n));
+  EXPECT_EQ(t.facets, size_t(4 * n));
+  EXPECT_EQ(t.holes, size_t(1));
 }
 
 }  // namespace
