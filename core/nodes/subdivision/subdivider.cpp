@@ -28,6 +28,11 @@ struct SubdivisionEngine {
   std::vector<uint32_t> copy_sources;               // output vertices beyond the last level (bow-tie copies)
   size_t last_level_vertices = 0;
   bool passthrough = false;                         // levels == 0: the control mesh itself
+
+  // The bow-tie copies take the position of the vertex they copy.
+  void copy_split_vertices(std::vector<glm::dvec3>& position) const {
+    for (size_t i = 0; i < copy_sources.size(); ++i) position[last_level_vertices + i] = position[copy_sources[i]];
+  }
 };
 
 bool scheme_from_flag(int flag, Scheme& out) {
@@ -138,6 +143,11 @@ void Subdivider::rebuild(const qe::Mesh& control, const SubdivisionOptions& opti
   // is written; each level's points are the next level's sources. (Evaluating each row
   // as it is written was measured slower: the gathers then stall the row writing.)
   const glm::dvec3* src = control.position.data();
+  auto last_level_mesh = [&](const Level& level) {  // through the level (not from its parent)
+    std::string repair;
+    E.copy_sources = subdiv::level_to_mesh(level, result_, repair);
+    if (!repair.empty()) warnings_.push_back("refined mesh: " + repair);
+  };
   for (int l = 0; l < options.levels; ++l) {
     Level& cur = E.levels[l];
     Level& next = E.levels[l + 1];
@@ -155,9 +165,7 @@ void Subdivider::rebuild(const qe::Mesh& control, const SubdivisionOptions& opti
       const bool direct = last && mesh.prepare();
       if (last && !direct) {
         subdiv::split_primal(cur, split, next);
-        std::string repair;
-        E.copy_sources = subdiv::level_to_mesh(next, result_, repair);
-        if (!repair.empty()) warnings_.push_back("refined mesh: " + repair);
+        last_level_mesh(next);
       }
       if (last) {
         if (direct) subdiv::big_resize(result_.position, cv);
@@ -198,9 +206,7 @@ void Subdivider::rebuild(const qe::Mesh& control, const SubdivisionOptions& opti
       if (options.scheme == Scheme::DooSabin) subdiv::refine_doo_sabin(cur, next, T.parts[0]);
       else subdiv::refine_sqrt3(cur, next, T.parts[0]);
       if (last) {
-        std::string repair;
-        E.copy_sources = subdiv::level_to_mesh(next, result_, repair);
-        if (!repair.empty()) warnings_.push_back("refined mesh: " + repair);
+        last_level_mesh(next);
         dst = result_.position.data();
       } else {
         subdiv::big_resize(E.buffers[l], T.rows());
@@ -211,8 +217,7 @@ void Subdivider::rebuild(const qe::Mesh& control, const SubdivisionOptions& opti
     src = dst;
   }
   E.last_level_vertices = E.tables.back().rows();
-  for (size_t i = 0; i < E.copy_sources.size(); ++i)
-    result_.position[E.last_level_vertices + i] = result_.position[E.copy_sources[i]];
+  E.copy_split_vertices(result_.position);
   stats_.build_ms = ms_since(t0);
 }
 
@@ -244,8 +249,7 @@ void Subdivider::run_tables(const std::vector<glm::dvec3>& control_positions) {
     subdiv::sweep(E.tables[l], src, dst, threads);
     src = dst;
   }
-  for (size_t i = 0; i < E.copy_sources.size(); ++i)
-    result_.position[E.last_level_vertices + i] = result_.position[E.copy_sources[i]];
+  E.copy_split_vertices(result_.position);
 }
 
 std::vector<size_t> Subdivider::level_vertex_counts() const {
