@@ -4,8 +4,8 @@
 
 namespace slv::nodes::subdiv {
 
-uint32_t Level::corner_of_edge(uint32_t f, uint32_t e) const {
-  for (uint32_t c = face_begin[f]; c < face_begin[f + 1]; ++c)
+uint32_t Level::corner_of_edge(uint32_t f, uint32_t e, uint32_t after) const {
+  for (uint32_t c = after == kNoIndex ? face_begin[f] : after + 1; c < face_begin[f + 1]; ++c)
     if (face_edges[c] == e) return c;
   return kNoIndex;
 }

@@ -66,8 +66,9 @@ struct Level {
       if (h) return true;
     return false;
   }
-  // Corner index (into face_verts) of edge e in face f, or kNoIndex.
-  uint32_t corner_of_edge(uint32_t f, uint32_t e) const;
+  // Corner index (into face_verts) of edge e in face f, or kNoIndex; the first one after
+  // corner `after` if given (an edge with f on both sides has two).
+  uint32_t corner_of_edge(uint32_t f, uint32_t e, uint32_t after = kNoIndex) const;
   // The edge between u and w, or kNoIndex (needs incidence).
   uint32_t find_edge(uint32_t u, uint32_t w) const;
   size_t memory_bytes() const;

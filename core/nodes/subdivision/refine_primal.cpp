@@ -236,14 +236,6 @@ void write_edge_row(const Level& p, const PrimalScheme& s, uint32_t e, RowWriter
 
 namespace {
 
-// The corner of f whose edge is e, the one after `after` if given (an edge with f on
-// both sides), or kNoIndex.
-uint32_t corner_of(const Level& p, uint32_t f, uint32_t e, uint32_t after = kNoIndex) {
-  for (uint32_t c = after == kNoIndex ? p.face_begin[f] : after + 1; c < p.face_begin[f + 1]; ++c)
-    if (p.face_edges[c] == e) return c;
-  return kNoIndex;
-}
-
 // The child's incidence by place, from the parent's: the same lists build_incidence
 // would find (in another order), without its counting sort over the whole child.
 // Parent vertex v keeps its valence (the halves of its edges) and its face count (the
@@ -309,7 +301,7 @@ void child_incidence(const Level& p, Split split, Level& c) {
     uint32_t first = kNoIndex;
     for (uint32_t s = 0; s < (p.is_boundary_edge(e) ? 1u : 2u); ++s) {
       const uint32_t f = p.edge_faces[2 * e + s], b = p.face_begin[f];
-      const uint32_t cc = corner_of(p, f, e, s == 1 && f == p.edge_faces[2 * e] ? first : kNoIndex);
+      const uint32_t cc = p.corner_of_edge(f, e, s == 1 && f == p.edge_faces[2 * e] ? first : kNoIndex);
       first = cc;
       const uint32_t nx = cc + 1 == p.face_begin[f + 1] ? b : cc + 1;
       if (quads) {
