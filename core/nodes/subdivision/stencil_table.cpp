@@ -61,10 +61,6 @@ void sweep(const StencilTable& t, const glm::dvec3* src, glm::dvec3* dst, int th
   other.join();
 }
 
-}  // namespace slv::nodes::subdiv
-
-namespace slv::nodes::subdiv {
-
 void sweep(const LevelTable& t, const glm::dvec3* src, glm::dvec3* dst, int threads) {
   if (threads >= 2 && t.count == 2 && t.parts[0].rows() > 0 && t.parts[1].rows() > 0) {
     std::thread other([&] { sweep(t.parts[1], src, dst + t.first_row[1], 1); });

@@ -95,12 +95,6 @@ TEST(SubdivisionIncremental, LevelZeroIsTheControlMesh) {
   EXPECT_EQ(s.stats().topology_builds, 1u);
 }
 
-}  // namespace
-}  // namespace slv
-
-namespace slv {
-namespace {
-
 // Two threads split the last level's rows, sweep and mesh in halves and run the split
 // beside the rows on the level above: on an open grid with creases (boundary links,
 // general rows among the fast ones) the mesh and the points must be those of one thread.
