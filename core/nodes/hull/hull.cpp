@@ -100,6 +100,7 @@ HullResult convex_hull(const std::vector<glm::dvec3>& pts, Accuracy acc, qe::Mes
   }
   res.stats.iterations = qh.iterations;
   res.stats.orient_tests = qh.orient_tests;
+  res.stats.seeded = qh.seeded;
   res.inconsistent = qh.inconsistent;
   if (qh.inconsistent)
     res.warnings.push_back(

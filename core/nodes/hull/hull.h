@@ -32,6 +32,7 @@ struct HullStats {
   size_t facets = 0;
   size_t iterations = 0;    // points added after the initial tetrahedron
   size_t orient_tests = 0;  // orient3d calls
+  bool seeded = false;      // started from the hull of the 26-direction extremes
   double seconds = 0;
 };
 

@@ -57,6 +57,7 @@ struct Result {
   std::array<uint32_t, 4> simplex{kNo, kNo, kNo, kNo};  // a, b (segment), c (polygon)
   size_t iterations = 0;            // points added after the initial simplex
   size_t orient_tests = 0;
+  bool seeded = false;              // started from the seed polytope (seed_polytope)
   bool inconsistent = false;        // a non-simple horizon was met (FloatNaive only)
 };
 
@@ -108,6 +109,7 @@ class Quickhull {
     loop(r);
     collect(r);
     r.orient_tests = tests_;
+    r.seeded = seeded;
     return r;
   }
 

@@ -81,13 +81,15 @@ void expect_valid_polyhedron(const std::vector<glm::dvec3>& pts, const slv::qe::
 
 // The hull of the k x k x k grid of spacing 0.1 is the box: 8 vertices, 12 triangles,
 // whatever the points on its faces and edges (coplanar neighbours everywhere).
-void expect_grid_hull_is_box(int k) {
+// `seeded`: whether k^3 >= kSeedMin takes the seeded start.
+void expect_grid_hull_is_box(int k, bool seeded) {
   std::vector<glm::dvec3> pts;
   for (int x = 0; x < k; ++x)
     for (int y = 0; y < k; ++y)
       for (int z = 0; z < k; ++z) pts.push_back({x * 0.1, y * 0.1, z * 0.1});
   slv::qe::Mesh m;
-  convex_hull(pts, Accuracy::Float, m);
+  const HullResult r = convex_hull(pts, Accuracy::Float, m);
+  EXPECT_EQ(r.stats.seeded, seeded);
   expect_valid_polyhedron(pts, m);
   EXPECT_EQ(m.vertex_count(), 8u);
   EXPECT_EQ(m.facet_count(), 12u);
@@ -140,7 +142,7 @@ TEST(ConvexHull, CubeWithPointsOnFacesAndEdgesHasEightVertices) {
   // A 5x5x5 integer grid: 98 points on the boundary, only 8 are vertices; every facet
   // of the answer is coplanar with its neighbours (maximally degenerate for orient3d).
   // 125 points: below kSeedMin, so the unseeded Quickhull.
-  expect_grid_hull_is_box(5);
+  expect_grid_hull_is_box(5, false);
 }
 
 TEST(ConvexHull, CoplanarIsATwoSidedPolygon) {
@@ -275,6 +277,7 @@ TEST_P(ConvexHullSeeded, LargeCubeAndBallMatchCgal) {
     HullResult r = convex_hull(pts, GetParam(), m);
     ASSERT_TRUE(r.ok);
     EXPECT_EQ(r.shape, HullShape::Polyhedron);
+    EXPECT_TRUE(r.stats.seeded) << "the seeded start was not taken";
     expect_valid_polyhedron(pts, m);
     std::set<std::tuple<double, double, double>> ours;
     for (auto& p : m.position) ours.insert({p.x, p.y, p.z});
@@ -287,6 +290,7 @@ TEST_P(ConvexHullSeeded, LargeSphereKeepsEveryPoint) {
   slv::qe::Mesh m;
   HullResult r = convex_hull(pts, GetParam(), m);
   ASSERT_TRUE(r.ok);
+  EXPECT_TRUE(r.stats.seeded);
   expect_valid_polyhedron(pts, m);
   EXPECT_EQ(m.vertex_count(), cgal_hull_vertices(pts).size());
   EXPECT_EQ(m.facet_count(), 2 * m.vertex_count() - 4);
@@ -300,7 +304,7 @@ TEST(ConvexHullSeeded, LargeGridWithPointsOnFacesAndEdges) {
   // 20^3 grid points (at least kSeedMin: seeded): the 26 extreme directions meet ties
   // everywhere (whole faces and edges of the box are extreme), 2168 boundary points,
   // 8 vertices.
-  expect_grid_hull_is_box(20);
+  expect_grid_hull_is_box(20, true);
 }
 
 TEST(ConvexHullSeeded, LargeDuplicatesOfFewPoints) {
@@ -324,6 +328,7 @@ TEST(ConvexHullSeeded, LargeCoplanarFallsBackToPolygon) {
   ASSERT_GE(pts.size(), 4096u);
   slv::qe::Mesh m;
   HullResult r = convex_hull(pts, Accuracy::Float, m);
+  EXPECT_FALSE(r.stats.seeded) << "a flat seed must fall back";
   EXPECT_EQ(r.shape, HullShape::Polygon);
   EXPECT_TRUE(slv::qe::check_mesh(m).empty());
   EXPECT_EQ(m.facet_count(), 2u);
@@ -344,6 +349,7 @@ TEST(ConvexHullSeeded, ExtremesCoplanarButInputNot) {
   pts.push_back({0.5, 0.25, 1.75 + 1e-6});
   slv::qe::Mesh m;
   HullResult r = convex_hull(pts, Accuracy::Float, m);
+  EXPECT_FALSE(r.stats.seeded) << "a flat seed must fall back";
   EXPECT_EQ(r.shape, HullShape::Polyhedron);
   expect_valid_polyhedron(pts, m);
   EXPECT_EQ(m.position.size(), cgal_hull_vertices(pts).size());
