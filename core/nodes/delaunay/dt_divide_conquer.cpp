@@ -335,13 +335,7 @@ void divide_and_conquer(Job& job, qe::Mesh& out, bool alternating) {
     e = w.rprev(e);
     if (e == root.le) break;
   }
-  const Geo<A> g{local.data()};
-  // With exact signs the result is a triangulation, whose only 3-cycle that is not
-  // one of its ccw triangles is the outer face of a 3-vertex hull: otherwise no test.
-  const bool trusted = A != geom::Accuracy::FloatNaive && job.hull_count > 3;
-  w.write_to(out, vmap,
-             [&](uint32_t a, uint32_t b, uint32_t c) { return trusted || g.ccw(a, b, c); },
-             trusted ? nullptr : local.data(), sizeof(glm::dvec2));
+  write_triangulation<A>(w, out, vmap, local, job.hull_count);
 }
 
 template void divide_and_conquer<geom::Accuracy::FloatNaive>(Job&, qe::Mesh&, bool);

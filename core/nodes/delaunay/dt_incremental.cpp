@@ -315,15 +315,7 @@ void incremental(Job& job, qe::Mesh& out, bool bounded, bool naive_locate) {
   const uint32_t m = uint32_t(order.size());
   std::vector<uint32_t> vmap(order);
   FlatMesh w(3 * size_t(m) + 64);
-  auto write = [&] {
-    const Geo<A> g{local.data()};
-    // With exact signs the result is a triangulation, whose only 3-cycle that is not
-    // one of its ccw triangles is the outer face of a 3-vertex hull: otherwise no test.
-    const bool trusted = A != geom::Accuracy::FloatNaive && job.hull_count > 3;
-    w.write_to(out, vmap,
-               [&](uint32_t a, uint32_t b, uint32_t c) { return trusted || g.ccw(a, b, c); },
-               trusted ? nullptr : local.data(), sizeof(glm::dvec2));
-  };
+  auto write = [&] { write_triangulation<A>(w, out, vmap, local, job.hull_count); };
   if (!bounded) {
     // Points collinear with the first two form a chain until the first one off it.
     uint32_t k = 2;

@@ -102,6 +102,21 @@ template <geom::Accuracy A> void mark_hull(Job& job);
 // along the line.
 bool all_collinear(const std::vector<glm::dvec2>& pts, const std::vector<uint32_t>& ids,
                    std::vector<uint32_t>& chain);
+// Writes a finished scratch triangulation W (FlatMesh) into `out`, local vertex v
+// becoming vmap[v]: its edges, and its faces with the facets told from the holes.
+// With exact signs the result is a triangulation, whose only 3-cycle that is not one
+// of its ccw triangles is the outer face of a 3-vertex hull: with a larger hull no
+// orientation test is made (and no point prefetched for one).
+template <geom::Accuracy A, class W>
+void write_triangulation(W& w, qe::Mesh& out, const std::vector<uint32_t>& vmap,
+                         const std::vector<glm::dvec2>& local, size_t hull_count) {
+  const Geo<A> g{local.data()};
+  const bool trusted = A != geom::Accuracy::FloatNaive && hull_count > 3;
+  w.write_to(out, vmap,
+             [&](uint32_t a, uint32_t b, uint32_t c) { return trusted || g.ccw(a, b, c); },
+             trusted ? nullptr : local.data(), sizeof(glm::dvec2));
+}
+
 // Edges between consecutive chain points (no faces yet); returns the first (out of
 // chain[0]), or kNone for fewer than two points.
 template <class M>
