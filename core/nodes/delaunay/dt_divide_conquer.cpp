@@ -16,8 +16,9 @@
 // parent's axis by walking the child's convex hull.
 //
 // Both run on FlatMesh (dt_flat_mesh.h: half-edges in one pre-reserved array, primal
-// rings only), written into the output mesh once at the end; the class is a template
-// over the mesh type so it also runs on qe::Mesh.
+// rings only), written into the output mesh once at the end. The class is a template
+// over the mesh type (qe::Mesh has the same operator names), but only FlatMesh is
+// instantiated, so only that is compiled and tested.
 #include <algorithm>
 
 #include "nodes/delaunay/dt_flat_mesh.h"

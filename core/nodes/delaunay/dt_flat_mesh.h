@@ -2,8 +2,9 @@
 // conquer), then writing it once into a qe::Mesh.
 //
 // Same operators and names as qe::Mesh (make_edge, splice, connect, delete_edge,
-// onext, oprev, lnext, rprev, org, dest), so the algorithms are templates over either,
-// but it keeps only what a triangulation build needs:
+// onext, oprev, lnext, rprev, org, dest), so the algorithms are written as templates
+// over the mesh type (instantiated on FlatMesh only), but it keeps only what a
+// triangulation build needs:
 //   - half-edges only, named like the kernel's primal quarter-edges (h = 4 * edge +
 //     0 or 2, so qe::sym, qe::edge_of and qe::primal apply), no dual quarter-edges: the
 //     rings around vertices are doubly linked (onext and oprev stored), which gives
