@@ -4,12 +4,6 @@
 
 namespace slv::nodes::subdiv {
 
-uint32_t Level::corner_of_edge(uint32_t f, uint32_t e, uint32_t after) const {
-  for (uint32_t c = after == kNoIndex ? face_begin[f] : after + 1; c < face_begin[f + 1]; ++c)
-    if (face_edges[c] == e) return c;
-  return kNoIndex;
-}
-
 uint32_t Level::find_edge(uint32_t u, uint32_t w) const {
   for (uint32_t k = vedge_begin[u]; k < vedge_begin[u + 1]; ++k)
     if (other_vertex(vedges[k], u) == w) return vedges[k];

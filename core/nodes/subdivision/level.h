@@ -67,8 +67,13 @@ struct Level {
     return false;
   }
   // Corner index (into face_verts) of edge e in face f, or kNoIndex; the first one after
-  // corner `after` if given (an edge with f on both sides has two).
-  uint32_t corner_of_edge(uint32_t f, uint32_t e, uint32_t after = kNoIndex) const;
+  // corner `after` if given (an edge with f on both sides has two). Inline: the splits
+  // and the rules call it per edge.
+  uint32_t corner_of_edge(uint32_t f, uint32_t e, uint32_t after = kNoIndex) const {
+    for (uint32_t c = after == kNoIndex ? face_begin[f] : after + 1; c < face_begin[f + 1]; ++c)
+      if (face_edges[c] == e) return c;
+    return kNoIndex;
+  }
   // The edge between u and w, or kNoIndex (needs incidence).
   uint32_t find_edge(uint32_t u, uint32_t w) const;
   size_t memory_bytes() const;
