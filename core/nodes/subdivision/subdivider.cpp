@@ -11,6 +11,7 @@
 #include "nodes/subdivision/primal_child_mesh.h"
 #include "nodes/subdivision/primal_scheme.h"
 #include "nodes/subdivision/subdivision.h"
+#include "util/parallel.h"
 
 namespace slv::nodes {
 
@@ -78,7 +79,7 @@ std::unique_ptr<subdiv::PrimalScheme> primal_scheme(Scheme s) {
 
 int thread_count(int requested) {
   if (requested > 0) return std::min(requested, 2);
-  return std::thread::hardware_concurrency() >= 2 ? 2 : 1;
+  return util::second_thread_allowed() ? 2 : 1;  // the same policy as every per-frame loop
 }
 
 }  // namespace
