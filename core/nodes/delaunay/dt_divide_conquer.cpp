@@ -23,9 +23,14 @@
 
 #include "nodes/delaunay/dt_flat_mesh.h"
 #include "nodes/delaunay/dt_internal.h"
+#include "util/parallel.h"
 
 namespace slv::nodes::dt {
 namespace {
+
+struct Handles {
+  QEdge le = kNone, re = kNone;  // ccw hull edge out of the minimum, cw hull edge out of the maximum
+};
 
 template <geom::Accuracy A, class M>
 class DivideConquer {
@@ -35,16 +40,13 @@ class DivideConquer {
 
   bool broken = false;  // a cap was hit (contradictory naive signs)
 
-  struct Handles {
-    QEdge le, re;  // ccw hull edge out of the minimum, cw hull edge out of the maximum
-  };
 
   Handles plain(uint32_t* ids, size_t n) {
     if (n <= 3) return base(ids, n);
     const size_t h = n / 2;
     Handles l = plain(ids, h);
     Handles r = plain(ids + h, n - h);
-    return merge(l.le, l.re, r.le, r.re);
+    return merge(l, r);
   }
 
   // Dwyer's alternating cuts on quadtree cell boundaries: the points (and ids) are in
@@ -60,22 +62,42 @@ class DivideConquer {
       std::sort(ids, ids + n, [&](uint32_t a, uint32_t b) { return less(0, a, b); });
       return base(ids, n);
     }
+    const ZCut c = zcut(keys, n, bit);
+    if (c.at == 0) {  // median cuts from here (they never leave a side of one point)
+      std::sort(ids, ids + n, [&](uint32_t a, uint32_t b) { return less(0, a, b); });
+      return alternating(ids, n, 0);
+    }
+    Handles l = zorder(ids, keys, c.at, c.bit - 1);
+    Handles r = zorder(ids + c.at, keys + c.at, n - c.at, c.bit - 1);
+    return merge_along(l, r, c.axis);
+  }
+
+  // The cut of a Z-order cell [0, n) (n > 3) at the first key bit from `bit` down that
+  // splits it: `at` points below (0: none that leaves two points on each side), by a
+  // line across `axis` (0: a vertical line, an x bit).
+  struct ZCut {
+    size_t at = 0;
+    int bit = 0, axis = 0;
+  };
+  static ZCut zcut(const uint64_t* keys, size_t n, int bit) {
     for (; bit >= 0; --bit) {
       const uint64_t mask = uint64_t(1) << bit;
       const size_t s = size_t(std::partition_point(keys, keys + n,
                                                    [&](uint64_t k) { return !(k & mask); }) - keys);
       if (s == 0 || s == n) continue;  // the cell is empty on one side: no cut here
       if (s == 1 || s == n - 1) break;  // a lone point has no edge to merge by
-      const int axis = (bit & 1) ? 0 : 1;
-      Handles l = zorder(ids, keys, s, bit - 1);
-      Handles r = zorder(ids + s, keys + s, n - s, bit - 1);
-      l = rehandle_from(l, axis);
-      r = rehandle_from(r, axis);
-      return merge(l.le, l.re, r.le, r.re);
+      return {s, bit, (bit & 1) ? 0 : 1};
     }
-    // Median cuts from here (they never leave a side of one point).
-    std::sort(ids, ids + n, [&](uint32_t a, uint32_t b) { return less(0, a, b); });
-    return alternating(ids, n, 0);
+    return {};
+  }
+
+  // Merges two triangulations separated by a vertical line, l the left one.
+  Handles merge(Handles l, Handles r) { return merge(l.le, l.re, r.le, r.re); }
+  // The same for a cut across `axis` (l below it), the handles being those of any axis.
+  Handles merge_along(Handles l, Handles r, int axis) {
+    l = rehandle_from(l, axis);
+    r = rehandle_from(r, axis);
+    return merge(l.le, l.re, r.le, r.re);
   }
 
   // ids[0, n) must be in lexicographic (x, y) order (true of 0..m-1, and kept below):
@@ -238,6 +260,13 @@ class DivideConquer {
 
 // 22 bits of each coordinate interleaved (x bits odd, y bits even): a 44-bit key.
 constexpr int kZBits = 22;
+
+// Records beyond 3 per point, for each range of a split.
+constexpr size_t kEdgeMargin = 64;
+// From this many points on, the two halves of the top-level cut are built apart (and
+// by two threads when allowed): below it a thread's start (~50 us) is a noticeable
+// part of the build (measured: docs/bench/hull-delaunay.md).
+constexpr size_t kSplitPoints = size_t(1) << 14;
 uint64_t spread_bits(uint32_t v) {  // bit i -> bit 2i
   uint64_t x = v;
   x = (x | (x << 16)) & 0x0000FFFF0000FFFFull;
@@ -318,16 +347,55 @@ void divide_and_conquer(Job& job, qe::Mesh& out, bool alternating) {
   }
   const std::vector<glm::dvec2>& local = alternating ? zlocal : job.sorted;
   const std::vector<uint32_t>& vmap = alternating ? zmap : job.distinct;
-  // A triangulation has at most 3m edges; the merges delete edges as they go and the
-  // free list reuses them, so 3m + a margin covers the peak.
-  FlatMesh w(3 * m + 64);
   std::vector<uint32_t> ids;
   big_resize(ids, m);
   for (uint32_t i = 0; i < m; ++i) ids[i] = i;
+  // A triangulation has at most 3m edges; the merges delete edges as they go and the
+  // free list reuses them, so 3m + a margin covers the peak.
+  FlatMesh w(3 * m + 2 * kEdgeMargin);
   DivideConquer<A, FlatMesh> dc(local, w);
-  const auto root = alternating ? dc.zorder(ids.data(), keys.data(), m, 2 * kZBits - 1)
-                                : dc.plain(ids.data(), m);
-  if (dc.broken) job.inconsistent("a merge did not end");
+  Handles root;
+  bool broken = false;
+  // The top-level cut, where it can be found (it always can for plain cuts).
+  size_t at = m / 2;
+  int bit = 2 * kZBits - 1, axis = 0;
+  if (alternating) {
+    const auto c = decltype(dc)::zcut(keys.data(), m, bit);
+    at = c.at;
+    bit = c.bit - 1;
+    axis = c.axis;
+  }
+  // Large inputs: the two halves of the top-level cut are built in two disjoint
+  // record ranges (sized by the 3k-edge bound, which holds with exact signs only),
+  // in two threads when that is allowed, then merged here. The ranges, and so the
+  // records and the output, are the same with one thread or two.
+  if (A != geom::Accuracy::FloatNaive && m >= kSplitPoints && at > 0) {
+    FlatMesh part;
+    w.split(part, 3 * at + kEdgeMargin);
+    DivideConquer<A, FlatMesh> rdc(local, part);
+    Handles l, r;
+    auto left = [&] {
+      l = alternating ? dc.zorder(ids.data(), keys.data(), at, bit) : dc.plain(ids.data(), at);
+    };
+    auto right = [&] {
+      r = alternating ? rdc.zorder(ids.data() + at, keys.data() + at, m - at, bit)
+                      : rdc.plain(ids.data() + at, m - at);
+    };
+    if (util::use_two_threads(m, kSplitPoints)) {
+      util::run_both(left, right);
+    } else {
+      left();
+      right();
+    }
+    w.join(part);
+    root = alternating ? dc.merge_along(l, r, axis) : dc.merge(l, r);
+    broken = rdc.broken;
+  } else {
+    root = alternating ? dc.zorder(ids.data(), keys.data(), m, 2 * kZBits - 1)
+                       : dc.plain(ids.data(), m);
+  }
+  broken = broken || dc.broken;
+  if (broken) job.inconsistent("a merge did not end");
   // The hull size, from the result: the outer face is the orbit of the handle (a ccw
   // hull edge, outer face on its right). The caller skips its own hull scan for D&C.
   job.hull_count = 0;

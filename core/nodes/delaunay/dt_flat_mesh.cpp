@@ -1,11 +1,127 @@
 #include "nodes/delaunay/dt_flat_mesh.h"
 
-#include "quadedge/big_arrays.h"
+#include <algorithm>
+#include <cstdlib>
+#include <cstring>
+
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
+
 #include "quadedge/mesh_access.h"
 
 namespace slv::nodes::dt {
 
-FlatMesh::FlatMesh(size_t edges_hint) { qe::reserve_big(rec_, 2 * edges_hint); }
+FlatMesh::FlatMesh(size_t edges_hint) : owner_(true) {
+  allocate(std::max<size_t>(edges_hint, 16));
+  end_ = uint32_t(cap_);
+}
+
+FlatMesh::~FlatMesh() { release(); }
+
+void FlatMesh::allocate(size_t edges) {
+  const size_t bytes = edges * 2 * sizeof(Rec);
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  // Mapped here rather than by malloc (see the header): 2 MB aligned, so all of it
+  // can be on huge pages. Fresh anonymous memory is zero: edge_alive() of a record
+  // never handed out is not meaningful, and nothing asks it (edge_capacity()).
+  constexpr size_t kHuge = size_t(2) << 20;
+  if (bytes >= 2 * kHuge) {
+    const size_t len = (bytes + kHuge - 1) / kHuge * kHuge + kHuge;
+    void* p = mmap(nullptr, len, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    if (p != MAP_FAILED) {
+      const uintptr_t b = reinterpret_cast<uintptr_t>(p);
+      const uintptr_t a = (b + kHuge - 1) & ~(kHuge - 1);
+      madvise(reinterpret_cast<void*>(a), len - (a - b), MADV_HUGEPAGE);
+      map_ = p;
+      map_bytes_ = len;
+      rec_ = reinterpret_cast<Rec*>(a);
+      cap_ = edges;
+      return;
+    }
+  }
+#endif
+  rec_ = static_cast<Rec*>(::operator new(bytes));
+  cap_ = edges;
+}
+
+void FlatMesh::release() {
+  if (!owner_ || !rec_) return;
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  if (map_) {
+    munmap(map_, map_bytes_);
+    map_ = nullptr;
+    rec_ = nullptr;
+    return;
+  }
+#endif
+  ::operator delete(rec_);
+  rec_ = nullptr;
+}
+
+void FlatMesh::split(FlatMesh& part, size_t at) {
+  // The part starts empty over [at, end_); this mesh keeps [next_, at).
+  part.rec_ = rec_;
+  part.owner_ = false;
+  part.free_ = kNil;
+  part.next_ = uint32_t(std::max<size_t>(at, next_));
+  part.end_ = end_;
+  part.next2_ = part.end2_ = 0;
+  part.live_ = 0;
+  part.split_ = true;
+  end_ = part.next_;
+  split_ = true;
+}
+
+void FlatMesh::join(FlatMesh& part) {
+  // This mesh's unused records below the part's range become dead ones (they are
+  // handed out first from here on: make_edge writes them whole), so that every edge
+  // below edge_capacity() is alive or dead.
+  for (uint32_t e = next_; e < end_; ++e) rec_[2 * size_t(e)].onext = kNil;
+  next2_ = part.next_;
+  end2_ = part.end_;
+  if (free_ == kNil) {
+    free_ = part.free_;
+  } else if (part.free_ != kNil) {  // append the part's free list to this one
+    uint32_t t = free_;
+    while (rec_[2 * size_t(t)].oprev != kNil) t = rec_[2 * size_t(t)].oprev;
+    rec_[2 * size_t(t)].oprev = part.free_;
+  }
+  live_ += part.live_;
+  part.rec_ = nullptr;
+  part.free_ = kNil;
+  part.next_ = part.end_ = part.next2_ = part.end2_ = 0;
+  part.live_ = 0;
+  part.split_ = false;
+  split_ = false;
+}
+
+uint32_t FlatMesh::fresh_edge_slow() {
+  if (next2_ < end2_) return next2_++;
+  // A split range is sized for exact signs; only contradictory FLOAT_NAIVE signs
+  // could exceed it, and the caller does not split those (divide_and_conquer).
+  if (split_ || !owner_) std::abort();
+  // More storage: every edge is handed out (both ranges are used up), so the new
+  // range is everything above the old storage.
+  Rec* old = rec_;
+  void* old_map = map_;
+  const size_t old_bytes = map_bytes_, old_cap = cap_;
+  map_ = nullptr;
+  allocate(2 * old_cap);
+  std::memcpy(static_cast<void*>(rec_), old, old_cap * 2 * sizeof(Rec));
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  if (old_map) munmap(old_map, old_bytes);
+  else ::operator delete(old);
+#else
+  (void)old_map;
+  (void)old_bytes;
+  ::operator delete(old);
+#endif
+  next_ = uint32_t(old_cap);
+  end_ = uint32_t(cap_);
+  next2_ = end2_ = 0;
+  return next_++;
+}
 
 void FlatMesh::compact() {
   uint32_t lo = 0, hi = uint32_t(edge_capacity());
@@ -34,7 +150,9 @@ void FlatMesh::compact() {
     --hi;
     ++lo;
   }
-  rec_.resize(2 * size_t(hi));
+  next_ = hi;  // the storage beyond is unused again
+  end_ = uint32_t(cap_);
+  next2_ = end2_ = 0;
   free_ = kNil;
 }
 

@@ -11,7 +11,13 @@
 //     every walk the build needs: lnext(e) = oprev(sym e), rprev(e) = onext(sym e);
 //   - one flat, pre-reserved array of 12-byte records on huge pages (no per-edge
 //     allocation, no vector growth, few page faults), and a free list threaded
-//     through the records of deleted edges;
+//     through the records of deleted edges. The array is mapped directly (not taken
+//     from malloc), so it is on huge pages also when the allocator keeps freed memory
+//     (mallopt M_MMAP_THRESHOLD, as the viewer runs): a heap block reuses 4 KB pages,
+//     and the merges' scattered record reads then miss the TLB;
+//   - split(): a second FlatMesh over a disjoint range of the same records, with its
+//     own allocation, so two sub-triangulations can be built by two threads at once;
+//     join() gives its records back for the merge of the two;
 //   - no vertex -> edge map and no faces (the algorithms keep the edges they need).
 // write_to() then fills the kernel's arrays in one pass (dual rings derived from the
 // primal ones, as the kernel's own bulk builders do).
@@ -30,17 +36,31 @@ class FlatMesh {
   using H = qe::QEdge;  // a half-edge: a primal quarter-edge name (qe::sym applies)
   static constexpr H kNil = qe::kNone;
 
+  FlatMesh() = default;  // no storage: only to be the part of a split()
   explicit FlatMesh(size_t edges_hint);
+  ~FlatMesh();
+  FlatMesh(const FlatMesh&) = delete;
+  FlatMesh& operator=(const FlatMesh&) = delete;
+
+  // Hands the unused records from edge `at` on to `part` (an empty FlatMesh), which
+  // then allocates from them alone while this one allocates below `at`: the two share
+  // the record array but never a record, so two threads may build in them at once.
+  // Neither may outgrow its range (the caller sizes them: a triangulation of k points
+  // never has more than 3k edges at once with exact signs). join(part) takes the
+  // records back (its edges, its free list and its unused range), after which this
+  // mesh allocates from both ranges and `part` is empty again.
+  void split(FlatMesh& part, size_t at);
+  void join(FlatMesh& part);
 
   H make_edge() {
     uint32_t e;
     if (free_ != kNil) {
       e = free_;
       free_ = rec_[2 * e].oprev;
+    } else if (next_ < end_) {
+      e = next_++;
     } else {
-      e = qe::Index(rec_.size() / 2);
-      rec_.emplace_back();
-      rec_.emplace_back();
+      e = fresh_edge_slow();
     }
     const H h = qe::primal(e);
     rec_[2 * e] = {h, h, kNil};
@@ -95,7 +115,8 @@ class FlatMesh {
   void set_dest(H e, uint32_t v) { r(qe::sym(e)).org = v; }
 
   size_t live_edges() const { return live_; }
-  size_t edge_capacity() const { return rec_.size() / 2; }
+  // Every edge below this is alive or dead (deleted, or unused between two ranges).
+  size_t edge_capacity() const { return next2_ > next_ ? next2_ : next_; }
   bool edge_alive(uint32_t ed) const { return rec_[2 * size_t(ed)].onext != kNil; }
 
   // Writes the edges into `out` (no edges yet; its vertices exist), vertex v becoming
@@ -125,10 +146,21 @@ class FlatMesh {
     H onext = kNil, oprev = kNil;
     uint32_t org = kNil;
   };
+  // The next record when the free list and the first range are used up: the second
+  // range (after a join), else more storage (never while split: the ranges are fixed).
+  uint32_t fresh_edge_slow();
+  void allocate(size_t edges);  // storage for `edges` edges (uninitialised)
+  void release();
   Rec& r(H h) { return rec_[h >> 1]; }
   const Rec& r(H h) const { return rec_[h >> 1]; }
-  std::vector<Rec> rec_;
+  Rec* rec_ = nullptr;       // 2 records per edge; owned unless this is a split part
+  size_t cap_ = 0;           // edges in the storage (owner only)
+  void* map_ = nullptr;      // the storage when mapped directly, and its length
+  size_t map_bytes_ = 0;
+  bool owner_ = false, split_ = false;
   uint32_t free_ = kNil;
+  uint32_t next_ = 0, end_ = 0;    // unused edges [next_, end_)
+  uint32_t next2_ = 0, end2_ = 0;  // after a join: the part's unused edges
   size_t live_ = 0;
 };
 
@@ -141,7 +173,7 @@ void FlatMesh::write_faces(qe::Mesh& out, Ccw&& ccw, const char* pts, size_t pt_
   auto& fe = qe::MeshAccess::face_edge(out);
   // A half-edge already has its face when its dual quarter-edge has an origin
   // (allocate_edges left them all kNone): no separate "seen" array.
-  const H end = H(2 * rec_.size());
+  const H end = H(4 * edge_capacity());
   constexpr H kAhead = 2 * 16;  // half-edges: the orbit walks are cache misses
   for (H start = 0; start < end; start += 2) {
     if (start + kAhead < end) {

@@ -17,6 +17,7 @@
 
 #include "nodes/delaunay/delaunay.h"
 #include "quadedge/checks.h"
+#include "util/parallel.h"
 
 using slv::geom::Accuracy;
 using slv::nodes::DelaunayResult;
@@ -342,6 +343,84 @@ TEST(DelaunayEdgeCases, DivideAndConquerFacesEqualRebuildFaces) {
           differ += m.left(e) != r.left(e) || m.right(e) != r.right(e);
       for (size_t f = 0; f < m.face_count(); ++f) differ += m.face_edge(f) != r.face_edge(f);
       EXPECT_EQ(differ, 0u) << slv::nodes::to_string(t);
+    }
+  }
+}
+
+namespace {
+
+// Restores util::second_thread_allowed() when a test ends (also on a failed ASSERT).
+struct ThreadSwitch {
+  bool saved = slv::util::second_thread_allowed();
+  ~ThreadSwitch() { slv::util::second_thread_allowed() = saved; }
+};
+
+// Every edge's origin and destination by edge index: equal only for the same
+// triangulation written in the same order.
+std::vector<std::pair<slv::qe::Index, slv::qe::Index>> edges_in_order(const slv::qe::Mesh& m) {
+  std::vector<std::pair<slv::qe::Index, slv::qe::Index>> v;
+  for (slv::qe::Index ed = 0; ed < m.edge_capacity(); ++ed)
+    if (m.edge_alive(ed)) v.push_back({m.org(slv::qe::primal(ed)), m.dest(slv::qe::primal(ed))});
+  return v;
+}
+
+}  // namespace
+
+// From 16384 distinct points on (kSplitPoints, dt_divide_conquer.cpp) divide and
+// conquer builds the two halves of its top-level cut in separate record ranges, by
+// two threads when util::second_thread_allowed(), and merges them on one. With one
+// thread or two the result must be the same mesh (edge for edge, in order) and a
+// valid Delaunay triangulation (triangle count 2n - h - 2 and hull area: fails if a
+// half is dropped; every edge locally Delaunay: fails if the halves are mis-merged).
+// Cross-checks that do not share the split: in general position the edge set is
+// CGAL's; on small-integer input FLOAT_NAIVE (never split) has exact signs, so its
+// edges are those of the unsplit algorithm, which the split one must reproduce.
+TEST(DelaunayTwoThreads, SplitBuildEqualsOneThreadAndUnsplit) {
+  ThreadSwitch restore;
+  struct Input {
+    std::string name;
+    std::vector<glm::dvec2> pts;
+    bool general, integer;
+  };
+  std::vector<Input> inputs;
+  inputs.push_back({"random 120000", random_pts(120000, 21), true, false});
+  inputs.push_back({"clustered 60000", clustered(60000, 22), true, false});
+  inputs.push_back({"grid 160x130", grid(160, 130), false, true});
+  inputs.push_back({"collinear 20000", collinear(20000), false, true});
+  {
+    auto p = collinear(20000);
+    p.push_back({3, 0});  // off the line: a fan of 20000 thin triangles
+    inputs.push_back({"collinear 20000 plus one", p, false, true});
+  }
+  {
+    std::mt19937 rng(23);
+    std::uniform_int_distribution<int> c(0, 199);
+    std::vector<glm::dvec2> p(60000);  // ~31000 distinct of 40000 cells, many repeated
+    for (auto& q : p) q = {double(c(rng)), double(c(rng))};
+    inputs.push_back({"integer duplicates 60000", p, false, true});
+  }
+  for (const Input& in : inputs) {
+    for (auto t : {DelaunayType::DivideAndConquer, DelaunayType::DivideAndConquerAlternating}) {
+      SCOPED_TRACE(in.name + " " + slv::nodes::to_string(t));
+      slv::qe::Mesh one, two;
+      slv::util::second_thread_allowed() = false;
+      const DelaunayResult r1 = slv::nodes::delaunay(in.pts, t, Accuracy::Float, false, one);
+      slv::util::second_thread_allowed() = true;
+      const DelaunayResult r2 = slv::nodes::delaunay(in.pts, t, Accuracy::Float, false, two);
+      ASSERT_GE(r1.stats.distinct_points, 16384u) << "too small to be split";
+      expect_delaunay(in.pts, two, r2);
+      EXPECT_TRUE(edges_in_order(one) == edges_in_order(two)) << "one thread and two differ";
+      EXPECT_EQ(one.face_hole, two.face_hole);
+      EXPECT_EQ(r1.stats.triangles, r2.stats.triangles);
+      const EdgeSet e2 = mesh_edges(two);
+      if (in.general) {
+        EXPECT_TRUE(e2 == cgal_edges(in.pts)) << "not CGAL's triangulation";
+      }
+      if (in.integer) {
+        slv::qe::Mesh unsplit;
+        slv::nodes::delaunay(in.pts, t, Accuracy::FloatNaive, false, unsplit);
+        EXPECT_TRUE(e2 == mesh_edges(unsplit)) << "the split build differs from the unsplit one";
+      }
     }
   }
 }
