@@ -2,6 +2,7 @@ add_library(slv_subdivision STATIC
   control_level.cpp
   crease.cpp
   level.cpp
+  limit_normals.cpp
   primal_child_mesh.cpp
   refine_doo_sabin.cpp
   refine_primal.cpp

@@ -7,6 +7,7 @@
 
 #include "nodes/subdivision/control_level.h"
 #include "nodes/subdivision/level_mesh.h"
+#include "nodes/subdivision/limit_normals.h"
 #include "nodes/subdivision/other_refiners.h"
 #include "nodes/subdivision/primal_child_mesh.h"
 #include "nodes/subdivision/primal_scheme.h"
@@ -29,6 +30,8 @@ struct SubdivisionEngine {
   std::vector<uint32_t> copy_sources;               // output vertices beyond the last level (bow-tie copies)
   size_t last_level_vertices = 0;
   bool passthrough = false;                         // levels == 0: the control mesh itself
+  subdiv::LimitNormals normals;                     // prepared at rebuild (when wanted)
+  bool normals_prepared = false;
 
   // The bow-tie copies take the position of the vertex they copy.
   void copy_split_vertices(std::vector<glm::dvec3>& position) const {
@@ -110,6 +113,7 @@ void Subdivider::rebuild(const qe::Mesh& control, const SubdivisionOptions& opti
   E.options = options;
   E.control_vertices = control.vertex_count();
   E.passthrough = false;
+  E.normals_prepared = false;  // the topology (or sharpness) may have changed
   E.copy_sources.clear();
   E.last_level_vertices = 0;
   ++stats_.topology_builds;
@@ -120,6 +124,7 @@ void Subdivider::rebuild(const qe::Mesh& control, const SubdivisionOptions& opti
     E.passthrough = true;
     result_ = control;
     stats_.build_ms = ms_since(t0);
+    update_normals();  // (the control mesh keeps its own normals)
     return;
   }
 
@@ -220,6 +225,7 @@ void Subdivider::rebuild(const qe::Mesh& control, const SubdivisionOptions& opti
   E.last_level_vertices = E.tables.back().rows();
   E.copy_split_vertices(result_.position);
   stats_.build_ms = ms_since(t0);
+  update_normals();
 }
 
 void Subdivider::update_positions(const std::vector<glm::dvec3>& control_positions) {
@@ -234,6 +240,28 @@ void Subdivider::update_positions(const std::vector<glm::dvec3>& control_positio
   ++stats_.geometry_updates;
   run_tables(control_positions);
   stats_.update_ms = ms_since(t0);
+  update_normals();
+}
+
+void Subdivider::update_normals() {
+  SubdivisionEngine& E = *engine_;
+  const Scheme s = E.options.scheme;
+  if (E.passthrough || !E.options.limit_normals || (s != Scheme::CatmullClark && s != Scheme::Loop) ||
+      result_.vertex_count() > kLimitNormalMaxVertices) {
+    if (!E.passthrough) result_.normal.clear();
+    stats_.limit_normals = stats_.averaged_normals = 0;
+    stats_.normals_ms = 0;
+    return;
+  }
+  const auto t0 = Clock::now();
+  if (!E.normals_prepared) {
+    E.normals.prepare(result_, s == Scheme::CatmullClark);
+    E.normals_prepared = true;
+  }
+  const subdiv::LimitNormalCounts c = E.normals.evaluate(result_, result_.normal);
+  stats_.limit_normals = c.limit;
+  stats_.averaged_normals = c.averaged;
+  stats_.normals_ms = ms_since(t0);
 }
 
 void Subdivider::run_tables(const std::vector<glm::dvec3>& control_positions) {

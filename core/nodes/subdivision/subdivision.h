@@ -6,6 +6,9 @@
 //   draw(s.result());
 //   s.update_positions(moved_control_positions);   // tables only, no topology work
 //
+// Catmull-Clark and Loop results carry limit normals (result().normal), recomputed
+// after every rebuild and update; their cost is reported apart (stats().normals_ms).
+//
 // rebuild() refines the topology level by level (compact arrays per level, see
 // level.h), asks the scheme for every child vertex's mask (scheme_*.cpp) and stores
 // the masks as one CSR table per level (stencil_table.h). update_positions() runs
@@ -35,7 +38,19 @@ struct SubdivisionOptions {
   Scheme scheme = Scheme::CatmullClark;
   int levels = 0;  // 0 = the control mesh itself
   BoundaryInterpolation boundary = BoundaryInterpolation::EdgeOnly;
+  // Catmull-Clark and Loop at levels >= 1: result().normal holds the limit surface's
+  // normals (limit_normals.h), recomputed with every position update, when the
+  // refined mesh has at most kLimitNormalMaxVertices vertices. Other schemes, larger
+  // meshes, and this set to false leave result().normal empty (the renderer then
+  // averages the facet normals).
+  bool limit_normals = true;
 };
+
+// "Where cheap": the ring table limit normals need costs about 60 ns per vertex once
+// per rebuild and 12-25 ns per vertex and update (docs/bench/subdivision.md), so up to
+// this size they add a few milliseconds; beyond it the refined facets are small enough
+// that averaged facet normals shade the same to the eye, and the rebuild stays lean.
+inline constexpr size_t kLimitNormalMaxVertices = 300'000;
 
 // Maps an SLF flag value to a scheme; false for values slideview does not implement.
 bool scheme_from_flag(int flag, Scheme& out);
@@ -63,7 +78,11 @@ class Subdivider {
 
   struct Stats {
     uint64_t topology_builds = 0, geometry_updates = 0;
-    double build_ms = 0, update_ms = 0;  // last rebuild / last update
+    double build_ms = 0, update_ms = 0;  // last rebuild / last update (normals excluded)
+    // The last limit normals: vertices given the limit normal, vertices given the
+    // averaged facet normal (interior creases and corners, see limit_normals.h), time.
+    size_t limit_normals = 0, averaged_normals = 0;
+    double normals_ms = 0;
   };
   const Stats& stats() const { return stats_; }
 
@@ -76,6 +95,7 @@ class Subdivider {
 
  private:
   void run_tables(const std::vector<glm::dvec3>& control_positions);
+  void update_normals();  // result_.normal for the current positions (see limit_normals)
 
   std::unique_ptr<SubdivisionEngine> engine_;
   qe::Mesh result_;

@@ -5,7 +5,10 @@
 //     Far::StencilTable::UpdateValues and vs the PrimvarRefiner level sweep;
 //  3. set-up for updates: our refine loop (topology of the levels above the last +
 //     the tables of every level, one thread) vs StencilTableFactory::Create on an
-//     already refined TopologyRefiner (OpenSubdiv's refinement not counted).
+//     already refined TopologyRefiner (OpenSubdiv's refinement not counted);
+//  4. limit normals of the refined mesh (subdiv::limit_normals, 1 and 2 threads) vs
+//     PrimvarRefiner::Limit with both tangents on a refiner with the last level's full
+//     topology. Items 1-3 run with limit_normals off, as OpenSubdiv computes none there.
 // Catmull-Clark on a 128x128-quad torus to level 3 (1.05M faces), Loop on the same
 // torus triangulated (2.1M faces), and a 2000-quad cage at level 3 (update time).
 // Plain timers: each figure is the best of several runs (the machine is shared).
@@ -29,9 +32,11 @@
 #include <opensubdiv/far/topologyRefinerFactory.h>
 
 #include "nodes/subdivision/control_level.h"
+#include "nodes/subdivision/limit_normals.h"
 #include "nodes/subdivision/primal_scheme.h"
 #include "nodes/subdivision/subdivision.h"
 #include "quadedge/builder.h"
+#include "util/parallel.h"
 
 using namespace OpenSubdiv;
 using Clock = std::chrono::steady_clock;
@@ -106,7 +111,14 @@ slv::qe::PolygonSoup torus(int nu, int nv, bool triangles) {
   return s;
 }
 
-Far::TopologyRefiner* osd_refiner(const slv::qe::PolygonSoup& soup, bool loop, int level, bool refine = true) {
+slv::nodes::SubdivisionOptions options(slv::nodes::Scheme scheme, int level, bool normals) {
+  slv::nodes::SubdivisionOptions o{scheme, level, slv::nodes::BoundaryInterpolation::EdgeOnly};
+  o.limit_normals = normals;
+  return o;
+}
+
+Far::TopologyRefiner* osd_refiner(const slv::qe::PolygonSoup& soup, bool loop, int level, bool refine = true,
+                                  bool full_last_level = false) {
   static std::vector<int> counts, indices;
   counts.clear();
   indices.clear();
@@ -123,7 +135,9 @@ Far::TopologyRefiner* osd_refiner(const slv::qe::PolygonSoup& soup, bool loop, i
   o.SetVtxBoundaryInterpolation(Sdc::Options::VTX_BOUNDARY_EDGE_ONLY);
   using F = Far::TopologyRefinerFactory<Far::TopologyDescriptor>;
   Far::TopologyRefiner* r = F::Create(d, F::Options(loop ? Sdc::SCHEME_LOOP : Sdc::SCHEME_CATMARK, o));
-  if (refine) r->RefineUniform(Far::TopologyRefiner::UniformOptions(level));
+  Far::TopologyRefiner::UniformOptions u(level);
+  u.fullTopologyInLastLevel = full_last_level;
+  if (refine) r->RefineUniform(u);
   return r;
 }
 
@@ -167,10 +181,10 @@ void run(const char* name, const slv::qe::PolygonSoup& soup, slv::nodes::Scheme 
   const size_t heap0 = heap_bytes();
   slv::nodes::Subdivider ours;
   ours.set_threads(1);
-  const double ours_full1 = time_ms([&] { ours.rebuild(control, {scheme, level, slv::nodes::BoundaryInterpolation::EdgeOnly}); }, 5);
+  const double ours_full1 = time_ms([&] { ours.rebuild(control, options(scheme, level, false)); }, 5);
   const size_t ours_heap = heap_bytes() - heap0;
   ours.set_threads(2);
-  const double ours_full2 = wall_ms([&] { ours.rebuild(control, {scheme, level, slv::nodes::BoundaryInterpolation::EdgeOnly}); }, 3);
+  const double ours_full2 = wall_ms([&] { ours.rebuild(control, options(scheme, level, false)); }, 3);
   std::printf("   refined: %zu vertices, %zu faces\n", ours.result().vertex_count(), ours.result().facet_count());
 
   std::vector<Vtx> buf;
@@ -244,6 +258,30 @@ void run(const char* name, const slv::qe::PolygonSoup& soup, slv::nodes::Scheme 
               ours_heap / 1048576.0, osd_refiner_heap / 1048576.0, osd_stencil_heap / 1048576.0, peak_rss_mb());
   delete st;
   delete r;
+
+  // ---- 4. limit normals
+  std::vector<glm::dvec3> normals;
+  bool& two = slv::util::second_thread_allowed();
+  const bool saved = two;
+  two = false;
+  slv::nodes::subdiv::LimitNormals ln;
+  const double ours_prep = time_ms([&] { ln.prepare(ours.result(), !loop); }, 3);
+  const double ours_n1 = time_ms([&] { ln.evaluate(ours.result(), normals); }, 5);
+  two = true;
+  const double ours_n2 = wall_ms([&] { ln.evaluate(ours.result(), normals); }, 5);
+  two = saved;
+  Far::TopologyRefiner* rl = osd_refiner(soup, loop, level, true, true);
+  buf.assign(rl->GetNumVerticesTotal(), Vtx{});
+  std::copy(ctrl.begin(), ctrl.end(), buf.begin());
+  osd_primvar(*rl, buf, level);
+  const int nl = rl->GetLevel(level).GetNumVertices();
+  std::vector<Vtx> lpos(nl), t1(nl), t2(nl);
+  const Vtx* last = buf.data() + (buf.size() - size_t(nl));
+  const double osd_limit = time_ms([&] { Far::PrimvarRefiner(*rl).Limit(last, lpos, t1, t2); }, 5);
+  std::printf("4. limit normals    ours %8.1f ms (1 thread) %8.1f ms (2 threads, wall) | OSD PrimvarRefiner::Limit"
+              " (position + 2 tangents) %8.1f ms | ratio %.2fx / %.2fx; ours ring table (once per rebuild) %.1f ms\n",
+              ours_n1, ours_n2, osd_limit, osd_limit / ours_n1, osd_limit / ours_n2, ours_prep);
+  delete rl;
 }
 
 }  // namespace
@@ -266,15 +304,17 @@ int main(int argc, char** argv) {
     slv::qe::Mesh cage;
     slv::qe::build_mesh(torus(50, 40, false), cage);
     slv::nodes::Subdivider s;
-    s.rebuild(cage, {slv::nodes::Scheme::CatmullClark, 3, slv::nodes::BoundaryInterpolation::EdgeOnly});
+    s.rebuild(cage, options(slv::nodes::Scheme::CatmullClark, 3, true));  // as the node runs it
     std::vector<glm::dvec3> p = cage.position;
     for (auto& q : p) q.z += 0.01;
     for (int threads : {1, 2}) {
       s.set_threads(threads);
+      slv::util::second_thread_allowed() = threads == 2;  // the normals' split too
       const double t = threads == 1 ? time_ms([&] { s.update_positions(p); }, 20) : wall_ms([&] { s.update_positions(p); }, 20);
-      std::printf("\n2000-quad cage, Catmull-Clark level 3 (%zu faces): position update %.2f ms with %d thread%s"
-                  " (60 Hz frame: 16.7 ms); rebuild %.1f ms\n",
-                  s.result().facet_count(), t, threads, threads == 1 ? "" : "s", s.stats().build_ms);
+      std::printf("\n2000-quad cage, Catmull-Clark level 3 (%zu faces): position update with limit normals %.2f ms"
+                  " (normals %.2f ms) with %d thread%s (60 Hz frame: 16.7 ms); rebuild %.1f ms\n",
+                  s.result().facet_count(), t, s.stats().normals_ms, threads, threads == 1 ? "" : "s",
+                  s.stats().build_ms);
     }
   }
   return 0;

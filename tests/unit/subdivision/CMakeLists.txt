@@ -7,7 +7,7 @@ set(_subdiv_tests test_child_mesh.cpp test_counts.cpp test_interpolating.cpp tes
     test_bad_input.cpp)
 set(_subdiv_libs slv_subdivision slv_subdivision_test_shapes)
 if(TARGET slv::opensubdiv)
-  list(APPEND _subdiv_tests osd_oracle.cpp test_vs_opensubdiv.cpp)
+  list(APPEND _subdiv_tests osd_oracle.cpp test_vs_opensubdiv.cpp test_limit_normals.cpp)
   list(APPEND _subdiv_libs slv::opensubdiv)
 endif()
 list(APPEND _subdiv_tests test_vs_cgal.cpp)  # the one CGAL translation unit

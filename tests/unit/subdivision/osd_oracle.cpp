@@ -6,6 +6,8 @@
 
 #include <algorithm>
 
+#include <glm/geometric.hpp>
+
 namespace slv::test {
 
 namespace {
@@ -22,8 +24,9 @@ struct OsdVertex {
 };
 }  // namespace
 
-std::vector<glm::dvec3> osd_refine(const qe::PolygonSoup& soup, OsdScheme scheme, int level, OsdBoundary boundary,
-                                   size_t* face_count) {
+namespace {
+// A uniformly refined OpenSubdiv refiner for the soup (tags and corners included).
+Far::TopologyRefiner* make_refiner(const qe::PolygonSoup& soup, OsdScheme scheme, int level, OsdBoundary boundary) {
   std::vector<int> counts, indices;
   for (size_t f = 0; f < soup.facet_count(); ++f) {
     counts.push_back(int(soup.facet_start[f + 1] - soup.facet_start[f]));
@@ -66,22 +69,79 @@ std::vector<glm::dvec3> osd_refine(const qe::PolygonSoup& soup, OsdScheme scheme
   using Factory = Far::TopologyRefinerFactory<Far::TopologyDescriptor>;
   Far::TopologyRefiner* refiner = Factory::Create(
       desc, Factory::Options(scheme == OsdScheme::Catmark ? Sdc::SCHEME_CATMARK : Sdc::SCHEME_LOOP, opt));
-  refiner->RefineUniform(Far::TopologyRefiner::UniformOptions(level));
+  Far::TopologyRefiner::UniformOptions uniform(level);
+  uniform.fullTopologyInLastLevel = true;  // Limit() needs the last level's incidence
+  refiner->RefineUniform(uniform);
+  return refiner;
+}
 
-  std::vector<OsdVertex> buf(refiner->GetNumVerticesTotal());
+// Refined positions of every level in one buffer (level l after level l - 1's).
+template <class Refiner, class V>
+V* interpolate(const Far::TopologyRefiner& refiner, const qe::PolygonSoup& soup, int level, std::vector<V>& buf) {
+  buf.assign(refiner.GetNumVerticesTotal(), V{});
   for (size_t v = 0; v < soup.positions.size(); ++v)
     for (int c = 0; c < 3; ++c) buf[v].p[c] = soup.positions[v][c];
-  Far::PrimvarRefiner primvar(*refiner);
-  OsdVertex* src = buf.data();
+  Refiner primvar(refiner);
+  V* src = buf.data();
   for (int l = 1; l <= level; ++l) {
-    OsdVertex* dst = src + refiner->GetLevel(l - 1).GetNumVertices();
+    V* dst = src + refiner.GetLevel(l - 1).GetNumVertices();
     primvar.Interpolate(l, src, dst);
     src = dst;
   }
+  return src;
+}
+
+struct OsdVertexD {  // double weights, for the limit tangents
+  double p[3];
+  void Clear(void* = nullptr) { p[0] = p[1] = p[2] = 0.0; }
+  void AddWithWeight(const OsdVertexD& s, double w) {
+    p[0] += w * s.p[0];
+    p[1] += w * s.p[1];
+    p[2] += w * s.p[2];
+  }
+};
+}  // namespace
+
+std::vector<glm::dvec3> osd_refine(const qe::PolygonSoup& soup, OsdScheme scheme, int level, OsdBoundary boundary,
+                                   size_t* face_count) {
+  Far::TopologyRefiner* refiner = make_refiner(soup, scheme, level, boundary);
+  std::vector<OsdVertex> buf;
+  const OsdVertex* src = interpolate<Far::PrimvarRefiner>(*refiner, soup, level, buf);
   const int n = refiner->GetLevel(level).GetNumVertices();
   if (face_count) *face_count = size_t(refiner->GetLevel(level).GetNumFaces());
   std::vector<glm::dvec3> out(n);
   for (int i = 0; i < n; ++i) out[i] = {src[i].p[0], src[i].p[1], src[i].p[2]};
+  delete refiner;
+  return out;
+}
+
+OsdLimitNormals osd_limit_normals(const qe::PolygonSoup& soup, OsdScheme scheme, int level, OsdBoundary boundary) {
+  Far::TopologyRefiner* refiner = make_refiner(soup, scheme, level, boundary);
+  std::vector<OsdVertexD> buf;
+  using Refiner = Far::PrimvarRefinerReal<double>;
+  const OsdVertexD* src = interpolate<Refiner>(*refiner, soup, level, buf);
+  const Far::TopologyLevel& last = refiner->GetLevel(level);
+  const int n = last.GetNumVertices();
+  std::vector<OsdVertexD> pos(n), t1(n), t2(n);
+  Refiner(*refiner).Limit(src, pos, t1, t2);
+  OsdLimitNormals out;
+  out.position.resize(n);
+  out.normal.resize(n);
+  out.rule.resize(n);
+  out.boundary.resize(n);
+  for (int i = 0; i < n; ++i) {
+    out.position[i] = {src[i].p[0], src[i].p[1], src[i].p[2]};
+    const glm::dvec3 a(t1[i].p[0], t1[i].p[1], t1[i].p[2]), b(t2[i].p[0], t2[i].p[1], t2[i].p[2]);
+    const glm::dvec3 c = glm::cross(a, b);
+    const double l = glm::length(c);
+    out.normal[i] = l > 0 ? c / l : glm::dvec3(0.0);
+    const Sdc::Crease::Rule r = last.GetVertexRule(i);
+    out.rule[i] = r == Sdc::Crease::RULE_SMOOTH ? OsdLimitNormals::Smooth
+                  : r == Sdc::Crease::RULE_DART ? OsdLimitNormals::Dart
+                  : r == Sdc::Crease::RULE_CREASE ? OsdLimitNormals::Crease
+                                                  : OsdLimitNormals::Corner;
+    out.boundary[i] = last.IsVertexBoundary(i);
+  }
   delete refiner;
   return out;
 }

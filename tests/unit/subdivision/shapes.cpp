@@ -243,11 +243,12 @@ double bbox_diagonal(const std::vector<glm::dvec3>& p) {
 }
 
 double max_matched_distance(const std::vector<glm::dvec3>& a, const std::vector<glm::dvec3>& b, double radius,
-                            std::string* why) {
+                            std::string* why, std::vector<uint32_t>* match) {
   if (a.size() != b.size()) {
     if (why) *why = "sizes differ: " + std::to_string(a.size()) + " vs " + std::to_string(b.size());
     return -1.0;
   }
+  if (match) match->clear();
   const double h = radius;
   auto key = [&](const glm::dvec3& p) {
     return std::make_tuple(int64_t(std::floor(p.x / h)), int64_t(std::floor(p.y / h)), int64_t(std::floor(p.z / h)));
@@ -279,6 +280,7 @@ double max_matched_distance(const std::vector<glm::dvec3>& a, const std::vector<
       return -1.0;
     }
     used[bi] = 1;
+    if (match) match->push_back(bi);
     worst = std::max(worst, best);
   }
   return worst;

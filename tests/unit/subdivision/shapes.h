@@ -40,8 +40,9 @@ double bbox_diagonal(const std::vector<glm::dvec3>& p);
 
 // Matches every point of `a` with its nearest point of `b` (each b used once). Returns
 // the largest distance, or a negative value when the sizes differ or a b point would
-// be used twice (within the grid search radius `radius`).
+// be used twice (within the grid search radius `radius`). `match`, if given, receives
+// for every point of `a` the index of its partner in `b`.
 double max_matched_distance(const std::vector<glm::dvec3>& a, const std::vector<glm::dvec3>& b, double radius,
-                            std::string* why = nullptr);
+                            std::string* why = nullptr, std::vector<uint32_t>* match = nullptr);
 
 }  // namespace slv::test

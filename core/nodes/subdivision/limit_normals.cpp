@@ -1,0 +1,352 @@
+// Limit normals from OpenSubdiv's limit tangent masks (see limit_normals.h).
+//
+// Ring order is OpenSubdiv's: the edges e_0 .. e_{n-1} leaving the vertex counter-
+// clockwise (Onext), face i between e_i and e_{i+1} (the left face of e_i). At a
+// boundary vertex the ring starts after the hole, so e_0 is the leading boundary edge,
+// e_k the trailing one and faces 0 .. k-1 are the facets.
+#include "nodes/subdivision/limit_normals.h"
+
+#include <array>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+#include "quadedge/big_arrays.h"
+#include "util/parallel.h"
+
+namespace slv::nodes::subdiv {
+namespace {
+
+using glm::dvec3;
+using qe::QEdge;
+
+// The smooth tangent masks by valence (3 .. kMaxValence): OpenSubdiv's tan1 and tan2.
+// Catmull-Clark: tan1 = sum 4 cos(i t) e_i + (cos(i t) + cos((i+1) t)) / (4 lambda - 1) f_i
+// (f_i the vertex opposite in face i), tan2 = tan1 rotated by one index. Loop:
+// tan1 = sum cos(i t) e_i, tan2 = sum sin(i t) e_i. (The regular cases OpenSubdiv
+// writes out, valence 4 and 6, are these formulas at those valences.)
+struct SmoothMasks {
+  std::array<std::array<double, kMaxValence>, kMaxValence + 1> t1e{}, t1f{}, t2e{}, t2f{};
+};
+
+SmoothMasks make_masks(bool catmull_clark) {
+  SmoothMasks M;
+  for (int n = 3; n <= kMaxValence; ++n) {
+    const double t = 2.0 * M_PI / n;
+    if (catmull_clark) {
+      const double lambda = 5.0 / 16.0 + (std::cos(t) + std::cos(0.5 * t) * std::sqrt(2.0 * (9.0 + std::cos(t)))) / 16.0;
+      const double fs = 1.0 / (4.0 * lambda - 1.0);
+      for (int i = 0; i < n; ++i) {
+        M.t1e[n][i] = 4.0 * std::cos(i * t);
+        M.t1f[n][i] = fs * (std::cos(i * t) + std::cos((i + 1) * t));
+      }
+      for (int i = 0; i < n; ++i) {
+        M.t2e[n][i] = M.t1e[n][(i + n - 1) % n];
+        M.t2f[n][i] = M.t1f[n][(i + n - 1) % n];
+      }
+    } else {
+      for (int i = 0; i < n; ++i) {
+        M.t1e[n][i] = std::cos(i * t);
+        M.t2e[n][i] = std::sin(i * t);
+      }
+    }
+  }
+  return M;
+}
+
+const SmoothMasks& masks(bool catmull_clark) {
+  static const SmoothMasks cc = make_masks(true), loop = make_masks(false);
+  return catmull_clark ? cc : loop;
+}
+
+// The angle-weighted normal of the facet corners at the vertex (Thuermer-Wuethrich),
+// for the vertices whose limit normal is not one direction (see the header).
+dvec3 averaged_normal(const qe::Mesh& m, const QEdge* ring, int n, const dvec3& pv) {
+  dvec3 sum(0.0);
+  for (int i = 0; i < n; ++i) {
+    if (m.is_hole(m.left(ring[i]))) continue;
+    const dvec3 a = m.position[m.dest(ring[i])] - pv;
+    const dvec3 b = m.position[m.dest(ring[(i + 1) % n])] - pv;
+    const dvec3 c = glm::cross(a, b);
+    const double lc = glm::length(c);
+    if (!(lc > 0.0)) continue;
+    sum += (std::atan2(lc, glm::dot(a, b)) / lc) * c;
+  }
+  const double l = glm::length(sum);
+  return l > 0.0 ? sum / l : dvec3(0, 0, 1);
+}
+
+class Evaluator {
+ public:
+  Evaluator(const qe::Mesh& m, bool cc) : m_(m), cc_(cc), M_(masks(cc)) {}
+
+  // A vertex prepare() found interior, smooth and with smooth edges: the smooth masks
+  // over its tabled ring (n ring vertices, then for Catmull-Clark the n opposite ones).
+  dvec3 plain_normal(qe::Index v, const uint32_t* row, int n, bool& limit) const {
+    const dvec3& pv = m_.position[v];
+    dvec3 t1(0.0), t2(0.0);
+    const auto &a = M_.t1e[n], &b = M_.t2e[n];
+    for (int i = 0; i < n; ++i) {
+      const dvec3 d = P(row[i]) - pv;
+      t1 += a[i] * d;
+      t2 += b[i] * d;
+    }
+    if (cc_) {
+      const auto &fa = M_.t1f[n], &fb = M_.t2f[n];
+      for (int i = 0; i < n; ++i) {
+        const dvec3 d = P(row[n + i]) - pv;
+        t1 += fa[i] * d;
+        t2 += fb[i] * d;
+      }
+    }
+    const dvec3 c = glm::cross(t1, t2);
+    const double l = glm::length(c);
+    if (!(l > 1e-300) || !std::isfinite(l)) return normal(v, limit);
+    limit = true;
+    return c / l;
+  }
+
+  // The unit normal of v; `limit` tells whether it came from the masks.
+  dvec3 normal(qe::Index v, bool& limit) const {
+    limit = false;
+    const QEdge first = m_.vertex_edge(v);
+    if (first == qe::kNone) return dvec3(0, 0, 1);
+    QEdge ring[kMaxValence];
+    int n = 0;
+    QEdge e = first;
+    do {
+      if (n == kMaxValence) return wide_ring_normal(v);
+      ring[n++] = e;
+      e = m_.onext(e);
+    } while (e != first);
+    const dvec3& pv = m_.position[v];
+    // The hole in the ring, if any: the ring then starts at the edge after it.
+    int hole = -1;
+    for (int i = 0; i < n; ++i) {
+      if (!m_.is_hole(m_.left(ring[i]))) continue;
+      if (hole >= 0) return averaged_normal(m_, ring, n, pv);  // two holes: not one sheet
+      hole = i;
+    }
+    if (hole >= 0) rotate_after(ring, n, hole);
+    int sharp = 0;
+    for (int i = 0; i < n; ++i) sharp += edge_sharp(ring, n, i);
+    const bool vertex_sharp = (v < m_.vertex_sharpness.size() && m_.vertex_sharpness[v] > 0.0f) ||
+                              (v < m_.vertex_corner.size() && m_.vertex_corner[v]);
+    dvec3 t1(0.0), t2(0.0);
+    bool ok;
+    if (hole < 0) {
+      // Smooth or Dart: the smooth masks. Crease, Corner: see the header.
+      if (vertex_sharp || sharp >= 2) return averaged_normal(m_, ring, n, pv);
+      ok = smooth(ring, n, pv, t1, t2);
+    } else if (vertex_sharp || sharp > 2) {
+      // Corner: OpenSubdiv's tangents along the first two edges.
+      t1 = P(m_.dest(ring[0])) - pv;
+      t2 = P(m_.dest(ring[1])) - pv;
+      ok = true;
+    } else {
+      ok = boundary_crease(ring, n - 1, pv, t1, t2);
+    }
+    if (!ok) return averaged_normal(m_, ring, n, pv);
+    const dvec3 c = glm::cross(t1, t2);
+    const double l = glm::length(c);
+    if (!(l > 1e-300) || !std::isfinite(l)) return averaged_normal(m_, ring, n, pv);
+    limit = true;
+    return c / l;
+  }
+
+ private:
+  const dvec3& P(qe::Index v) const { return m_.position[v]; }
+
+  static void rotate_after(QEdge* ring, int n, int hole) {
+    QEdge tmp[kMaxValence];
+    for (int i = 0; i < n; ++i) tmp[i] = ring[(hole + 1 + i) % n];
+    for (int i = 0; i < n; ++i) ring[i] = tmp[i];
+  }
+
+  bool edge_sharp(const QEdge* ring, int n, int i) const {
+    const qe::Index ed = qe::edge_of(ring[i]);
+    if (ed < m_.edge_sharpness.size() && m_.edge_sharpness[ed] > 0.0f) return true;
+    // A boundary edge is an infinitely sharp crease (its right face is face i - 1).
+    return m_.is_hole(m_.left(ring[i])) || m_.is_hole(m_.left(ring[(i + n - 1) % n]));
+  }
+
+  // The vertex opposite v in face i (a quad): false if the face is not a quad.
+  bool opposite(const QEdge* ring, int n, int i, qe::Index& out) const {
+    const QEdge l1 = m_.lnext(ring[i]);
+    const QEdge l2 = m_.lnext(l1);
+    if (m_.dest(l2) != m_.dest(ring[(i + 1) % n])) return false;
+    out = m_.dest(l1);
+    return true;
+  }
+
+  bool smooth(const QEdge* ring, int n, const dvec3& pv, dvec3& t1, dvec3& t2) const {
+    if (n < 3) return false;  // Catmull-Clark valence 2 uses corner masks in no fixed order
+    const auto &a = M_.t1e[n], &b = M_.t2e[n];
+    for (int i = 0; i < n; ++i) {
+      const dvec3 d = P(m_.dest(ring[i])) - pv;  // weights sum to 0: relative to v
+      t1 += a[i] * d;
+      t2 += b[i] * d;
+    }
+    if (!cc_) return true;
+    const auto &fa = M_.t1f[n], &fb = M_.t2f[n];
+    for (int i = 0; i < n; ++i) {
+      qe::Index o;
+      if (!opposite(ring, n, i, o)) return false;
+      const dvec3 d = P(o) - pv;
+      t1 += fa[i] * d;
+      t2 += fb[i] * d;
+    }
+    return true;
+  }
+
+  // A boundary crease vertex with k facets (edges 0 .. k, faces 0 .. k-1): tan1 along
+  // the boundary (leading minus trailing edge), tan2 across the facets, inward, from
+  // OpenSubdiv's assignCreaseLimitTangentMasks (Biermann et al. for Catmull-Clark).
+  bool boundary_crease(const QEdge* ring, int k, const dvec3& pv, dvec3& t1, dvec3& t2) const {
+    auto E = [&](int i) { return P(m_.dest(ring[i])) - pv; };  // relative to v: weights sum to 0
+    t1 = E(0) - E(k);
+    const int interior = k - 1;
+    if (cc_) {
+      auto F = [&](int i, dvec3& d) {
+        qe::Index o;
+        if (!opposite(ring, k + 1, i, o)) return false;
+        d = P(o) - pv;
+        return true;
+      };
+      dvec3 f;
+      if (interior == 0) {
+        t2 = 3.0 * (E(0) + E(1));
+      } else if (interior == 1) {
+        dvec3 f1;
+        if (!F(0, f) || !F(1, f1)) return false;
+        t2 = (-E(0) + 4.0 * E(1) - E(2) + f + f1) / 6.0;
+      } else {
+        const double kk = k, th = M_PI / kk, c = std::cos(th), s = std::sin(th);
+        const double denom = 1.0 / (kk * (3.0 + c)), R = (c + 1.0) / s;
+        t2 = (-R * (1.0 + 2.0 * c) * denom) * (E(0) + E(k));
+        if (!F(0, f)) return false;
+        t2 += (s * denom) * f;
+        for (int i = 1; i < k; ++i) {
+          const double si = std::sin(i * th), si1 = std::sin((i + 1) * th);
+          if (!F(i, f)) return false;
+          t2 += (4.0 * si * denom) * E(i) + ((si + si1) * denom) * f;
+        }
+      }
+      return true;
+    }
+    if (interior == 0) {
+      t2 = E(0) + E(1);
+    } else if (interior == 1) {
+      t2 = E(1);
+    } else if (interior == 2) {
+      t2 = -0.5 * (E(0) + E(3)) + E(1) + E(2);
+    } else {
+      const double th = M_PI / k;
+      t2 = (-3.0 * std::sin(th)) * (E(0) + E(k));
+      const double ec = -6.0 * (std::cos(th) - 1.0);
+      for (int i = 1; i <= interior; ++i) t2 += (ec * std::sin(i * th)) * E(i);
+    }
+    return true;
+  }
+
+  dvec3 wide_ring_normal(qe::Index v) const {  // valence > kMaxValence: averaged, unbuffered
+    const QEdge first = m_.vertex_edge(v);
+    const dvec3& pv = m_.position[v];
+    dvec3 sum(0.0);
+    QEdge e = first;
+    do {
+      const QEdge nx = m_.onext(e);
+      if (!m_.is_hole(m_.left(e))) {
+        const dvec3 a = P(m_.dest(e)) - pv, b = P(m_.dest(nx)) - pv, c = glm::cross(a, b);
+        const double lc = glm::length(c);
+        if (lc > 0.0) sum += (std::atan2(lc, glm::dot(a, b)) / lc) * c;
+      }
+      e = nx;
+    } while (e != first);
+    const double l = glm::length(sum);
+    return l > 0.0 ? sum / l : dvec3(0, 0, 1);
+  }
+
+  const qe::Mesh& m_;
+  bool cc_;
+  const SmoothMasks& M_;
+};
+
+}  // namespace
+
+void LimitNormals::prepare(const qe::Mesh& m, bool catmull_clark) {
+  catmull_clark_ = catmull_clark;
+  const size_t nv = m.vertex_count();
+  std::vector<uint8_t> careful(nv, 0);
+  for (size_t v = 0; v < nv; ++v)
+    careful[v] = (v < m.vertex_sharpness.size() && m.vertex_sharpness[v] > 0.0f) ||
+                 (v < m.vertex_corner.size() && m.vertex_corner[v]);
+  // One pass over the edges: the ends of boundary and sharp edges.
+  const size_t ne = m.edge_capacity();
+  for (qe::Index ed = 0; ed < ne; ++ed) {
+    if (!m.edge_alive(ed)) continue;
+    const QEdge e = qe::primal(ed);
+    const qe::Index l = m.left(e), r = m.right(e);
+    const bool hole = (l != qe::kNone && m.is_hole(l)) || (r != qe::kNone && m.is_hole(r));
+    const bool sharp = ed < m.edge_sharpness.size() && m.edge_sharpness[ed] > 0.0f;
+    if (!hole && !sharp) continue;
+    careful[m.org(e)] = careful[m.dest(e)] = 1;
+  }
+  // The rings of the others (a ring that is too small or too large: careful too).
+  qe::big_resize(ring_begin_, nv + 1);
+  ring_.clear();
+  qe::reserve_big(ring_, (catmull_clark ? 8 : 6) * nv + 64);
+  ring_begin_[0] = 0;
+  QEdge ring[kMaxValence];
+  for (size_t v = 0; v < nv; ++v) {
+    const QEdge first = m.vertex_edge(qe::Index(v));
+    int n = 0;
+    if (!careful[v] && first != qe::kNone) {
+      QEdge e = first;
+      do {
+        if (n == kMaxValence) { n = 0; break; }
+        ring[n++] = e;
+        e = m.onext(e);
+      } while (e != first);
+    }
+    if (n >= 3) {
+      for (int i = 0; i < n; ++i) ring_.push_back(m.dest(ring[i]));
+      if (catmull_clark)  // the vertex opposite v in face i (every face a quad)
+        for (int i = 0; i < n; ++i) ring_.push_back(m.dest(m.lnext(ring[i])));
+    }
+    ring_begin_[v + 1] = uint32_t(ring_.size());
+  }
+}
+
+LimitNormalCounts LimitNormals::evaluate(const qe::Mesh& m, std::vector<glm::dvec3>& out) const {
+  const size_t nv = m.vertex_count();
+  qe::big_resize(out, nv);  // every entry is written below
+  const Evaluator ev(m, catmull_clark_);
+  const bool prepared = ring_begin_.size() == nv + 1;  // else every vertex takes the careful path
+  const int per = catmull_clark_ ? 2 : 1;              // table entries per ring edge
+  size_t limit[2] = {0, 0};
+  constexpr size_t kParallelVertices = 50'000;
+  util::parallel_halves(nv, kParallelVertices, [&](size_t lo, size_t hi) {
+    size_t count = 0;
+    for (size_t v = lo; v < hi; ++v) {
+      bool lim = false;
+      const uint32_t b = prepared ? ring_begin_[v] : 0, len = prepared ? ring_begin_[v + 1] - b : 0;
+      out[v] = len ? ev.plain_normal(qe::Index(v), ring_.data() + b, int(len) / per, lim)
+                   : ev.normal(qe::Index(v), lim);
+      count += lim;
+    }
+    limit[lo == 0 ? 0 : 1] = count;
+  });
+  LimitNormalCounts c;
+  c.limit = limit[0] + limit[1];
+  c.averaged = nv - c.limit;
+  return c;
+}
+
+LimitNormalCounts limit_normals(const qe::Mesh& m, bool catmull_clark, std::vector<glm::dvec3>& out) {
+  LimitNormals ln;
+  ln.prepare(m, catmull_clark);
+  return ln.evaluate(m, out);
+}
+
+}  // namespace slv::nodes::subdiv
