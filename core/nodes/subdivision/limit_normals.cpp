@@ -6,6 +6,7 @@
 // e_k the trailing one and faces 0 .. k-1 are the facets.
 #include "nodes/subdivision/limit_normals.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -17,6 +18,7 @@
 namespace slv::nodes::subdiv {
 namespace {
 
+constexpr size_t kParallelVertices = 50'000;  // below, one thread (parallel.h)
 using glm::dvec3;
 using qe::QEdge;
 
@@ -292,29 +294,42 @@ void LimitNormals::prepare(const qe::Mesh& m, bool catmull_clark) {
     if (!hole && !sharp) continue;
     careful[m.org(e)] = careful[m.dest(e)] = 1;
   }
-  // The rings of the others (a ring that is too small or too large: careful too).
+  // The rings of the others (a ring that is too small or too large: careful too),
+  // each half of the vertices into its own table (by two threads on large meshes).
   qe::big_resize(ring_begin_, nv + 1);
-  ring_.clear();
-  qe::reserve_big(ring_, (catmull_clark ? 8 : 6) * nv + 64);
-  ring_begin_[0] = 0;
+  split_ = util::use_two_threads(nv, kParallelVertices) ? nv / 2 : nv;
+  util::parallel_halves(nv, kParallelVertices, [&](size_t lo, size_t hi) {
+    write_rings(m, careful, lo, hi, ring_[lo == 0 ? 0 : 1]);
+  });
+  if (split_ == nv) ring_[1].clear();
+}
+
+// Rows [lo, hi) of the ring table. (Walking eight rings in lockstep, so that their
+// independent load chains overlap, measured no faster: the out-of-order core already
+// keeps about as many misses in flight as it can.)
+void LimitNormals::write_rings(const qe::Mesh& m, const std::vector<uint8_t>& careful, size_t lo, size_t hi,
+                               std::vector<uint32_t>& table) {
+  table.clear();
+  qe::reserve_big(table, (catmull_clark_ ? 8 : 6) * (hi - lo) + 64);
+  if (lo == 0) ring_begin_[0] = 0;  // (ring_begin_[split_] is the first half's end)
   QEdge ring[kMaxValence];
-  for (size_t v = 0; v < nv; ++v) {
-    const QEdge first = m.vertex_edge(qe::Index(v));
+  for (size_t v = lo; v < hi; ++v) {
+    const QEdge first = careful[v] ? qe::kNone : m.vertex_edge(qe::Index(v));
     int n = 0;
-    if (!careful[v] && first != qe::kNone) {
+    if (first != qe::kNone) {
       QEdge e = first;
       do {
-        if (n == kMaxValence) { n = 0; break; }
+        if (n == kMaxValence) { n = 0; break; }  // too large: careful path
         ring[n++] = e;
         e = m.onext(e);
       } while (e != first);
     }
     if (n >= 3) {
-      for (int i = 0; i < n; ++i) ring_.push_back(m.dest(ring[i]));
-      if (catmull_clark)  // the vertex opposite v in face i (every face a quad)
-        for (int i = 0; i < n; ++i) ring_.push_back(m.dest(m.lnext(ring[i])));
+      for (int i = 0; i < n; ++i) table.push_back(m.dest(ring[i]));
+      if (catmull_clark_)  // the vertex opposite v in face i (every face a quad)
+        for (int i = 0; i < n; ++i) table.push_back(m.dest(m.lnext(ring[i])));
     }
-    ring_begin_[v + 1] = uint32_t(ring_.size());
+    ring_begin_[v + 1] = uint32_t(table.size());
   }
 }
 
@@ -325,13 +340,15 @@ LimitNormalCounts LimitNormals::evaluate(const qe::Mesh& m, std::vector<glm::dve
   const bool prepared = ring_begin_.size() == nv + 1;  // else every vertex takes the careful path
   const int per = catmull_clark_ ? 2 : 1;              // table entries per ring edge
   size_t limit[2] = {0, 0};
-  constexpr size_t kParallelVertices = 50'000;
   util::parallel_halves(nv, kParallelVertices, [&](size_t lo, size_t hi) {
     size_t count = 0;
     for (size_t v = lo; v < hi; ++v) {
       bool lim = false;
-      const uint32_t b = prepared ? ring_begin_[v] : 0, len = prepared ? ring_begin_[v + 1] - b : 0;
-      out[v] = len ? ev.plain_normal(qe::Index(v), ring_.data() + b, int(len) / per, lim)
+      // Row v is in the second table from split_ on, its offsets starting at 0 there.
+      const uint32_t* table = v < split_ ? ring_[0].data() : ring_[1].data();
+      const uint32_t b = prepared ? (v == split_ ? 0 : ring_begin_[v]) : 0;
+      const uint32_t len = prepared ? ring_begin_[v + 1] - b : 0;
+      out[v] = len ? ev.plain_normal(qe::Index(v), table + b, int(len) / per, lim)
                    : ev.normal(qe::Index(v), lim);
       count += lim;
     }

@@ -56,9 +56,17 @@ class LimitNormals {
   LimitNormalCounts evaluate(const qe::Mesh& m, std::vector<glm::dvec3>& out) const;
 
  private:
-  std::vector<uint32_t> ring_begin_;  // per vertex + 1: offsets into ring_
-  std::vector<uint32_t> ring_;        // plain vertex: its n ring vertices [+ n opposite (CC)];
-                                      // careful vertex: nothing
+  void write_rings(const qe::Mesh& m, const std::vector<uint8_t>& careful, size_t lo, size_t hi,
+                   std::vector<uint32_t>& table);
+
+  // Row of a plain vertex: its n ring vertices [+ the n opposite ones (Catmull-Clark)];
+  // of a careful vertex: empty. Vertices below split_ are in ring_[0], the others in
+  // ring_[1] (written by the second thread); ring_begin_[v] is the row's offset in its
+  // table, except that the first row of ring_[1] starts at 0 (ring_begin_[split_]
+  // holds the end of ring_[0]).
+  std::vector<uint32_t> ring_begin_;  // per vertex + 1
+  std::vector<uint32_t> ring_[2];
+  size_t split_ = 0;
   bool catmull_clark_ = true;
 };
 

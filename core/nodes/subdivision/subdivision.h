@@ -46,11 +46,12 @@ struct SubdivisionOptions {
   bool limit_normals = true;
 };
 
-// "Where cheap": the ring table limit normals need costs about 60 ns per vertex once
-// per rebuild and 12-25 ns per vertex and update (docs/bench/subdivision.md), so up to
-// this size they add a few milliseconds; beyond it the refined facets are small enough
-// that averaged facet normals shade the same to the eye, and the rebuild stays lean.
-inline constexpr size_t kLimitNormalMaxVertices = 300'000;
+// "Where cheap": the ring table limit normals need costs about 50 ns per vertex once
+// per rebuild and about 20 ns per vertex and update on one thread
+// (docs/bench/subdivision.md), so up to this size they add a few milliseconds; beyond
+// it the refined facets are small enough that averaged facet normals shade the same
+// to the eye, and rebuilds (a sharpness slider) stay lean.
+inline constexpr size_t kLimitNormalMaxVertices = 200'000;
 
 // Maps an SLF flag value to a scheme; false for values slideview does not implement.
 bool scheme_from_flag(int flag, Scheme& out);

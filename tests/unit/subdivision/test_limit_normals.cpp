@@ -151,12 +151,12 @@ TEST(SubdivisionLimitNormals, OnlyWhereDefined) {
 
 // Beyond kLimitNormalMaxVertices the rebuild leaves the normals to the renderer.
 TEST(SubdivisionLimitNormals, LargeMeshesLeaveNormalsToTheRenderer) {
-  const qe::Mesh cage = test::to_mesh(test::torus(64, 64));  // 4096 quads
+  const qe::Mesh cage = test::to_mesh(test::torus(40, 40));  // 1600 quads
   Subdivider s;
-  s.rebuild(cage, {Scheme::CatmullClark, 3, BoundaryInterpolation::EdgeOnly});  // 262144 vertices
+  s.rebuild(cage, {Scheme::CatmullClark, 3, BoundaryInterpolation::EdgeOnly});  // 102400 vertices
   ASSERT_LE(s.result().vertex_count(), nodes::kLimitNormalMaxVertices);
   EXPECT_EQ(s.result().normal.size(), s.result().vertex_count());
-  s.rebuild(cage, {Scheme::CatmullClark, 4, BoundaryInterpolation::EdgeOnly});  // 1048576
+  s.rebuild(cage, {Scheme::CatmullClark, 4, BoundaryInterpolation::EdgeOnly});  // 409600
   ASSERT_GT(s.result().vertex_count(), nodes::kLimitNormalMaxVertices);
   EXPECT_TRUE(s.result().normal.empty());
   EXPECT_EQ(s.stats().limit_normals, 0u);
