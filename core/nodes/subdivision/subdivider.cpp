@@ -117,6 +117,7 @@ void Subdivider::rebuild(const qe::Mesh& control, const SubdivisionOptions& opti
   E.copy_sources.clear();
   E.last_level_vertices = 0;
   ++stats_.topology_builds;
+  stats_.two_thread_levels = 0;
 
   if (options.levels == 0) {
     E.tables.clear();
@@ -196,6 +197,7 @@ void Subdivider::rebuild(const qe::Mesh& control, const SubdivisionOptions& opti
         if (direct) mesh.write(part, parts);
       };
       if (two) {
+        ++stats_.two_thread_levels;
         std::thread other([&] {
           if (direct) rows(1);
           else subdiv::split_primal(cur, split, next);

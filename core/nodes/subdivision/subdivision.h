@@ -84,6 +84,7 @@ class Subdivider {
     // averaged facet normal (interior creases and corners, see limit_normals.h), time.
     size_t limit_normals = 0, averaged_normals = 0;
     double normals_ms = 0;
+    int two_thread_levels = 0;  // levels of the last rebuild refined by two threads
   };
   const Stats& stats() const { return stats_; }
 

@@ -114,6 +114,8 @@ TEST(SubdivisionIncremental, TwoThreadsSameMeshOnOpenCreasedInput) {
     const qe::Mesh& a = one.result();
     const qe::Mesh& b = two.result();
     ASSERT_GT(a.vertex_count(), 65536u);
+    EXPECT_EQ(one.stats().two_thread_levels, 0);
+    EXPECT_GE(two.stats().two_thread_levels, 1);  // the comparison below is not one thread vs itself
     ASSERT_EQ(a.edge_capacity(), b.edge_capacity());
     for (qe::QEdge q = 0; q < 4 * a.edge_capacity(); ++q) {
       ASSERT_EQ(a.onext(q), b.onext(q)) << q;
