@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <cstring>
+#include <new>
 
 #if defined(__linux__)
 #include <sys/mman.h>
@@ -20,42 +21,27 @@ FlatMesh::FlatMesh(size_t edges_hint) : owner_(true) {
 FlatMesh::~FlatMesh() { release(); }
 
 void FlatMesh::allocate(size_t edges) {
+  // Uninitialised (make_edge writes a record whole before anything reads it), and on
+  // huge pages where the allocator maps it freshly (as quadedge/big_arrays.h does).
+  // When the allocator keeps freed memory (the viewer's setting) a rebuild reuses
+  // 4 KB heap pages instead; mapping the records here to have huge pages always was
+  // tried and measured no faster there (1e6 points: the saved TLB misses about pay
+  // for the fresh pages' faults), so they come from the allocator like the rest.
   const size_t bytes = edges * 2 * sizeof(Rec);
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
-  // Mapped here rather than by malloc (see the header): 2 MB aligned, so all of it
-  // can be on huge pages. Fresh anonymous memory is zero: edge_alive() of a record
-  // never handed out is not meaningful, and nothing asks it (edge_capacity()).
-  constexpr size_t kHuge = size_t(2) << 20;
-  if (bytes >= 2 * kHuge) {
-    const size_t len = (bytes + kHuge - 1) / kHuge * kHuge + kHuge;
-    void* p = mmap(nullptr, len, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
-    if (p != MAP_FAILED) {
-      const uintptr_t b = reinterpret_cast<uintptr_t>(p);
-      const uintptr_t a = (b + kHuge - 1) & ~(kHuge - 1);
-      madvise(reinterpret_cast<void*>(a), len - (a - b), MADV_HUGEPAGE);
-      map_ = p;
-      map_bytes_ = len;
-      rec_ = reinterpret_cast<Rec*>(a);
-      cap_ = edges;
-      return;
-    }
-  }
-#endif
   rec_ = static_cast<Rec*>(::operator new(bytes));
   cap_ = edges;
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  constexpr size_t kHuge = size_t(2) << 20;
+  if (bytes < 2 * kHuge) return;
+  const uintptr_t b = reinterpret_cast<uintptr_t>(rec_);
+  const uintptr_t lo = (b + kHuge - 1) & ~(kHuge - 1);
+  const uintptr_t hi = (b + bytes) & ~(kHuge - 1);
+  if (hi > lo) madvise(reinterpret_cast<void*>(lo), hi - lo, MADV_HUGEPAGE);
+#endif
 }
 
 void FlatMesh::release() {
-  if (!owner_ || !rec_) return;
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
-  if (map_) {
-    munmap(map_, map_bytes_);
-    map_ = nullptr;
-    rec_ = nullptr;
-    return;
-  }
-#endif
-  ::operator delete(rec_);
+  if (owner_) ::operator delete(rec_);
   rec_ = nullptr;
 }
 
@@ -104,19 +90,10 @@ uint32_t FlatMesh::fresh_edge_slow() {
   // More storage: every edge is handed out (both ranges are used up), so the new
   // range is everything above the old storage.
   Rec* old = rec_;
-  void* old_map = map_;
-  const size_t old_bytes = map_bytes_, old_cap = cap_;
-  map_ = nullptr;
+  const size_t old_cap = cap_;
   allocate(2 * old_cap);
   std::memcpy(static_cast<void*>(rec_), old, old_cap * 2 * sizeof(Rec));
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
-  if (old_map) munmap(old_map, old_bytes);
-  else ::operator delete(old);
-#else
-  (void)old_map;
-  (void)old_bytes;
   ::operator delete(old);
-#endif
   next_ = uint32_t(old_cap);
   end_ = uint32_t(cap_);
   next2_ = end2_ = 0;

@@ -11,10 +11,7 @@
 //     every walk the build needs: lnext(e) = oprev(sym e), rprev(e) = onext(sym e);
 //   - one flat, pre-reserved array of 12-byte records on huge pages (no per-edge
 //     allocation, no vector growth, few page faults), and a free list threaded
-//     through the records of deleted edges. The array is mapped directly (not taken
-//     from malloc), so it is on huge pages also when the allocator keeps freed memory
-//     (mallopt M_MMAP_THRESHOLD, as the viewer runs): a heap block reuses 4 KB pages,
-//     and the merges' scattered record reads then miss the TLB;
+//     through the records of deleted edges;
 //   - split(): a second FlatMesh over a disjoint range of the same records, with its
 //     own allocation, so two sub-triangulations can be built by two threads at once;
 //     join() gives its records back for the merge of the two;
@@ -153,10 +150,8 @@ class FlatMesh {
   void release();
   Rec& r(H h) { return rec_[h >> 1]; }
   const Rec& r(H h) const { return rec_[h >> 1]; }
-  Rec* rec_ = nullptr;       // 2 records per edge; owned unless this is a split part
-  size_t cap_ = 0;           // edges in the storage (owner only)
-  void* map_ = nullptr;      // the storage when mapped directly, and its length
-  size_t map_bytes_ = 0;
+  Rec* rec_ = nullptr;  // 2 records per edge; owned unless this is a split part
+  size_t cap_ = 0;      // edges in the storage (owner only)
   bool owner_ = false, split_ = false;
   uint32_t free_ = kNil;
   uint32_t next_ = 0, end_ = 0;    // unused edges [next_, end_)
