@@ -1,5 +1,13 @@
-// bench_delaunay [--quick]: side-by-side timings, best of a few runs, with ratios
-// (CGAL time / our time: > 1 means we are faster). --quick uses 1e5 points only.
+// bench_delaunay [--quick] [--dc]: side-by-side timings, best of a few runs, with
+// ratios (CGAL time / our time: > 1 means we are faster). --quick uses 1e5 points
+// only; --dc times only the two divide and conquer types (and CGAL); --warm runs only
+// the section where the allocator keeps freed memory.
+//
+// Divide and conquer builds the halves of its top-level cut in two threads (from
+// 16384 points on, when util::second_thread_allowed()): its lines give our time with
+// one thread (thread CPU time, as every other figure here) and with two (wall time,
+// which counts both threads' work only as far as they overlap; only meaningful on an
+// otherwise idle machine), each against CGAL's one-thread CPU time from the same run.
 #include <CGAL/Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
@@ -13,6 +21,7 @@
 #include <string>
 
 #include "nodes/delaunay/delaunay.h"
+#include "util/parallel.h"
 
 using namespace slv;
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
@@ -24,14 +33,24 @@ static double cpu_now() {
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
   return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
 }
-static double best_of(int reps, const std::function<void()>& f) {
+static double wall_now() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+static double best_of(int reps, const std::function<void()>& f, double (*now)() = cpu_now) {
   double best = 1e30;
   for (int r = 0; r < reps; ++r) {
-    const double t0 = cpu_now();
+    const double t0 = now();
     f();
-    best = std::min(best, cpu_now() - t0);
+    best = std::min(best, now() - t0);
   }
   return best;
+}
+
+static bool g_dc_only = false;
+
+static bool is_dc(nodes::DelaunayType t) {
+  return t == nodes::DelaunayType::DivideAndConquer ||
+         t == nodes::DelaunayType::DivideAndConquerAlternating;
 }
 
 static void run(const char* label, const std::vector<glm::dvec2>& pts, int reps, bool with_slow) {
@@ -49,14 +68,29 @@ static void run(const char* label, const std::vector<glm::dvec2>& pts, int reps,
       nodes::DelaunayType::DivideAndConquer, nodes::DelaunayType::DivideAndConquerAlternating,
       nodes::DelaunayType::Incremental, nodes::DelaunayType::IncrementalNoBound,
       nodes::DelaunayType::ConvexHull, nodes::DelaunayType::IncrementalSlow};
+  const bool threads_allowed = util::second_thread_allowed();
   for (auto t : types) {
     if (t == nodes::DelaunayType::IncrementalSlow && !with_slow) continue;
+    if (g_dc_only && !is_dc(t)) continue;
     size_t tris = 0;
-    const double to = best_of(t == nodes::DelaunayType::IncrementalSlow ? 1 : reps, [&] {
+    auto build = [&] {
       qe::Mesh m;
       auto r = nodes::delaunay(pts, t, geom::Accuracy::Float, true, m);
       tris = r.stats.triangles;
-    });
+    };
+    if (is_dc(t)) {
+      util::second_thread_allowed() = false;
+      const double one = best_of(reps, build);
+      util::second_thread_allowed() = true;
+      const double two = best_of(std::max(reps, 3), build, wall_now);
+      util::second_thread_allowed() = threads_allowed;
+      std::printf("%-28s n=%-8zu %-32s ours %8.1f ms (1 thread) %8.1f ms (2 threads, wall) | CGAL %8.1f ms"
+                  " | ratio %.2fx / %.2fx  (%zu triangles)\n",
+                  label, pts.size(), nodes::to_string(t), one * 1e3, two * 1e3, tc * 1e3, tc / one,
+                  tc / two, tris);
+      continue;
+    }
+    const double to = best_of(t == nodes::DelaunayType::IncrementalSlow ? 1 : reps, build);
     std::printf("%-28s n=%-8zu %-32s %8.3f s  (%zu triangles)  CGAL/ours = %.2f\n", label,
                 pts.size(), nodes::to_string(t), to, tris, tc / to);
   }
@@ -71,15 +105,24 @@ static std::vector<glm::dvec2> uniform(size_t n, uint32_t seed) {
 }
 
 int main(int argc, char** argv) {
-  const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
-  run("uniform", uniform(10000, 1), 3, true);
-  run("uniform", uniform(100000, 2), 3, false);
+  bool quick = false, warm_only = false;
+  for (int i = 1; i < argc; ++i) {
+    quick = quick || std::strcmp(argv[i], "--quick") == 0;
+    g_dc_only = g_dc_only || std::strcmp(argv[i], "--dc") == 0;
+    warm_only = warm_only || std::strcmp(argv[i], "--warm") == 0;
+  }
+  if (!warm_only) {
+    run("uniform", uniform(10000, 1), 3, true);
+    run("uniform", uniform(100000, 2), 3, false);
+  }
   if (!quick) {
-    run("uniform", uniform(1000000, 3), 2, false);
     std::vector<glm::dvec2> grid;
     for (int y = 0; y < 1000; ++y)
       for (int x = 0; x < 1000; ++x) grid.push_back({double(x), double(y)});
-    run("grid 1000x1000", grid, 2, false);
+    if (!warm_only) {
+      run("uniform", uniform(1000000, 3), 2, false);
+      run("grid 1000x1000", grid, 2, false);
+    }
     // The same again with the allocator told to keep freed memory, as the viewer runs
     // (app/main/main.cpp): a rebuild then reuses the previous run's pages instead of
     // faulting fresh ones in (first-touch faults are expensive on this VM). Both sides
@@ -90,6 +133,7 @@ int main(int argc, char** argv) {
     run("uniform (warm heap)", uniform(1000000, 3), 3, false);
     run("grid 1000x1000 (warm heap)", grid, 3, false);
   }
+  if (g_dc_only) return 0;
   // A terrain of 1e4 points moving every frame: repair by flips vs rebuild.
   auto pts = uniform(10000, 4);
   qe::Mesh m;
