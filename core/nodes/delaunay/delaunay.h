@@ -40,6 +40,7 @@ struct DelaunayStats {
   size_t flips = 0;              // edge swaps (incremental, repair)
   size_t walk_steps = 0;         // point location steps (incremental)
   size_t fallbacks = 0;          // bounding-triangle pocket fill gave up; rebuilt without
+  bool two_threads = false;      // divide and conquer built its halves in two threads
   double seconds = 0;
 };
 

@@ -383,6 +383,7 @@ void divide_and_conquer(Job& job, qe::Mesh& out, bool alternating) {
     };
     if (util::use_two_threads(m, kSplitPoints)) {
       util::run_both(left, right);
+      job.res->stats.two_threads = true;
     } else {
       left();
       right();

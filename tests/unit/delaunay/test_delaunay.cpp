@@ -408,6 +408,8 @@ TEST(DelaunayTwoThreads, SplitBuildEqualsOneThreadAndUnsplit) {
       slv::util::second_thread_allowed() = true;
       const DelaunayResult r2 = slv::nodes::delaunay(in.pts, t, Accuracy::Float, false, two);
       ASSERT_GE(r1.stats.distinct_points, 16384u) << "too small to be split";
+      EXPECT_FALSE(r1.stats.two_threads);
+      EXPECT_TRUE(r2.stats.two_threads) << "the second thread did not run";
       expect_delaunay(in.pts, two, r2);
       EXPECT_TRUE(edges_in_order(one) == edges_in_order(two)) << "one thread and two differ";
       EXPECT_EQ(one.face_hole, two.face_hole);
