@@ -334,15 +334,21 @@ uint32_t primal_child_vertices(const Level& p, Split split) {
 }
 
 namespace {
-// Rough terms per row of each kind (regular case), to balance parts.
+// Per row of each kind (regular case): terms, to size a table up front, and time, to
+// balance two parts. The times are measured (writing + sweeping a row of the
+// million-face level, ns: Catmull-Clark vertex 23, face 6, edge 10; Loop vertex 26,
+// edge 15): balancing by terms (9, 4, 6 for quads) gave the first part too many rows,
+// as a vertex row's ring gathers cost more per term, and the two-thread rebuild waited
+// for it (14.5 vs 10.9 ms of CPU on the last level).
 struct RowCosts {
   double vertex, face, edge;
 };
-RowCosts row_costs(Split split) { return split == Split::Quad ? RowCosts{9, 4, 6} : RowCosts{7, 0, 4}; }
+RowCosts row_terms(Split split) { return split == Split::Quad ? RowCosts{9, 4, 6} : RowCosts{7, 0, 4}; }
+RowCosts row_times(Split split) { return split == Split::Quad ? RowCosts{23, 6, 10} : RowCosts{26, 0, 15}; }
 }  // namespace
 
 uint32_t primal_middle_row(const Level& p, Split split) {
-  const RowCosts c = row_costs(split);
+  const RowCosts c = row_times(split);
   const double nv = p.vertex_count, nf = split == Split::Quad ? p.face_count() : 0, ne = p.edge_count();
   double half = (c.vertex * nv + c.face * nf + c.edge * ne) / 2;
   if (half <= c.vertex * nv) return uint32_t(half / c.vertex);
@@ -358,7 +364,7 @@ void primal_rows(const Level& p, const PrimalScheme& s, StencilTable& t, uint32_
   r1 = std::min(r1, end);
   r0 = std::min(r0, r1);
   t.clear();
-  const RowCosts c = row_costs(s.split());
+  const RowCosts c = row_terms(s.split());
   auto count = [&](uint32_t lo, uint32_t hi) { return hi > lo ? size_t(hi - lo) : size_t(0); };
   const size_t nvr = count(r0, std::min(r1, F0)), nfr = count(std::max(r0, F0), std::min(r1, E0)),
                ner = count(std::max(r0, E0), r1);
