@@ -20,6 +20,7 @@
 // over the mesh type (qe::Mesh has the same operator names), but only FlatMesh is
 // instantiated, so only that is compiled and tested.
 #include <algorithm>
+#include <ctime>
 
 #include "nodes/delaunay/dt_flat_mesh.h"
 #include "nodes/delaunay/dt_internal.h"
@@ -32,8 +33,10 @@ struct Handles {
   QEdge le = kNone, re = kNone;  // ccw hull edge out of the minimum, cw hull edge out of the maximum
 };
 
+// Cache-line aligned for the same reason as FlatMesh: two of these run in two threads
+// side by side, and the y-cuts write scratch_.
 template <geom::Accuracy A, class M>
-class DivideConquer {
+class alignas(64) DivideConquer {
  public:
   DivideConquer(const std::vector<glm::dvec2>& pts, M& m)
       : p_(pts), m_(m), g_{pts.data()}, cap_(4 * pts.size() + 64) {}
@@ -323,6 +326,19 @@ void zorder_sort(const std::vector<glm::dvec2>& pts, std::vector<uint64_t>& keys
   keys.swap(k0);
 }
 
+// The calling thread's CPU time spent in f().
+template <class F>
+double thread_cpu_seconds(F&& f) {
+  auto now = [] {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+  };
+  const double t0 = now();
+  f();
+  return now() - t0;
+}
+
 }  // namespace
 
 template <geom::Accuracy A>
@@ -382,7 +398,9 @@ void divide_and_conquer(Job& job, qe::Mesh& out, bool alternating) {
                       : rdc.plain(ids.data() + at, m - at);
     };
     if (util::use_two_threads(m, kSplitPoints)) {
-      util::run_both(left, right);
+      double* cpu = job.res->stats.half_cpu_seconds;
+      util::run_both([&] { cpu[0] = thread_cpu_seconds(left); },
+                     [&] { cpu[1] = thread_cpu_seconds(right); });
       job.res->stats.two_threads = true;
     } else {
       left();

@@ -28,7 +28,11 @@
 
 namespace slv::nodes::dt {
 
-class FlatMesh {
+// Aligned to a cache line: a split part is built by another thread beside its parent
+// (both usually on the stack, side by side), and each make_edge / delete_edge writes
+// the allocation state; sharing a line, the two cores would pass it back and forth
+// on every edge (measured: the two-thread build no faster than one thread).
+class alignas(64) FlatMesh {
  public:
   using H = qe::QEdge;  // a half-edge: a primal quarter-edge name (qe::sym applies)
   static constexpr H kNil = qe::kNone;

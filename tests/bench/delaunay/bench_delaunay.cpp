@@ -8,6 +8,10 @@
 // one thread (thread CPU time, as every other figure here) and with two (wall time,
 // which counts both threads' work only as far as they overlap; only meaningful on an
 // otherwise idle machine), each against CGAL's one-thread CPU time from the same run.
+// On a loaded machine the second thread waits for a core; the "idle estimate" is the
+// calling thread's CPU time with its half's time replaced by the longer half's (thread
+// CPU times from DelaunayStats::half_cpu_seconds), i.e. the wall time the two threads
+// would take on two free cores.
 #include <CGAL/Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
@@ -73,21 +77,36 @@ static void run(const char* label, const std::vector<glm::dvec2>& pts, int reps,
     if (t == nodes::DelaunayType::IncrementalSlow && !with_slow) continue;
     if (g_dc_only && !is_dc(t)) continue;
     size_t tris = 0;
+    nodes::DelaunayStats st;
     auto build = [&] {
       qe::Mesh m;
       auto r = nodes::delaunay(pts, t, geom::Accuracy::Float, true, m);
       tris = r.stats.triangles;
+      st = r.stats;
     };
     if (is_dc(t)) {
       util::second_thread_allowed() = false;
       const double one = best_of(reps, build);
       util::second_thread_allowed() = true;
-      const double two = best_of(std::max(reps, 3), build, wall_now);
+      // Two threads: wall time, and the idle-machine estimate from thread CPU times
+      // (this thread's time with its half replaced by the longer of the two halves).
+      double two = 1e30, idle = 1e30;
+      for (int r = 0; r < std::max(reps, 3); ++r) {
+        const double w0 = wall_now(), c0 = cpu_now();
+        build();
+        const double c = cpu_now() - c0, w = wall_now() - w0;
+        two = std::min(two, w);
+        if (st.two_threads)
+          idle = std::min(idle, c - st.half_cpu_seconds[0] +
+                                    std::max(st.half_cpu_seconds[0], st.half_cpu_seconds[1]));
+      }
       util::second_thread_allowed() = threads_allowed;
+      char est[64] = "";
+      if (idle < 1e30) std::snprintf(est, sizeof est, " [idle estimate %.1f ms, %.2fx]", idle * 1e3, tc / idle);
       std::printf("%-28s n=%-8zu %-32s ours %8.1f ms (1 thread) %8.1f ms (2 threads, wall) | CGAL %8.1f ms"
-                  " | ratio %.2fx / %.2fx  (%zu triangles)\n",
+                  " | ratio %.2fx / %.2fx%s  (%zu triangles)\n",
                   label, pts.size(), nodes::to_string(t), one * 1e3, two * 1e3, tc * 1e3, tc / one,
-                  tc / two, tris);
+                  tc / two, est, tris);
       continue;
     }
     const double to = best_of(t == nodes::DelaunayType::IncrementalSlow ? 1 : reps, build);
