@@ -40,6 +40,8 @@ const Case kCases[] = {
     {"subdiv_cc_1", "subdivision-octahedron.slf", "--set oSubdivision(type)=5 --set oSubdivision(subdivisions)=1", false, true},
     {"subdiv_cc_3", "subdivision-octahedron.slf", "--set oSubdivision(type)=5 --set oSubdivision(subdivisions)=3", false, true},
     {"subdiv_creased", "subdivision-creased.slf", "--size 700x200", false, true},
+    {"crease_shading", "subdivision-crease-shading.slf", ""},  // split normals along the crease
+    {"crease_shading_semi", "subdivision-crease-shading.slf", "--set sharp=2"},  // faded: no split
     {"pebble", "subdivision-pebble.slf", ""},
     {"hull_cloud", "convexhull-cloud.slf", ""},
     {"terrain_delaunay", "terrain-random.slf", "--set oTerrain(drawvertices)=1"},

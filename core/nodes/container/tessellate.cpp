@@ -28,8 +28,63 @@ inline glm::vec3 unit_or_z(const glm::vec3& n) {
 }
 }  // namespace
 
+// Finds the vertices to split at sharp edges: for every corner of theirs, named by the
+// quarter-edge leaving the vertex with the corner's facet on its left, the output
+// vertex of its sector (sorted by quarter-edge, for the loop builder's lookups).
+std::vector<std::pair<qe::QEdge, uint32_t>> Tessellator::split_sharp_vertices(const qe::Mesh& mesh,
+                                                                               std::vector<uint8_t>& is_split) {
+  dup_source_.clear();
+  split_outputs_.clear();
+  std::vector<std::pair<qe::QEdge, uint32_t>> corners;
+  // Most meshes have no sharp edge at all: one scan of the array decides (a refined
+  // mesh carries its all-zero sharpness too).
+  if (std::none_of(mesh.edge_sharpness.begin(), mesh.edge_sharpness.end(), [](float x) { return x > 0.0f; }))
+    return corners;
+  auto sharp = [&](qe::QEdge e) {
+    const qe::Index ed = qe::edge_of(e);
+    return ed < mesh.edge_sharpness.size() && mesh.edge_sharpness[ed] > 0.0f && !mesh.is_boundary_edge(ed);
+  };
+  const size_t nv = mesh.vertex_count();
+  std::vector<uint8_t>& count = is_split;  // sharp edges per vertex (saturating at 2)
+  count.clear();
+  qe::for_each_live_edge(mesh, [&](qe::Index ed) {
+    if (!sharp(qe::primal(ed))) return;
+    if (count.empty()) count.assign(nv, 0);
+    for (qe::Index v : {mesh.org(qe::primal(ed)), mesh.dest(qe::primal(ed))})
+      if (count[v] < 2) ++count[v];
+  });
+  if (count.empty()) return corners;
+  for (qe::Index v = 0; v < nv; ++v) {
+    if (count[v] < 2) {
+      count[v] = 0;
+      continue;
+    }
+    count[v] = 1;
+    // Start the walk at a sharp edge, so that the first sector keeps the vertex itself.
+    qe::QEdge start = mesh.vertex_edge(v);
+    while (!sharp(start)) start = mesh.onext(start);
+    uint32_t output = v;
+    split_outputs_.push_back(v);
+    qe::QEdge e = start;
+    do {
+      if (!mesh.is_hole(mesh.left(e))) corners.emplace_back(e, output);  // facet between e and onext(e)
+      e = mesh.onext(e);
+      if (e != start && sharp(e)) {  // a sharp edge begins the next sector
+        output = uint32_t(nv + dup_source_.size());
+        dup_source_.push_back(v);
+        split_outputs_.push_back(output);
+      }
+    } while (e != start);
+  }
+  std::sort(corners.begin(), corners.end());
+  return corners;
+}
+
 void Tessellator::build(const qe::Mesh& mesh, scene::MeshBuffers& out) {
   if (out.id == 0) out.id = next_buffer_id++;
+  std::vector<uint8_t> is_split;
+  const auto split_corners = split_sharp_vertices(mesh, is_split);
+  split_facets_.clear();
   loop_start_.clear();
   loop_vertex_.clear();
   loop_start_.reserve(mesh.face_count() + 1);
@@ -49,7 +104,18 @@ void Tessellator::build(const qe::Mesh& mesh, scene::MeshBuffers& out) {
   out.batches.clear();
   for (qe::Index f : faces) {
     loop_start_.push_back(uint32_t(loop_vertex_.size()));
-    for (qe::QEdge e : qe::lnext_orbit(mesh, mesh.face_edge(f))) loop_vertex_.push_back(mesh.org(e));
+    bool touches_split = false;
+    for (qe::QEdge e : qe::lnext_orbit(mesh, mesh.face_edge(f))) {
+      const qe::Index v = mesh.org(e);
+      if (is_split.empty() || !is_split[v]) {
+        loop_vertex_.push_back(v);
+        continue;
+      }
+      const auto it = std::lower_bound(split_corners.begin(), split_corners.end(), std::pair{e, uint32_t(0)});
+      loop_vertex_.push_back(it != split_corners.end() && it->first == e ? it->second : v);
+      touches_split = true;
+    }
+    if (touches_split) split_facets_.push_back(uint32_t(loop_start_.size() - 1));
     const uint32_t b = loop_start_.back(), n = uint32_t(loop_vertex_.size()) - b;
     if (any_surface && (out.batches.empty() || out.batches.back().surface != mesh.face_surface[f])) {
       const uint32_t first = uint32_t(out.triangles.size() / 3);
@@ -77,15 +143,15 @@ void Tessellator::build(const qe::Mesh& mesh, scene::MeshBuffers& out) {
 }
 
 bool Tessellator::update_positions(const qe::Mesh& mesh, scene::MeshBuffers& out) {
-  if (mesh.vertex_count() != vertices_ || out.positions.size() != vertices_) return false;
+  if (mesh.vertex_count() != vertices_ || out.positions.size() != vertices_ + dup_source_.size()) return false;
   compute_geometry(mesh, out);
   ++out.geometry_version;
   return true;
 }
 
 void Tessellator::compute_geometry(const qe::Mesh& mesh, scene::MeshBuffers& out) {
-  const size_t nv = mesh.vertex_count();
-  out.positions.resize(nv);
+  const size_t nv = mesh.vertex_count(), nout = nv + dup_source_.size();
+  out.positions.resize(nout);
   glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
   for (size_t v = 0; v < nv; ++v) {
     const glm::vec3 p(mesh.position[v]);
@@ -97,22 +163,35 @@ void Tessellator::compute_geometry(const qe::Mesh& mesh, scene::MeshBuffers& out
   if (lo.x > hi.x) lo = hi = glm::vec3(0.0f);
   out.bbox_min = lo;
   out.bbox_max = hi;
+  for (size_t k = 0; k < dup_source_.size(); ++k) out.positions[nv + k] = out.positions[dup_source_[k]];
 
   if (mesh.normal.size() == nv && nv > 0) {
-    out.normals.resize(nv);
+    out.normals.resize(nout);
     for (size_t v = 0; v < nv; ++v) out.normals[v] = glm::vec3(mesh.normal[v]);
+    if (split_outputs_.empty()) return;
+    // Split vertices: each sector's own angle-weighted normal (one given normal cannot
+    // be both sides of a crease), from the facets around them only.
+    split_sum_.assign(nout, glm::vec3(0.0f));
+    accumulate_facets(out.positions, split_facets_.data(), split_facets_.size(), split_sum_);
+    for (uint32_t o : split_outputs_) out.normals[o] = unit_or_z(split_sum_[o]);
     return;
   }
   const size_t nf = loop_start_.empty() ? 0 : loop_start_.size() - 1;
   // Large meshes (a subdivision surface being dragged): the facets are split between
   // two threads, and so is the normalisation.
-  util::parallel_sum(nf, kParallelFacets, nv, out.normals, second_sum_,
+  util::parallel_sum(nf, kParallelFacets, nout, out.normals, second_sum_,
                      [&](std::vector<glm::vec3>& sum, size_t f0, size_t f1) {
                        accumulate_normals(out.positions, f0, f1, sum);
                      });
-  util::parallel_halves(nv, kParallelFacets, [&](size_t v0, size_t v1) {
+  util::parallel_halves(nout, kParallelFacets, [&](size_t v0, size_t v1) {
     for (size_t v = v0; v < v1; ++v) out.normals[v] = unit_or_z(out.normals[v]);
   });
+}
+
+// accumulate_normals over a list of facets (loop order indices).
+void Tessellator::accumulate_facets(const std::vector<glm::vec3>& pos, const uint32_t* facets, size_t n,
+                                    std::vector<glm::vec3>& sum) const {
+  for (size_t i = 0; i < n; ++i) accumulate_normals(pos, facets[i], facets[i] + 1, sum);
 }
 
 // Angle-weighted facet normals of facets [f0, f1), added into sum. The facet normal is

@@ -7,6 +7,15 @@
 // face_surface when any facet has a surface of its own. edges holds every live edge
 // once (for WIRE and LOD EDGES).
 //
+// Sharp edges (edge_sharpness > 0, not on a boundary) are shaded sharp: at a vertex
+// with two or more of them the facets around it fall into sectors between the sharp
+// edges, and every sector after the first gets its own copy of the vertex (appended
+// after the mesh's vertices: positions[nv + k] is vertex dup_source k's) with the
+// angle-weighted normal of that sector alone. A crease then shows as a crease in
+// smooth shading instead of being averaged away. A vertex with one sharp edge (a dart)
+// is not split: the surface is smooth around the end of a crease. Given normals (a
+// subdivision result's limit normals) are kept everywhere else.
+//
 // A Tessellator remembers the facet loops in flat arrays, so when only positions
 // change (a dynamic vertex coordinate, a subdivision sweep) update_positions rewrites
 // positions, normals and the bounding box in one linear pass (the normal sums split
@@ -14,6 +23,8 @@
 // geometry_version: the renderer then re-uploads vertices only.
 #pragma once
 
+#include <cstdint>
+#include <utility>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -38,9 +49,20 @@ class Tessellator {
   void compute_geometry(const qe::Mesh& mesh, scene::MeshBuffers& out);
   void accumulate_normals(const std::vector<glm::vec3>& pos, size_t f0, size_t f1,
                           std::vector<glm::vec3>& sum) const;
+  void accumulate_facets(const std::vector<glm::vec3>& pos, const uint32_t* facets, size_t n,
+                         std::vector<glm::vec3>& sum) const;
+  std::vector<std::pair<qe::QEdge, uint32_t>> split_sharp_vertices(const qe::Mesh& mesh, std::vector<uint8_t>& is_split);
   std::vector<uint32_t> loop_start_;   // per facet, into loop_vertex_
-  std::vector<uint32_t> loop_vertex_;  // facet corners in order
+  std::vector<uint32_t> loop_vertex_;  // facet corners in order: output vertex (a copy for
+                                       // a corner in a later sector of a split vertex)
   size_t vertices_ = 0;
+  // Split vertices (see above): the copies' mesh vertices, every split vertex and its
+  // copies (output indices), and the facets (in loop order) around split vertices.
+  // vertices_ + dup_source_.size() output vertices in all.
+  std::vector<uint32_t> dup_source_;
+  std::vector<uint32_t> split_outputs_;
+  std::vector<uint32_t> split_facets_;
+  std::vector<glm::vec3> split_sum_;   // scratch for their sector normals
   std::vector<glm::vec3> second_sum_;  // the second thread's normal sums (kept between frames)
 };
 

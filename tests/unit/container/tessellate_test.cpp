@@ -13,8 +13,9 @@
 namespace slv::nodes {
 namespace {
 
-qe::Mesh unit_cube() {
+qe::Mesh unit_cube(std::vector<qe::EdgeTag> tags = {}) {
   qe::PolygonSoup s;
+  s.edge_tags = std::move(tags);
   for (int i = 0; i < 8; ++i) s.positions.push_back({double(i & 1), double((i >> 1) & 1), double((i >> 2) & 1)});
   s.add_facet({0, 2, 3, 1});
   s.add_facet({4, 5, 7, 6});
@@ -179,6 +180,108 @@ TEST(Tessellate, TwoThreadNormalsMatchOneThread) {
   for (size_t v = 0; v < one.normals.size(); ++v)
     worst = std::max(worst, glm::length(one.normals[v] - two.normals[v]));
   EXPECT_LT(worst, 1e-5f);
+}
+
+// ---- sharp edges shaded sharp ------------------------------------------------------
+
+// Every triangle's three output vertices carry its own facet normal (a cube whose 12
+// edges are all creases: every corner splits into three sectors, one per face).
+TEST(Tessellate, SharpCubeSplitsEveryCornerIntoThree) {
+  std::vector<qe::EdgeTag> tags;
+  for (uint32_t a = 0; a < 8; ++a)
+    for (uint32_t bit : {1u, 2u, 4u})
+      if (!(a & bit)) tags.push_back({a, a | bit, 10.0f});
+  ASSERT_EQ(tags.size(), 12u);
+  const qe::Mesh m = unit_cube(tags);
+  scene::MeshBuffers b;
+  tessellate(m, b);
+  ASSERT_EQ(b.positions.size(), 24u);
+  ASSERT_EQ(b.normals.size(), 24u);
+  EXPECT_EQ(b.triangles.size(), 36u);
+  EXPECT_EQ(b.edges.size(), 24u);
+  for (uint32_t i : b.edges) EXPECT_LT(i, 8u);  // edges keep the mesh's vertices
+  for (size_t i = 0; i < b.triangles.size(); i += 3) {
+    const glm::vec3 a = b.positions[b.triangles[i]], c = b.positions[b.triangles[i + 1]], d = b.positions[b.triangles[i + 2]];
+    const glm::vec3 fn = glm::normalize(glm::cross(c - a, d - a));
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(glm::length(b.normals[b.triangles[i + k]] - fn), 0.0f, 1e-6f);
+  }
+  for (size_t k = 8; k < 24; ++k) {  // every copy sits on a cube corner
+    bool corner = false;
+    for (size_t v = 0; v < 8; ++v) corner |= b.positions[k] == b.positions[v];
+    EXPECT_TRUE(corner) << k;
+  }
+}
+
+// A crease loop around the top face: its four vertices split in two (top, sides);
+// the others and a dart (one sharp edge) stay whole.
+TEST(Tessellate, CreaseLoopSplitsInTwoSectors) {
+  const qe::Mesh m = unit_cube({{4, 5, 10.0f}, {5, 7, 10.0f}, {7, 6, 0.5f}, {6, 4, 2.0f}});  // semi-sharp counts
+  scene::MeshBuffers b;
+  Tessellator t;
+  t.build(m, b);
+  ASSERT_EQ(b.positions.size(), 12u);
+  const glm::vec3 up(0, 0, 1);
+  size_t top_corners = 0;
+  for (size_t i = 0; i < b.triangles.size(); i += 3) {
+    const glm::vec3 a = b.positions[b.triangles[i]], c = b.positions[b.triangles[i + 1]], d = b.positions[b.triangles[i + 2]];
+    if (glm::dot(glm::cross(c - a, d - a), up) < 0.5f) continue;  // not the top face
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_NEAR(glm::length(b.normals[b.triangles[i + k]] - up), 0.0f, 1e-6f);
+      ++top_corners;
+    }
+  }
+  EXPECT_EQ(top_corners, 6u);
+  // Vertex 4 = (0, 0, 1): the sides' sector averages faces x = 0 and y = 0.
+  bool found = false;
+  for (size_t k = 0; k < b.positions.size(); ++k)
+    if (b.positions[k] == glm::vec3(0, 0, 1) && glm::length(b.normals[k] - up) > 0.5f) {
+      EXPECT_NEAR(glm::length(b.normals[k] - glm::normalize(glm::vec3(-1, -1, 0))), 0.0f, 1e-4f);
+      found = true;
+    }
+  EXPECT_TRUE(found);
+  // Bottom vertices are not split: the diagonal normals of an unsplit cube corner.
+  EXPECT_NEAR(glm::dot(b.normals[0], glm::normalize(glm::vec3(-1, -1, -1))), 1.0f, 1e-6f);
+  // Positions move, copies follow, indices stay.
+  qe::Mesh moved = m;
+  for (auto& p : moved.position) p += glm::dvec3(0, 0, 3);
+  const auto tris = b.triangles;
+  ASSERT_TRUE(t.update_positions(moved, b));
+  EXPECT_EQ(b.triangles, tris);
+  for (size_t k = 8; k < 12; ++k) EXPECT_GE(b.positions[k].z, 4.0f - 1e-6f);  // copies of top vertices
+
+  scene::MeshBuffers dart;
+  tessellate(unit_cube({{4, 5, 10.0f}}), dart);
+  EXPECT_EQ(dart.positions.size(), 8u);
+}
+
+// Given normals stay where a vertex is not split; split vertices get sector normals.
+TEST(Tessellate, GivenNormalsWithCreases) {
+  qe::Mesh m = unit_cube({{4, 5, 10.0f}, {5, 7, 10.0f}, {7, 6, 10.0f}, {6, 4, 10.0f}});
+  m.normal.assign(8, glm::dvec3(0, 1, 0));
+  scene::MeshBuffers b;
+  tessellate(m, b);
+  ASSERT_EQ(b.normals.size(), 12u);
+  for (size_t v = 0; v < 4; ++v) EXPECT_EQ(b.normals[v], glm::vec3(0, 1, 0));
+  size_t up = 0;
+  for (size_t k = 4; k < 12; ++k) {  // the top vertices and their copies: sector normals
+    EXPECT_NE(b.normals[k], glm::vec3(0, 1, 0)) << k;
+    up += glm::length(b.normals[k] - glm::vec3(0, 0, 1)) < 1e-6f;
+  }
+  EXPECT_EQ(up, 4u);  // one top sector per split vertex
+}
+
+// Sharpness on boundary edges (or an open mesh's rim) does not split anything.
+TEST(Tessellate, BoundarySharpnessDoesNotSplit) {
+  qe::PolygonSoup s;
+  s.positions = {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {0, 1, 0}, {1, 1, 0}, {2, 1, 0}};
+  s.add_facet({0, 1, 4, 3});
+  s.add_facet({1, 2, 5, 4});
+  s.edge_tags = {{0, 1, 10.0f}, {1, 2, 10.0f}, {2, 5, 10.0f}};
+  qe::Mesh m;
+  qe::build_mesh(s, m);
+  scene::MeshBuffers b;
+  tessellate(m, b);
+  EXPECT_EQ(b.positions.size(), 6u);
 }
 
 }  // namespace
