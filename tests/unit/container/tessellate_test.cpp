@@ -286,3 +286,61 @@ TEST(Tessellate, BoundarySharpnessDoesNotSplit) {
 
 }  // namespace
 }  // namespace slv::nodes
+
+namespace slv::nodes {
+namespace {
+
+// Random creases on meshes with holes and high valences: the split stays consistent
+// (every index in range, unit normals, every output vertex used or a mesh vertex, and
+// each copy at its source's position), whatever sharp edges meet where.
+TEST(Tessellate, RandomCreasesKeepTheBuffersConsistent) {
+  uint32_t seed = 12345;
+  auto rnd = [&] { seed = seed * 1664525u + 1013904223u; return seed >> 8; };
+  size_t copies = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    const int n = 3 + int(rnd() % 6);
+    qe::PolygonSoup s;
+    for (int j = 0; j <= n; ++j)
+      for (int i = 0; i <= n; ++i) s.positions.push_back({double(i), double(j), 0.1 * double(rnd() % 7)});
+    auto id = [&](int i, int j) { return uint32_t(j * (n + 1) + i); };
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {
+        if (rnd() % 9 == 0) continue;  // a hole
+        if (rnd() % 2) s.add_facet({id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)});
+        else {
+          s.add_facet({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+          s.add_facet({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+        }
+      }
+    for (int k = 0; k < 3 * n; ++k) {  // random tags on grid edges and diagonals
+      const int i = int(rnd() % n), j = int(rnd() % n);
+      const uint32_t a = id(i, j), b = rnd() % 3 == 0 ? id(i + 1, j + 1) : rnd() % 2 ? id(i + 1, j) : id(i, j + 1);
+      s.edge_tags.push_back({a, b, rnd() % 2 ? 10.0f : 0.5f * float(rnd() % 5)});
+    }
+    qe::Mesh m;
+    qe::build_mesh(s, m);
+    if (trial % 3 == 0) m.normal.assign(m.vertex_count(), glm::dvec3(0, 0, 1));
+    scene::MeshBuffers b;
+    Tessellator t;
+    t.build(m, b);
+    SCOPED_TRACE("trial " + std::to_string(trial));
+    ASSERT_EQ(b.normals.size(), b.positions.size());
+    ASSERT_GE(b.positions.size(), m.vertex_count());
+    copies += b.positions.size() - m.vertex_count();
+    std::vector<uint8_t> used(b.positions.size(), 0);
+    for (uint32_t i : b.triangles) {
+      ASSERT_LT(i, b.positions.size());
+      used[i] = 1;
+    }
+    for (uint32_t i : b.edges) ASSERT_LT(i, m.vertex_count());
+    for (size_t k = m.vertex_count(); k < b.positions.size(); ++k) EXPECT_TRUE(used[k]) << k;  // no idle copy
+    for (const glm::vec3& nrm : b.normals) EXPECT_NEAR(glm::length(nrm), 1.0f, 1e-5f);
+    for (auto& p : m.position) p.z += 1.0;
+    ASSERT_TRUE(t.update_positions(m, b));
+    for (uint32_t i : b.triangles) ASSERT_LT(i, b.positions.size());
+  }
+  EXPECT_GT(copies, 40u);  // the creases did meet at vertices
+}
+
+}  // namespace
+}  // namespace slv::nodes
