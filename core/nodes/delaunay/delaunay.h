@@ -41,10 +41,11 @@ struct DelaunayStats {
   size_t walk_steps = 0;         // point location steps (incremental)
   size_t fallbacks = 0;          // bounding-triangle pocket fill gave up; rebuilt without
   bool two_threads = false;      // divide and conquer built its halves in two threads
-  // ... and then the thread CPU time of each half (this thread's, the other's): with
-  // `seconds`, what the build would take on an idle machine can be told from a
-  // loaded one (the other thread's wait for a core is not counted).
-  double half_cpu_seconds[2] = {0, 0};
+  // Over the steps run in two threads (util::second_thread_allowed()): how much longer
+  // the second thread's part took than the calling thread's, in thread CPU time (0
+  // where shorter), summed. The calling thread's CPU time plus this is the wall time
+  // on two idle cores; on a loaded machine the second thread also waits for a core.
+  double second_thread_excess_seconds = 0;
   double seconds = 0;
 };
 

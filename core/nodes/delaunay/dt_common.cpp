@@ -227,22 +227,28 @@ DelaunayResult delaunay(const std::vector<glm::dvec2>& pts, DelaunayType type,
   const bool bulk_edges = type != DelaunayType::ConvexHull;
   if (!bulk_edges) out.reserve(0, 3 * pts.size(), 0);
   const size_t n = pts.size();
-  qe::reserve_big(out.position, n);
-  qe::reserve_big(qe::MeshAccess::vertex_edge(out), n);
-  qe::reserve_big(out.vertex_corner, n);
-  qe::reserve_big(out.vertex_sharpness, n);
-  qe::reserve_big(out.face_hole, 2 * n);
-  qe::reserve_big(out.face_surface, 2 * n);
-  qe::reserve_big(qe::MeshAccess::face_edge(out), 2 * n);
-  // All vertices at once (add_vertex per point grows five arrays one by one).
-  out.position.resize(pts.size());
-  for (size_t i = 0; i < pts.size(); ++i) out.position[i] = {pts[i].x, pts[i].y, 0.0};
-  qe::MeshAccess::size_vertices(out);
+  auto vertices = [&] {
+    qe::reserve_big(out.position, n);
+    qe::reserve_big(qe::MeshAccess::vertex_edge(out), n);
+    qe::reserve_big(out.vertex_corner, n);
+    qe::reserve_big(out.vertex_sharpness, n);
+    qe::reserve_big(out.face_hole, 2 * n);
+    qe::reserve_big(out.face_surface, 2 * n);
+    qe::reserve_big(qe::MeshAccess::face_edge(out), 2 * n);
+    // All vertices at once (add_vertex per point grows five arrays one by one).
+    out.position.resize(n);
+    for (size_t i = 0; i < n; ++i) out.position[i] = {pts[i].x, pts[i].y, 0.0};
+    qe::MeshAccess::size_vertices(out);
+  };
   Job job;
   job.pts = &pts;
   job.res = &res;
   job.randomize = randomize;
-  dedupe(pts, job);
+  // The sorted distinct points and the output's vertices are independent (`job` and
+  // res.representative, `out`): a second thread may write the latter (mostly
+  // first-touch page faults) while this one sorts.
+  run_two(util::use_two_threads(n, kTwoThreadPoints), res.stats, [&] { dedupe(pts, job); },
+          vertices);
   res.stats.distinct_points = job.distinct.size();
   if (job.distinct.size() < pts.size())
     res.warnings.push_back("terrain: " + std::to_string(pts.size() - job.distinct.size()) +

@@ -20,7 +20,6 @@
 // over the mesh type (qe::Mesh has the same operator names), but only FlatMesh is
 // instantiated, so only that is compiled and tested.
 #include <algorithm>
-#include <ctime>
 
 #include "nodes/delaunay/dt_flat_mesh.h"
 #include "nodes/delaunay/dt_internal.h"
@@ -267,9 +266,8 @@ constexpr int kZBits = 22;
 // Records beyond 3 per point, for each range of a split.
 constexpr size_t kEdgeMargin = 64;
 // From this many points on, the two halves of the top-level cut are built apart (and
-// by two threads when allowed): below it a thread's start (~50 us) is a noticeable
-// part of the build (measured: docs/bench/hull-delaunay.md).
-constexpr size_t kSplitPoints = size_t(1) << 14;
+// by two threads when allowed; dt_internal.h).
+constexpr size_t kSplitPoints = kTwoThreadPoints;
 uint64_t spread_bits(uint32_t v) {  // bit i -> bit 2i
   uint64_t x = v;
   x = (x | (x << 16)) & 0x0000FFFF0000FFFFull;
@@ -324,19 +322,6 @@ void zorder_sort(const std::vector<glm::dvec2>& pts, std::vector<uint64_t>& keys
     order.swap(o1);
   }
   keys.swap(k0);
-}
-
-// The calling thread's CPU time spent in f().
-template <class F>
-double thread_cpu_seconds(F&& f) {
-  auto now = [] {
-    timespec t{};
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-    return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
-  };
-  const double t0 = now();
-  f();
-  return now() - t0;
 }
 
 }  // namespace
@@ -397,15 +382,9 @@ void divide_and_conquer(Job& job, qe::Mesh& out, bool alternating) {
       r = alternating ? rdc.zorder(ids.data() + at, keys.data() + at, m - at, bit)
                       : rdc.plain(ids.data() + at, m - at);
     };
-    if (util::use_two_threads(m, kSplitPoints)) {
-      double* cpu = job.res->stats.half_cpu_seconds;
-      util::run_both([&] { cpu[0] = thread_cpu_seconds(left); },
-                     [&] { cpu[1] = thread_cpu_seconds(right); });
-      job.res->stats.two_threads = true;
-    } else {
-      left();
-      right();
-    }
+    const bool two = util::use_two_threads(m, kSplitPoints);
+    run_two(two, job.res->stats, left, right);
+    job.res->stats.two_threads = two;
     w.join(part);
     root = alternating ? dc.merge_along(l, r, axis) : dc.merge(l, r);
     broken = rdc.broken;
@@ -423,7 +402,7 @@ void divide_and_conquer(Job& job, qe::Mesh& out, bool alternating) {
     e = w.rprev(e);
     if (e == root.le) break;
   }
-  write_triangulation<A>(w, out, vmap, local, job.hull_count);
+  write_triangulation<A>(w, out, vmap, local, job);
 }
 
 template void divide_and_conquer<geom::Accuracy::FloatNaive>(Job&, qe::Mesh&, bool);

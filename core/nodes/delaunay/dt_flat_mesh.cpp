@@ -133,12 +133,10 @@ void FlatMesh::compact() {
   free_ = kNil;
 }
 
-void FlatMesh::write_edges(qe::Mesh& out, const std::vector<uint32_t>& vmap) const {
+void FlatMesh::write_rings(qe::Mesh& out, const std::vector<uint32_t>& vmap) const {
   using qe::MeshAccess;
   const uint32_t cap = uint32_t(edge_capacity());  // all live (compact)
-  MeshAccess::allocate_edges(out, cap);
   auto& on = MeshAccess::onext(out);
-  auto& og = MeshAccess::org(out);
   auto& ve = MeshAccess::vertex_edge(out);
   for (H q = 0; q < 4 * cap; q += 2) {
     const Rec& rc = r(q);
@@ -147,9 +145,7 @@ void FlatMesh::write_edges(qe::Mesh& out, const std::vector<uint32_t>& vmap) con
     // InvRot(Oprev(e)); oprev is stored, so every edge's four entries are written from
     // its own records, in order (derive_dual_onext scatters them instead).
     on[qe::rot(q)] = qe::invrot(rc.oprev);
-    const uint32_t v = vmap[rc.org];
-    og[q] = v;
-    ve[v] = q;
+    ve[vmap[rc.org]] = q;  // (the last edge out of each vertex, as the kernel's builders)
   }
 }
 

@@ -127,21 +127,29 @@ class alignas(64) FlatMesh {
   // orbits are cheaper to walk in these compact records than in the kernel's.
   // `pts` (local ids) is only prefetched from, ahead of the ccw tests.
   // Compacts the records first (so this consumes the scratch's free list).
-  template <class Ccw>
-  void write_to(qe::Mesh& out, const std::vector<uint32_t>& vmap, Ccw&& ccw,
+  // both(f, g) runs two independent steps (in two threads, or one after the other):
+  // compacting beside sizing the output's edge arrays, then the rings beside the
+  // origins and faces. The result is the same either way.
+  template <class Ccw, class Both>
+  void write_to(qe::Mesh& out, const std::vector<uint32_t>& vmap, Ccw&& ccw, Both&& both,
                 const void* pts = nullptr, size_t pt_size = 0) {
-    compact();
-    write_edges(out, vmap);
-    write_faces(out, ccw, static_cast<const char*>(pts), pt_size);
+    const size_t edges = live_;
+    both([&] { compact(); }, [&] { qe::MeshAccess::allocate_edges(out, edges); });
+    // write_rings writes onext and the vertex edges, write_faces the origins (primal
+    // and dual) and the face arrays: no array is written by both, so no cache line.
+    both([&] { write_rings(out, vmap); },
+         [&] { write_faces(out, vmap, ccw, static_cast<const char*>(pts), pt_size); });
   }
 
  private:
   // Moves the last live records into the holes of deleted ones, so that the live
   // edges are 0..live-1 and every half-edge's name is its quarter-edge in the output.
   void compact();
-  void write_edges(qe::Mesh& out, const std::vector<uint32_t>& vmap) const;
+  // Into edge arrays already sized for edge_capacity() edges (allocate_edges).
+  void write_rings(qe::Mesh& out, const std::vector<uint32_t>& vmap) const;
   template <class Ccw>
-  void write_faces(qe::Mesh& out, Ccw&& ccw, const char* pts, size_t pt_size) const;
+  void write_faces(qe::Mesh& out, const std::vector<uint32_t>& vmap, Ccw&& ccw,
+                   const char* pts, size_t pt_size) const;
 
   struct Rec {
     H onext = kNil, oprev = kNil;
@@ -164,36 +172,51 @@ class alignas(64) FlatMesh {
 };
 
 template <class Ccw>
-void FlatMesh::write_faces(qe::Mesh& out, Ccw&& ccw, const char* pts, size_t pt_size) const {
+void FlatMesh::write_faces(qe::Mesh& out, const std::vector<uint32_t>& vmap, Ccw&& ccw,
+                           const char* pts, size_t pt_size) const {
   out.face_hole.clear();
   out.face_surface.clear();
   qe::MeshAccess::face_edge(out).clear();
   auto& og = qe::MeshAccess::org(out);
   auto& fe = qe::MeshAccess::face_edge(out);
   // A half-edge already has its face when its dual quarter-edge has an origin
-  // (allocate_edges left them all kNone): no separate "seen" array.
+  // (allocate_edges left them all kNone): no separate "seen" array. Every half-edge
+  // is in one orbit, so this also writes every primal origin once.
   const H end = H(4 * edge_capacity());
-  constexpr H kAhead = 2 * 16;  // half-edges: the orbit walks are cache misses
+  // The orbit walks are cache misses: two stages of prefetch, 2 * kAhead half-edges
+  // ahead the record of lnext (whose own record is next to this one's), kAhead ahead
+  // what the triangle's writes need from there (lnext of that, the origins' entries).
+  constexpr H kAhead = 2 * 16;
   for (H start = 0; start < end; start += 2) {
+    if (start + 2 * kAhead < end) __builtin_prefetch(&rec_[lnext(start + 2 * kAhead) >> 1]);
     if (start + kAhead < end) {
       const H ahead = start + kAhead;
-      __builtin_prefetch(&rec_[lnext(ahead) >> 1]);
+      const H a1 = lnext(ahead), a2 = lnext(a1);
+      __builtin_prefetch(&rec_[a2 >> 1]);
+      __builtin_prefetch(&og[a1], 1);
+      __builtin_prefetch(&og[a2], 1);
+      __builtin_prefetch(&vmap[org(a1)]);
       if (pts) {
         __builtin_prefetch(pts + size_t(org(ahead)) * pt_size);
         __builtin_prefetch(pts + size_t(dest(ahead)) * pt_size);
+        __builtin_prefetch(pts + size_t(dest(a1)) * pt_size);
       }
     }
     if (og[qe::invrot(start)] != qe::kNone) continue;
     const H e1 = lnext(start), e2 = lnext(e1);
     if (lnext(e2) == start) {  // a triangle (almost every orbit): one walk
       const qe::Index f = out.add_face(!ccw(org(start), dest(start), dest(e1)));
-      for (H e : {start, e1, e2}) og[qe::invrot(e)] = f;  // e's left face
+      for (H e : {start, e1, e2}) {
+        og[e] = vmap[org(e)];
+        og[qe::invrot(e)] = f;  // e's left face
+      }
       fe[f] = start;
       continue;
     }
     const qe::Index f = out.add_face(true);
     H e = start;
     do {
+      og[e] = vmap[org(e)];
       og[qe::invrot(e)] = f;
       e = lnext(e);
     } while (e != start);

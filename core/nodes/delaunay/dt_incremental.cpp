@@ -315,7 +315,7 @@ void incremental(Job& job, qe::Mesh& out, bool bounded, bool naive_locate) {
   const uint32_t m = uint32_t(order.size());
   std::vector<uint32_t> vmap(order);
   FlatMesh w(3 * size_t(m) + 64);
-  auto write = [&] { write_triangulation<A>(w, out, vmap, local, job.hull_count); };
+  auto write = [&] { write_triangulation<A>(w, out, vmap, local, job); };
   if (!bounded) {
     // Points collinear with the first two form a chain until the first one off it.
     uint32_t k = 2;

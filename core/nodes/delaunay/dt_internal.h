@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <ctime>
 #include <vector>
 
 #include <glm/vec2.hpp>
@@ -10,6 +11,7 @@
 #include "nodes/delaunay/delaunay.h"
 #include "quadedge/big_arrays.h"
 #include "quadedge/mesh.h"
+#include "util/parallel.h"
 
 namespace slv::nodes::dt {
 
@@ -19,6 +21,37 @@ using qe::QEdge;
 // Large arrays on transparent huge pages (quadedge/big_arrays.h): the first touch of
 // fresh 4 KB pages costs more than the work done in them on this kind of machine.
 using qe::big_resize;
+
+// From this many points on, work that splits in two independent parts is given to two
+// threads (when util::second_thread_allowed()): divide and conquer's two top-level
+// halves, the output's vertices beside the sort, the output's edges beside its faces.
+// Below it a thread's start (~50 us) is a noticeable part of the build (measured:
+// docs/bench/hull-delaunay.md).
+constexpr size_t kTwoThreadPoints = size_t(1) << 14;
+
+// The calling thread's CPU time spent in f().
+template <class F>
+double thread_cpu_seconds(F&& f) {
+  timespec t0{}, t1{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t0);
+  f();
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t1);
+  return double(t1.tv_sec - t0.tv_sec) + 1e-9 * double(t1.tv_nsec - t0.tv_nsec);
+}
+
+// Runs first() here and second() in a second thread, or both here one after the other
+// when `two` is false; counts the second thread's excess (DelaunayStats).
+template <class F, class G>
+void run_two(bool two, DelaunayStats& st, F&& first, G&& second) {
+  if (!two) {
+    first();
+    second();
+    return;
+  }
+  double a = 0, b = 0;
+  util::run_both([&] { a = thread_cpu_seconds(first); }, [&] { b = thread_cpu_seconds(second); });
+  st.second_thread_excess_seconds += b > a ? b - a : 0.0;
+}
 
 // Predicates over vertex ids of one point array, at one accuracy.
 template <geom::Accuracy A>
@@ -109,11 +142,13 @@ bool all_collinear(const std::vector<glm::dvec2>& pts, const std::vector<uint32_
 // orientation test is made (and no point prefetched for one).
 template <geom::Accuracy A, class W>
 void write_triangulation(W& w, qe::Mesh& out, const std::vector<uint32_t>& vmap,
-                         const std::vector<glm::dvec2>& local, size_t hull_count) {
+                         const std::vector<glm::dvec2>& local, Job& job) {
   const Geo<A> g{local.data()};
-  const bool trusted = A != geom::Accuracy::FloatNaive && hull_count > 3;
+  const bool trusted = A != geom::Accuracy::FloatNaive && job.hull_count > 3;
+  const bool two = util::use_two_threads(local.size(), kTwoThreadPoints);
   w.write_to(out, vmap,
              [&](uint32_t a, uint32_t b, uint32_t c) { return trusted || g.ccw(a, b, c); },
+             [&](auto&& first, auto&& second) { run_two(two, job.res->stats, first, second); },
              trusted ? nullptr : local.data(), sizeof(glm::dvec2));
 }
 

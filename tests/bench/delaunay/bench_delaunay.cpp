@@ -9,9 +9,9 @@
 // which counts both threads' work only as far as they overlap; only meaningful on an
 // otherwise idle machine), each against CGAL's one-thread CPU time from the same run.
 // On a loaded machine the second thread waits for a core; the "idle estimate" is the
-// calling thread's CPU time with its half's time replaced by the longer half's (thread
-// CPU times from DelaunayStats::half_cpu_seconds), i.e. the wall time the two threads
-// would take on two free cores.
+// calling thread's CPU time plus, for each step run in two threads, how much longer
+// the second thread's part took (DelaunayStats::second_thread_excess_seconds): the
+// wall time on two free cores.
 #include <CGAL/Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
@@ -88,17 +88,14 @@ static void run(const char* label, const std::vector<glm::dvec2>& pts, int reps,
       util::second_thread_allowed() = false;
       const double one = best_of(reps, build);
       util::second_thread_allowed() = true;
-      // Two threads: wall time, and the idle-machine estimate from thread CPU times
-      // (this thread's time with its half replaced by the longer of the two halves).
+      // Two threads: wall time, and the idle-machine estimate from thread CPU times.
       double two = 1e30, idle = 1e30;
       for (int r = 0; r < std::max(reps, 3); ++r) {
         const double w0 = wall_now(), c0 = cpu_now();
         build();
         const double c = cpu_now() - c0, w = wall_now() - w0;
         two = std::min(two, w);
-        if (st.two_threads)
-          idle = std::min(idle, c - st.half_cpu_seconds[0] +
-                                    std::max(st.half_cpu_seconds[0], st.half_cpu_seconds[1]));
+        if (st.two_threads) idle = std::min(idle, c + st.second_thread_excess_seconds);
       }
       util::second_thread_allowed() = threads_allowed;
       char est[64] = "";

@@ -375,6 +375,8 @@ std::vector<std::pair<slv::qe::Index, slv::qe::Index>> edges_in_order(const slv:
 // Cross-checks that do not share the split: in general position the edge set is
 // CGAL's; on small-integer input FLOAT_NAIVE (never split) has exact signs, so its
 // edges are those of the unsplit algorithm, which the split one must reproduce.
+// The incremental type shares the two-thread steps around the algorithm (the sort
+// beside the vertices, FlatMesh::write_to): it is checked the same way.
 TEST(DelaunayTwoThreads, SplitBuildEqualsOneThreadAndUnsplit) {
   ThreadSwitch restore;
   struct Input {
@@ -400,8 +402,14 @@ TEST(DelaunayTwoThreads, SplitBuildEqualsOneThreadAndUnsplit) {
     inputs.push_back({"integer duplicates 60000", p, false, true});
   }
   for (const Input& in : inputs) {
-    for (auto t : {DelaunayType::DivideAndConquer, DelaunayType::DivideAndConquerAlternating}) {
+    for (auto t : {DelaunayType::DivideAndConquer, DelaunayType::DivideAndConquerAlternating,
+                   DelaunayType::Incremental}) {
       SCOPED_TRACE(in.name + " " + slv::nodes::to_string(t));
+      const bool dc = t != DelaunayType::Incremental;
+      // (Not the incremental type on the collinear inputs: on many collinear points
+      // plus one it returns too few triangles with one thread already, a separate
+      // bug of that type, still open.)
+      if (!dc && in.name.rfind("collinear", 0) == 0) continue;
       slv::qe::Mesh one, two;
       slv::util::second_thread_allowed() = false;
       const DelaunayResult r1 = slv::nodes::delaunay(in.pts, t, Accuracy::Float, false, one);
@@ -409,11 +417,20 @@ TEST(DelaunayTwoThreads, SplitBuildEqualsOneThreadAndUnsplit) {
       const DelaunayResult r2 = slv::nodes::delaunay(in.pts, t, Accuracy::Float, false, two);
       ASSERT_GE(r1.stats.distinct_points, 16384u) << "too small to be split";
       EXPECT_FALSE(r1.stats.two_threads);
-      EXPECT_TRUE(r2.stats.two_threads) << "the second thread did not run";
+      EXPECT_EQ(r2.stats.two_threads, dc) << "the second thread did not build a half";
       expect_delaunay(in.pts, two, r2);
       EXPECT_TRUE(edges_in_order(one) == edges_in_order(two)) << "one thread and two differ";
       EXPECT_EQ(one.face_hole, two.face_hole);
       EXPECT_EQ(r1.stats.triangles, r2.stats.triangles);
+      size_t differ = one.edge_capacity() != two.edge_capacity();
+      for (slv::qe::Index ed = 0; differ == 0 && ed < one.edge_capacity(); ++ed)
+        for (slv::qe::QEdge e : {slv::qe::primal(ed), slv::qe::sym(slv::qe::primal(ed))})
+          differ += one.left(e) != two.left(e) || one.onext(e) != two.onext(e);
+      for (size_t f = 0; differ == 0 && f < one.face_count(); ++f)
+        differ += one.face_edge(f) != two.face_edge(f);
+      for (size_t v = 0; differ == 0 && v < one.vertex_count(); ++v)
+        differ += one.vertex_edge(v) != two.vertex_edge(v);
+      EXPECT_EQ(differ, 0u) << "rings, faces or vertex edges differ";
       const EdgeSet e2 = mesh_edges(two);
       if (in.general) {
         EXPECT_TRUE(e2 == cgal_edges(in.pts)) << "not CGAL's triangulation";
