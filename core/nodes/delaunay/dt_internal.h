@@ -27,7 +27,7 @@ using qe::big_resize;
 // halves, the output's vertices beside the sort, the output's edges beside its faces.
 // Below it a thread's start (~50 us) is a noticeable part of the build (measured:
 // docs/bench/hull-delaunay.md).
-constexpr size_t kTwoThreadPoints = size_t(1) << 14;
+constexpr size_t kTwoThreadPoints = size_t(1) << 13;
 
 // The calling thread's CPU time spent in f().
 template <class F>

@@ -4,7 +4,7 @@
 // the section where the allocator keeps freed memory.
 //
 // Divide and conquer builds the halves of its top-level cut in two threads (from
-// 16384 points on, when util::second_thread_allowed()): its lines give our time with
+// 8192 points on, when util::second_thread_allowed()): its lines give our time with
 // one thread (thread CPU time, as every other figure here) and with two (wall time,
 // which counts both threads' work only as far as they overlap; only meaningful on an
 // otherwise idle machine), each against CGAL's one-thread CPU time from the same run.

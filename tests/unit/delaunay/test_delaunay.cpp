@@ -366,7 +366,7 @@ std::vector<std::pair<slv::qe::Index, slv::qe::Index>> edges_in_order(const slv:
 
 }  // namespace
 
-// From 16384 distinct points on (kSplitPoints, dt_divide_conquer.cpp) divide and
+// From 8192 distinct points on (kTwoThreadPoints, dt_internal.h) divide and
 // conquer builds the two halves of its top-level cut in separate record ranges, by
 // two threads when util::second_thread_allowed(), and merges them on one. With one
 // thread or two the result must be the same mesh (edge for edge, in order) and a
@@ -415,7 +415,7 @@ TEST(DelaunayTwoThreads, SplitBuildEqualsOneThreadAndUnsplit) {
       const DelaunayResult r1 = slv::nodes::delaunay(in.pts, t, Accuracy::Float, false, one);
       slv::util::second_thread_allowed() = true;
       const DelaunayResult r2 = slv::nodes::delaunay(in.pts, t, Accuracy::Float, false, two);
-      ASSERT_GE(r1.stats.distinct_points, 16384u) << "too small to be split";
+      ASSERT_GE(r1.stats.distinct_points, 8192u) << "too small to be split";
       EXPECT_FALSE(r1.stats.two_threads);
       EXPECT_EQ(r2.stats.two_threads, dc) << "the second thread did not build a half";
       expect_delaunay(in.pts, two, r2);
