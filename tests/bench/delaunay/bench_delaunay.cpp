@@ -72,7 +72,6 @@ static void run(const char* label, const std::vector<glm::dvec2>& pts, int reps,
       nodes::DelaunayType::DivideAndConquer, nodes::DelaunayType::DivideAndConquerAlternating,
       nodes::DelaunayType::Incremental, nodes::DelaunayType::IncrementalNoBound,
       nodes::DelaunayType::ConvexHull, nodes::DelaunayType::IncrementalSlow};
-  const bool threads_allowed = util::second_thread_allowed();
   for (auto t : types) {
     if (t == nodes::DelaunayType::IncrementalSlow && !with_slow) continue;
     if (g_dc_only && !is_dc(t)) continue;
@@ -97,7 +96,7 @@ static void run(const char* label, const std::vector<glm::dvec2>& pts, int reps,
         two = std::min(two, w);
         if (st.two_threads) idle = std::min(idle, c + st.second_thread_excess_seconds);
       }
-      util::second_thread_allowed() = threads_allowed;
+      util::second_thread_allowed() = false;
       char est[64] = "";
       if (idle < 1e30) std::snprintf(est, sizeof est, " [idle estimate %.1f ms, %.2fx]", idle * 1e3, tc / idle);
       std::printf("%-28s n=%-8zu %-32s ours %8.1f ms (1 thread) %8.1f ms (2 threads, wall) | CGAL %8.1f ms"
@@ -121,6 +120,11 @@ static std::vector<glm::dvec2> uniform(size_t n, uint32_t seed) {
 }
 
 int main(int argc, char** argv) {
+  // One thread everywhere but in the two-thread figures of the D&C lines: the other
+  // types (and the moving terrain's rebuilds) also hand the sort's neighbour step and
+  // the result's writing to a second thread from 8192 points on, which thread CPU time
+  // would not count.
+  util::second_thread_allowed() = false;
   bool quick = false, warm_only = false;
   for (int i = 1; i < argc; ++i) {
     quick = quick || std::strcmp(argv[i], "--quick") == 0;
