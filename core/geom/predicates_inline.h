@@ -101,6 +101,9 @@ inline int orient3d_t(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3
                         (std::fabs(adxbdy) + std::fabs(bdxady)) * std::fabs(cdz);
     const double bound = detail::kO3dBound * perm;
     if ((det > bound || -det > bound) && bound > detail::kTiny) return detail::sign_of(det);
+    // A repeated point: two equal rows, determinant exactly 0 (see orient2d_t); the
+    // hull's flat-vertex test asks such questions of every vertex's star.
+    if (a == b || a == c || a == d || b == c || b == d || c == d) return 0;
     return detail::orient3d_exact(a, b, c, d);
   }
 }

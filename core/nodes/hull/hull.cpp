@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "geom/predicates_inline.h"
+#include "nodes/hull/flat_vertices.h"
 #include "nodes/hull/quickhull_core.h"
 #include "nodes/hull/triangle_mesh.h"
 
@@ -77,6 +78,28 @@ std::vector<uint32_t> planar_hull(const std::vector<glm::dvec3>& pts, uint32_t a
   return h;  // counter-clockwise in the projection
 }
 
+// nbr[t][i]: the triangle across v[t][i] -> v[t][i+1] (the one with the reverse edge).
+std::vector<std::array<uint32_t, 3>> triangle_neighbours(const std::vector<std::array<uint32_t, 3>>& v) {
+  struct Half {
+    uint64_t key;  // (from, to)
+    uint32_t t;
+    int i;
+    bool operator<(const Half& o) const { return key < o.key; }
+  };
+  std::vector<Half> halves;
+  halves.reserve(3 * v.size());
+  for (uint32_t t = 0; t < v.size(); ++t)
+    for (int i = 0; i < 3; ++i) halves.push_back({(uint64_t(v[t][i]) << 32) | v[t][(i + 1) % 3], t, i});
+  std::sort(halves.begin(), halves.end());
+  std::vector<std::array<uint32_t, 3>> nbr(v.size(), {qe::kNone, qe::kNone, qe::kNone});
+  for (const Half& h : halves) {
+    const uint64_t rev = (h.key << 32) | (h.key >> 32);
+    const auto it = std::lower_bound(halves.begin(), halves.end(), Half{rev, 0, 0});
+    if (it != halves.end() && it->key == rev) nbr[h.t][h.i] = it->t;
+  }
+  return nbr;
+}
+
 }  // namespace
 
 HullResult convex_hull(const std::vector<glm::dvec3>& pts, Accuracy acc, qe::Mesh& out,
@@ -107,9 +130,14 @@ HullResult convex_hull(const std::vector<glm::dvec3>& pts, Accuracy acc, qe::Mes
         "convexhull: FLOAT_NAIVE predicates contradicted each other (the horizon was not "
         "a simple cycle); the hull stopped early and may miss points: use SLF_FLOAT");
 
-  auto add_vertices = [&](std::vector<uint32_t> ids) {
-    std::sort(ids.begin(), ids.end());
-    ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+  auto add_vertices = [&](const std::vector<uint32_t>& used) {
+    // The distinct ids in increasing order, by marking (a sort of the 6M corner ids of
+    // a million-vertex hull took 8% of its time).
+    std::vector<uint8_t> mark(pts.size(), 0);
+    for (uint32_t i : used) mark[i] = 1;
+    std::vector<uint32_t> ids;
+    for (uint32_t i = 0; i < pts.size(); ++i)
+      if (mark[i]) ids.push_back(i);
     res.vertex_input = ids;
     std::vector<uint32_t> local(pts.size(), qe::kNone);
     out.reserve(ids.size(), 3 * ids.size(), 2 * ids.size());
@@ -170,10 +198,16 @@ HullResult convex_hull(const std::vector<glm::dvec3>& pts, Accuracy acc, qe::Mes
     }
     case quickhull::Shape::Polyhedron: {
       res.shape = HullShape::Polyhedron;
+      // Vertices that ended up inside a flat region or a straight hull edge go (exact
+      // tests; FLOAT_NAIVE keeps them: its signs could contradict the re-triangulation).
+      if (acc != Accuracy::FloatNaive) {
+        res.stats.flat_vertices_removed = hull::remove_flat_vertices(pts, qh.tris.v, qh.tris.nbr);
+        if (res.stats.flat_vertices_removed) qh.tris.nbr = triangle_neighbours(qh.tris.v);
+      }
       std::vector<uint32_t> ids;
       ids.reserve(3 * qh.tris.v.size());
       for (const auto& t : qh.tris.v) ids.insert(ids.end(), t.begin(), t.end());
-      auto local = add_vertices(std::move(ids));
+      auto local = add_vertices(ids);
       TriangleAdjacency adj;
       adj.v.resize(qh.tris.v.size());
       for (size_t t = 0; t < qh.tris.v.size(); ++t)

@@ -9,7 +9,8 @@
 //   coplanar          the convex polygon as two facets back to back (two-sided, so
 //                     it draws from both sides); V - E + F = 2 still holds (warning)
 //   general           triangles, counter-clockwise seen from outside; coplanar
-//                     neighbouring triangles are kept (not merged)
+//                     neighbouring triangles are kept (not merged); every vertex is
+//                     an extreme point (FLOAT, EXACT: flat_vertices.h)
 // Non-finite coordinates are an error (empty mesh). Duplicates are harmless.
 #pragma once
 
@@ -33,6 +34,7 @@ struct HullStats {
   size_t iterations = 0;    // points added after the initial tetrahedron
   size_t orient_tests = 0;  // orient3d calls
   bool seeded = false;      // started from the hull of the 26-direction extremes
+  size_t flat_vertices_removed = 0;  // not extreme in the end (flat_vertices.h)
   double seconds = 0;
 };
 

@@ -199,6 +199,17 @@ TEST(GeomPredicates, RepeatedPointIsZeroAtEveryAccuracy) {
     EXPECT_EQ(nonzero, 0) << k;
     // The distinct triple still gets its exact sign (the shortcut is only for repeats).
     EXPECT_EQ(orient2d_t<Accuracy::Float>(a, b, c), exact_orient2d(a, b, c));
+    // orient3d: every pair of the four repeated.
+    using slv::geom::orient3d_t;
+    const glm::dvec3 p{rnd(), rnd(), rnd()}, q{rnd(), rnd(), rnd()}, r{rnd(), rnd(), rnd()};
+    nonzero = 0;
+    all([&](auto t) { return orient3d_t<decltype(t)::value>(p, p, q, r); });
+    all([&](auto t) { return orient3d_t<decltype(t)::value>(p, q, p, r); });
+    all([&](auto t) { return orient3d_t<decltype(t)::value>(p, q, r, p); });
+    all([&](auto t) { return orient3d_t<decltype(t)::value>(p, q, q, r); });
+    all([&](auto t) { return orient3d_t<decltype(t)::value>(p, q, r, q); });
+    all([&](auto t) { return orient3d_t<decltype(t)::value>(p, q, r, r); });
+    EXPECT_EQ(nonzero, 0) << k;
   }
 }
 

@@ -5,6 +5,8 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polyhedron_3.h>
 #include <CGAL/convex_hull_3.h>
+#include <cstdio>
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -232,6 +234,7 @@ TEST(ConvexHull, RandomDegenerateMixes) {
   // polyhedra are convex, contain every point and have CGAL's vertex set.
   std::mt19937 rng(99);
   std::uniform_int_distribution<int> c(0, 3), n(1, 30);
+  size_t removed = 0;
   for (int trial = 0; trial < 150; ++trial) {
     std::vector<glm::dvec3> p(n(rng));
     for (auto& q : p) q = {double(c(rng)), double(c(rng)), double(c(rng))};
@@ -242,19 +245,68 @@ TEST(ConvexHull, RandomDegenerateMixes) {
     EXPECT_TRUE(slv::qe::check_mesh(m).empty());
     if (r.shape == HullShape::Polyhedron) {
       expect_valid_polyhedron(p, m);
-      // Every extreme point is a vertex. A point that was extreme when it was added
-      // may end up inside a flat region of coplanar triangles and stay a vertex (a
-      // documented limitation), so ours may be a superset, never a subset.
+      // Exactly the extreme points: points that were extreme when added but ended up
+      // inside a flat region or a straight hull edge were removed (flat_vertices.h).
       std::set<std::tuple<double, double, double>> ours;
       for (auto& v : m.position) ours.insert({v.x, v.y, v.z});
       const auto ref = cgal_hull_vertices(p);
-      EXPECT_TRUE(std::includes(ours.begin(), ours.end(), ref.begin(), ref.end()));
+      EXPECT_EQ(ours, ref);
+      removed += r.stats.flat_vertices_removed;
     } else {
       EXPECT_FALSE(r.warnings.empty());
       if (r.shape == HullShape::Polygon) {
         EXPECT_EQ(m.facet_count(), 2u);
       }
     }
+  }
+  EXPECT_GT(removed, 0u);  // the pass had work to do on these inputs
+}
+
+// Larger degenerate clouds (integer grids, seeded start included): still exactly the
+// extreme points, and a valid convex polyhedron.
+TEST(ConvexHull, GridCloudsHaveExactlyTheExtremePoints) {
+  std::mt19937 rng(7);
+  size_t removed = 0;
+  for (int trial = 0; trial < 12; ++trial) {
+    const int side = 3 + trial % 6;
+    std::uniform_int_distribution<int> c(0, side);
+    std::vector<glm::dvec3> p(trial < 6 ? 200 : 6000);
+    for (auto& q : p) q = {double(c(rng)), double(c(rng)), double(c(rng))};
+    if (trial % 3 == 0)  // a flattened cloud: many coplanar hull points
+      for (auto& q : p) q.z = std::min(q.z, 1.0);
+    slv::qe::Mesh m;
+    HullResult r = convex_hull(p, Accuracy::Float, m);
+    SCOPED_TRACE("trial " + std::to_string(trial));
+    ASSERT_EQ(r.shape, HullShape::Polyhedron);
+    EXPECT_TRUE(slv::qe::check_mesh(m).empty());
+    expect_valid_polyhedron(p, m);
+    std::set<std::tuple<double, double, double>> ours;
+    for (auto& v : m.position) ours.insert({v.x, v.y, v.z});
+    EXPECT_EQ(ours, cgal_hull_vertices(p));
+    removed += r.stats.flat_vertices_removed;
+  }
+  std::printf("flat vertices removed over the grid clouds: %zu\n", removed);
+}
+
+// The documented case: an integer disc in the plane z = 0 plus an apex. Points on the
+// straight rim segments and inside the disc are not extreme.
+TEST(ConvexHull, DiscAndApexKeepsOnlyCorners) {
+  std::vector<glm::dvec3> p;
+  for (int x = -6; x <= 6; ++x)
+    for (int y = -6; y <= 6; ++y)
+      if (x * x + y * y <= 36) p.push_back({double(x), double(y), 0.0});
+  p.push_back({0.5, 0.25, 5.0});
+  for (int order = 0; order < 4; ++order) {  // whatever the insertion order
+    slv::qe::Mesh m;
+    slv::nodes::HullOptions o;
+    o.seed = 1000 + order;
+    HullResult r = convex_hull(p, Accuracy::Float, m, o);
+    ASSERT_EQ(r.shape, HullShape::Polyhedron);
+    EXPECT_TRUE(slv::qe::check_mesh(m).empty());
+    expect_valid_polyhedron(p, m);
+    std::set<std::tuple<double, double, double>> ours;
+    for (auto& v : m.position) ours.insert({v.x, v.y, v.z});
+    EXPECT_EQ(ours, cgal_hull_vertices(p));
   }
 }
 
