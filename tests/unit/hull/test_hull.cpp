@@ -288,6 +288,39 @@ TEST(ConvexHull, GridCloudsHaveExactlyTheExtremePoints) {
   std::printf("flat vertices removed over the grid clouds: %zu\n", removed);
 }
 
+// Points exactly on the faces and edges of a box (dyadic coordinates, so every one is
+// exactly on its plane) plus its corners: the hull is the box, 8 vertices, whatever
+// the insertion order made of the points on the faces and edges first.
+TEST(ConvexHull, PointsOnBoxFacesAndEdgesLeaveTheCorners) {
+  std::mt19937 rng(3);
+  std::uniform_int_distribution<int> d(1, 63);
+  size_t removed = 0;
+  for (int trial = 0; trial < 6; ++trial) {
+    std::vector<glm::dvec3> p;
+    for (int i = 0; i < 3000; ++i) {
+      glm::dvec3 q{d(rng) / 64.0, d(rng) / 64.0, d(rng) / 64.0};
+      const int axis = i % 3;
+      q[axis] = (i / 3) % 2;          // on a face
+      if (i % 7 == 0) q[(axis + 1) % 3] = (i / 7) % 2;  // on an edge
+      p.push_back(q);
+    }
+    for (int c = 0; c < 8; ++c) p.push_back({double(c & 1), double((c >> 1) & 1), double((c >> 2) & 1)});
+    std::shuffle(p.begin(), p.end(), rng);
+    slv::qe::Mesh m;
+    slv::nodes::HullOptions o;
+    o.seed = 77 + trial;
+    HullResult r = convex_hull(p, Accuracy::Float, m, o);
+    SCOPED_TRACE("trial " + std::to_string(trial));
+    ASSERT_EQ(r.shape, HullShape::Polyhedron);
+    EXPECT_TRUE(slv::qe::check_mesh(m).empty());
+    expect_valid_polyhedron(p, m);
+    EXPECT_EQ(m.vertex_count(), 8u);
+    EXPECT_EQ(m.facet_count(), 12u);
+    removed += r.stats.flat_vertices_removed;
+  }
+  std::printf("flat vertices removed over the boxes: %zu\n", removed);
+}
+
 // The documented case: an integer disc in the plane z = 0 plus an apex. Points on the
 // straight rim segments and inside the disc are not extreme.
 TEST(ConvexHull, DiscAndApexKeepsOnlyCorners) {
