@@ -61,19 +61,22 @@ const SmoothMasks& masks(bool catmull_clark) {
   return catmull_clark ? cc : loop;
 }
 
-// The angle-weighted normal of the facet corners at the vertex (Thuermer-Wuethrich),
-// for the vertices whose limit normal is not one direction (see the header).
-dvec3 averaged_normal(const qe::Mesh& m, const QEdge* ring, int n, const dvec3& pv) {
+// The angle-weighted normal of the facet corners at v (Thuermer-Wuethrich), for the
+// vertices whose limit normal is not one direction (see the header): one Onext walk.
+dvec3 averaged_normal(const qe::Mesh& m, qe::Index v) {
+  const QEdge first = m.vertex_edge(v);
+  const dvec3& pv = m.position[v];
   dvec3 sum(0.0);
-  for (int i = 0; i < n; ++i) {
-    if (m.is_hole(m.left(ring[i]))) continue;
-    const dvec3 a = m.position[m.dest(ring[i])] - pv;
-    const dvec3 b = m.position[m.dest(ring[(i + 1) % n])] - pv;
-    const dvec3 c = glm::cross(a, b);
-    const double lc = glm::length(c);
-    if (!(lc > 0.0)) continue;
-    sum += (std::atan2(lc, glm::dot(a, b)) / lc) * c;
-  }
+  QEdge e = first;
+  do {
+    const QEdge nx = m.onext(e);
+    if (!m.is_hole(m.left(e))) {  // the facet between e and Onext(e)
+      const dvec3 a = m.position[m.dest(e)] - pv, b = m.position[m.dest(nx)] - pv, c = glm::cross(a, b);
+      const double lc = glm::length(c);
+      if (lc > 0.0) sum += (std::atan2(lc, glm::dot(a, b)) / lc) * c;
+    }
+    e = nx;
+  } while (e != first);
   const double l = glm::length(sum);
   return l > 0.0 ? sum / l : dvec3(0, 0, 1);
 }
@@ -117,7 +120,7 @@ class Evaluator {
     int n = 0;
     QEdge e = first;
     do {
-      if (n == kMaxValence) return wide_ring_normal(v);
+      if (n == kMaxValence) return averaged_normal(m_, v);
       ring[n++] = e;
       e = m_.onext(e);
     } while (e != first);
@@ -126,7 +129,7 @@ class Evaluator {
     int hole = -1;
     for (int i = 0; i < n; ++i) {
       if (!m_.is_hole(m_.left(ring[i]))) continue;
-      if (hole >= 0) return averaged_normal(m_, ring, n, pv);  // two holes: not one sheet
+      if (hole >= 0) return averaged_normal(m_, v);  // two holes: not one sheet
       hole = i;
     }
     if (hole >= 0) rotate_after(ring, n, hole);
@@ -138,7 +141,7 @@ class Evaluator {
     bool ok;
     if (hole < 0) {
       // Smooth or Dart: the smooth masks. Crease, Corner: see the header.
-      if (vertex_sharp || sharp >= 2) return averaged_normal(m_, ring, n, pv);
+      if (vertex_sharp || sharp >= 2) return averaged_normal(m_, v);
       ok = smooth(ring, n, pv, t1, t2);
     } else if (vertex_sharp || sharp > 2) {
       // Corner: OpenSubdiv's tangents along the first two edges.
@@ -148,10 +151,10 @@ class Evaluator {
     } else {
       ok = boundary_crease(ring, n - 1, pv, t1, t2);
     }
-    if (!ok) return averaged_normal(m_, ring, n, pv);
+    if (!ok) return averaged_normal(m_, v);
     const dvec3 c = glm::cross(t1, t2);
     const double l = glm::length(c);
-    if (!(l > 1e-300) || !std::isfinite(l)) return averaged_normal(m_, ring, n, pv);
+    if (!(l > 1e-300) || !std::isfinite(l)) return averaged_normal(m_, v);
     limit = true;
     return c / l;
   }
@@ -249,24 +252,6 @@ class Evaluator {
       for (int i = 1; i <= interior; ++i) t2 += (ec * std::sin(i * th)) * E(i);
     }
     return true;
-  }
-
-  dvec3 wide_ring_normal(qe::Index v) const {  // valence > kMaxValence: averaged, unbuffered
-    const QEdge first = m_.vertex_edge(v);
-    const dvec3& pv = m_.position[v];
-    dvec3 sum(0.0);
-    QEdge e = first;
-    do {
-      const QEdge nx = m_.onext(e);
-      if (!m_.is_hole(m_.left(e))) {
-        const dvec3 a = P(m_.dest(e)) - pv, b = P(m_.dest(nx)) - pv, c = glm::cross(a, b);
-        const double lc = glm::length(c);
-        if (lc > 0.0) sum += (std::atan2(lc, glm::dot(a, b)) / lc) * c;
-      }
-      e = nx;
-    } while (e != first);
-    const double l = glm::length(sum);
-    return l > 0.0 ? sum / l : dvec3(0, 0, 1);
   }
 
   const qe::Mesh& m_;
