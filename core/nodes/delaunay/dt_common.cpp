@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <random>
+#include <type_traits>
 
 #include <glm/common.hpp>
 
@@ -227,6 +228,16 @@ DelaunayResult delaunay(const std::vector<glm::dvec2>& pts, DelaunayType type,
   const bool bulk_edges = type != DelaunayType::ConvexHull;
   if (!bulk_edges) out.reserve(0, 3 * pts.size(), 0);
   const size_t n = pts.size();
+  const bool two = util::use_two_threads(n, kTwoThreadPoints);
+  // With two threads the second one, beside the sort, also touches the pages of the
+  // result's edge and face arrays (up to their size for a full triangulation: 3n
+  // edges, 2n faces), which are then written after the build on the critical path:
+  // there they are reused, not faulted in (first-touch faults are the dearest part
+  // of those writes on this kind of machine). The arrays are left empty.
+  auto touch = [](auto& v, size_t k) {
+    qe::assign_big(v, k, typename std::decay_t<decltype(v)>::value_type{});
+    v.clear();
+  };
   auto vertices = [&] {
     qe::reserve_big(out.position, n);
     qe::reserve_big(qe::MeshAccess::vertex_edge(out), n);
@@ -239,6 +250,14 @@ DelaunayResult delaunay(const std::vector<glm::dvec2>& pts, DelaunayType type,
     out.position.resize(n);
     for (size_t i = 0; i < n; ++i) out.position[i] = {pts[i].x, pts[i].y, 0.0};
     qe::MeshAccess::size_vertices(out);
+    if (two && bulk_edges) {
+      touch(qe::MeshAccess::onext(out), 12 * n);
+      touch(qe::MeshAccess::org(out), 12 * n);
+      touch(out.edge_sharpness, 3 * n);
+      touch(out.face_hole, 2 * n);
+      touch(out.face_surface, 2 * n);
+      touch(qe::MeshAccess::face_edge(out), 2 * n);
+    }
   };
   Job job;
   job.pts = &pts;
@@ -247,8 +266,7 @@ DelaunayResult delaunay(const std::vector<glm::dvec2>& pts, DelaunayType type,
   // The sorted distinct points and the output's vertices are independent (`job` and
   // res.representative, `out`): a second thread may write the latter (mostly
   // first-touch page faults) while this one sorts.
-  run_two(util::use_two_threads(n, kTwoThreadPoints), res.stats, [&] { dedupe(pts, job); },
-          vertices);
+  run_two(two, res.stats, [&] { dedupe(pts, job); }, vertices);
   res.stats.distinct_points = job.distinct.size();
   if (job.distinct.size() < pts.size())
     res.warnings.push_back("terrain: " + std::to_string(pts.size() - job.distinct.size()) +
