@@ -262,6 +262,19 @@ TEST(ConvexHull, RandomDegenerateMixes) {
   EXPECT_GT(removed, 0u);  // the pass had work to do on these inputs
 }
 
+// The hull of p is a valid convex polyhedron whose vertices are exactly CGAL's.
+HullResult expect_exact_hull(const std::vector<glm::dvec3>& p, const slv::nodes::HullOptions& o) {
+  slv::qe::Mesh m;
+  HullResult r = convex_hull(p, Accuracy::Float, m, o);
+  EXPECT_EQ(r.shape, HullShape::Polyhedron);
+  EXPECT_TRUE(slv::qe::check_mesh(m).empty());
+  expect_valid_polyhedron(p, m);
+  std::set<std::tuple<double, double, double>> ours;
+  for (auto& v : m.position) ours.insert({v.x, v.y, v.z});
+  EXPECT_EQ(ours, cgal_hull_vertices(p));
+  return r;
+}
+
 // Larger degenerate clouds (integer grids, seeded start included): still exactly the
 // extreme points, and a valid convex polyhedron.
 TEST(ConvexHull, GridCloudsHaveExactlyTheExtremePoints) {
@@ -274,16 +287,8 @@ TEST(ConvexHull, GridCloudsHaveExactlyTheExtremePoints) {
     for (auto& q : p) q = {double(c(rng)), double(c(rng)), double(c(rng))};
     if (trial % 3 == 0)  // a flattened cloud: many coplanar hull points
       for (auto& q : p) q.z = std::min(q.z, 1.0);
-    slv::qe::Mesh m;
-    HullResult r = convex_hull(p, Accuracy::Float, m);
     SCOPED_TRACE("trial " + std::to_string(trial));
-    ASSERT_EQ(r.shape, HullShape::Polyhedron);
-    EXPECT_TRUE(slv::qe::check_mesh(m).empty());
-    expect_valid_polyhedron(p, m);
-    std::set<std::tuple<double, double, double>> ours;
-    for (auto& v : m.position) ours.insert({v.x, v.y, v.z});
-    EXPECT_EQ(ours, cgal_hull_vertices(p));
-    removed += r.stats.flat_vertices_removed;
+    removed += expect_exact_hull(p, {}).stats.flat_vertices_removed;
   }
   std::printf("flat vertices removed over the grid clouds: %zu\n", removed);
 }
@@ -330,16 +335,9 @@ TEST(ConvexHull, DiscAndApexKeepsOnlyCorners) {
       if (x * x + y * y <= 36) p.push_back({double(x), double(y), 0.0});
   p.push_back({0.5, 0.25, 5.0});
   for (int order = 0; order < 4; ++order) {  // whatever the insertion order
-    slv::qe::Mesh m;
     slv::nodes::HullOptions o;
     o.seed = 1000 + order;
-    HullResult r = convex_hull(p, Accuracy::Float, m, o);
-    ASSERT_EQ(r.shape, HullShape::Polyhedron);
-    EXPECT_TRUE(slv::qe::check_mesh(m).empty());
-    expect_valid_polyhedron(p, m);
-    std::set<std::tuple<double, double, double>> ours;
-    for (auto& v : m.position) ours.insert({v.x, v.y, v.z});
-    EXPECT_EQ(ours, cgal_hull_vertices(p));
+    expect_exact_hull(p, o);
   }
 }
 

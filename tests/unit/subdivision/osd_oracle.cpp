@@ -13,15 +13,19 @@ namespace slv::test {
 namespace {
 using namespace OpenSubdiv;
 
-struct OsdVertex {
+// A primvar with OpenSubdiv's interface; W is the weight type the refiner passes.
+template <class W>
+struct OsdVertexT {
   double p[3];
   void Clear(void* = nullptr) { p[0] = p[1] = p[2] = 0.0; }
-  void AddWithWeight(const OsdVertex& s, float w) {
+  void AddWithWeight(const OsdVertexT& s, W w) {
     p[0] += w * s.p[0];
     p[1] += w * s.p[1];
     p[2] += w * s.p[2];
   }
 };
+using OsdVertex = OsdVertexT<float>;    // PrimvarRefiner (float weights), as applications use it
+using OsdVertexD = OsdVertexT<double>;  // PrimvarRefinerReal<double>, for the limit tangents
 }  // namespace
 
 namespace {
@@ -91,15 +95,6 @@ V* interpolate(const Far::TopologyRefiner& refiner, const qe::PolygonSoup& soup,
   return src;
 }
 
-struct OsdVertexD {  // double weights, for the limit tangents
-  double p[3];
-  void Clear(void* = nullptr) { p[0] = p[1] = p[2] = 0.0; }
-  void AddWithWeight(const OsdVertexD& s, double w) {
-    p[0] += w * s.p[0];
-    p[1] += w * s.p[1];
-    p[2] += w * s.p[2];
-  }
-};
 }  // namespace
 
 std::vector<glm::dvec3> osd_refine(const qe::PolygonSoup& soup, OsdScheme scheme, int level, OsdBoundary boundary,
