@@ -406,10 +406,9 @@ TEST(DelaunayTwoThreads, SplitBuildEqualsOneThreadAndUnsplit) {
                    DelaunayType::Incremental}) {
       SCOPED_TRACE(in.name + " " + slv::nodes::to_string(t));
       const bool dc = t != DelaunayType::Incremental;
-      // (Not the incremental type on the collinear inputs: on many collinear points
-      // plus one it returns too few triangles with one thread already, a separate
-      // bug of that type, still open.)
-      if (!dc && in.name.rfind("collinear", 0) == 0) continue;
+      // (Not the incremental type on collinear points plus one: it returns too few
+      // triangles there with one thread already, a separate bug of that type, open.)
+      if (!dc && in.name == "collinear 20000 plus one") continue;
       slv::qe::Mesh one, two;
       slv::util::second_thread_allowed() = false;
       const DelaunayResult r1 = slv::nodes::delaunay(in.pts, t, Accuracy::Float, false, one);
