@@ -380,9 +380,16 @@ void incremental(Job& job, qe::Mesh& out, bool bounded, bool naive_locate) {
   std::vector<uint8_t> on_hull(m + 3, 0);
   for (uint32_t k = 0; k < m; ++k) on_hull[k] = job.on_hull[order[k]];
   size_t flips = 0;
-  if (!ins.broken && !fill_pockets(e0, on_hull, m, w, g, flips)) {
-    // A pocket we could not clip (possible only in contrived configurations): build
-    // the same triangulation without a bound instead, and say so in the stats.
+  // A triangulation of the convex hull of m points, h of them on its boundary, has
+  // 3m - h - 3 edges. Fewer after the pocket fill means a pocket was not seen: with
+  // many collinear hull points the bound's triangles can leave a dangling chain of
+  // hull edges whose hull vertices split the boundary walk into pockets of one edge
+  // (1000 collinear points plus one off the line kept 294 of 999 triangles).
+  const bool filled = !ins.broken && fill_pockets(e0, on_hull, m, w, g, flips);
+  const bool complete = job.hull_count < 3 || w.live_edges() == 3 * size_t(m) - job.hull_count - 3;
+  if (!ins.broken && (!filled || !complete)) {
+    // A pocket we could not clip or did not find (degenerate configurations only):
+    // build the same triangulation without a bound instead, and say so in the stats.
     ++job.res->stats.fallbacks;
     incremental<A>(job, out, false, false);
     return;

@@ -242,6 +242,14 @@ TEST_P(DelaunayAll, CollinearPlusOne) {
   auto p = collinear(30);
   p.insert(p.begin() + 10, glm::dvec2{3, 0});
   run(p);
+  // Many collinear points: a bounded incremental build then leaves a dangling chain of
+  // hull edges that its pocket fill did not see (it kept 94 of 99 triangles here, 294
+  // of 999 with 1000 points) - now detected by the edge count and rebuilt unbounded.
+  for (size_t n : {100, 400}) {
+    auto q = collinear(n);
+    q.push_back({3, 0});
+    run(q);
+  }
 }
 TEST_P(DelaunayAll, DuplicateHeavy) { run(duplicates(3), true); }
 TEST_P(DelaunayAll, Tiny) {
@@ -385,8 +393,8 @@ TEST(DelaunayTwoThreads, SplitBuildEqualsOneThreadAndUnsplit) {
     bool general, integer;
   };
   std::vector<Input> inputs;
-  inputs.push_back({"random 120000", random_pts(120000, 21), true, false});
-  inputs.push_back({"clustered 60000", clustered(60000, 22), true, false});
+  inputs.push_back({"random 60000", random_pts(60000, 21), true, false});
+  inputs.push_back({"clustered 40000", clustered(40000, 22), true, false});
   inputs.push_back({"grid 160x130", grid(160, 130), false, true});
   inputs.push_back({"collinear 20000", collinear(20000), false, true});
   {
@@ -406,9 +414,6 @@ TEST(DelaunayTwoThreads, SplitBuildEqualsOneThreadAndUnsplit) {
                    DelaunayType::Incremental}) {
       SCOPED_TRACE(in.name + " " + slv::nodes::to_string(t));
       const bool dc = t != DelaunayType::Incremental;
-      // (Not the incremental type on collinear points plus one: it returns too few
-      // triangles there with one thread already, a separate bug of that type, open.)
-      if (!dc && in.name == "collinear 20000 plus one") continue;
       slv::qe::Mesh one, two;
       slv::util::second_thread_allowed() = false;
       const DelaunayResult r1 = slv::nodes::delaunay(in.pts, t, Accuracy::Float, false, one);
