@@ -46,8 +46,8 @@ struct SubdivisionOptions {
   bool limit_normals = true;
 };
 
-// "Where cheap": the ring table limit normals need costs about 50 ns per vertex once
-// per rebuild and about 20 ns per vertex and update on one thread
+// "Where cheap": the ring table limit normals need costs about 50-65 ns per vertex once
+// per rebuild and 25-35 ns per vertex and update on one thread
 // (docs/bench/subdivision.md), so up to this size they add a few milliseconds; beyond
 // it the refined facets are small enough that averaged facet normals shade the same
 // to the eye, and rebuilds (a sharpness slider) stay lean.
