@@ -127,4 +127,22 @@ size_t build_edges(Level& L) {
   return unpaired;
 }
 
+bool boundary_corners(const Level& L, std::vector<uint32_t>& bout, std::vector<uint32_t>& bin) {
+  bout.clear();
+  bin.clear();
+  for (uint32_t e = 0; e < L.edge_count(); ++e) {
+    if (!L.is_boundary_edge(e)) continue;
+    if (bout.empty()) {
+      bout.assign(L.vertex_count, kNoIndex);
+      bin.assign(L.vertex_count, kNoIndex);
+    }
+    const uint32_t f = L.edge_faces[2 * e], c = L.corner_of_edge(f, e);
+    const uint32_t u = L.face_verts[c], w = L.other_vertex(e, u);
+    if (bout[u] != kNoIndex || bin[w] != kNoIndex) return false;
+    bout[u] = c;
+    bin[w] = c;
+  }
+  return true;
+}
+
 }  // namespace slv::nodes::subdiv

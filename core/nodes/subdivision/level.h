@@ -82,6 +82,12 @@ struct Level {
 // Fills vedge*/vface* from edge_verts and face_verts (counting sort, O(n)).
 void build_incidence(Level& level);
 
+// The level's boundary as corners: bout[v] is the corner whose face edge leaves v along
+// the boundary, bin[v] the one whose edge enters it (kNoIndex off the boundary; both
+// empty when the level has no boundary). False if a vertex has two boundary fans (a
+// bow-tie), which the direct mesh writers leave to the builder.
+bool boundary_corners(const Level& level, std::vector<uint32_t>& bout, std::vector<uint32_t>& bin);
+
 // Pairs the half-edges of face_verts into edges (sorting), filling face_edges,
 // edge_verts and edge_faces; sharpness arrays are reset to 0. Returns the number of
 // half-edges that could not be paired manifoldly (a third face on an edge, or two

@@ -43,20 +43,7 @@ std::vector<uint32_t> level_to_mesh(const Level& L, qe::Mesh& out, std::string& 
   for (uint8_t h : L.face_hole) direct &= h == 0;
   // Each boundary vertex must have exactly one boundary fan (no bow-ties).
   std::vector<uint32_t> bout, bin;
-  if (direct) {
-    for (uint32_t e = 0; e < ne && direct; ++e) {
-      if (!L.is_boundary_edge(e)) continue;
-      if (bout.empty()) {
-        bout.assign(nv, kNoIndex);
-        bin.assign(nv, kNoIndex);
-      }
-      const uint32_t f = L.edge_faces[2 * e], c = L.corner_of_edge(f, e);
-      const uint32_t u = L.face_verts[c], w = L.other_vertex(e, u);
-      if (bout[u] != kNoIndex || bin[w] != kNoIndex) direct = false;
-      bout[u] = c;
-      bin[w] = c;
-    }
-  }
+  direct = direct && boundary_corners(L, bout, bin);
   if (!direct) return via_builder(L, out, warning);
 
   out.clear();

@@ -51,22 +51,8 @@ bool ChildMeshWriter::prepare() {
   const uint32_t nc = static_cast<uint32_t>(p.face_verts.size());
   if (!quads_ && nc != 3 * nf) return false;
 
-  // Parent boundary: the corner whose edge leaves (bout) and enters (bin) each vertex
-  // along its face. A vertex with two boundary fans (a bow-tie) takes the fallback.
-  bout_.clear();
-  bin_.clear();
-  for (uint32_t e = 0; e < ne; ++e) {
-    if (!p.is_boundary_edge(e)) continue;
-    if (bout_.empty()) {
-      bout_.assign(nv, kNoIndex);
-      bin_.assign(nv, kNoIndex);
-    }
-    const uint32_t f = p.edge_faces[2 * e], c = p.corner_of_edge(f, e);
-    const uint32_t u = p.face_verts[c], w = p.other_vertex(e, u);
-    if (bout_[u] != kNoIndex || bin_[w] != kNoIndex) return false;
-    bout_[u] = c;
-    bin_[w] = c;
-  }
+  // Parent boundary corners (boundary_corners); a bow-tie vertex takes the fallback.
+  if (!boundary_corners(p, bout_, bin_)) return false;
 
   // Child numbering (refine_primal.cpp): vertices = parent vertices, [quads: face
   // points,] edge points; edges = the two halves of each parent edge, then the edges
