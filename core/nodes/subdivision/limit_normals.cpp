@@ -88,27 +88,11 @@ class Evaluator {
   // A vertex prepare() found interior, smooth and with smooth edges: the smooth masks
   // over its tabled ring (n ring vertices, then for Catmull-Clark the n opposite ones).
   dvec3 plain_normal(qe::Index v, const uint32_t* row, int n, bool& limit) const {
-    const dvec3& pv = m_.position[v];
-    dvec3 t1(0.0), t2(0.0);
-    const auto &a = M_.t1e[n], &b = M_.t2e[n];
-    for (int i = 0; i < n; ++i) {
-      const dvec3 d = P(row[i]) - pv;
-      t1 += a[i] * d;
-      t2 += b[i] * d;
-    }
-    if (cc_) {
-      const auto &fa = M_.t1f[n], &fb = M_.t2f[n];
-      for (int i = 0; i < n; ++i) {
-        const dvec3 d = P(row[n + i]) - pv;
-        t1 += fa[i] * d;
-        t2 += fb[i] * d;
-      }
-    }
-    const dvec3 c = glm::cross(t1, t2);
-    const double l = glm::length(c);
-    if (!(l > 1e-300) || !std::isfinite(l)) return normal(v, limit);
+    dvec3 t1, t2, nrm;
+    smooth_tangents(m_.position[v], row, n, t1, t2);
+    if (!unit_cross(t1, t2, nrm)) return normal(v, limit);
     limit = true;
-    return c / l;
+    return nrm;
   }
 
   // The unit normal of v; `limit` tells whether it came from the masks.
@@ -151,12 +135,10 @@ class Evaluator {
     } else {
       ok = boundary_crease(ring, n - 1, pv, t1, t2);
     }
-    if (!ok) return averaged_normal(m_, v);
-    const dvec3 c = glm::cross(t1, t2);
-    const double l = glm::length(c);
-    if (!(l > 1e-300) || !std::isfinite(l)) return averaged_normal(m_, v);
+    dvec3 nrm;
+    if (!ok || !unit_cross(t1, t2, nrm)) return averaged_normal(m_, v);
     limit = true;
-    return c / l;
+    return nrm;
   }
 
  private:
@@ -184,23 +166,43 @@ class Evaluator {
     return true;
   }
 
-  bool smooth(const QEdge* ring, int n, const dvec3& pv, dvec3& t1, dvec3& t2) const {
-    if (n < 3) return false;  // Catmull-Clark valence 2 uses corner masks in no fixed order
+  // The smooth masks over a ring row: edge neighbours row[0, n), for Catmull-Clark the
+  // face-opposite vertices row[n, 2n). The weights sum to 0, so the points are taken
+  // relative to v.
+  void smooth_tangents(const dvec3& pv, const uint32_t* row, int n, dvec3& t1, dvec3& t2) const {
+    t1 = t2 = dvec3(0.0);
     const auto &a = M_.t1e[n], &b = M_.t2e[n];
     for (int i = 0; i < n; ++i) {
-      const dvec3 d = P(m_.dest(ring[i])) - pv;  // weights sum to 0: relative to v
+      const dvec3 d = P(row[i]) - pv;
       t1 += a[i] * d;
       t2 += b[i] * d;
     }
-    if (!cc_) return true;
+    if (!cc_) return;
     const auto &fa = M_.t1f[n], &fb = M_.t2f[n];
     for (int i = 0; i < n; ++i) {
-      qe::Index o;
-      if (!opposite(ring, n, i, o)) return false;
-      const dvec3 d = P(o) - pv;
+      const dvec3 d = P(row[n + i]) - pv;
       t1 += fa[i] * d;
       t2 += fb[i] * d;
     }
+  }
+
+  // The careful path's smooth case: the row gathered from the quad-edge ring.
+  bool smooth(const QEdge* ring, int n, const dvec3& pv, dvec3& t1, dvec3& t2) const {
+    if (n < 3) return false;  // Catmull-Clark valence 2 uses corner masks in no fixed order
+    uint32_t row[2 * kMaxValence];
+    for (int i = 0; i < n; ++i) row[i] = m_.dest(ring[i]);
+    if (cc_)
+      for (int i = 0; i < n; ++i)
+        if (!opposite(ring, n, i, row[n + i])) return false;
+    smooth_tangents(pv, row, n, t1, t2);
+    return true;
+  }
+
+  static bool unit_cross(const dvec3& t1, const dvec3& t2, dvec3& out) {
+    const dvec3 c = glm::cross(t1, t2);
+    const double l = glm::length(c);
+    if (!(l > 1e-300) || !std::isfinite(l)) return false;
+    out = c / l;
     return true;
   }
 
