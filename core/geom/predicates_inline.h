@@ -108,6 +108,15 @@ inline int orient3d_t(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3
   }
 }
 
+// Collinearity of three points in space: exactly when all three coordinate projections
+// are collinear (dropping a coordinate is exact, so this is as exact as orient2d_t).
+template <Accuracy A>
+inline bool collinear3d_t(const glm::dvec3& x, const glm::dvec3& y, const glm::dvec3& z) {
+  return orient2d_t<A>({x.x, x.y}, {y.x, y.y}, {z.x, z.y}) == 0 &&
+         orient2d_t<A>({x.y, x.z}, {y.y, y.z}, {z.y, z.z}) == 0 &&
+         orient2d_t<A>({x.z, x.x}, {y.z, y.x}, {z.z, z.x}) == 0;
+}
+
 // Circumcentre in doubles, relative to a (which keeps the cancellation small).
 inline glm::dvec2 circumcenter_float(const glm::dvec2& a, const glm::dvec2& b,
                                      const glm::dvec2& c) {

@@ -74,11 +74,8 @@ class FlatVertexRemover {
   int orient_inside(uint32_t a, uint32_t b, uint32_t c) const {
     return geom::orient3d_t<Accuracy::Float>(p_[a], p_[b], p_[c], inside_);
   }
-  bool collinear(uint32_t a, uint32_t b, uint32_t c) const {  // exact: all three projections
-    const glm::dvec3 &x = p_[a], &y = p_[b], &z = p_[c];
-    return geom::orient2d_t<Accuracy::Float>({x.x, x.y}, {y.x, y.y}, {z.x, z.y}) == 0 &&
-           geom::orient2d_t<Accuracy::Float>({x.y, x.z}, {y.y, y.z}, {z.y, z.z}) == 0 &&
-           geom::orient2d_t<Accuracy::Float>({x.z, x.x}, {y.z, y.x}, {z.z, z.x}) == 0;
+  bool collinear(uint32_t a, uint32_t b, uint32_t c) const {
+    return geom::collinear3d_t<Accuracy::Float>(p_[a], p_[b], p_[c]);
   }
 
   void build_incidence() {

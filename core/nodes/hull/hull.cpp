@@ -24,13 +24,7 @@ struct SpaceGeo {
   int orient(uint32_t a, uint32_t b, uint32_t c, uint32_t d) const {
     return geom::orient3d_t<A>(p[a], p[b], p[c], p[d]);
   }
-  bool collinear(uint32_t a, uint32_t b, uint32_t c) const {
-    // Collinear in space iff all three coordinate projections are collinear.
-    const glm::dvec3 &x = p[a], &y = p[b], &z = p[c];
-    return geom::orient2d_t<A>({x.x, x.y}, {y.x, y.y}, {z.x, z.y}) == 0 &&
-           geom::orient2d_t<A>({x.y, x.z}, {y.y, y.z}, {z.y, z.z}) == 0 &&
-           geom::orient2d_t<A>({x.z, x.x}, {y.z, y.x}, {z.z, z.x}) == 0;
-  }
+  bool collinear(uint32_t a, uint32_t b, uint32_t c) const { return geom::collinear3d_t<A>(p[a], p[b], p[c]); }
 };
 
 template <Accuracy A>

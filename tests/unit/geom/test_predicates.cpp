@@ -229,3 +229,20 @@ TEST(GeomPredicates, CircumcenterExactIsCorrectlyRounded) {
   const glm::dvec2 f = slv::geom::circumcenter(a, b, c, Accuracy::Float);
   EXPECT_NEAR(f.x, ux, 1e-3 * std::fabs(ux));  // float: close, not exact
 }
+
+TEST(GeomPredicates, Collinear3dIsExact) {
+  using slv::geom::collinear3d_t;
+  // Points on a line with integer steps far from the origin are exactly collinear;
+  // one ulp off any coordinate of the middle one is not.
+  const glm::dvec3 a{1e6 + 3, -5e5 - 5, 7e5 + 7}, d{2, 1, -4};
+  for (int k = 1; k < 50; ++k) {
+    const glm::dvec3 b = a + double(k) * d, c = a + double(2 * k + 1) * d;
+    EXPECT_TRUE(collinear3d_t<Accuracy::Float>(a, b, c)) << k;
+    EXPECT_TRUE(collinear3d_t<Accuracy::Exact>(a, b, c)) << k;
+    for (int axis = 0; axis < 3; ++axis) {
+      glm::dvec3 off = b;
+      off[axis] = std::nextafter(off[axis], 1e9);
+      EXPECT_FALSE(collinear3d_t<Accuracy::Float>(a, off, c)) << k << " axis " << axis;
+    }
+  }
+}
