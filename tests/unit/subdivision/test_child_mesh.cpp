@@ -11,6 +11,7 @@
 #include "nodes/subdivision/primal_child_mesh.h"
 #include "nodes/subdivision/primal_scheme.h"
 #include "quadedge/checks.h"
+#include "same_mesh.h"
 #include "shapes.h"
 
 namespace slv {
@@ -37,17 +38,7 @@ void expect_same_meshes(const qe::PolygonSoup& soup, Split split, int levels, qe
   ASSERT_TRUE(primal_child_mesh(p, split, direct));
   const auto problems = qe::check_mesh(direct);
   EXPECT_TRUE(problems.empty()) << (problems.empty() ? "" : problems.front());
-  ASSERT_EQ(direct.vertex_count(), via_level.vertex_count());
-  ASSERT_EQ(direct.edge_capacity(), via_level.edge_capacity());
-  ASSERT_EQ(direct.face_count(), via_level.face_count());
-  for (qe::QEdge q = 0; q < 4 * direct.edge_capacity(); ++q) {
-    ASSERT_EQ(direct.org(q), via_level.org(q)) << q;
-    ASSERT_EQ(direct.onext(q), via_level.onext(q)) << q;
-  }
-  EXPECT_EQ(direct.face_hole, via_level.face_hole);
-  EXPECT_EQ(direct.edge_sharpness, via_level.edge_sharpness);
-  EXPECT_EQ(direct.vertex_sharpness, via_level.vertex_sharpness);
-  EXPECT_EQ(direct.vertex_corner, via_level.vertex_corner);
+  test::expect_same_mesh(direct, via_level);
 }
 
 TEST(SubdivisionChildMesh, QuadSplitEqualsLevelMesh) {

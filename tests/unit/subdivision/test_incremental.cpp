@@ -9,6 +9,7 @@
 
 #include "nodes/subdivision/subdivision.h"
 #include "quadedge/checks.h"
+#include "same_mesh.h"
 #include "shapes.h"
 
 namespace slv {
@@ -116,13 +117,7 @@ TEST(SubdivisionIncremental, TwoThreadsSameMeshOnOpenCreasedInput) {
     ASSERT_GT(a.vertex_count(), 65536u);
     EXPECT_EQ(one.stats().two_thread_levels, 0);
     EXPECT_GE(two.stats().two_thread_levels, 1);  // the comparison below is not one thread vs itself
-    ASSERT_EQ(a.edge_capacity(), b.edge_capacity());
-    for (qe::QEdge q = 0; q < 4 * a.edge_capacity(); ++q) {
-      ASSERT_EQ(a.onext(q), b.onext(q)) << q;
-      ASSERT_EQ(a.org(q), b.org(q)) << q;
-    }
-    EXPECT_EQ(a.face_hole, b.face_hole);
-    EXPECT_EQ(a.edge_sharpness, b.edge_sharpness);
+    test::expect_same_mesh(a, b);
     const auto problems = qe::check_mesh(b);
     EXPECT_TRUE(problems.empty()) << (problems.empty() ? "" : problems.front());
     EXPECT_EQ(a.position, b.position);  // bit for bit
