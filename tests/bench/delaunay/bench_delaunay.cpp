@@ -1,7 +1,8 @@
 // bench_delaunay [--quick] [--dc]: side-by-side timings, best of a few runs, with
 // ratios (CGAL time / our time: > 1 means we are faster). --quick uses 1e5 points
 // only; --dc times only the two divide and conquer types (and CGAL); --warm runs only
-// the section where the allocator keeps freed memory.
+// the section where the allocator keeps freed memory. At 1e6 uniform points the
+// divide and conquer lines are followed by interleaved ratios (see paired_ratio).
 //
 // Divide and conquer builds the halves of its top-level cut in two threads (from
 // 8192 points on, when util::second_thread_allowed()): its lines give our time with
@@ -15,6 +16,7 @@
 #include <CGAL/Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
+#include <algorithm>
 #include <chrono>
 #include <ctime>
 #include <malloc.h>
@@ -23,6 +25,7 @@
 #include <functional>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "nodes/delaunay/delaunay.h"
 #include "util/parallel.h"
@@ -52,20 +55,50 @@ static double best_of(int reps, const std::function<void()>& f, double (*now)() 
 
 static bool g_dc_only = false;
 
+// The speed of this virtual machine drifts over seconds, which moves a best-of time
+// measured before CGAL's and so their ratio. Interleaved runs alternate the two sides,
+// one run each per pair: the ratio of the two sides' best times over these runs, and
+// the median and range of the pairs' own ratios. `wall`: both sides in wall time (for
+// our two-thread runs; CGAL runs one thread either way). Note that here each of our
+// runs follows a CGAL run, which leaves the heap in a state that slows what follows
+// (docs/benchmarks.md): these ratios are lower bounds for a process that does not
+// also run CGAL.
+struct PairedRatio {
+  double median = 0, lo = 0, hi = 0;  // of the pairs' ratios
+  double of_bests = 0;                // best peer time / our best time, over the same runs
+};
+static PairedRatio paired_ratio(const std::function<void()>& ours, const std::function<void()>& cgal,
+                                int pairs, bool wall) {
+  std::vector<double> r;
+  double best_ours = 1e300, best_peer = 1e300;
+  for (int i = 0; i < pairs; ++i) {
+    const double a = best_of(1, ours, wall ? wall_now : cpu_now);
+    const double b = best_of(1, cgal, wall ? wall_now : cpu_now);
+    r.push_back(b / a);
+    best_ours = std::min(best_ours, a);
+    best_peer = std::min(best_peer, b);
+  }
+  std::sort(r.begin(), r.end());
+  return {r[r.size() / 2], r.front(), r.back(), best_peer / best_ours};
+}
+
 static bool is_dc(nodes::DelaunayType t) {
   return t == nodes::DelaunayType::DivideAndConquer ||
          t == nodes::DelaunayType::DivideAndConquerAlternating;
 }
 
-static void run(const char* label, const std::vector<glm::dvec2>& pts, int reps, bool with_slow) {
+// pairs > 0: also the paired ratios of the divide and conquer types (1 and 2 threads).
+static void run(const char* label, const std::vector<glm::dvec2>& pts, int reps, bool with_slow,
+                int pairs = 0) {
   std::vector<K::Point_2> q;
   q.reserve(pts.size());
   for (auto& p : pts) q.emplace_back(p.x, p.y);
   size_t cgal_faces = 0;
-  const double tc = best_of(reps, [&] {
+  auto cgal = [&] {
     CGAL::Delaunay_triangulation_2<K> dt(q.begin(), q.end());
     cgal_faces = dt.number_of_faces();
-  });
+  };
+  const double tc = best_of(reps, cgal);
   std::printf("%-28s n=%-8zu CGAL DT2 (Epick, range)        %8.3f s  (%zu triangles)\n", label,
               pts.size(), tc, cgal_faces);
   const nodes::DelaunayType types[] = {
@@ -103,6 +136,15 @@ static void run(const char* label, const std::vector<glm::dvec2>& pts, int reps,
                   " | ratio %.2fx / %.2fx%s  (%zu triangles)\n",
                   label, pts.size(), nodes::to_string(t), one * 1e3, two * 1e3, tc * 1e3, tc / one,
                   tc / two, est, tris);
+      if (pairs > 0) {
+        const PairedRatio p1 = paired_ratio(build, cgal, pairs, false);
+        util::second_thread_allowed() = true;
+        const PairedRatio p2 = paired_ratio(build, cgal, pairs, true);
+        util::second_thread_allowed() = false;
+        std::printf("%-28s %-43s interleaved (%d alternating runs each): ratio of bests %.2fx, of pairs median"
+                    " %.2fx (range %.2f-%.2f) with 1 thread; %.2fx, %.2fx (%.2f-%.2f) with 2 threads (wall)\n",
+                    "", "", pairs, p1.of_bests, p1.median, p1.lo, p1.hi, p2.of_bests, p2.median, p2.lo, p2.hi);
+      }
       continue;
     }
     const double to = best_of(t == nodes::DelaunayType::IncrementalSlow ? 1 : reps, build);
@@ -140,7 +182,7 @@ int main(int argc, char** argv) {
     for (int y = 0; y < 1000; ++y)
       for (int x = 0; x < 1000; ++x) grid.push_back({double(x), double(y)});
     if (!warm_only) {
-      run("uniform", uniform(1000000, 3), 2, false);
+      run("uniform", uniform(1000000, 3), 2, false, 5);
       run("grid 1000x1000", grid, 2, false);
     }
     // The same again with the allocator told to keep freed memory, as the viewer runs
@@ -150,7 +192,7 @@ int main(int argc, char** argv) {
     mallopt(M_MMAP_THRESHOLD, 1 << 30);
     mallopt(M_TRIM_THRESHOLD, 1 << 30);
     std::printf("-- allocator keeps freed memory (mallopt M_MMAP_THRESHOLD / M_TRIM_THRESHOLD):\n");
-    run("uniform (warm heap)", uniform(1000000, 3), 3, false);
+    run("uniform (warm heap)", uniform(1000000, 3), 3, false, 5);
     run("grid 1000x1000 (warm heap)", grid, 3, false);
   }
   if (g_dc_only) return 0;
