@@ -23,6 +23,13 @@ std::vector<std::string> check_mesh(const Mesh& m, size_t max_messages) {
   if ((!m.normal.empty() && m.normal.size() != nv) || (!m.texcoord.empty() && m.texcoord.size() != nv))
     fail("normal/texcoord arrays are neither empty nor one per vertex");
   if (m.edge_sharpness.size() != m.edge_capacity()) fail("edge_sharpness is not one per edge record");
+  if (!m.sector_normal.empty() && m.normal.empty()) fail("sector_normal given without normal");
+  for (size_t i = 0; i < m.sector_normal.size(); ++i) {
+    const QEdge e = m.sector_normal[i].first;
+    if (i > 0 && !(m.sector_normal[i - 1].first < e)) fail("sector_normal is not sorted by quarter-edge");
+    if (!is_primal(e) || edge_of(e) >= m.edge_capacity() || !m.edge_alive(edge_of(e)))
+      fail("sector_normal names " + qs(e) + ", not a live primal quarter-edge");
+  }
   if (m.face_surface.size() != nf) fail("face_surface is not one per face");
   if (!errs.empty()) return errs;
 

@@ -41,6 +41,7 @@ void Mesh::reserve(size_t vertices, size_t edges, size_t faces) {
 void Mesh::clear() {
   position.clear();
   normal.clear();
+  sector_normal.clear();
   texcoord.clear();
   vertex_corner.clear();
   vertex_sharpness.clear();
@@ -229,6 +230,7 @@ void Mesh::compact_edges() {
   free_edges_.clear();
   for (QEdge& q : vertex_edge_) q = map_q(q);
   for (QEdge& q : face_edge_) q = map_q(q);
+  for (auto& s : sector_normal) s.first = map_q(s.first);  // (the renumbering keeps their order)
 }
 
 }  // namespace slv::qe

@@ -17,6 +17,7 @@
 #pragma once
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -97,6 +98,13 @@ class Mesh {
   // ---- attributes (structure of arrays; indexed by vertex, edge or face) -------------
   std::vector<glm::dvec3> position;        // per vertex
   std::vector<glm::dvec3> normal;          // per vertex; empty when not given
+  // With `normal`, optionally: one-sided normals at vertices where two or more sharp
+  // (non-boundary) edges meet, which the renderer splits into one copy per sector
+  // (nodes/container/tessellate.h). The sector beginning at sharp quarter-edge e (out
+  // of the vertex; counter-clockwise from e to the next sharp edge) is shaded with the
+  // normal paired with e. Sorted by quarter-edge; sectors without an entry get their
+  // facets' averaged normal. Empty when not given.
+  std::vector<std::pair<QEdge, glm::dvec3>> sector_normal;
   std::vector<glm::dvec3> texcoord;        // per vertex; empty when not given
   std::vector<uint8_t> vertex_corner;      // per vertex: 1 = SLF_VERTEX_CORNER
   std::vector<float> vertex_sharpness;     // per vertex (0 = smooth, >= 10 infinite)

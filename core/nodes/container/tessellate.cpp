@@ -35,6 +35,7 @@ std::vector<std::pair<qe::QEdge, uint32_t>> Tessellator::split_sharp_vertices(co
                                                                                std::vector<uint8_t>& is_split) {
   dup_source_.clear();
   split_outputs_.clear();
+  split_starts_.clear();
   std::vector<std::pair<qe::QEdge, uint32_t>> corners;
   // Most meshes have no sharp edge at all: one scan of the array decides (a refined
   // mesh carries its all-zero sharpness too).
@@ -65,6 +66,7 @@ std::vector<std::pair<qe::QEdge, uint32_t>> Tessellator::split_sharp_vertices(co
     while (!sharp(start)) start = mesh.onext(start);
     uint32_t output = v;
     split_outputs_.push_back(v);
+    split_starts_.push_back(start);
     qe::QEdge e = start;
     do {
       if (!mesh.is_hole(mesh.left(e))) corners.emplace_back(e, output);  // facet between e and onext(e)
@@ -73,6 +75,7 @@ std::vector<std::pair<qe::QEdge, uint32_t>> Tessellator::split_sharp_vertices(co
         output = uint32_t(nv + dup_source_.size());
         dup_source_.push_back(v);
         split_outputs_.push_back(output);
+        split_starts_.push_back(e);
       }
     } while (e != start);
   }
@@ -169,11 +172,26 @@ void Tessellator::compute_geometry(const qe::Mesh& mesh, scene::MeshBuffers& out
     out.normals.resize(nout);
     for (size_t v = 0; v < nv; ++v) out.normals[v] = glm::vec3(mesh.normal[v]);
     if (split_outputs_.empty()) return;
-    // Split vertices: each sector's own angle-weighted normal (one given normal cannot
-    // be both sides of a crease), from the facets around them only.
+    // Split vertices: one given normal cannot be both sides of a crease, so each sector
+    // takes the mesh's normal for it (sector_normal: a subdivision result's one-sided
+    // limit normals), else its own angle-weighted normal from the facets around it.
+    const auto& given = mesh.sector_normal;
+    auto given_for = [&](qe::QEdge start) -> const glm::dvec3* {
+      const auto it = std::lower_bound(given.begin(), given.end(), start,
+                                       [](const auto& g, qe::QEdge e) { return g.first < e; });
+      return it != given.end() && it->first == start ? &it->second : nullptr;
+    };
+    bool all_given = true;
+    for (size_t k = 0; k < split_outputs_.size(); ++k) {
+      const glm::dvec3* g = given_for(split_starts_[k]);
+      if (g) out.normals[split_outputs_[k]] = glm::vec3(*g);
+      all_given = all_given && g;
+    }
+    if (all_given) return;
     split_sum_.assign(nout, glm::vec3(0.0f));
     accumulate_facets(out.positions, split_facets_.data(), split_facets_.size(), split_sum_);
-    for (uint32_t o : split_outputs_) out.normals[o] = unit_or_z(split_sum_[o]);
+    for (size_t k = 0; k < split_outputs_.size(); ++k)
+      if (!given_for(split_starts_[k])) out.normals[split_outputs_[k]] = unit_or_z(split_sum_[split_outputs_[k]]);
     return;
   }
   const size_t nf = loop_start_.empty() ? 0 : loop_start_.size() - 1;

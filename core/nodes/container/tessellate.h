@@ -11,9 +11,11 @@
 // with two or more of them the facets around it fall into sectors between the sharp
 // edges, and every sector after the first gets its own copy of the vertex (appended
 // after the mesh's vertices: positions[nv + k] is vertex dup_source k's) with the
-// angle-weighted normal of that sector alone. A crease then shows as a crease in
-// smooth shading instead of being averaged away. A vertex with one sharp edge (a dart)
-// is not split: the surface is smooth around the end of a crease. Given normals (a
+// angle-weighted normal of that sector alone, or the mesh's own normal for that sector
+// when it gives one (qe::Mesh::sector_normal: a subdivision result's one-sided limit
+// normals at interior crease vertices). A crease then shows as a crease in smooth
+// shading instead of being averaged away. A vertex with one sharp edge (a dart) is not
+// split: the surface is smooth around the end of a crease. Given normals (a
 // subdivision result's limit normals) are kept everywhere else.
 //
 // A Tessellator remembers the facet loops in flat arrays, so when only positions
@@ -61,6 +63,7 @@ class Tessellator {
   // vertices_ + dup_source_.size() output vertices in all.
   std::vector<uint32_t> dup_source_;
   std::vector<uint32_t> split_outputs_;
+  std::vector<qe::QEdge> split_starts_;  // per split_outputs_ entry: the sharp edge its sector begins with
   std::vector<uint32_t> split_facets_;
   std::vector<glm::vec3> split_sum_;   // scratch for their sector normals
   std::vector<glm::vec3> second_sum_;  // the second thread's normal sums (kept between frames)

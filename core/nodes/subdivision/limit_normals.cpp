@@ -95,8 +95,17 @@ class Evaluator {
     return nrm;
   }
 
-  // The unit normal of v; `limit` tells whether it came from the masks.
-  dvec3 normal(qe::Index v, bool& limit) const {
+  // The two sides of an interior crease vertex: one normal per sector.
+  struct Sides {
+    QEdge start[2];  // the sharp quarter-edge out of v that begins each sector
+    dvec3 normal[2];
+    bool ok = false;
+  };
+
+  // The unit normal of v; `limit` tells whether it came from the masks. At an interior
+  // crease vertex (which gets the averaged normal), `sides` receives each side's
+  // one-sided limit normal when asked for.
+  dvec3 normal(qe::Index v, bool& limit, Sides* sides = nullptr) const {
     limit = false;
     const QEdge first = m_.vertex_edge(v);
     if (first == qe::kNone) return dvec3(0, 0, 1);
@@ -125,6 +134,7 @@ class Evaluator {
     bool ok;
     if (hole < 0) {
       // Smooth or Dart: the smooth masks. Crease, Corner: see the header.
+      if (sides && !vertex_sharp && sharp == 2) crease_sides(ring, n, pv, *sides);
       if (vertex_sharp || sharp >= 2) return averaged_normal(m_, v);
       ok = smooth(ring, n, pv, t1, t2);
     } else if (vertex_sharp || sharp > 2) {
@@ -143,6 +153,28 @@ class Evaluator {
 
  private:
   const dvec3& P(qe::Index v) const { return m_.position[v]; }
+
+  // An interior crease vertex (exactly two sharp edges, a and b in the ring): seen
+  // from one side the crease is a boundary, and the refinement on that side is the
+  // refinement of the surface cut open along the crease (the crease rules are the
+  // boundary rules), so each sector's limit normal is the boundary crease normal over
+  // the sector alone: edges a .. b and faces a .. b - 1, then b .. a around the end.
+  void crease_sides(const QEdge* ring, int n, const dvec3& pv, Sides& out) const {
+    int at[2], found = 0;
+    for (int i = 0; i < n && found < 2; ++i)
+      if (edge_sharp(ring, n, i)) at[found++] = i;
+    out.ok = false;
+    if (found != 2) return;
+    QEdge sector[kMaxValence + 1];
+    for (int s = 0; s < 2; ++s) {
+      const int a = at[s], k = s == 0 ? at[1] - at[0] : n - (at[1] - at[0]);
+      for (int i = 0; i <= k; ++i) sector[i] = ring[(a + i) % n];
+      dvec3 t1, t2;
+      if (!boundary_crease(sector, k, pv, t1, t2) || !unit_cross(t1, t2, out.normal[s])) return;
+      out.start[s] = ring[a];
+    }
+    out.ok = true;
+  }
 
   static void rotate_after(QEdge* ring, int n, int hole) {
     QEdge tmp[kMaxValence];
@@ -320,23 +352,33 @@ void LimitNormals::write_rings(const qe::Mesh& m, const std::vector<uint8_t>& ca
   }
 }
 
-LimitNormalCounts LimitNormals::evaluate(const qe::Mesh& m, std::vector<glm::dvec3>& out) const {
+LimitNormalCounts LimitNormals::evaluate(const qe::Mesh& m, std::vector<glm::dvec3>& out,
+                                         std::vector<std::pair<qe::QEdge, glm::dvec3>>* sectors) const {
   const size_t nv = m.vertex_count();
   qe::big_resize(out, nv);  // every entry is written below
   const Evaluator ev(m, catmull_clark_);
   const bool prepared = ring_begin_.size() == nv + 1;  // else every vertex takes the careful path
   const int per = catmull_clark_ ? 2 : 1;              // table entries per ring edge
   size_t limit[2] = {0, 0};
+  std::vector<std::pair<QEdge, dvec3>> sides[2];  // each half's, in vertex order
   util::parallel_halves(nv, kParallelVertices, [&](size_t lo, size_t hi) {
     size_t count = 0;
+    auto& mine = sides[lo == 0 ? 0 : 1];
+    mine.clear();
     for (size_t v = lo; v < hi; ++v) {
       bool lim = false;
       // Row v is in the second table from split_ on, its offsets starting at 0 there.
       const uint32_t* table = v < split_ ? ring_[0].data() : ring_[1].data();
       const uint32_t b = prepared ? (v == split_ ? 0 : ring_begin_[v]) : 0;
       const uint32_t len = prepared ? ring_begin_[v + 1] - b : 0;
-      out[v] = len ? ev.plain_normal(qe::Index(v), table + b, int(len) / per, lim)
-                   : ev.normal(qe::Index(v), lim);
+      if (len) {
+        out[v] = ev.plain_normal(qe::Index(v), table + b, int(len) / per, lim);
+      } else {
+        Evaluator::Sides s;
+        out[v] = ev.normal(qe::Index(v), lim, sectors ? &s : nullptr);
+        if (s.ok)
+          for (int i = 0; i < 2; ++i) mine.emplace_back(s.start[i], s.normal[i]);
+      }
       count += lim;
     }
     limit[lo == 0 ? 0 : 1] = count;
@@ -344,13 +386,21 @@ LimitNormalCounts LimitNormals::evaluate(const qe::Mesh& m, std::vector<glm::dve
   LimitNormalCounts c;
   c.limit = limit[0] + limit[1];
   c.averaged = nv - c.limit;
+  if (sectors) {
+    sectors->assign(sides[0].begin(), sides[0].end());
+    sectors->insert(sectors->end(), sides[1].begin(), sides[1].end());
+    std::sort(sectors->begin(), sectors->end(),
+              [](const auto& a, const auto& b) { return a.first < b.first; });
+    c.two_sided = sectors->size() / 2;
+  }
   return c;
 }
 
-LimitNormalCounts limit_normals(const qe::Mesh& m, bool catmull_clark, std::vector<glm::dvec3>& out) {
+LimitNormalCounts limit_normals(const qe::Mesh& m, bool catmull_clark, std::vector<glm::dvec3>& out,
+                                std::vector<std::pair<qe::QEdge, glm::dvec3>>* sectors) {
   LimitNormals ln;
   ln.prepare(m, catmull_clark);
-  return ln.evaluate(m, out);
+  return ln.evaluate(m, out, sectors);
 }
 
 }  // namespace slv::nodes::subdiv

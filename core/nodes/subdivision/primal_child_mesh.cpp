@@ -68,6 +68,7 @@ bool ChildMeshWriter::prepare() {
   // their size are overwritten in place. A mesh with freed records (not one of ours)
   // gets fresh edge arrays.
   out.normal.clear();
+  out.sector_normal.clear();
   out.texcoord.clear();
   if (out.edge_capacity() != ce_ || MeshAccess::live_edges(out) != ce_) MeshAccess::allocate_edges(out, ce_);
   big_resize(out.edge_sharpness, ce_);

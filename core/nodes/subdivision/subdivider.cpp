@@ -250,8 +250,11 @@ void Subdivider::update_normals() {
   const Scheme s = E.options.scheme;
   if (E.passthrough || !E.options.limit_normals || (s != Scheme::CatmullClark && s != Scheme::Loop) ||
       result_.vertex_count() > kLimitNormalMaxVertices) {
-    if (!E.passthrough) result_.normal.clear();
-    stats_.limit_normals = stats_.averaged_normals = 0;
+    if (!E.passthrough) {
+      result_.normal.clear();
+      result_.sector_normal.clear();
+    }
+    stats_.limit_normals = stats_.averaged_normals = stats_.two_sided_normals = 0;
     stats_.normals_ms = 0;
     return;
   }
@@ -260,9 +263,10 @@ void Subdivider::update_normals() {
     E.normals.prepare(result_, s == Scheme::CatmullClark);
     E.normals_prepared = true;
   }
-  const subdiv::LimitNormalCounts c = E.normals.evaluate(result_, result_.normal);
+  const subdiv::LimitNormalCounts c = E.normals.evaluate(result_, result_.normal, &result_.sector_normal);
   stats_.limit_normals = c.limit;
   stats_.averaged_normals = c.averaged;
+  stats_.two_sided_normals = c.two_sided;
   stats_.normals_ms = ms_since(t0);
 }
 

@@ -2,11 +2,14 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <set>
 
 #include "io/mesh_io.h"
 #include "nodes/container/dual.h"
 #include "nodes/container/mirror.h"
+#include "nodes/container/tessellate.h"
 #include "pieces.h"
 
 namespace slv::nodes {
@@ -142,6 +145,54 @@ TEST(Mirror, ReversesEveryFacetKeepsVerticesAndSharpness) {
   mirror_mesh(mir, back);
   EXPECT_NEAR(test::signed_volume(back), 1.0, 1e-12);
   EXPECT_TRUE(qe::check_mesh(back).empty());
+}
+
+// Sector normals (qe::Mesh::sector_normal) follow the reversal: the renderer shades
+// the same sectors with the negated normals, and mirroring twice restores them.
+TEST(Mirror, SectorNormalsFollowTheReversedRings) {
+  qe::PolygonSoup s;
+  s.edge_tags = {{4, 5, 10.0f}, {5, 7, 10.0f}, {7, 6, 10.0f}, {6, 4, 10.0f}};  // a crease loop
+  for (int i = 0; i < 8; ++i) s.positions.push_back({double(i & 1), double((i >> 1) & 1), double((i >> 2) & 1)});
+  for (auto f : {std::initializer_list<uint32_t>{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2},
+                 {1, 3, 7, 5}})
+    s.add_facet(f);
+  qe::Mesh m;
+  qe::build_mesh(s, m);
+  m.normal.assign(8, glm::dvec3(0, 1, 0));
+  for (qe::QEdge e = 0; e < 4 * m.edge_capacity(); e += 2)
+    if (m.edge_alive(qe::edge_of(e)) && m.edge_sharpness[qe::edge_of(e)] > 0.0f)
+      m.sector_normal.emplace_back(e, glm::normalize(glm::dvec3(double(e % 5), 1.0, double(e % 3))));
+  ASSERT_EQ(m.sector_normal.size(), 8u);
+  qe::Mesh mir, back;
+  mirror_mesh(m, mir);
+  ASSERT_TRUE(qe::check_mesh(mir).empty()) << qe::check_mesh(mir).front();
+  mirror_mesh(mir, back);
+  ASSERT_EQ(back.sector_normal.size(), m.sector_normal.size());
+  for (size_t i = 0; i < m.sector_normal.size(); ++i) {
+    EXPECT_EQ(back.sector_normal[i].first, m.sector_normal[i].first);
+    EXPECT_EQ(back.sector_normal[i].second, m.sector_normal[i].second);
+  }
+  // Tessellated, every triangle corner of the mirror has the negated normal of the
+  // original's corner at the same place on the same facet.
+  scene::MeshBuffers a, b;
+  tessellate(m, a);
+  tessellate(mir, b);
+  auto corners = [](const scene::MeshBuffers& t, float sign) {
+    std::vector<std::array<float, 9>> out;  // facet normal (sign-corrected), position, shading normal
+    for (size_t i = 0; i < t.triangles.size(); i += 3) {
+      const glm::vec3 p0 = t.positions[t.triangles[i]], p1 = t.positions[t.triangles[i + 1]], p2 = t.positions[t.triangles[i + 2]];
+      const glm::vec3 fn = sign * glm::normalize(glm::cross(p1 - p0, p2 - p0));
+      for (int k = 0; k < 3; ++k) {
+        const glm::vec3 p = t.positions[t.triangles[i + k]], n = sign * t.normals[t.triangles[i + k]];
+        out.push_back({std::round(fn.x), std::round(fn.y), std::round(fn.z), p.x, p.y, p.z, std::round(n.x * 1e4f),
+                       std::round(n.y * 1e4f), std::round(n.z * 1e4f)});
+      }
+    }
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+    return out;
+  };
+  EXPECT_EQ(corners(a, 1.0f), corners(b, -1.0f));
 }
 
 TEST(Mirror, OpenMeshKeepsItsHole) {

@@ -7,6 +7,7 @@
 #include <glm/geometric.hpp>
 
 #include "nodes/container/tessellate.h"
+#include "quadedge/checks.h"
 #include "pieces.h"
 #include "util/parallel.h"
 
@@ -268,6 +269,60 @@ TEST(Tessellate, GivenNormalsWithCreases) {
     up += glm::length(b.normals[k] - glm::vec3(0, 0, 1)) < 1e-6f;
   }
   EXPECT_EQ(up, 4u);  // one top sector per split vertex
+}
+
+// The mesh's own sector normals (a subdivision result's one-sided limit normals) shade
+// the sectors they name; a sector without one gets its facets' average.
+TEST(Tessellate, GivenSectorNormals) {
+  qe::Mesh m = unit_cube({{4, 5, 10.0f}, {5, 7, 10.0f}, {7, 6, 10.0f}, {6, 4, 10.0f}});
+  m.normal.assign(8, glm::dvec3(0, 1, 0));
+  // Every sharp quarter-edge out of a top vertex begins a sector: label each with a
+  // normal of its own, except the side sector of vertex 4 (the one not holding the top face).
+  std::vector<std::pair<qe::QEdge, glm::dvec3>> labels;
+  for (qe::QEdge e = 0; e < 4 * m.edge_capacity(); e += 2) {
+    if (!m.edge_alive(qe::edge_of(e)) || m.edge_sharpness[qe::edge_of(e)] <= 0.0f) continue;
+    const glm::dvec3 p = m.position[m.org(e)], a = m.position[m.dest(e)] - p,
+                     b = m.position[m.dest(m.onext(e))] - p;
+    const bool top = glm::cross(a, b).z > 0.5;  // left(e), the sector's first facet, is the top face
+    if (m.org(e) == 4 && !top) continue;
+    labels.emplace_back(e, glm::normalize(glm::dvec3(0.1 * double(e % 7), top ? 0.2 : -0.3, 1.0)));
+  }
+  ASSERT_EQ(labels.size(), 7u);
+  m.sector_normal = labels;
+  EXPECT_TRUE(qe::check_mesh(m).empty());
+  scene::MeshBuffers b;
+  tessellate(m, b);
+  ASSERT_EQ(b.normals.size(), 12u);
+  for (size_t v = 0; v < 4; ++v) EXPECT_EQ(b.normals[v], glm::vec3(0, 1, 0));  // not split
+  // Each triangle corner at a top vertex carries the label of the sector it lies in:
+  // the sector whose first facet has the triangle's facet normal.
+  size_t checked = 0, averaged = 0;
+  for (size_t i = 0; i < b.triangles.size(); i += 3) {
+    const glm::vec3 a = b.positions[b.triangles[i]], c = b.positions[b.triangles[i + 1]], d = b.positions[b.triangles[i + 2]];
+    const glm::vec3 fn = glm::normalize(glm::cross(c - a, d - a));
+    for (int k = 0; k < 3; ++k) {
+      const uint32_t o = b.triangles[i + k];
+      if (b.positions[o].z < 0.5f) continue;
+      const glm::vec3 got = b.normals[o];
+      if (b.positions[o] == glm::vec3(0, 0, 1) && fn.z < 0.5f) {  // vertex 4's unlabelled side
+        EXPECT_NEAR(glm::length(got - glm::normalize(glm::vec3(-1, -1, 0))), 0.0f, 1e-4f);
+        ++averaged;
+        continue;
+      }
+      // The label whose sector starts at this vertex on this triangle's side.
+      bool ok = false;
+      for (const auto& [e, n] : labels) {
+        if (glm::vec3(m.position[m.org(e)]) != b.positions[o]) continue;
+        const glm::dvec3 p = m.position[m.org(e)], x = m.position[m.dest(e)] - p, y = m.position[m.dest(m.onext(e))] - p;
+        const bool top = glm::cross(x, y).z > 0.5;
+        if (top == (fn.z > 0.5f)) ok = glm::length(got - glm::vec3(n)) < 1e-6f;
+      }
+      EXPECT_TRUE(ok) << "output vertex " << o;
+      ++checked;
+    }
+  }
+  EXPECT_GE(averaged, 2u);  // corners of the two side faces at vertex 4
+  EXPECT_GE(checked, 12u);  // the top face's 6 and at least one per side face and top vertex
 }
 
 // Sharpness on boundary edges (or an open mesh's rim) does not split anything.

@@ -1,6 +1,8 @@
 // The quad-edge algebra and the Guibas-Stolfi operators on hand-built edges.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "quadedge/builder.h"
 #include "quadedge/checks.h"
 #include "quadedge/traverse.h"
@@ -135,9 +137,38 @@ TEST(Algebra, DeleteEdgeMergesTwoTrianglesIntoAQuad) {
   EXPECT_EQ(find_edge(m, 0, 2), kNone);
   EXPECT_EQ(m.face_edge(gone), kNone);
   EXPECT_TRUE(check_mesh(m).empty()) << check_mesh(m)[0];
+  // A sector normal keyed by a quarter-edge follows it through the renumbering.
+  m.normal.assign(m.vertex_count(), glm::dvec3(0, 0, 1));
+  std::vector<QEdge> keys;
+  for (auto [u, w] : {std::pair{0u, 1u}, {2u, 3u}, {3u, 0u}}) keys.push_back(find_edge(m, u, w));
+  std::sort(keys.begin(), keys.end());
+  for (QEdge q : keys) m.sector_normal.emplace_back(q, glm::dvec3(double(m.org(q)), double(m.dest(q)), 0.0));
+  EXPECT_TRUE(check_mesh(m).empty()) << check_mesh(m)[0];
   m.compact_edges();
   EXPECT_TRUE(check_mesh(m).empty()) << check_mesh(m)[0];
   EXPECT_EQ(m.edge_capacity(), 4u);
+  ASSERT_EQ(m.sector_normal.size(), 3u);
+  bool moved = false;
+  for (size_t i = 0; i < 3; ++i) {
+    const auto [q, n] = m.sector_normal[i];
+    EXPECT_EQ(glm::dvec3(double(m.org(q)), double(m.dest(q)), 0.0), n);
+    moved |= q != keys[i];
+  }
+  EXPECT_TRUE(moved);  // the deleted record before them shifted some
+  // check_mesh catches a broken sector_normal: unsorted, a dual or dead quarter-edge,
+  // or no per-vertex normals beside it.
+  Mesh bad = m;
+  std::swap(bad.sector_normal[0], bad.sector_normal[1]);
+  EXPECT_FALSE(check_mesh(bad).empty());
+  bad = m;
+  bad.sector_normal[0].first = rot(bad.sector_normal[0].first);
+  EXPECT_FALSE(check_mesh(bad).empty());
+  bad = m;
+  bad.sector_normal.emplace_back(primal(Index(bad.edge_capacity())), glm::dvec3(0, 0, 1));
+  EXPECT_FALSE(check_mesh(bad).empty());
+  bad = m;
+  bad.normal.clear();
+  EXPECT_FALSE(check_mesh(bad).empty());
 }
 
 TEST(Algebra, SwapFlipsTheDiagonal) {

@@ -1,13 +1,19 @@
 // Limit normals of Catmull-Clark and Loop against OpenSubdiv's Limit() tangents on the
 // feature shapes: every vertex where the limit normal is one direction (interior
 // smooth and dart vertices, boundary creases and corners) within 1e-6 of the oracle;
-// interior creases and corners (two normals in the limit) get the averaged normal.
+// interior creases and corners (two normals in the limit) get the averaged normal, and
+// interior creases also each side's one-sided normal (against the cage cut open along
+// the crease).
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <stdexcept>
 
 #include <glm/glm.hpp>
 
 #include "nodes/subdivision/limit_normals.h"
 #include "nodes/subdivision/subdivision.h"
+#include "quadedge/checks.h"
 #include "osd_oracle.h"
 #include "shapes.h"
 #include "util/parallel.h"
@@ -109,25 +115,35 @@ TEST(SubdivisionLimitNormals, OrientationFollowsTheFacets) {
   }
 }
 
-// A position update recomputes the normals: equal to a fresh rebuild at the moved cage.
-TEST(SubdivisionLimitNormals, FollowPositionUpdates) {
-  qe::Mesh control = test::to_mesh(test::torus(8, 6));
+// A position update recomputes the normals (and the sides of interior creases): equal
+// to a fresh rebuild at the moved cage.
+void expect_normals_follow(qe::Mesh control, int level, double min_move) {
   Subdivider s;
-  s.rebuild(control, {Scheme::CatmullClark, 3, BoundaryInterpolation::EdgeOnly});
+  s.rebuild(control, {Scheme::CatmullClark, level, BoundaryInterpolation::EdgeOnly});
   const auto before = s.result().normal;
-  for (auto& p : control.position) p.z += 0.3 * p.x * p.x;
+  const auto sides_before = s.result().sector_normal;
+  for (auto& p : control.position) p.z += 0.3 * p.x * p.x + 0.2 * p.x * p.y;
   s.update_positions(control.position);
   Subdivider fresh;
-  fresh.rebuild(control, {Scheme::CatmullClark, 3, BoundaryInterpolation::EdgeOnly});
-  ASSERT_EQ(s.result().normal.size(), fresh.result().normal.size());
+  fresh.rebuild(control, {Scheme::CatmullClark, level, BoundaryInterpolation::EdgeOnly});
+  const qe::Mesh &a = s.result(), &b = fresh.result();
+  ASSERT_EQ(a.normal.size(), b.normal.size());
+  ASSERT_EQ(a.sector_normal.size(), b.sector_normal.size());
   double moved = 0.0;
   for (size_t v = 0; v < before.size(); ++v) {
-    EXPECT_LE(glm::length(s.result().normal[v] - fresh.result().normal[v]), 1e-12);
-    moved = std::max(moved, glm::length(s.result().normal[v] - before[v]));
+    EXPECT_LE(glm::length(a.normal[v] - b.normal[v]), 1e-12);
+    moved = std::max(moved, glm::length(a.normal[v] - before[v]));
   }
-  EXPECT_GT(moved, 0.1);
+  for (size_t i = 0; i < a.sector_normal.size(); ++i) {
+    EXPECT_EQ(a.sector_normal[i].first, b.sector_normal[i].first);
+    EXPECT_LE(glm::length(a.sector_normal[i].second - b.sector_normal[i].second), 1e-12);
+    moved = std::max(moved, glm::length(a.sector_normal[i].second - sides_before[i].second));
+  }
+  EXPECT_GT(moved, min_move);
   EXPECT_EQ(s.stats().topology_builds, 1u);
 }
+
+TEST(SubdivisionLimitNormals, FollowPositionUpdates) { expect_normals_follow(test::to_mesh(test::torus(8, 6)), 3, 0.1); }
 
 // Only Catmull-Clark and Loop at levels >= 1 have limit normals, and only when asked.
 TEST(SubdivisionLimitNormals, OnlyWhereDefined) {
@@ -160,6 +176,118 @@ TEST(SubdivisionLimitNormals, LargeMeshesLeaveNormalsToTheRenderer) {
   ASSERT_GT(s.result().vertex_count(), nodes::kLimitNormalMaxVertices);
   EXPECT_TRUE(s.result().normal.empty());
   EXPECT_EQ(s.stats().limit_normals, 0u);
+}
+
+// Interior crease vertices: both sides' one-sided limit normals (sector_normal). On
+// either side of an infinitely sharp crease the surface refines as if cut open along
+// it (the crease rules are the boundary rules), so OpenSubdiv's boundary normals on the
+// cut-open cage are the oracle for both sides; its Limit() on the uncut cage gives one
+// of the two.
+const test::Shape& shape_named(const std::vector<test::Shape>& shapes, const std::string& name) {
+  for (const auto& s : shapes)
+    if (s.name == name) return s;
+  throw std::runtime_error("no shape " + name);
+}
+
+// The cage cut open along its crease loop: the facets whose corners all lie on the
+// loop get their own copies of those vertices (and no tags: the cut is a boundary).
+qe::PolygonSoup cut_open(const qe::PolygonSoup& tagged, const std::vector<uint32_t>& loop) {
+  qe::PolygonSoup out;
+  out.positions = tagged.positions;
+  const uint32_t nv = uint32_t(out.positions.size());
+  auto on_loop = [&](uint32_t v) { return std::find(loop.begin(), loop.end(), v) != loop.end(); };
+  for (uint32_t v : loop) out.positions.push_back(tagged.positions[v]);
+  for (size_t f = 0; f + 1 < tagged.facet_start.size(); ++f) {
+    std::vector<uint32_t> vs(tagged.facet_vertices.begin() + tagged.facet_start[f],
+                             tagged.facet_vertices.begin() + tagged.facet_start[f + 1]);
+    if (std::all_of(vs.begin(), vs.end(), on_loop))
+      for (uint32_t& v : vs) v = nv + uint32_t(std::find(loop.begin(), loop.end(), v) - loop.begin());
+    out.add_facet(vs.data(), vs.size());
+  }
+  return out;
+}
+
+void expect_crease_sides_match(const test::Shape& shape, Scheme scheme, test::OsdScheme osd) {
+  const std::vector<uint32_t> loop = {0, 1, 2, 3};  // the tagged cubes' infinite crease (shapes.cpp)
+  const qe::PolygonSoup cut = cut_open(shape.soup, loop);
+  for (int level = 1; level <= 3; ++level) {
+    SCOPED_TRACE(shape.name + " level " + std::to_string(level));
+    Subdivider s;
+    s.rebuild(test::to_mesh(shape.soup), {scheme, level, BoundaryInterpolation::EdgeOnly});
+    const qe::Mesh& r = s.result();
+    const Osd whole = test::osd_limit_normals(shape.soup, osd, level);
+    const Osd open = test::osd_limit_normals(cut, osd, level);
+    const double diag = test::bbox_diagonal(whole.position);
+    std::vector<uint32_t> match;
+    ASSERT_GE(test::max_matched_distance(r.position, whole.position, 1e-3 * diag, nullptr, &match), 0.0);
+    // Every interior crease vertex (OpenSubdiv's rule) has both sides, and nothing else.
+    size_t creases = 0;
+    for (size_t j = 0; j < whole.rule.size(); ++j) creases += !whole.boundary[j] && whole.rule[j] == Osd::Crease;
+    EXPECT_GT(creases, 3u);
+    EXPECT_EQ(s.stats().two_sided_normals, creases);
+    ASSERT_EQ(r.sector_normal.size(), 2 * creases);
+    EXPECT_TRUE(std::is_sorted(r.sector_normal.begin(), r.sector_normal.end(),
+                               [](const auto& a, const auto& b) { return a.first < b.first; }));
+    EXPECT_TRUE(qe::check_mesh(r).empty());
+    for (size_t i = 0; i < r.sector_normal.size(); ++i) {
+      const auto [e, n] = r.sector_normal[i];
+      const qe::Index v = r.org(e);
+      ASSERT_NEAR(glm::length(n), 1.0, 1e-12);
+      // The cut cage's two copies of this vertex, one on each side.
+      std::vector<glm::dvec3> sides;
+      for (size_t j = 0; j < open.position.size(); ++j)
+        if (glm::length(open.position[j] - r.position[v]) <= 1e-9 * diag) {
+          EXPECT_TRUE(open.boundary[j]);
+          sides.push_back(open.normal[j]);
+        }
+      ASSERT_EQ(sides.size(), 2u) << "vertex " << v;
+      const double best = std::min(glm::length(n - sides[0]), glm::length(n - sides[1]));
+      EXPECT_LE(best, 1e-6) << "vertex " << v << " sector of quarter-edge " << e;
+      EXPECT_GT(glm::length(sides[0] - sides[1]), 1e-3);  // really two sides
+      // The other sector of v is the other side, and each normal belongs to its own
+      // sector: closer to that sector's facets (walked from e to the next sharp edge)
+      // than the other side's normal is. OpenSubdiv's own one-sided normal on the uncut
+      // cage is one of the two.
+      glm::dvec3 facets(0.0);
+      for (qe::QEdge a = e;;) {
+        const qe::QEdge b = r.onext(a);
+        facets += glm::cross(r.position[r.dest(a)] - r.position[v], r.position[r.dest(b)] - r.position[v]);
+        if (r.edge_sharpness[qe::edge_of(b)] > 0.0f) break;
+        a = b;
+      }
+      size_t others = 0;
+      for (size_t k = 0; k < r.sector_normal.size(); ++k) {
+        if (k == i || r.org(r.sector_normal[k].first) != v) continue;
+        ++others;
+        EXPECT_GT(glm::length(r.sector_normal[k].second - n), 1e-3);
+        EXPECT_GT(glm::dot(n, facets), glm::dot(r.sector_normal[k].second, facets)) << "vertex " << v;
+      }
+      EXPECT_EQ(others, 1u);
+      const glm::dvec3 osd_side = whole.normal[match[v]];
+      EXPECT_TRUE(glm::length(osd_side - sides[0]) <= 1e-6 || glm::length(osd_side - sides[1]) <= 1e-6);
+    }
+  }
+}
+
+TEST(SubdivisionLimitNormals, CreaseSidesMatchTheCutOpenSurface) {
+  expect_crease_sides_match(shape_named(test::catmark_shapes(), "cube_crease_inf"), Scheme::CatmullClark,
+                            test::OsdScheme::Catmark);
+  expect_crease_sides_match(shape_named(test::loop_shapes(), "tri_cube_crease_inf"), Scheme::Loop,
+                            test::OsdScheme::Loop);
+}
+
+// Sector normals follow position updates and are off where limit normals are.
+TEST(SubdivisionLimitNormals, CreaseSidesFollowUpdates) {
+  const qe::Mesh control = test::to_mesh(shape_named(test::catmark_shapes(), "cube_crease_inf").soup);
+  expect_normals_follow(control, 2, 1e-3);
+  Subdivider s;
+  s.rebuild(control, {Scheme::CatmullClark, 2, BoundaryInterpolation::EdgeOnly});
+  EXPECT_FALSE(s.result().sector_normal.empty());
+  nodes::SubdivisionOptions off{Scheme::CatmullClark, 2, BoundaryInterpolation::EdgeOnly};
+  off.limit_normals = false;
+  s.rebuild(control, off);
+  EXPECT_TRUE(s.result().sector_normal.empty());
+  EXPECT_EQ(s.stats().two_sided_normals, 0u);
 }
 
 // The two-thread split (above 50k vertices) gives the one-thread result.
