@@ -95,16 +95,16 @@ class Evaluator {
     return nrm;
   }
 
-  // The two sides of an interior crease vertex: one normal per sector.
+  // The sides of an interior crease or corner vertex: one normal per sector.
   struct Sides {
-    QEdge start[2];  // the sharp quarter-edge out of v that begins each sector
-    dvec3 normal[2];
-    bool ok = false;
+    int count = 0;               // sectors given (0: none)
+    QEdge start[kMaxValence];    // the sharp quarter-edge out of v that begins each sector
+    dvec3 normal[kMaxValence];
   };
 
   // The unit normal of v; `limit` tells whether it came from the masks. At an interior
-  // crease vertex (which gets the averaged normal), `sides` receives each side's
-  // one-sided limit normal when asked for.
+  // crease or corner vertex (which gets the averaged normal), `sides` receives each
+  // sector's one-sided limit normal when asked for.
   dvec3 normal(qe::Index v, bool& limit, Sides* sides = nullptr) const {
     limit = false;
     const QEdge first = m_.vertex_edge(v);
@@ -134,7 +134,7 @@ class Evaluator {
     bool ok;
     if (hole < 0) {
       // Smooth or Dart: the smooth masks. Crease, Corner: see the header.
-      if (sides && !vertex_sharp && sharp == 2) crease_sides(ring, n, pv, *sides);
+      if (sides && sharp >= 2) sector_sides(ring, n, pv, vertex_sharp || sharp > 2, *sides);
       if (vertex_sharp || sharp >= 2) return averaged_normal(m_, v);
       ok = smooth(ring, n, pv, t1, t2);
     } else if (vertex_sharp || sharp > 2) {
@@ -154,26 +154,33 @@ class Evaluator {
  private:
   const dvec3& P(qe::Index v) const { return m_.position[v]; }
 
-  // An interior crease vertex (exactly two sharp edges, a and b in the ring): seen
-  // from one side the crease is a boundary, and the refinement on that side is the
-  // refinement of the surface cut open along the crease (the crease rules are the
-  // boundary rules), so each sector's limit normal is the boundary crease normal over
-  // the sector alone: edges a .. b and faces a .. b - 1, then b .. a around the end.
-  void crease_sides(const QEdge* ring, int n, const dvec3& pv, Sides& out) const {
-    int at[2], found = 0;
-    for (int i = 0; i < n && found < 2; ++i)
-      if (edge_sharp(ring, n, i)) at[found++] = i;
-    out.ok = false;
-    if (found != 2) return;
+  // An interior vertex with sharp edges a_0 < a_1 < ... in the ring: seen from one
+  // sector (edges a_i .. a_{i+1}, the faces between), the sharp edges are a boundary,
+  // and the refinement there is the refinement of the surface cut open along them (the
+  // crease and corner rules are the boundary ones), so each sector's limit normal is
+  // the boundary normal over the sector alone: the crease masks at a Crease vertex
+  // (two sharp edges), the corner masks (the sector's first two edges, as OpenSubdiv
+  // at a boundary corner) at a Corner (more, or a sharp vertex).
+  void sector_sides(const QEdge* ring, int n, const dvec3& pv, bool corner, Sides& out) const {
+    int at[kMaxValence], m = 0;
+    for (int i = 0; i < n; ++i)
+      if (edge_sharp(ring, n, i)) at[m++] = i;
+    out.count = 0;
     QEdge sector[kMaxValence + 1];
-    for (int s = 0; s < 2; ++s) {
-      const int a = at[s], k = s == 0 ? at[1] - at[0] : n - (at[1] - at[0]);
-      for (int i = 0; i <= k; ++i) sector[i] = ring[(a + i) % n];
+    for (int s = 0; s < m; ++s) {
+      const int a = at[s], k = (at[(s + 1) % m] - a + n - 1) % n + 1;  // the sector's facets
       dvec3 t1, t2;
-      if (!boundary_crease(sector, k, pv, t1, t2) || !unit_cross(t1, t2, out.normal[s])) return;
+      if (corner) {
+        t1 = P(m_.dest(ring[a])) - pv;
+        t2 = P(m_.dest(ring[(a + 1) % n])) - pv;
+      } else {
+        for (int i = 0; i <= k; ++i) sector[i] = ring[(a + i) % n];
+        if (!boundary_crease(sector, k, pv, t1, t2)) return;
+      }
+      if (!unit_cross(t1, t2, out.normal[s])) return;
       out.start[s] = ring[a];
     }
-    out.ok = true;
+    out.count = m;
   }
 
   static void rotate_after(QEdge* ring, int n, int hole) {
@@ -361,8 +368,9 @@ LimitNormalCounts LimitNormals::evaluate(const qe::Mesh& m, std::vector<glm::dve
   const int per = catmull_clark_ ? 2 : 1;              // table entries per ring edge
   size_t limit[2] = {0, 0};
   std::vector<std::pair<QEdge, dvec3>> sides[2];  // each half's, in vertex order
+  size_t split_vertices[2] = {0, 0};
   util::parallel_halves(nv, kParallelVertices, [&](size_t lo, size_t hi) {
-    size_t count = 0;
+    size_t count = 0, sector_vertices = 0;
     auto& mine = sides[lo == 0 ? 0 : 1];
     mine.clear();
     for (size_t v = lo; v < hi; ++v) {
@@ -376,12 +384,13 @@ LimitNormalCounts LimitNormals::evaluate(const qe::Mesh& m, std::vector<glm::dve
       } else {
         Evaluator::Sides s;
         out[v] = ev.normal(qe::Index(v), lim, sectors ? &s : nullptr);
-        if (s.ok)
-          for (int i = 0; i < 2; ++i) mine.emplace_back(s.start[i], s.normal[i]);
+        for (int i = 0; i < s.count; ++i) mine.emplace_back(s.start[i], s.normal[i]);
+        sector_vertices += s.count > 0;
       }
       count += lim;
     }
     limit[lo == 0 ? 0 : 1] = count;
+    split_vertices[lo == 0 ? 0 : 1] = sector_vertices;
   });
   LimitNormalCounts c;
   c.limit = limit[0] + limit[1];
@@ -391,7 +400,7 @@ LimitNormalCounts LimitNormals::evaluate(const qe::Mesh& m, std::vector<glm::dve
     sectors->insert(sectors->end(), sides[1].begin(), sides[1].end());
     std::sort(sectors->begin(), sectors->end(),
               [](const auto& a, const auto& b) { return a.first < b.first; });
-    c.two_sided = sectors->size() / 2;
+    c.sector_vertices = split_vertices[0] + split_vertices[1];
   }
   return c;
 }

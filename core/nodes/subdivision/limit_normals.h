@@ -16,13 +16,14 @@
 //     side of the crease has its own) and a mesh vertex has one normal, so these get
 //     the angle-weighted average of the facet corners around them instead, as do
 //     vertices the masks do not cover (Catmull-Clark valence 2, non-quad faces, a ring
-//     with two holes, valence above kMaxValence, degenerate tangents). For an
-//     interior Crease vertex, evaluate() can also give each side its one-sided limit
-//     normal (qe::Mesh::sector_normal, which the renderer's crease split uses): the
-//     boundary crease masks over that side's sector, since on either side of an
-//     infinitely sharp crease the surface refines as if cut open along it.
-//     OpenSubdiv's Limit() returns one of the two (the sector from its first crease
-//     edge to its second).
+//     with two holes, valence above kMaxValence, degenerate tangents). For interior
+//     Crease and Corner vertices evaluate() can also give each sector between the
+//     sharp edges its one-sided limit normal (qe::Mesh::sector_normal, which the
+//     renderer's crease split uses): the boundary masks over that sector alone (crease
+//     masks at a Crease vertex, corner masks at a Corner), since on each side of
+//     infinitely sharp edges the surface refines as if cut open along them.
+//     OpenSubdiv's Limit() returns one of these (at a crease the sector from its first
+//     crease edge to its second, at a corner the one of its first two edges).
 // Only the normalised direction is used, so the masks' scale factors do not matter.
 #pragma once
 
@@ -38,9 +39,9 @@
 namespace slv::nodes::subdiv {
 
 struct LimitNormalCounts {
-  size_t limit = 0;      // vertices with a limit normal from the masks
-  size_t averaged = 0;   // vertices given the averaged facet normal (see above)
-  size_t two_sided = 0;  // of those, interior crease vertices given both sides' normals
+  size_t limit = 0;            // vertices with a limit normal from the masks
+  size_t averaged = 0;         // vertices given the averaged facet normal (see above)
+  size_t sector_vertices = 0;  // of those, interior creases and corners given a normal per sector
 };
 
 // Rings larger than this get the averaged normal (a fixed buffer keeps the loop free
@@ -60,8 +61,9 @@ class LimitNormals {
   void prepare(const qe::Mesh& m, bool catmull_clark);
   // Fills out[v] (resized to m's vertex count) with the unit normal of every vertex;
   // vertices without edges get (0, 0, 1). With `sectors`, also the one-sided normals of
-  // the interior crease vertices, in qe::Mesh::sector_normal's form (two per vertex:
-  // each sharp quarter-edge out of it with the normal of the sector it begins; sorted).
+  // the interior crease and corner vertices, in qe::Mesh::sector_normal's form (each
+  // sharp quarter-edge out of such a vertex with the normal of the sector it begins;
+  // sorted).
   // Two threads on large meshes (util::parallel_halves); the result does not depend on
   // it.
   LimitNormalCounts evaluate(const qe::Mesh& m, std::vector<glm::dvec3>& out,

@@ -254,7 +254,7 @@ void Subdivider::update_normals() {
       result_.normal.clear();
       result_.sector_normal.clear();
     }
-    stats_.limit_normals = stats_.averaged_normals = stats_.two_sided_normals = 0;
+    stats_.limit_normals = stats_.averaged_normals = stats_.sector_normal_vertices = 0;
     stats_.normals_ms = 0;
     return;
   }
@@ -266,7 +266,7 @@ void Subdivider::update_normals() {
   const subdiv::LimitNormalCounts c = E.normals.evaluate(result_, result_.normal, &result_.sector_normal);
   stats_.limit_normals = c.limit;
   stats_.averaged_normals = c.averaged;
-  stats_.two_sided_normals = c.two_sided;
+  stats_.sector_normal_vertices = c.sector_vertices;
   stats_.normals_ms = ms_since(t0);
 }
 

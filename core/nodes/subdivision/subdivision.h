@@ -82,9 +82,9 @@ class Subdivider {
     double build_ms = 0, update_ms = 0;  // last rebuild / last update (normals excluded)
     // The last limit normals: vertices given the limit normal, vertices given the
     // averaged facet normal (interior creases and corners, see limit_normals.h), of
-    // those the interior crease vertices whose two sides also got their one-sided limit
-    // normals (result().sector_normal), time.
-    size_t limit_normals = 0, averaged_normals = 0, two_sided_normals = 0;
+    // those the interior crease and corner vertices whose sectors also got their
+    // one-sided limit normals (result().sector_normal), time.
+    size_t limit_normals = 0, averaged_normals = 0, sector_normal_vertices = 0;
     double normals_ms = 0;
     int two_thread_levels = 0;  // levels of the last rebuild refined by two threads
   };

@@ -7,7 +7,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <functional>
+#include <map>
 #include <stdexcept>
+#include <tuple>
 
 #include <glm/glm.hpp>
 
@@ -189,65 +192,75 @@ const test::Shape& shape_named(const std::vector<test::Shape>& shapes, const std
   throw std::runtime_error("no shape " + name);
 }
 
-// The cage cut open along its crease loop: the facets whose corners all lie on the
-// loop get their own copies of those vertices (and no tags: the cut is a boundary).
-qe::PolygonSoup cut_open(const qe::PolygonSoup& tagged, const std::vector<uint32_t>& loop) {
+// The cage cut open into pieces along its sharp edges: facet f goes to piece
+// piece(f), every piece gets its own copies of its vertices, and the copies of the
+// vertices that are Corners in the cage (three or more sharp edges) are corners (the
+// cut is a boundary, and the corner rule must stay a corner rule there).
+qe::PolygonSoup cut_open(const qe::PolygonSoup& tagged, const std::function<uint32_t(size_t)>& piece,
+                         const std::vector<uint32_t>& corners) {
   qe::PolygonSoup out;
-  out.positions = tagged.positions;
-  const uint32_t nv = uint32_t(out.positions.size());
-  auto on_loop = [&](uint32_t v) { return std::find(loop.begin(), loop.end(), v) != loop.end(); };
-  for (uint32_t v : loop) out.positions.push_back(tagged.positions[v]);
+  std::map<std::pair<uint32_t, uint32_t>, uint32_t> copy;  // (piece, vertex) -> copy
   for (size_t f = 0; f + 1 < tagged.facet_start.size(); ++f) {
     std::vector<uint32_t> vs(tagged.facet_vertices.begin() + tagged.facet_start[f],
                              tagged.facet_vertices.begin() + tagged.facet_start[f + 1]);
-    if (std::all_of(vs.begin(), vs.end(), on_loop))
-      for (uint32_t& v : vs) v = nv + uint32_t(std::find(loop.begin(), loop.end(), v) - loop.begin());
+    for (uint32_t& v : vs) {
+      const auto [it, fresh] = copy.try_emplace({piece(f), v}, uint32_t(out.positions.size()));
+      if (fresh) {
+        out.positions.push_back(tagged.positions[v]);
+        out.vertex_corner.push_back(std::find(corners.begin(), corners.end(), v) != corners.end());
+      }
+      v = it->second;
+    }
     out.add_facet(vs.data(), vs.size());
   }
   return out;
 }
 
-void expect_crease_sides_match(const test::Shape& shape, Scheme scheme, test::OsdScheme osd) {
-  const std::vector<uint32_t> loop = {0, 1, 2, 3};  // the tagged cubes' infinite crease (shapes.cpp)
-  const qe::PolygonSoup cut = cut_open(shape.soup, loop);
+// Every interior crease or corner vertex has one normal per sector, each equal to
+// OpenSubdiv's boundary normal at one of the vertex's copies on the cut-open cage and
+// belonging to its own sector; OpenSubdiv's own one-sided normal on the uncut cage is
+// one of them.
+void expect_sides_match(const std::string& name, const qe::PolygonSoup& cage, const qe::PolygonSoup& cut,
+                        Scheme scheme, test::OsdScheme osd, size_t min_split) {
   for (int level = 1; level <= 3; ++level) {
-    SCOPED_TRACE(shape.name + " level " + std::to_string(level));
+    SCOPED_TRACE(name + " level " + std::to_string(level));
     Subdivider s;
-    s.rebuild(test::to_mesh(shape.soup), {scheme, level, BoundaryInterpolation::EdgeOnly});
+    s.rebuild(test::to_mesh(cage), {scheme, level, BoundaryInterpolation::EdgeOnly});
     const qe::Mesh& r = s.result();
-    const Osd whole = test::osd_limit_normals(shape.soup, osd, level);
+    const Osd whole = test::osd_limit_normals(cage, osd, level);
     const Osd open = test::osd_limit_normals(cut, osd, level);
     const double diag = test::bbox_diagonal(whole.position);
     std::vector<uint32_t> match;
     ASSERT_GE(test::max_matched_distance(r.position, whole.position, 1e-3 * diag, nullptr, &match), 0.0);
-    // Every interior crease vertex (OpenSubdiv's rule) has both sides, and nothing else.
-    size_t creases = 0;
-    for (size_t j = 0; j < whole.rule.size(); ++j) creases += !whole.boundary[j] && whole.rule[j] == Osd::Crease;
-    EXPECT_GT(creases, 3u);
-    EXPECT_EQ(s.stats().two_sided_normals, creases);
-    ASSERT_EQ(r.sector_normal.size(), 2 * creases);
+    // The interior Crease and Corner vertices by OpenSubdiv's rules, and nothing else.
+    size_t split = 0;
+    for (size_t j = 0; j < whole.rule.size(); ++j)
+      split += !whole.boundary[j] && (whole.rule[j] == Osd::Crease || whole.rule[j] == Osd::Corner);
+    EXPECT_GE(split, min_split);
+    EXPECT_EQ(s.stats().sector_normal_vertices, split);
     EXPECT_TRUE(std::is_sorted(r.sector_normal.begin(), r.sector_normal.end(),
                                [](const auto& a, const auto& b) { return a.first < b.first; }));
     EXPECT_TRUE(qe::check_mesh(r).empty());
+    std::map<qe::Index, size_t> sectors_at;
+    for (const auto& [e, n] : r.sector_normal) ++sectors_at[r.org(e)];
+    EXPECT_EQ(sectors_at.size(), split);
     for (size_t i = 0; i < r.sector_normal.size(); ++i) {
       const auto [e, n] = r.sector_normal[i];
       const qe::Index v = r.org(e);
       ASSERT_NEAR(glm::length(n), 1.0, 1e-12);
-      // The cut cage's two copies of this vertex, one on each side.
+      // The cut cage's copies of this vertex, one per sector.
       std::vector<glm::dvec3> sides;
       for (size_t j = 0; j < open.position.size(); ++j)
         if (glm::length(open.position[j] - r.position[v]) <= 1e-9 * diag) {
           EXPECT_TRUE(open.boundary[j]);
           sides.push_back(open.normal[j]);
         }
-      ASSERT_EQ(sides.size(), 2u) << "vertex " << v;
-      const double best = std::min(glm::length(n - sides[0]), glm::length(n - sides[1]));
+      ASSERT_EQ(sides.size(), sectors_at[v]) << "vertex " << v;
+      double best = 1e300;
+      for (const auto& side : sides) best = std::min(best, glm::length(n - side));
       EXPECT_LE(best, 1e-6) << "vertex " << v << " sector of quarter-edge " << e;
-      EXPECT_GT(glm::length(sides[0] - sides[1]), 1e-3);  // really two sides
-      // The other sector of v is the other side, and each normal belongs to its own
-      // sector: closer to that sector's facets (walked from e to the next sharp edge)
-      // than the other side's normal is. OpenSubdiv's own one-sided normal on the uncut
-      // cage is one of the two.
+      // Each normal belongs to its own sector: closer to that sector's facets (walked
+      // from e to the next sharp edge) than any other sector's normal is.
       glm::dvec3 facets(0.0);
       for (qe::QEdge a = e;;) {
         const qe::QEdge b = r.onext(a);
@@ -255,25 +268,50 @@ void expect_crease_sides_match(const test::Shape& shape, Scheme scheme, test::Os
         if (r.edge_sharpness[qe::edge_of(b)] > 0.0f) break;
         a = b;
       }
-      size_t others = 0;
       for (size_t k = 0; k < r.sector_normal.size(); ++k) {
         if (k == i || r.org(r.sector_normal[k].first) != v) continue;
-        ++others;
-        EXPECT_GT(glm::length(r.sector_normal[k].second - n), 1e-3);
+        EXPECT_GT(glm::length(r.sector_normal[k].second - n), 1e-3);  // really different sides
         EXPECT_GT(glm::dot(n, facets), glm::dot(r.sector_normal[k].second, facets)) << "vertex " << v;
       }
-      EXPECT_EQ(others, 1u);
-      const glm::dvec3 osd_side = whole.normal[match[v]];
-      EXPECT_TRUE(glm::length(osd_side - sides[0]) <= 1e-6 || glm::length(osd_side - sides[1]) <= 1e-6);
+      bool osd_is_one = false;
+      for (const auto& side : sides) osd_is_one |= glm::length(whole.normal[match[v]] - side) <= 1e-6;
+      EXPECT_TRUE(osd_is_one) << "vertex " << v;
     }
   }
 }
 
+// The cube with its top face ringed by an infinite crease (crease vertices only), and
+// the cube with all 12 edges infinitely sharp (crease vertices and 3-sector corners).
 TEST(SubdivisionLimitNormals, CreaseSidesMatchTheCutOpenSurface) {
-  expect_crease_sides_match(shape_named(test::catmark_shapes(), "cube_crease_inf"), Scheme::CatmullClark,
-                            test::OsdScheme::Catmark);
-  expect_crease_sides_match(shape_named(test::loop_shapes(), "tri_cube_crease_inf"), Scheme::Loop,
-                            test::OsdScheme::Loop);
+  const std::vector<uint32_t> loop = {0, 1, 2, 3};  // the tagged cubes' infinite crease (shapes.cpp)
+  for (const auto& [shape, scheme, osd, group] :
+       {std::tuple{shape_named(test::catmark_shapes(), "cube_crease_inf"), Scheme::CatmullClark,
+                   test::OsdScheme::Catmark, 1},
+        std::tuple{shape_named(test::loop_shapes(), "tri_cube_crease_inf"), Scheme::Loop, test::OsdScheme::Loop, 2}}) {
+    const qe::PolygonSoup& cage = shape.soup;
+    const uint32_t per_face = uint32_t(group);  // facets per cube face (triangulated: 2)
+    auto on_loop = [&](size_t f) {
+      for (uint32_t k = cage.facet_start[f]; k < cage.facet_start[f + 1]; ++k)
+        if (std::find(loop.begin(), loop.end(), cage.facet_vertices[k]) == loop.end()) return 0u;
+      return 1u;
+    };
+    expect_sides_match(shape.name, cage, cut_open(cage, on_loop, {}), scheme, osd, 4);
+    // All twelve cube edges sharp (a triangulated cube's diagonals stay smooth): every
+    // cube face is a piece of its own, every cube vertex a corner.
+    qe::PolygonSoup sharp = test::cube();
+    if (scheme == Scheme::Loop) sharp = test::triangulated(sharp);
+    for (size_t f = 0; f + 1 < test::cube().facet_start.size(); ++f) {
+      const qe::PolygonSoup q = test::cube();
+      for (uint32_t k = q.facet_start[f]; k < q.facet_start[f + 1]; ++k) {
+        const uint32_t a = q.facet_vertices[k], b = q.facet_vertices[k + 1 == q.facet_start[f + 1] ? q.facet_start[f] : k + 1];
+        if (a < b) sharp.edge_tags.push_back({a, b, 10.0f});
+      }
+    }
+    ASSERT_EQ(sharp.edge_tags.size(), 12u);
+    expect_sides_match(shape.name + " all edges sharp", sharp,
+                       cut_open(sharp, [&](size_t f) { return uint32_t(f / per_face); }, {0, 1, 2, 3, 4, 5, 6, 7}),
+                       scheme, osd, 8);
+  }
 }
 
 // Sector normals follow position updates and are off where limit normals are.
@@ -287,7 +325,7 @@ TEST(SubdivisionLimitNormals, CreaseSidesFollowUpdates) {
   off.limit_normals = false;
   s.rebuild(control, off);
   EXPECT_TRUE(s.result().sector_normal.empty());
-  EXPECT_EQ(s.stats().two_sided_normals, 0u);
+  EXPECT_EQ(s.stats().sector_normal_vertices, 0u);
 }
 
 // The two-thread split (above 50k vertices) gives the one-thread result.
