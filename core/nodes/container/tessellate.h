@@ -13,9 +13,9 @@
 // after the mesh's vertices: positions[nv + k] is vertex dup_source k's) with the
 // angle-weighted normal of that sector alone, or the mesh's own normal for that sector
 // when it gives one (qe::Mesh::sector_normal: a subdivision result's one-sided limit
-// normals at interior crease vertices). A crease then shows as a crease in smooth
-// shading instead of being averaged away. A vertex with one sharp edge (a dart) is not
-// split: the surface is smooth around the end of a crease. Given normals (a
+// normals at interior crease and corner vertices). A crease then shows as a crease in
+// smooth shading instead of being averaged away. A vertex with one sharp edge (a dart)
+// is not split: the surface is smooth around the end of a crease. Given normals (a
 // subdivision result's limit normals) are kept everywhere else.
 //
 // A Tessellator remembers the facet loops in flat arrays, so when only positions

@@ -368,7 +368,7 @@ LimitNormalCounts LimitNormals::evaluate(const qe::Mesh& m, std::vector<glm::dve
   const int per = catmull_clark_ ? 2 : 1;              // table entries per ring edge
   size_t limit[2] = {0, 0};
   std::vector<std::pair<QEdge, dvec3>> sides[2];  // each half's, in vertex order
-  size_t split_vertices[2] = {0, 0};
+  size_t sectored[2] = {0, 0};  // vertices given sector normals, per half
   util::parallel_halves(nv, kParallelVertices, [&](size_t lo, size_t hi) {
     size_t count = 0, sector_vertices = 0;
     auto& mine = sides[lo == 0 ? 0 : 1];
@@ -390,7 +390,7 @@ LimitNormalCounts LimitNormals::evaluate(const qe::Mesh& m, std::vector<glm::dve
       count += lim;
     }
     limit[lo == 0 ? 0 : 1] = count;
-    split_vertices[lo == 0 ? 0 : 1] = sector_vertices;
+    sectored[lo == 0 ? 0 : 1] = sector_vertices;
   });
   LimitNormalCounts c;
   c.limit = limit[0] + limit[1];
@@ -400,7 +400,7 @@ LimitNormalCounts LimitNormals::evaluate(const qe::Mesh& m, std::vector<glm::dve
     sectors->insert(sectors->end(), sides[1].begin(), sides[1].end());
     std::sort(sectors->begin(), sectors->end(),
               [](const auto& a, const auto& b) { return a.first < b.first; });
-    c.sector_vertices = split_vertices[0] + split_vertices[1];
+    c.sector_vertices = sectored[0] + sectored[1];
   }
   return c;
 }
