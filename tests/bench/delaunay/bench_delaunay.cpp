@@ -28,6 +28,7 @@
 #include <vector>
 
 #include "nodes/delaunay/delaunay.h"
+#include "../interleaved.h"
 #include "util/parallel.h"
 
 using namespace slv;
@@ -55,31 +56,16 @@ static double best_of(int reps, const std::function<void()>& f, double (*now)() 
 
 static bool g_dc_only = false;
 
-// The speed of this virtual machine drifts over seconds, which moves a best-of time
-// measured before CGAL's and so their ratio. Interleaved runs alternate the two sides,
-// one run each per pair: the ratio of the two sides' best times over these runs, and
-// the median and range of the pairs' own ratios. `wall`: both sides in wall time (for
-// our two-thread runs; CGAL runs one thread either way). Note that here each of our
-// runs follows a CGAL run, which leaves the heap in a state that slows what follows
+// Interleaved runs of ours and CGAL (interleaved.h); `wall`: both sides in wall time
+// (for our two-thread runs; CGAL runs one thread either way). Each of our runs there
+// follows a CGAL run, which leaves the heap in a state that slows what follows
 // (docs/benchmarks.md): these ratios are lower bounds for a process that does not
 // also run CGAL.
-struct PairedRatio {
-  double median = 0, lo = 0, hi = 0;  // of the pairs' ratios
-  double of_bests = 0;                // best peer time / our best time, over the same runs
-};
-static PairedRatio paired_ratio(const std::function<void()>& ours, const std::function<void()>& cgal,
-                                int pairs, bool wall) {
-  std::vector<double> r;
-  double best_ours = 1e300, best_peer = 1e300;
-  for (int i = 0; i < pairs; ++i) {
-    const double a = best_of(1, ours, wall ? wall_now : cpu_now);
-    const double b = best_of(1, cgal, wall ? wall_now : cpu_now);
-    r.push_back(b / a);
-    best_ours = std::min(best_ours, a);
-    best_peer = std::min(best_peer, b);
-  }
-  std::sort(r.begin(), r.end());
-  return {r[r.size() / 2], r.front(), r.back(), best_peer / best_ours};
+static bench::PairedRatio paired_ratio(const std::function<void()>& ours, const std::function<void()>& cgal,
+                                       int pairs, bool wall) {
+  return bench::interleaved_ratio(
+      [wall](const std::function<void()>& f) { return best_of(1, f, wall ? wall_now : cpu_now); }, ours, cgal,
+      pairs);
 }
 
 static bool is_dc(nodes::DelaunayType t) {
@@ -137,9 +123,9 @@ static void run(const char* label, const std::vector<glm::dvec2>& pts, int reps,
                   label, pts.size(), nodes::to_string(t), one * 1e3, two * 1e3, tc * 1e3, tc / one,
                   tc / two, est, tris);
       if (pairs > 0) {
-        const PairedRatio p1 = paired_ratio(build, cgal, pairs, false);
+        const bench::PairedRatio p1 = paired_ratio(build, cgal, pairs, false);
         util::second_thread_allowed() = true;
-        const PairedRatio p2 = paired_ratio(build, cgal, pairs, true);
+        const bench::PairedRatio p2 = paired_ratio(build, cgal, pairs, true);
         util::second_thread_allowed() = false;
         std::printf("%-28s %-43s interleaved (%d alternating runs each): ratio of bests %.2fx, of pairs median"
                     " %.2fx (range %.2f-%.2f) with 1 thread; %.2fx, %.2fx (%.2f-%.2f) with 2 threads (wall)\n",

@@ -35,6 +35,7 @@
 #include "nodes/subdivision/limit_normals.h"
 #include "nodes/subdivision/primal_scheme.h"
 #include "nodes/subdivision/subdivision.h"
+#include "../interleaved.h"
 #include "quadedge/builder.h"
 #include "util/parallel.h"
 
@@ -70,29 +71,12 @@ double wall_ms(const std::function<void()>& f, int repeats) {
   return t;
 }
 
-// The speed of this virtual machine drifts (single runs of the same code vary by up to
-// 2x within seconds), which moves a best-of-N time measured before the peer's and so
-// the ratio of the two. Here the two sides run alternately, one run each per pair:
-// the ratio of the two sides' best times over these interleaved runs (both had the
-// same chances of a fast moment), and the median and range of the pairs' own ratios.
-struct PairedRatio {
-  double median = 0, lo = 0, hi = 0;  // of the pairs' ratios
-  double of_bests = 0;                // best peer time / our best time, over the same runs
-};
-// wall: both sides in wall time (for our two-thread runs; the peer runs one thread).
-PairedRatio paired_ratio(const std::function<void()>& ours, const std::function<void()>& peer, int pairs,
-                         bool wall = false) {
-  std::vector<double> r;
-  double best_ours = 1e300, best_peer = 1e300;
-  for (int i = 0; i < pairs; ++i) {
-    const double a = wall ? wall_ms(ours, 1) : time_ms(ours, 1);
-    const double b = wall ? wall_ms(peer, 1) : time_ms(peer, 1);
-    r.push_back(b / a);
-    best_ours = std::min(best_ours, a);
-    best_peer = std::min(best_peer, b);
-  }
-  std::sort(r.begin(), r.end());
-  return {r[r.size() / 2], r.front(), r.back(), best_peer / best_ours};
+// Interleaved runs of ours and OpenSubdiv (interleaved.h); wall: both sides in wall
+// time (for our two-thread runs; the peer runs one thread).
+slv::bench::PairedRatio paired_ratio(const std::function<void()>& ours, const std::function<void()>& peer, int pairs,
+                                     bool wall = false) {
+  return slv::bench::interleaved_ratio(
+      [wall](const std::function<void()>& f) { return wall ? wall_ms(f, 1) : time_ms(f, 1); }, ours, peer, pairs);
 }
 
 // Heap in use, including blocks glibc serves with mmap (hblkhd).
@@ -226,9 +210,9 @@ void run(const char* name, const slv::qe::PolygonSoup& soup, slv::nodes::Scheme 
               ours_full1, ours_full2, osd_full, osd_full / ours_full1, osd_full / ours_full2);
   auto rebuild = [&] { ours.rebuild(control, options(scheme, level, false)); };
   ours.set_threads(1);
-  const PairedRatio pr1 = paired_ratio(rebuild, osd_full_run, 9);
+  const slv::bench::PairedRatio pr1 = paired_ratio(rebuild, osd_full_run, 9);
   ours.set_threads(2);
-  const PairedRatio pr2 = paired_ratio(rebuild, osd_full_run, 9, true);
+  const slv::bench::PairedRatio pr2 = paired_ratio(rebuild, osd_full_run, 9, true);
   std::printf("   interleaved (9 alternating runs each): ratio of bests %.2fx, of pairs median %.2fx (range %.2f-%.2f)"
               " with 1 thread; %.2fx, %.2fx (%.2f-%.2f) with 2 threads (both sides wall time)\n",
               pr1.of_bests, pr1.median, pr1.lo, pr1.hi, pr2.of_bests, pr2.median, pr2.lo, pr2.hi);
