@@ -1,6 +1,7 @@
 // The Guibas-Stolfi operators on the index encoding of mesh.h.
 #include "quadedge/mesh.h"
 
+#include <algorithm>
 #include <utility>
 
 namespace slv::qe {
@@ -231,6 +232,22 @@ void Mesh::compact_edges() {
   for (QEdge& q : vertex_edge_) q = map_q(q);
   for (QEdge& q : face_edge_) q = map_q(q);
   for (auto& s : sector_normal) s.first = map_q(s.first);  // (the renumbering keeps their order)
+}
+
+namespace {
+bool by_quarter_edge(const std::pair<QEdge, glm::dvec3>& a, const std::pair<QEdge, glm::dvec3>& b) {
+  return a.first < b.first;
+}
+}  // namespace
+
+const glm::dvec3* Mesh::sector_normal_at(QEdge e) const {
+  const auto it = std::lower_bound(sector_normal.begin(), sector_normal.end(), std::pair{e, glm::dvec3(0.0)},
+                                   by_quarter_edge);
+  return it != sector_normal.end() && it->first == e ? &it->second : nullptr;
+}
+
+void sort_sector_normals(std::vector<std::pair<QEdge, glm::dvec3>>& sectors) {
+  std::sort(sectors.begin(), sectors.end(), by_quarter_edge);
 }
 
 }  // namespace slv::qe

@@ -81,6 +81,13 @@ class Mesh {
   QEdge face_edge(Index f) const { return face_edge_[f]; }      // an edge with left(e) == f
   bool is_hole(Index f) const { return face_hole[f] != 0; }
   bool is_boundary_edge(Index edge) const;  // one of its two faces is a hole
+  // Sharp (edge_sharpness > 0) and not on a boundary: the edges that split the facets
+  // around their ends into sectors (sector_normal, the renderer's crease split).
+  bool is_crease_edge(Index edge) const {
+    return edge < edge_sharpness.size() && edge_sharpness[edge] > 0.0f && !is_boundary_edge(edge);
+  }
+  // The normal sector_normal gives the sector that begins at quarter-edge e, or null.
+  const glm::dvec3* sector_normal_at(QEdge e) const;
 
   // ---- additions (owner: kernel) -----------------------------------------------------
   // Drops freed edge records and renumbers the live ones densely (order kept), so
@@ -104,7 +111,7 @@ class Mesh {
   // of the vertex; counter-clockwise from e to the next sharp edge) is shaded with the
   // normal paired with e. Sorted by quarter-edge; sectors without an entry get their
   // facets' averaged normal. Empty when not given.
-  std::vector<std::pair<QEdge, glm::dvec3>> sector_normal;
+  std::vector<std::pair<QEdge, glm::dvec3>> sector_normal;  // (sort_sector_normals)
   std::vector<glm::dvec3> texcoord;        // per vertex; empty when not given
   std::vector<uint8_t> vertex_corner;      // per vertex: 1 = SLF_VERTEX_CORNER
   std::vector<float> vertex_sharpness;     // per vertex (0 = smooth, >= 10 infinite)
@@ -123,6 +130,9 @@ class Mesh {
   std::vector<QEdge> vertex_edge_; // per vertex
   std::vector<QEdge> face_edge_;   // per face
 };
+
+// Puts sector normals in Mesh::sector_normal's order (by quarter-edge).
+void sort_sector_normals(std::vector<std::pair<QEdge, glm::dvec3>>& sectors);
 
 }  // namespace slv::qe
 

@@ -1,7 +1,5 @@
 #include "nodes/container/mirror.h"
 
-#include <algorithm>
-
 #include "quadedge/mesh_access.h"
 
 namespace slv::nodes {
@@ -25,19 +23,13 @@ void mirror_mesh(const qe::Mesh& in, qe::Mesh& out) {
   for (glm::dvec3& n : out.normal) n = -n;
   // A sector that ran counter-clockwise from sharp edge e to the next sharp edge t
   // (qe::Mesh::sector_normal) runs from t to e in the reversed rings, facing the other way.
-  if (out.sector_normal.empty()) return;
-  auto sharp = [&](QEdge e) {
-    const qe::Index ed = qe::edge_of(e);
-    return ed < in.edge_sharpness.size() && in.edge_sharpness[ed] > 0.0f && !in.is_boundary_edge(ed);
-  };
   for (auto& [e, n] : out.sector_normal) {
     QEdge t = in.onext(e);
-    while (t != e && !sharp(t)) t = in.onext(t);
+    while (t != e && !in.is_crease_edge(qe::edge_of(t))) t = in.onext(t);
     e = t;
     n = -n;
   }
-  std::sort(out.sector_normal.begin(), out.sector_normal.end(),
-            [](const auto& a, const auto& b) { return a.first < b.first; });
+  qe::sort_sector_normals(out.sector_normal);
 }
 
 }  // namespace slv::nodes

@@ -41,10 +41,7 @@ std::vector<std::pair<qe::QEdge, uint32_t>> Tessellator::split_sharp_vertices(co
   // mesh carries its all-zero sharpness too).
   if (std::none_of(mesh.edge_sharpness.begin(), mesh.edge_sharpness.end(), [](float x) { return x > 0.0f; }))
     return corners;
-  auto sharp = [&](qe::QEdge e) {
-    const qe::Index ed = qe::edge_of(e);
-    return ed < mesh.edge_sharpness.size() && mesh.edge_sharpness[ed] > 0.0f && !mesh.is_boundary_edge(ed);
-  };
+  auto sharp = [&](qe::QEdge e) { return mesh.is_crease_edge(qe::edge_of(e)); };
   const size_t nv = mesh.vertex_count();
   std::vector<uint8_t>& count = is_split;  // sharp edges per vertex (saturating at 2)
   count.clear();
@@ -175,15 +172,9 @@ void Tessellator::compute_geometry(const qe::Mesh& mesh, scene::MeshBuffers& out
     // Split vertices: one given normal cannot be both sides of a crease, so each sector
     // takes the mesh's normal for it (sector_normal: a subdivision result's one-sided
     // limit normals), else its own angle-weighted normal from the facets around it.
-    const auto& given = mesh.sector_normal;
-    auto given_for = [&](qe::QEdge start) -> const glm::dvec3* {
-      const auto it = std::lower_bound(given.begin(), given.end(), start,
-                                       [](const auto& g, qe::QEdge e) { return g.first < e; });
-      return it != given.end() && it->first == start ? &it->second : nullptr;
-    };
     bool all_given = true;
     for (size_t k = 0; k < split_outputs_.size(); ++k) {
-      const glm::dvec3* g = given_for(split_starts_[k]);
+      const glm::dvec3* g = mesh.sector_normal_at(split_starts_[k]);
       if (g) out.normals[split_outputs_[k]] = glm::vec3(*g);
       all_given = all_given && g;
     }
@@ -191,7 +182,7 @@ void Tessellator::compute_geometry(const qe::Mesh& mesh, scene::MeshBuffers& out
     split_sum_.assign(nout, glm::vec3(0.0f));
     accumulate_facets(out.positions, split_facets_.data(), split_facets_.size(), split_sum_);
     for (size_t k = 0; k < split_outputs_.size(); ++k)
-      if (!given_for(split_starts_[k])) out.normals[split_outputs_[k]] = unit_or_z(split_sum_[split_outputs_[k]]);
+      if (!mesh.sector_normal_at(split_starts_[k])) out.normals[split_outputs_[k]] = unit_or_z(split_sum_[split_outputs_[k]]);
     return;
   }
   const size_t nf = loop_start_.empty() ? 0 : loop_start_.size() - 1;

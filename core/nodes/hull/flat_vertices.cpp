@@ -110,13 +110,18 @@ class FlatVertexRemover {
       const int r = T[0] == v ? 0 : T[1] == v ? 1 : 2;
       link.emplace_back(T[(r + 1) % 3], T[(r + 2) % 3]);
     }
+    // Chained by a lookup in the links sorted by their first vertex (a vertex of high
+    // degree would make a linear search per step quadratic).
     s.ring.clear();
     s.ring.push_back(link[0].first);
     uint32_t next = link[0].second;
+    std::sort(link.begin(), link.end());
+    for (size_t i = 1; i < k; ++i)
+      if (link[i].first == link[i - 1].first) return Kind::Extreme;  // not a disk around v: leave it
     while (s.ring.size() < k) {
       s.ring.push_back(next);
-      auto it = std::find_if(link.begin(), link.end(), [&](const auto& l) { return l.first == next; });
-      if (it == link.end()) return Kind::Extreme;  // not a disk around v: leave it
+      auto it = std::lower_bound(link.begin(), link.end(), std::pair{next, uint32_t(0)});
+      if (it == link.end() || it->first != next) return Kind::Extreme;
       next = it->second;
     }
     if (next != s.ring[0]) return Kind::Extreme;

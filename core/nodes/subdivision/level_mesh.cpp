@@ -39,8 +39,7 @@ std::vector<uint32_t> via_builder(const Level& L, qe::Mesh& out, std::string& wa
 std::vector<uint32_t> level_to_mesh(const Level& L, qe::Mesh& out, std::string& warning) {
   warning.clear();
   const uint32_t nv = L.vertex_count, nf = L.face_count(), ne = L.edge_count();
-  bool direct = true;
-  for (uint8_t h : L.face_hole) direct &= h == 0;
+  bool direct = !L.has_holes();
   // Each boundary vertex must have exactly one boundary fan (no bow-ties).
   std::vector<uint32_t> bout, bin;
   direct = direct && boundary_corners(L, bout, bin);

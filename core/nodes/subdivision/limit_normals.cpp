@@ -138,9 +138,7 @@ class Evaluator {
       if (vertex_sharp || sharp >= 2) return averaged_normal(m_, v);
       ok = smooth(ring, n, pv, t1, t2);
     } else if (vertex_sharp || sharp > 2) {
-      // Corner: OpenSubdiv's tangents along the first two edges.
-      t1 = P(m_.dest(ring[0])) - pv;
-      t2 = P(m_.dest(ring[1])) - pv;
+      corner_tangents(ring[0], ring[1], pv, t1, t2);
       ok = true;
     } else {
       ok = boundary_crease(ring, n - 1, pv, t1, t2);
@@ -171,8 +169,7 @@ class Evaluator {
       const int a = at[s], k = (at[(s + 1) % m] - a + n - 1) % n + 1;  // the sector's facets
       dvec3 t1, t2;
       if (corner) {
-        t1 = P(m_.dest(ring[a])) - pv;
-        t2 = P(m_.dest(ring[(a + 1) % n])) - pv;
+        corner_tangents(ring[a], ring[(a + 1) % n], pv, t1, t2);
       } else {
         for (int i = 0; i <= k; ++i) sector[i] = ring[(a + i) % n];
         if (!boundary_crease(sector, k, pv, t1, t2)) return;
@@ -181,6 +178,12 @@ class Evaluator {
       out.start[s] = ring[a];
     }
     out.count = m;
+  }
+
+  // OpenSubdiv's corner masks: the tangents along the first two edges of the span.
+  void corner_tangents(QEdge e0, QEdge e1, const dvec3& pv, dvec3& t1, dvec3& t2) const {
+    t1 = P(m_.dest(e0)) - pv;
+    t2 = P(m_.dest(e1)) - pv;
   }
 
   static void rotate_after(QEdge* ring, int n, int hole) {
@@ -398,18 +401,16 @@ LimitNormalCounts LimitNormals::evaluate(const qe::Mesh& m, std::vector<glm::dve
   if (sectors) {
     sectors->assign(sides[0].begin(), sides[0].end());
     sectors->insert(sectors->end(), sides[1].begin(), sides[1].end());
-    std::sort(sectors->begin(), sectors->end(),
-              [](const auto& a, const auto& b) { return a.first < b.first; });
+    qe::sort_sector_normals(*sectors);
     c.sector_vertices = sectored[0] + sectored[1];
   }
   return c;
 }
 
-LimitNormalCounts limit_normals(const qe::Mesh& m, bool catmull_clark, std::vector<glm::dvec3>& out,
-                                std::vector<std::pair<qe::QEdge, glm::dvec3>>* sectors) {
+LimitNormalCounts limit_normals(const qe::Mesh& m, bool catmull_clark, std::vector<glm::dvec3>& out) {
   LimitNormals ln;
   ln.prepare(m, catmull_clark);
-  return ln.evaluate(m, out, sectors);
+  return ln.evaluate(m, out);
 }
 
 }  // namespace slv::nodes::subdiv

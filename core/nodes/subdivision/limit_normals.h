@@ -85,7 +85,6 @@ class LimitNormals {
 };
 
 // prepare + evaluate, for one-off use.
-LimitNormalCounts limit_normals(const qe::Mesh& m, bool catmull_clark, std::vector<glm::dvec3>& out,
-                                std::vector<std::pair<qe::QEdge, glm::dvec3>>* sectors = nullptr);
+LimitNormalCounts limit_normals(const qe::Mesh& m, bool catmull_clark, std::vector<glm::dvec3>& out);
 
 }  // namespace slv::nodes::subdiv

@@ -5,8 +5,6 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polyhedron_3.h>
 #include <CGAL/convex_hull_3.h>
-#include <cstdio>
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -290,7 +288,7 @@ TEST(ConvexHull, GridCloudsHaveExactlyTheExtremePoints) {
     SCOPED_TRACE("trial " + std::to_string(trial));
     removed += expect_exact_hull(p, {}).stats.flat_vertices_removed;
   }
-  std::printf("flat vertices removed over the grid clouds: %zu\n", removed);
+  EXPECT_GT(removed, 0u);  // the flat-vertex pass had work to do on these clouds
 }
 
 // Points exactly on the faces and edges of a box (dyadic coordinates, so every one is
@@ -323,7 +321,7 @@ TEST(ConvexHull, PointsOnBoxFacesAndEdgesLeaveTheCorners) {
     EXPECT_EQ(m.facet_count(), 12u);
     removed += r.stats.flat_vertices_removed;
   }
-  std::printf("flat vertices removed over the boxes: %zu\n", removed);
+  EXPECT_GT(removed, 0u);  // points on faces and edges were hull vertices before the pass
 }
 
 // The documented case: an integer disc in the plane z = 0 plus an apex. Points on the
