@@ -250,6 +250,12 @@ void run(const char* name, const slv::qe::PolygonSoup& soup, slv::nodes::Scheme 
               " | OSD Primvar sweep %8.1f ms | vs stencils %.2fx / %.2fx, vs primvar %.2fx / %.2fx\n",
               ours_up1, ours_up2, osd_stencil_update, osd_primvar_update, osd_stencil_update / ours_up1,
               osd_stencil_update / ours_up2, osd_primvar_update / ours_up1, osd_primvar_update / ours_up2);
+  ours.set_threads(1);
+  const slv::bench::PairedRatio up1 = paired_ratio([&] { ours.update_positions(moved); },
+                                                   [&] { st->UpdateValues(ctrl.data(), out.data()); }, 15);
+  std::printf("   interleaved vs stencils (15 alternating runs, 1 thread): ratio of bests %.2fx, of pairs median %.2fx"
+              " (range %.2f-%.2f)\n",
+              up1.of_bests, up1.median, up1.lo, up1.hi);
   // Agreement (a sanity check that both sides computed the same thing).
   double worst = 0;
   const auto& rp = ours.result().position;
