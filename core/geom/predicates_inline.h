@@ -31,6 +31,12 @@ inline constexpr double kIccBound = (10.0 + 96.0 * kEps) * kEps;
 inline constexpr double kTiny = 1e-280;  // below this, rounding may underflow
 
 inline int sign_of(double v) { return (v > 0) - (v < 0); }
+// |det| > bound, and the bound not lost to underflow: the filter's one question, asked
+// as one branch. (Spelled det > bound || -det > bound it compiled to a branch on the
+// sign of det first, which is a coin toss in the Delaunay merges: a mispredicted
+// branch in every predicate, measured at 12% of the plain divide and conquer.) NaN
+// compares false, so inf/NaN inputs take the exact path.
+inline bool certain(double det, double bound) { return (std::fabs(det) > bound) & (bound > kTiny); }
 }  // namespace detail
 
 template <Accuracy A>
@@ -42,7 +48,7 @@ inline int orient2d_t(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2
     return detail::sign_of(det);
   } else {
     const double bound = detail::kCcwBound * (std::fabs(l) + std::fabs(r));
-    if ((det > bound || -det > bound) && bound > detail::kTiny) return detail::sign_of(det);
+    if (detail::certain(det, bound)) return detail::sign_of(det);
     // A repeated point makes the determinant exactly 0, which no error bound can
     // certify: answered here, not by the exact fallback (Delaunay's merges and flips
     // ask such questions all the time around vertices of degree 2). Only filter
@@ -73,7 +79,7 @@ inline int incircle_t(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2
                         (std::fabs(cdxady) + std::fabs(adxcdy)) * blift +
                         (std::fabs(adxbdy) + std::fabs(bdxady)) * clift;
     const double bound = detail::kIccBound * perm;
-    if ((det > bound || -det > bound) && bound > detail::kTiny) return detail::sign_of(det);
+    if (detail::certain(det, bound)) return detail::sign_of(det);
     // A repeated point: two equal rows, determinant exactly 0 (see orient2d_t).
     if (a == b || a == c || a == d || b == c || b == d || c == d) return 0;
     return detail::incircle_exact(a, b, c, d);
@@ -100,7 +106,7 @@ inline int orient3d_t(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3
                         (std::fabs(cdxady) + std::fabs(adxcdy)) * std::fabs(bdz) +
                         (std::fabs(adxbdy) + std::fabs(bdxady)) * std::fabs(cdz);
     const double bound = detail::kO3dBound * perm;
-    if ((det > bound || -det > bound) && bound > detail::kTiny) return detail::sign_of(det);
+    if (detail::certain(det, bound)) return detail::sign_of(det);
     // A repeated point: two equal rows, determinant exactly 0 (see orient2d_t); the
     // hull's flat-vertex test asks such questions of every vertex's star.
     if (a == b || a == c || a == d || b == c || b == d || c == d) return 0;
