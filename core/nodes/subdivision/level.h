@@ -47,6 +47,17 @@ struct Level {
   // face_begin[f] = size * f); 0 = mixed or not known. The primal splits set it, and
   // control_level.
   uint32_t uniform_face_size = 0;
+  // Set by the primal splits (and only there), which number every child edge and face
+  // by place, so that the direction of each corner's edge is fixed: QuadSplit: face f
+  // is corners 4f .. 4f+3, and corner i's edge leaves the corner's vertex for i = 0, 1
+  // and enters it for i = 2, 3. TriangleSplit: face f is corners 3f .. 3f+2; in the
+  // three corner faces of a parent face (f % 4 < 3) corner 2's edge enters its vertex
+  // and the others leave it, in the middle face (f % 4 = 3) all three enter. The half
+  // of a corner's edge at either end (half_leaving, half_entering in primal_scheme.h)
+  // is then known without reading that edge's vertices: a scattered read per corner
+  // spared in the next split and in the mesh writer.
+  enum class CornerLayout : uint8_t { Unknown, QuadSplit, TriangleSplit };
+  CornerLayout corner_layout = CornerLayout::Unknown;
 
   // Vertex incidence (build_incidence): edges and faces around each vertex, unordered.
   std::vector<uint32_t> vedge_begin, vedges;

@@ -106,9 +106,9 @@ void ChildMeshWriter::write(uint32_t part, uint32_t parts) {
         const uint32_t k = b + i, kp = b + (i + n - 1) % n;
         const uint32_t v = p.face_verts[k], e = p.face_edges[k], ep = p.face_edges[kp];
         // v -> edge point of e -> face point -> edge point of ep -> v.
-        const QEdge q0 = qe::primal(half_at(p, e, v));
+        const QEdge q0 = qe::primal(half_leaving(p, k));
         w.face<4>(k, {v, E0 + e, F0 + f, E0 + ep},
-                  {q0, qe::primal(I0 + k), qe::sym(qe::primal(I0 + kp)), qe::sym(qe::primal(half_at(p, ep, v)))});
+                  {q0, qe::primal(I0 + k), qe::sym(qe::primal(I0 + kp)), qe::sym(qe::primal(half_entering(p, kp, v)))});
         fe[k] = q0;
       }
       vedge[F0 + f] = qe::sym(qe::primal(I0 + b));  // interior edge (edge point, face point)
@@ -121,9 +121,9 @@ void ChildMeshWriter::write(uint32_t part, uint32_t parts) {
       const uint32_t i0 = I0 + 3 * f;  // interior edge i0 + k joins the edge points of e[k] and e[k-1]
       for (uint32_t k = 0; k < 3; ++k) {
         const uint32_t kp = (k + 2) % 3;
-        const QEdge q0 = qe::primal(half_at(p, e[k], v[k]));
+        const QEdge q0 = qe::primal(half_leaving(p, b + k));
         w.face<3>(4 * f + k, {v[k], E0 + e[k], E0 + e[kp]},
-                  {q0, qe::primal(i0 + k), qe::sym(qe::primal(half_at(p, e[kp], v[k])))});
+                  {q0, qe::primal(i0 + k), qe::sym(qe::primal(half_entering(p, b + kp, v[k])))});
         fe[4 * f + k] = q0;
       }
       w.face<3>(4 * f + 3, {E0 + e[0], E0 + e[1], E0 + e[2]},

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <memory>
+#include <vector>
 
 #include "nodes/subdivision/level.h"
 #include "nodes/subdivision/stencil_table.h"
@@ -40,6 +41,21 @@ class PrimalScheme {
   // rows are the same either way. One virtual call per run, not per row: schemes with
   // fast rows derive from InlineRunScheme below.
   static constexpr uint32_t kVertexRow = 0, kEdgeRow = 1, kFaceRow = 2;
+
+  // Direct evaluation, for a rebuild (the role of OpenSubdiv's PrimvarRefiner): the
+  // points of the child vertices straight from src, where the scheme has a cheaper
+  // form than its rows. The rows are expanded so that every row reads only the level
+  // above (what an update wants: one pass, no order within a level); evaluated as the
+  // masks are stated instead, Catmull-Clark computes the face points first and makes
+  // the edge and vertex points from them, which skips reading the faces' corners
+  // again for every edge and vertex (13.4 -> 4.9 ms for a million child vertices).
+  // Child vertices the direct form does not cover (sharp, boundary, blended rules)
+  // are appended to `others`, for the refiner to evaluate through their rows.
+  // Only called when direct_form() says the scheme has one.
+  virtual bool direct_form() const { return false; }
+  virtual void evaluate_direct(const Level&, const glm::dvec3* /*src*/, glm::dvec3* /*dst*/,
+                               std::vector<uint32_t>& /*others*/) const {}
+
   virtual uint32_t regular_vertices(const Level&, uint32_t from, uint32_t /*to*/, RowWriter&) const { return from; }
   virtual uint32_t regular_edges(const Level&, uint32_t from, uint32_t /*to*/, RowWriter&) const { return from; }
   virtual uint32_t regular_faces(const Level&, uint32_t from, uint32_t /*to*/, RowWriter&) const { return from; }
@@ -93,6 +109,12 @@ void split_primal(const Level& parent, Split split, Level& child);
 // The rows of child vertices [r0, r1) into `table` (its row 0 is child vertex r0).
 void primal_rows(const Level& parent, const PrimalScheme& scheme, StencilTable& table, uint32_t r0 = 0,
                  uint32_t r1 = kNoIndex);
+// The points of every child vertex into dst from src: the scheme's direct evaluation
+// where it has one (its other child vertices through their rows, written into
+// `scratch` and swept), else the rows of the whole level written into `scratch` and
+// swept. Returns scheme.direct_form() (true: `scratch` does not hold the level's table).
+bool primal_points(const Level& parent, const PrimalScheme& scheme, const glm::dvec3* src, glm::dvec3* dst,
+                   StencilTable& scratch);
 // The child's vertex count, and a row that splits the rows into two halves of about the
 // same work (for two threads).
 uint32_t primal_child_vertices(const Level& parent, Split split);
@@ -102,6 +124,24 @@ uint32_t primal_middle_row(const Level& parent, Split split);
 // parent vertex to the edge point. The split and the direct child-mesh writer share it.
 inline uint32_t half_at(const Level& p, uint32_t e, uint32_t v) {
   return 2 * e + (p.edge_verts[2 * e] == v ? 0u : 1u);
+}
+// The same for the edge of corner k: its half at the corner's own vertex, and its half
+// at the far end (the next corner's vertex), by Level::corner_layout when it is known.
+// enters_corner: whether corner k's edge is directed into the corner's vertex.
+inline bool enters_corner(Level::CornerLayout layout, uint32_t k) {
+  if (layout == Level::CornerLayout::QuadSplit) return (k & 3) >= 2;
+  const uint32_t f = k / 3;
+  return (f & 3) == 3 || k - 3 * f == 2;
+}
+inline uint32_t half_leaving(const Level& p, uint32_t k) {
+  const uint32_t e = p.face_edges[k];
+  if (p.corner_layout == Level::CornerLayout::Unknown) return half_at(p, e, p.face_verts[k]);
+  return 2 * e + (enters_corner(p.corner_layout, k) ? 1u : 0u);
+}
+inline uint32_t half_entering(const Level& p, uint32_t k, uint32_t next_vertex) {
+  const uint32_t e = p.face_edges[k];
+  if (p.corner_layout == Level::CornerLayout::Unknown) return half_at(p, e, next_vertex);
+  return 2 * e + (enters_corner(p.corner_layout, k) ? 0u : 1u);
 }
 
 }  // namespace slv::nodes::subdiv

@@ -36,6 +36,7 @@ void split_quads(const Level& p, Level& c) {
   const uint32_t F0 = nv, E0 = nv + nf;
   c.vertex_count = nv + nf + ne;
   c.uniform_face_size = 4;
+  c.corner_layout = Level::CornerLayout::QuadSplit;
   big_resize(c.face_begin, size_t(nc) + 1);
   for (uint32_t k = 0; k <= nc; ++k) c.face_begin[k] = 4 * k;
   big_resize(c.face_verts, 4 * size_t(nc));
@@ -66,10 +67,10 @@ void split_quads(const Level& p, Level& c) {
       fv[1] = E0 + e;
       fv[2] = F0 + f;
       fv[3] = E0 + ep;
-      fe[0] = half_at(p, e, v);
+      fe[0] = half_leaving(p, k);
       fe[1] = 2 * ne + k;
       fe[2] = 2 * ne + kp;
-      fe[3] = half_at(p, ep, v);
+      fe[3] = half_entering(p, kp, v);
       c.edge_verts[2 * (2 * size_t(ne) + k)] = E0 + e;
       c.edge_verts[2 * (2 * size_t(ne) + k) + 1] = F0 + f;
       // Faces of the child edges, by place: interior edge k lies between child faces k
@@ -89,6 +90,7 @@ void split_triangles(const Level& p, Level& c) {
   const uint32_t E0 = nv;
   c.vertex_count = nv + ne;
   c.uniform_face_size = 3;
+  c.corner_layout = Level::CornerLayout::TriangleSplit;
   big_resize(c.face_begin, 4 * size_t(nf) + 1);
   for (uint32_t k = 0; k <= 4 * nf; ++k) c.face_begin[k] = 3 * k;
   big_resize(c.face_verts, 12 * size_t(nf));
@@ -116,9 +118,9 @@ void split_triangles(const Level& p, Level& c) {
       fv[0] = v[k];
       fv[1] = E0 + e[k];
       fv[2] = E0 + e[kp];
-      fe[0] = half_at(p, e[k], v[k]);
+      fe[0] = half_leaving(p, b + k);
       fe[1] = I0 + 3 * f + k;
-      fe[2] = half_at(p, e[kp], v[k]);
+      fe[2] = half_entering(p, b + kp, v[k]);
       c.edge_verts[2 * (size_t(I0) + 3 * f + k)] = E0 + e[k];
       c.edge_verts[2 * (size_t(I0) + 3 * f + k) + 1] = E0 + e[kp];
       // Faces by place (as split_quads): the corner face walks the interior edge in its
@@ -393,6 +395,33 @@ void primal_rows(const Level& p, const PrimalScheme& s, StencilTable& t, uint32_
     write_edge_row(p, s, e, w);
     w.end_row();
   }
+}
+
+bool primal_points(const Level& p, const PrimalScheme& s, const glm::dvec3* src, glm::dvec3* dst, StencilTable& t) {
+  if (!s.direct_form()) {
+    primal_rows(p, s, t);
+    sweep(t, src, dst, 1);
+    return false;
+  }
+  std::vector<uint32_t> others;
+  s.evaluate_direct(p, src, dst, others);
+  if (others.empty()) return true;
+  // The general rules for the child vertices left over (in any order: every row reads
+  // only the level above), then their points.
+  const uint32_t F0 = p.vertex_count, E0 = s.split() == Split::Quad ? F0 + p.face_count() : F0;
+  t.clear();
+  RowWriter w(t);
+  VertexRows vrows(p, s);
+  for (uint32_t r : others) {
+    if (r < F0) vrows.write(r, w);
+    else if (r < E0) s.face_point(p, r - F0, w);
+    else write_edge_row(p, s, r - E0, w);
+    w.end_row();
+  }
+  for (size_t i = 0; i < others.size(); ++i)
+    dst[others[i]] = row_value(t.indices.data() + t.offsets[i], t.pool.data() + t.wstart[i],
+                               t.offsets[i + 1] - t.offsets[i], src);
+  return true;
 }
 
 void refine_primal(const Level& p, const PrimalScheme& s, Level& c, StencilTable& t) {

@@ -83,6 +83,59 @@ class CatmullClark final : public InlineRunScheme<CatmullClark> {
     crease_vertex_cubic(p, v, e0, e1, w);
   }
 
+  bool direct_form() const override { return true; }
+  // Face points, then edge points from them; each vertex point is summed while the
+  // faces and edges are read in order (its ring is never gathered), in dst[v] itself.
+  void evaluate_direct(const Level& p, const glm::dvec3* src, glm::dvec3* dst,
+                       std::vector<uint32_t>& others) const override {
+    const uint32_t nv = p.vertex_count, nf = p.face_count(), ne = p.edge_count();
+    glm::dvec3* fp = dst + nv;  // face points: child vertices nv .. nv + nf - 1
+    glm::dvec3* ep = fp + nf;   // then the edge points
+    for (uint32_t v = 0; v < nv; ++v) dst[v] = glm::dvec3(0.0);  // sum of face points + neighbours
+    if (all_quad_level(p)) {
+      for (uint32_t f = 0; f < nf; ++f) {
+        const uint32_t* v = &p.face_verts[4 * size_t(f)];
+        const glm::dvec3 c = 0.25 * (src[v[0]] + src[v[1]] + src[v[2]] + src[v[3]]);
+        fp[f] = c;
+        for (int k = 0; k < 4; ++k) dst[v[k]] += c;
+      }
+    } else {
+      for (uint32_t f = 0; f < nf; ++f) {
+        const uint32_t b = p.face_begin[f], e = p.face_begin[f + 1];
+        glm::dvec3 sum(0.0);
+        for (uint32_t k = b; k < e; ++k) sum += src[p.face_verts[k]];
+        const glm::dvec3 c = sum / double(e - b);
+        fp[f] = c;
+        for (uint32_t k = b; k < e; ++k) dst[p.face_verts[k]] += c;
+      }
+    }
+    // Smooth edge: (a + b + F0 + F1) / 4, with the face points just made.
+    const size_t edges_before = others.size();
+    for (uint32_t e = 0; e < ne; ++e) {
+      const uint32_t* v = &p.edge_verts[2 * size_t(e)];
+      const uint32_t* f = &p.edge_faces[2 * size_t(e)];
+      const glm::dvec3 a = src[v[0]], b = src[v[1]];
+      dst[v[0]] += b;
+      dst[v[1]] += a;
+      if (p.edge_sharpness[e] != 0.0f || f[1] == kNoIndex) others.push_back(nv + nf + e);
+      else ep[e] = 0.25 * (a + b + fp[f[0]] + fp[f[1]]);
+    }
+    // Smooth vertex of valence n: (n-2)/n v + 1/n^2 (sum of its face points + sum of its
+    // neighbours). Smooth means no sharpness at v or its edges, and interior (n faces):
+    // its rule is the smooth one at this level and the next; the others' sums are
+    // replaced by their rows. (A level without sharp or boundary edges, as most are,
+    // spares reading each edge's sharpness again.)
+    const bool sharp_edges = others.size() > edges_before;  // the edge loop met one
+    for (uint32_t v = 0; v < nv; ++v) {
+      const uint32_t n = p.valence(v);
+      bool smooth = n > 0 && p.vface_count(v) == n && p.vertex_sharpness[v] == 0.0f;
+      for (uint32_t k = p.vedge_begin[v]; sharp_edges && smooth && k < p.vedge_begin[v + 1]; ++k)
+        smooth = p.edge_sharpness[p.vedges[k]] == 0.0f;
+      if (smooth) dst[v] = (double(n - 2) / n) * src[v] + (1.0 / (double(n) * n)) * dst[v];
+      else others.push_back(v);
+    }
+  }
+
   // The expanded rows above (vertex_smooth's all-quads case, edge_smooth's two-quads
   // case, face_point), with the same weights, as fixed rows (InlineRunScheme's rules).
   static bool vertex_row(const Level& p, uint32_t v, RowWriter& w) {

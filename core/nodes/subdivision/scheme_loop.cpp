@@ -42,6 +42,54 @@ class Loop final : public InlineRunScheme<Loop> {
     crease_vertex_cubic(p, v, e0, e1, w);
   }
 
+  // Direct evaluation (PrimalScheme::evaluate_direct). An edge point's two opposite
+  // corners are added face by face, reading the faces in order, where its row finds
+  // each through the face's corners; a vertex point's neighbours are summed while the
+  // edges are read in order (in dst[v] itself), where its row gathers its ring. The
+  // sharp and boundary child vertices get these sums too, then their rows' points.
+  bool direct_form() const override { return true; }
+  void evaluate_direct(const Level& p, const glm::dvec3* src, glm::dvec3* dst,
+                       std::vector<uint32_t>& others) const override {
+    const uint32_t nv = p.vertex_count, nf = p.face_count(), ne = p.edge_count();
+    if (p.uniform_face_size != 3) {  // every Loop level is all triangles; else: rows
+      for (uint32_t r = 0; r < nv + ne; ++r) others.push_back(r);
+      return;
+    }
+    glm::dvec3* ep = dst + nv;
+    for (uint32_t v = 0; v < nv; ++v) dst[v] = glm::dvec3(0.0);  // sum of the neighbours
+    const size_t edges_before = others.size();
+    for (uint32_t e = 0; e < ne; ++e) {
+      const uint32_t* v = &p.edge_verts[2 * size_t(e)];
+      const glm::dvec3 a = src[v[0]], b = src[v[1]];
+      dst[v[0]] += b;
+      dst[v[1]] += a;
+      ep[e] = 0.375 * (a + b);
+      if (p.edge_sharpness[e] != 0.0f || p.edge_faces[2 * size_t(e) + 1] == kNoIndex) others.push_back(nv + e);
+    }
+    for (uint32_t f = 0; f < nf; ++f) {
+      const uint32_t* fv = &p.face_verts[3 * size_t(f)];
+      const uint32_t* fe = &p.face_edges[3 * size_t(f)];
+      ep[fe[0]] += 0.125 * src[fv[2]];
+      ep[fe[1]] += 0.125 * src[fv[0]];
+      ep[fe[2]] += 0.125 * src[fv[1]];
+    }
+    const bool sharp_edges = others.size() > edges_before;
+    double betas[16];
+    for (uint32_t n = 0; n < 16; ++n) betas[n] = n ? beta(n) : 0.0;
+    for (uint32_t v = 0; v < nv; ++v) {
+      const uint32_t n = p.valence(v);
+      bool smooth = n > 0 && p.vface_count(v) != 0 && p.vertex_sharpness[v] == 0.0f;
+      for (uint32_t k = p.vedge_begin[v]; sharp_edges && smooth && k < p.vedge_begin[v + 1]; ++k)
+        smooth = p.edge_sharpness[p.vedges[k]] == 0.0f;
+      if (!smooth) {
+        others.push_back(v);
+        continue;
+      }
+      const double b = n < 16 ? betas[n] : beta(n);
+      dst[v] = (1.0 - n * b) * src[v] + b * dst[v];
+    }
+  }
+
   // vertex_smooth and edge_smooth as fixed rows, same weights (InlineRunScheme's rules;
   // a triangle split has no face points).
   static bool vertex_row(const Level& p, uint32_t v, RowWriter& w) {

@@ -166,6 +166,9 @@ struct LevelTable {
   std::vector<StencilTable> parts;
   std::vector<uint32_t> first_row;
   size_t count = 0;
+  // The level's points were evaluated without rows (PrimalScheme::evaluate_direct):
+  // its rows are still to be written (no parts) before it can be swept.
+  bool pending = false;
 
   uint32_t rows() const { return count == 0 ? 0 : first_row[count - 1] + parts[count - 1].rows(); }
   size_t terms() const {
@@ -178,6 +181,7 @@ struct LevelTable {
     if (parts.size() < n) parts.resize(n);
     first_row.assign(parts.size(), 0);
     count = n;
+    pending = false;
     for (size_t i = 0; i < n; ++i) parts[i].clear();
   }
 };

@@ -1,6 +1,8 @@
 // The Subdivider: control mesh -> level 0, the scheme's refiner level by level
-// (keeping only the tables), the sweep of the tables, and the last level delivered as
-// a qe::Mesh (level_mesh.h).
+// (keeping the levels and the tables), each level's points, and the last level
+// delivered as a qe::Mesh (level_mesh.h). Position updates sweep the tables; a scheme
+// with a direct form (Catmull-Clark) evaluates a rebuild's points without them and
+// leaves them to the first update.
 #include <algorithm>
 #include <chrono>
 #include <thread>
@@ -23,7 +25,10 @@ using subdiv::StencilTable;
 struct SubdivisionEngine {
   SubdivisionOptions options;
   size_t control_vertices = 0;
-  std::vector<LevelTable> tables;                   // level l -> l + 1
+  std::vector<LevelTable> tables;                   // level l -> l + 1 (see LevelTable::pending)
+  std::vector<uint32_t> level_rows;                 // child vertices of level l -> l + 1
+  subdiv::StencilTable scratch;                     // rows of directly evaluated levels' leftovers
+  std::unique_ptr<subdiv::PrimalScheme> primal;     // writes the pending tables
   std::vector<Level> levels;                        // 0 .. levels-1 (the last one is never built
                                                     // when its mesh is written from its parent)
   std::vector<std::vector<glm::dvec3>> buffers;     // positions of levels 1 .. levels-1
@@ -121,6 +126,7 @@ void Subdivider::rebuild(const qe::Mesh& control, const SubdivisionOptions& opti
 
   if (options.levels == 0) {
     E.tables.clear();
+    E.level_rows.clear();
     E.buffers.clear();
     E.passthrough = true;
     result_ = control;
@@ -142,13 +148,17 @@ void Subdivider::rebuild(const qe::Mesh& control, const SubdivisionOptions& opti
   if (rep.unpaired_edges)
     warnings_.push_back(std::to_string(rep.unpaired_edges) + " control edges are non-manifold and were cut open");
 
-  const auto primal = primal_scheme(options.scheme);
+  E.primal = primal_scheme(options.scheme);
+  const subdiv::PrimalScheme* primal = E.primal.get();
   const int threads = thread_count(threads_);
   E.tables.resize(options.levels);
+  E.level_rows.resize(options.levels);
   E.buffers.resize(options.levels - 1);
-  // Positions are computed level by level by sweeping each table (part) right after it
-  // is written; each level's points are the next level's sources. (Evaluating each row
-  // as it is written was measured slower: the gathers then stall the row writing.)
+  // Positions are computed level by level, each level's points the next level's
+  // sources: directly where the scheme can (its tables then wait for the first
+  // position update), else by sweeping each table (part) right after it is written.
+  // (Evaluating each row as it is written was measured slower: the gathers then stall
+  // the row writing.)
   const glm::dvec3* src = control.position.data();
   auto last_level_mesh = [&](const Level& level) {  // through the level (not from its parent)
     std::string repair;
@@ -169,50 +179,74 @@ void Subdivider::rebuild(const qe::Mesh& control, const SubdivisionOptions& opti
       const uint32_t cv = subdiv::primal_child_vertices(cur, split);
       // The last level goes straight into the output mesh when it can.
       subdiv::ChildMeshWriter mesh(cur, split, result_);
-      const bool direct = last && mesh.prepare();
-      if (last && !direct) {
+      const bool mesh_direct = last && mesh.prepare();
+      if (last && !mesh_direct) {
         subdiv::split_primal(cur, split, next);
         last_level_mesh(next);
       }
       if (last) {
-        if (direct) subdiv::big_resize(result_.position, cv);
+        if (mesh_direct) subdiv::big_resize(result_.position, cv);
         dst = result_.position.data();
       } else {
         subdiv::big_resize(E.buffers[l], cv);
         dst = E.buffers[l].data();
       }
-      // Two threads on a big level. The last level: each thread writes and sweeps half
-      // of the rows and writes half of the mesh. A level above it: one thread writes and
-      // sweeps the rows while the other splits the topology (about the same work).
-      constexpr uint32_t kParallelRows = 1u << 16;
-      const bool two = threads >= 2 && cv >= kParallelRows && (direct || !last);
-      const uint32_t parts = two && direct ? 2 : 1;
-      const uint32_t mid = parts == 2 ? subdiv::primal_middle_row(cur, split) : cv;
-      T.reset(parts);
-      if (parts == 2) T.first_row[1] = mid;
-      auto rows = [&, src, dst](uint32_t part) {
-        const uint32_t r0 = part == 0 ? 0 : mid, r1 = part == 0 ? mid : cv;
-        subdiv::primal_rows(cur, *primal, T.parts[part], r0, r1);
-        subdiv::sweep(T.parts[part], src, dst + r0, 1);
-        if (direct) mesh.write(part, parts);
+      E.level_rows[l] = cv;
+      // The level's topology beside its points: the next level's arrays, or the output
+      // mesh (whole, or the half `part` of two).
+      auto topology = [&](uint32_t part, uint32_t parts) {
+        if (mesh_direct) mesh.write(part, parts);
+        else if (!last) subdiv::split_primal(cur, split, next);
       };
-      if (two) {
-        ++stats_.two_thread_levels;
-        std::thread other([&] {
-          if (direct) rows(1);
-          else subdiv::split_primal(cur, split, next);
-        });
-        rows(0);
-        other.join();
+      constexpr uint32_t kParallelRows = 1u << 16;
+      const bool two = threads >= 2 && cv >= kParallelRows && (mesh_direct || !last);
+      if (two) ++stats_.two_thread_levels;
+      if (primal->direct_form()) {
+        // Points without rows (the table is written by the first update that needs it);
+        // on two threads, one thread evaluates them while the other builds the topology.
+        T.reset(0);
+        T.pending = true;
+        auto points = [&, src, dst] { subdiv::primal_points(cur, *primal, src, dst, E.scratch); };
+        if (two) {
+          std::thread other([&] { topology(0, 1); });
+          points();
+          other.join();
+        } else {
+          points();
+          topology(0, 1);
+        }
       } else {
-        rows(0);
-        if (!last) subdiv::split_primal(cur, split, next);
+        // Rows, swept as they are written. Two threads: on the last level each writes
+        // and sweeps half of the rows and writes half of the mesh; above it one writes
+        // and sweeps the rows while the other splits the topology (about the same work).
+        const uint32_t parts = two && mesh_direct ? 2 : 1;
+        const uint32_t mid = parts == 2 ? subdiv::primal_middle_row(cur, split) : cv;
+        T.reset(parts);
+        if (parts == 2) T.first_row[1] = mid;
+        auto rows = [&, src, dst](uint32_t part) {
+          const uint32_t r0 = part == 0 ? 0 : mid, r1 = part == 0 ? mid : cv;
+          subdiv::primal_rows(cur, *primal, T.parts[part], r0, r1);
+          subdiv::sweep(T.parts[part], src, dst + r0, 1);
+          if (mesh_direct) mesh.write(part, parts);
+        };
+        if (two) {
+          std::thread other([&] {
+            if (mesh_direct) rows(1);
+            else topology(0, 1);
+          });
+          rows(0);
+          other.join();
+        } else {
+          rows(0);
+          if (!mesh_direct) topology(0, 1);
+        }
       }
-      if (direct) mesh.finish();
+      if (mesh_direct) mesh.finish();
     } else {
       T.reset(1);
       if (options.scheme == Scheme::DooSabin) subdiv::refine_doo_sabin(cur, next, T.parts[0]);
       else subdiv::refine_sqrt3(cur, next, T.parts[0]);
+      E.level_rows[l] = T.rows();
       if (last) {
         last_level_mesh(next);
         dst = result_.position.data();
@@ -224,7 +258,7 @@ void Subdivider::rebuild(const qe::Mesh& control, const SubdivisionOptions& opti
     }
     src = dst;
   }
-  E.last_level_vertices = E.tables.back().rows();
+  E.last_level_vertices = E.level_rows.back();
   E.copy_split_vertices(result_.position);
   stats_.build_ms = ms_since(t0);
   update_normals();
@@ -277,6 +311,7 @@ void Subdivider::run_tables(const std::vector<glm::dvec3>& control_positions) {
     return;
   }
   const int threads = thread_count(threads_);
+  write_pending_tables(threads);
   const glm::dvec3* src = control_positions.data();
   const size_t L = E.tables.size();
   for (size_t l = 0; l < L; ++l) {
@@ -287,11 +322,43 @@ void Subdivider::run_tables(const std::vector<glm::dvec3>& control_positions) {
   E.copy_split_vertices(result_.position);
 }
 
+// The tables of the levels whose points the last rebuild evaluated directly, from the
+// levels it kept (level l's rows need only levels[l]). A big level is written in two
+// parts on two threads (its sweeps then run one part per thread).
+void Subdivider::write_pending_tables(int threads) {
+  SubdivisionEngine& E = *engine_;
+  const auto t0 = Clock::now();
+  bool wrote = false;
+  for (size_t l = 0; l < E.tables.size(); ++l) {
+    LevelTable& T = E.tables[l];
+    if (!T.pending) continue;
+    wrote = true;
+    const Level& parent = E.levels[l];
+    const subdiv::PrimalScheme& primal = *E.primal;
+    const uint32_t cv = E.level_rows[l];
+    constexpr uint32_t kParallelRows = 1u << 16;
+    if (threads < 2 || cv < kParallelRows) {
+      T.reset(1);
+      subdiv::primal_rows(parent, primal, T.parts[0]);
+      continue;
+    }
+    const uint32_t mid = subdiv::primal_middle_row(parent, primal.split());
+    T.reset(2);
+    T.first_row[1] = mid;
+    std::thread other([&] { subdiv::primal_rows(parent, primal, T.parts[1], mid, cv); });
+    subdiv::primal_rows(parent, primal, T.parts[0], 0, mid);
+    other.join();
+  }
+  if (!wrote) return;
+  ++stats_.table_builds;
+  stats_.tables_ms = ms_since(t0);
+}
+
 std::vector<size_t> Subdivider::level_vertex_counts() const {
   std::vector<size_t> out;
   if (!engine_) return out;
   out.push_back(engine_->control_vertices);
-  for (const auto& t : engine_->tables) out.push_back(t.rows());
+  for (uint32_t rows : engine_->level_rows) out.push_back(rows);
   return out;
 }
 

@@ -87,6 +87,12 @@ class Subdivider {
     size_t limit_normals = 0, averaged_normals = 0, sector_normal_vertices = 0;
     double normals_ms = 0;
     int two_thread_levels = 0;  // levels of the last rebuild refined by two threads
+    // Times the tables were written for position updates: the first update after a
+    // rebuild writes those of a scheme whose rebuild evaluated its points directly
+    // (Catmull-Clark); the others' come with the rebuild and are not counted. tables_ms:
+    // the last writing (part of that update's update_ms).
+    uint64_t table_builds = 0;
+    double tables_ms = 0;
   };
   const Stats& stats() const { return stats_; }
 
@@ -99,6 +105,7 @@ class Subdivider {
 
  private:
   void run_tables(const std::vector<glm::dvec3>& control_positions);
+  void write_pending_tables(int threads);  // see LevelTable::pending
   void update_normals();  // result_.normal for the current positions (see limit_normals)
 
   std::unique_ptr<SubdivisionEngine> engine_;

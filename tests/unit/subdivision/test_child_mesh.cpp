@@ -94,6 +94,39 @@ TEST(SubdivisionChildMesh, IncidenceByPlaceEqualsCounted) {
     expect_incidence_as_counted(soup, Split::Triangle);
 }
 
+// The splits promise a fixed direction for every corner's edge (Level::corner_layout),
+// which the next split and the mesh writer use instead of reading the edge's vertices:
+// it must be what the edges say, at every level.
+void expect_corner_layout(const qe::PolygonSoup& soup, Split split) {
+  ControlLevelReport rep;
+  Level p = control_level(test::to_mesh(soup), nodes::BoundaryInterpolation::EdgeOnly, split == Split::Triangle, rep);
+  build_incidence(p);
+  EXPECT_EQ(p.corner_layout, Level::CornerLayout::Unknown);
+  for (int l = 1; l <= 3; ++l) {
+    Level c;
+    split_primal(p, split, c);
+    ASSERT_EQ(c.corner_layout, split == Split::Quad ? Level::CornerLayout::QuadSplit : Level::CornerLayout::TriangleSplit);
+    Level unknown_layout = c;
+    unknown_layout.corner_layout = Level::CornerLayout::Unknown;
+    for (uint32_t f = 0; f < c.face_count(); ++f)
+      for (uint32_t k = c.face_begin[f]; k < c.face_begin[f + 1]; ++k) {
+        const uint32_t e = c.face_edges[k], v = c.face_verts[k];
+        const uint32_t next = c.face_verts[k + 1 == c.face_begin[f + 1] ? c.face_begin[f] : k + 1];
+        ASSERT_EQ(enters_corner(c.corner_layout, k), c.edge_verts[2 * e] != v) << "level " << l << " corner " << k;
+        ASSERT_EQ(half_leaving(c, k), half_leaving(unknown_layout, k));
+        ASSERT_EQ(half_entering(c, k, next), half_entering(unknown_layout, k, next));
+      }
+    p = std::move(c);
+  }
+}
+
+TEST(SubdivisionChildMesh, CornerLayoutIsWhatTheEdgesSay) {
+  for (const auto& soup : {test::open_grid(3), test::prism(5), test::genus2(), test::seed_tetrahedron(), test::cube()})
+    expect_corner_layout(soup, Split::Quad);
+  for (const auto& soup : {test::octahedron(), test::triangulated(test::open_grid(3)), test::seed_tetrahedron()})
+    expect_corner_layout(soup, Split::Triangle);
+}
+
 // A parent with faces dropped as holes is not for the direct path (the builder drops
 // them); the caller falls back.
 TEST(SubdivisionChildMesh, RefusesHoles) {
