@@ -4,6 +4,7 @@
 // with a direct form (Catmull-Clark) evaluates a rebuild's points without them and
 // leaves them to the first update.
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <thread>
 
@@ -193,10 +194,16 @@ void Subdivider::rebuild(const qe::Mesh& control, const SubdivisionOptions& opti
       }
       E.level_rows[l] = cv;
       // The level's topology beside its points: the next level's arrays, or the output
-      // mesh (whole, or the half `part` of two).
-      auto topology = [&](uint32_t part, uint32_t parts) {
-        if (mesh_direct) mesh.write(part, parts);
-        else if (!last) subdiv::split_primal(cur, split, next);
+      // mesh. The mesh is written in kMeshParts parts taken in turn by whichever thread
+      // is free (each part's entries are its own), so a thread that is done with the
+      // points helps with the mesh: how the two compare differs by scheme and model.
+      constexpr uint32_t kMeshParts = 16;
+      std::atomic<uint32_t> next_part{0};
+      auto topology = [&] {
+        if (mesh_direct)
+          for (uint32_t i; (i = next_part.fetch_add(1)) < kMeshParts;) mesh.write(i, kMeshParts);
+        else if (!last)
+          subdiv::split_primal(cur, split, next);
       };
       constexpr uint32_t kParallelRows = 1u << 16;
       const bool two = threads >= 2 && cv >= kParallelRows && (mesh_direct || !last);
@@ -208,12 +215,13 @@ void Subdivider::rebuild(const qe::Mesh& control, const SubdivisionOptions& opti
         T.pending = true;
         auto points = [&, src, dst] { subdiv::primal_points(cur, *primal, src, dst, E.scratch); };
         if (two) {
-          std::thread other([&] { topology(0, 1); });
+          std::thread other(topology);
           points();
+          if (mesh_direct) topology();  // the parts left
           other.join();
         } else {
           points();
-          topology(0, 1);
+          topology();
         }
       } else {
         // Rows, swept as they are written. Two threads: on the last level each writes
@@ -232,13 +240,13 @@ void Subdivider::rebuild(const qe::Mesh& control, const SubdivisionOptions& opti
         if (two) {
           std::thread other([&] {
             if (mesh_direct) rows(1);
-            else topology(0, 1);
+            else topology();
           });
           rows(0);
           other.join();
         } else {
           rows(0);
-          if (!mesh_direct) topology(0, 1);
+          if (!mesh_direct) topology();
         }
       }
       if (mesh_direct) mesh.finish();
