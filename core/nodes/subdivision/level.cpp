@@ -19,6 +19,7 @@ size_t Level::memory_bytes() const {
 
 void build_incidence(Level& L) {
   const uint32_t nv = L.vertex_count, ne = L.edge_count(), nf = L.face_count();
+  L.partial_incidence = false;
   big_assign(L.vedge_begin, nv + 1, 0u);
   for (uint32_t k = 0; k < 2 * ne; ++k) ++L.vedge_begin[L.edge_verts[k] + 1];
   for (uint32_t v = 0; v < nv; ++v) L.vedge_begin[v + 1] += L.vedge_begin[v];

@@ -62,6 +62,9 @@ struct Level {
   // Vertex incidence (build_incidence): edges and faces around each vertex, unordered.
   std::vector<uint32_t> vedge_begin, vedges;
   std::vector<uint32_t> vface_begin, vfaces;
+  // The offsets above are all there, but of the lists only each vertex's first edge
+  // (split_primal without lists; complete_incidence fills them in).
+  bool partial_incidence = false;
 
   uint32_t face_count() const { return static_cast<uint32_t>(face_begin.size() - 1); }
   uint32_t edge_count() const { return static_cast<uint32_t>(edge_verts.size() / 2); }

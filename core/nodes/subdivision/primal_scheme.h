@@ -105,7 +105,13 @@ void refine_primal(const Level& parent, const PrimalScheme& scheme, Level& child
 // Its two halves: the child topology alone (with its incidence, found by place from
 // the parent's; the parent needs incidence), and the table rows alone (which need only
 // the parent, so the last level's rows are written without building that level).
-void split_primal(const Level& parent, Split split, Level& child);
+//
+// incidence_lists = false leaves the child's incidence partial (Level::partial_incidence:
+// offsets, valences and each vertex's first edge, which is all that evaluating a
+// smooth closed level directly and writing its child mesh read); complete_incidence
+// (with the same parent) fills in the rest when rows are wanted.
+void split_primal(const Level& parent, Split split, Level& child, bool incidence_lists = true);
+void complete_incidence(const Level& parent, Split split, Level& child);
 // The rows of child vertices [r0, r1) into `table` (its row 0 is child vertex r0).
 void primal_rows(const Level& parent, const PrimalScheme& scheme, StencilTable& table, uint32_t r0 = 0,
                  uint32_t r1 = kNoIndex);

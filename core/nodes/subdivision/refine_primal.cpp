@@ -244,10 +244,14 @@ namespace {
 // child faces at its corners); a face point has one interior edge and one child face
 // per corner; an edge point has its two halves, then per side the interior edges and
 // child faces that touch it.
-void child_incidence(const Level& p, Split split, Level& c) {
+void first_incident_edges(const Level& p, Split split, Level& c);
+void child_incidence_lists(const Level& p, Split split, Level& c);
+
+// lists = false: the offsets only, and of each list its first edge (see split_primal).
+void child_incidence(const Level& p, Split split, Level& c, bool lists) {
   const bool quads = split == Split::Quad;
   const uint32_t nv = p.vertex_count, nf = p.face_count(), ne = p.edge_count();
-  const uint32_t F0 = nv, E0 = quads ? nv + nf : nv, I0 = 2 * ne, cv = c.vertex_count;
+  const uint32_t F0 = nv, E0 = quads ? nv + nf : nv, cv = c.vertex_count;
   big_resize(c.vedge_begin, size_t(cv) + 1);
   big_resize(c.vface_begin, size_t(cv) + 1);
   uint32_t* eb = c.vedge_begin.data();
@@ -275,6 +279,36 @@ void child_incidence(const Level& p, Split split, Level& c) {
   fb[cv] = F;
   big_resize(c.vedges, E);
   big_resize(c.vfaces, F);
+  c.partial_incidence = !lists;
+  if (!lists) {
+    first_incident_edges(p, split, c);
+    return;
+  }
+  child_incidence_lists(p, split, c);
+}
+
+// Each child vertex's first incident edge, as child_incidence_lists lists it (the mesh
+// writer's vertex edge).
+void first_incident_edges(const Level& p, Split split, Level& c) {
+  const bool quads = split == Split::Quad;
+  const uint32_t nv = p.vertex_count, nf = p.face_count(), ne = p.edge_count();
+  const uint32_t F0 = nv, E0 = quads ? nv + nf : nv, I0 = 2 * ne;
+  const uint32_t* eb = c.vedge_begin.data();
+  uint32_t* ve = c.vedges.data();
+  for (uint32_t v = 0; v < nv; ++v)
+    if (p.vedge_begin[v] < p.vedge_begin[v + 1]) ve[eb[v]] = half_at(p, p.vedges[p.vedge_begin[v]], v);
+  if (quads)
+    for (uint32_t f = 0; f < nf; ++f) ve[eb[F0 + f]] = I0 + p.face_begin[f];
+  for (uint32_t e = 0; e < ne; ++e) ve[eb[E0 + e]] = 2 * e;
+}
+
+// The lists of child_incidence (its offsets already in c).
+void child_incidence_lists(const Level& p, Split split, Level& c) {
+  const bool quads = split == Split::Quad;
+  const uint32_t nv = p.vertex_count, nf = p.face_count(), ne = p.edge_count();
+  const uint32_t F0 = nv, E0 = quads ? nv + nf : nv, I0 = 2 * ne;
+  const uint32_t* eb = c.vedge_begin.data();
+  const uint32_t* fb = c.vface_begin.data();
   uint32_t* ve = c.vedges.data();
   uint32_t* vf = c.vfaces.data();
   for (uint32_t v = 0; v < nv; ++v) {
@@ -323,12 +357,20 @@ void child_incidence(const Level& p, Split split, Level& c) {
 
 }  // namespace
 
-void split_primal(const Level& p, Split split, Level& c) {
+void split_primal(const Level& p, Split split, Level& c, bool incidence_lists) {
   if (split == Split::Quad) split_quads(p, c); else split_triangles(p, c);
-  if (p.vedge_begin.size() == size_t(p.vertex_count) + 1 && p.vface_begin.size() == size_t(p.vertex_count) + 1)
-    child_incidence(p, split, c);
-  else
+  if (p.vedge_begin.size() == size_t(p.vertex_count) + 1 && p.vface_begin.size() == size_t(p.vertex_count) + 1) {
+    child_incidence(p, split, c, incidence_lists);
+  } else {
     build_incidence(c);  // a parent without incidence (a test's level 0)
+    c.partial_incidence = false;
+  }
+}
+
+void complete_incidence(const Level& p, Split split, Level& c) {
+  if (!c.partial_incidence) return;
+  child_incidence_lists(p, split, c);
+  c.partial_incidence = false;
 }
 
 uint32_t primal_child_vertices(const Level& p, Split split) {

@@ -86,6 +86,16 @@ std::unique_ptr<subdiv::PrimalScheme> primal_scheme(Scheme s) {
   }
 }
 
+// No sharp or boundary edge, sharp vertex, hole or isolated vertex: every vertex of the
+// level and of its children follows the smooth rules.
+bool smooth_closed(const Level& level) {
+  for (uint32_t e = 0; e < level.edge_count(); ++e)
+    if (level.edge_sharpness[e] != 0.0f || level.is_boundary_edge(e)) return false;
+  for (uint32_t v = 0; v < level.vertex_count; ++v)
+    if (level.vertex_sharpness[v] != 0.0f || level.valence(v) == 0) return false;
+  return !level.has_holes();
+}
+
 int thread_count(int requested) {
   if (requested > 0) return std::min(requested, 2);
   return util::second_thread_allowed() ? 2 : 1;  // the same policy as every per-frame loop
@@ -182,6 +192,7 @@ void Subdivider::rebuild(const qe::Mesh& control, const SubdivisionOptions& opti
       subdiv::ChildMeshWriter mesh(cur, split, result_);
       const bool mesh_direct = last && mesh.prepare();
       if (last && !mesh_direct) {
+        if (cur.partial_incidence) subdiv::complete_incidence(E.levels[l - 1], split, cur);
         subdiv::split_primal(cur, split, next);
         last_level_mesh(next);
       }
@@ -199,11 +210,16 @@ void Subdivider::rebuild(const qe::Mesh& control, const SubdivisionOptions& opti
       // points helps with the mesh: how the two compare differs by scheme and model.
       constexpr uint32_t kMeshParts = 16;
       std::atomic<uint32_t> next_part{0};
+      // The last level's parent, when evaluated directly and smooth and closed, reads
+      // no incidence list in this rebuild: it gets them at the first update
+      // (write_pending_tables), or never. (Smoothness and closedness are inherited, so
+      // none of its child vertices needs its rows now.)
+      const bool lists = !(l + 2 == options.levels && primal->direct_form() && smooth_closed(cur));
       auto topology = [&] {
         if (mesh_direct)
           for (uint32_t i; (i = next_part.fetch_add(1)) < kMeshParts;) mesh.write(i, kMeshParts);
         else if (!last)
-          subdiv::split_primal(cur, split, next);
+          subdiv::split_primal(cur, split, next, lists);
       };
       constexpr uint32_t kParallelRows = 1u << 16;
       const bool two = threads >= 2 && cv >= kParallelRows && (mesh_direct || !last);
@@ -267,6 +283,7 @@ void Subdivider::rebuild(const qe::Mesh& control, const SubdivisionOptions& opti
     src = dst;
   }
   E.last_level_vertices = E.level_rows.back();
+  if (!E.tables.front().pending) ++stats_.table_builds;  // written with the rebuild
   E.copy_split_vertices(result_.position);
   stats_.build_ms = ms_since(t0);
   update_normals();
@@ -341,8 +358,9 @@ void Subdivider::write_pending_tables(int threads) {
     LevelTable& T = E.tables[l];
     if (!T.pending) continue;
     wrote = true;
-    const Level& parent = E.levels[l];
+    Level& parent = E.levels[l];
     const subdiv::PrimalScheme& primal = *E.primal;
+    if (parent.partial_incidence) subdiv::complete_incidence(E.levels[l - 1], primal.split(), parent);
     const uint32_t cv = E.level_rows[l];
     constexpr uint32_t kParallelRows = 1u << 16;
     if (threads < 2 || cv < kParallelRows) {

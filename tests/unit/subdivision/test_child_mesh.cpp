@@ -87,6 +87,40 @@ void expect_incidence_as_counted(const qe::PolygonSoup& soup, Split split) {
   }
 }
 
+// Without lists (what a smooth closed last parent level gets): the offsets and each
+// vertex's first edge as the full split gives them; complete_incidence then fills in
+// the very lists the full split writes.
+void expect_partial_then_complete(const qe::PolygonSoup& soup, Split split) {
+  ControlLevelReport rep;
+  Level p = control_level(test::to_mesh(soup), nodes::BoundaryInterpolation::EdgeOnly, split == Split::Triangle, rep);
+  build_incidence(p);
+  for (int l = 0; l < 3; ++l) {
+    Level full, partial;
+    split_primal(p, split, full);
+    split_primal(p, split, partial, false);
+    EXPECT_FALSE(full.partial_incidence);
+    ASSERT_TRUE(partial.partial_incidence);
+    ASSERT_EQ(partial.vedge_begin, full.vedge_begin);
+    ASSERT_EQ(partial.vface_begin, full.vface_begin);
+    for (uint32_t v = 0; v < full.vertex_count; ++v)
+      if (full.valence(v) > 0) {
+        ASSERT_EQ(partial.vedges[partial.vedge_begin[v]], full.vedges[full.vedge_begin[v]]);
+      }
+    complete_incidence(p, split, partial);
+    EXPECT_FALSE(partial.partial_incidence);
+    ASSERT_EQ(partial.vedges, full.vedges);
+    ASSERT_EQ(partial.vfaces, full.vfaces);
+    p = std::move(full);
+  }
+}
+
+TEST(SubdivisionChildMesh, PartialIncidenceCompletesToTheFullLists) {
+  for (const auto& soup : {test::torus(6, 5), test::genus2(), test::open_grid(3), test::prism(5)})
+    expect_partial_then_complete(soup, Split::Quad);
+  for (const auto& soup : {test::octahedron(), test::triangulated(test::torus(6, 5))})
+    expect_partial_then_complete(soup, Split::Triangle);
+}
+
 TEST(SubdivisionChildMesh, IncidenceByPlaceEqualsCounted) {
   for (const auto& soup : {test::open_grid(3), test::prism(5), test::genus2(), test::seed_tetrahedron(), test::cube()})
     expect_incidence_as_counted(soup, Split::Quad);

@@ -32,7 +32,9 @@ TEST(SubdivisionIncremental, UpdateEqualsRebuildAllSchemes) {
   creased.vertex_corner[30] = 1;
   for (int si = 0; si <= 6; ++si) {
     const Scheme s = static_cast<Scheme>(si);
-    for (const auto& soup : {creased, test::open_grid(3)}) {
+    // (The plain torus is smooth and closed: Catmull-Clark and Loop then defer the last
+    // parent level's incidence lists and every table to the first update.)
+    for (const auto& soup : {creased, test::open_grid(3), test::torus(8, 6)}) {
       SCOPED_TRACE(nodes::scheme_name(s));
       qe::Mesh control = test::to_mesh(soup);
       nodes::Subdivider inc;
@@ -50,6 +52,30 @@ TEST(SubdivisionIncremental, UpdateEqualsRebuildAllSchemes) {
       EXPECT_EQ(inc.stats().topology_builds, 1u);
       EXPECT_EQ(inc.stats().geometry_updates, 3u);
     }
+  }
+}
+
+// Catmull-Clark and Loop evaluate a rebuild's points without tables; the first position
+// update writes them (once), later updates only sweep them, a rebuild makes them pending
+// again. The other schemes write theirs with the rebuild.
+TEST(SubdivisionIncremental, TablesAreWrittenByTheFirstUpdate) {
+  const qe::PolygonSoup torus = test::torus(8, 6);
+  for (Scheme s : {Scheme::CatmullClark, Scheme::Loop, Scheme::Zorin, Scheme::DooSabin}) {
+    SCOPED_TRACE(nodes::scheme_name(s));
+    const bool direct = s == Scheme::CatmullClark || s == Scheme::Loop;
+    qe::Mesh control = test::to_mesh(torus);
+    nodes::Subdivider sub;
+    sub.rebuild(control, {s, 3, BoundaryInterpolation::EdgeOnly});
+    EXPECT_EQ(sub.stats().table_builds, direct ? 0u : 1u);
+    for (int round = 1; round <= 3; ++round) {
+      control.position = moved(torus.positions, round);
+      sub.update_positions(control.position);
+      EXPECT_EQ(sub.stats().table_builds, 1u);
+    }
+    sub.rebuild(control, {s, 2, BoundaryInterpolation::EdgeOnly});
+    sub.update_positions(moved(torus.positions, 4));
+    EXPECT_EQ(sub.stats().table_builds, 2u);
+    EXPECT_EQ(sub.stats().topology_builds, 2u);
   }
 }
 
