@@ -43,7 +43,7 @@ struct Writer {
 ChildMeshWriter::ChildMeshWriter(const Level& parent, Split split, qe::Mesh& out)
     : p_(parent), out_(out), quads_(split == Split::Quad) {}
 
-bool ChildMeshWriter::prepare() {
+bool ChildMeshWriter::prepare(bool known_closed) {
   const Level& p = p_;
   qe::Mesh& out = out_;
   if (p.has_holes()) return false;
@@ -52,7 +52,12 @@ bool ChildMeshWriter::prepare() {
   if (!quads_ && nc != 3 * nf) return false;
 
   // Parent boundary corners (boundary_corners); a bow-tie vertex takes the fallback.
-  if (!boundary_corners(p, bout_, bin_)) return false;
+  if (known_closed) {
+    bout_.clear();
+    bin_.clear();
+  } else if (!boundary_corners(p, bout_, bin_)) {
+    return false;
+  }
 
   // Child numbering (refine_primal.cpp): vertices = parent vertices, [quads: face
   // points,] edge points; edges = the two halves of each parent edge, then the edges

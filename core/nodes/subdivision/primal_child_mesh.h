@@ -27,7 +27,9 @@ bool primal_child_mesh(const Level& parent, Split split, qe::Mesh& out);
 class ChildMeshWriter {
  public:
   ChildMeshWriter(const Level& parent, Split split, qe::Mesh& out);
-  bool prepare();
+  // known_closed: the caller knows the parent has no boundary edge (a child of a closed
+  // level is closed), which spares the scan for boundary corners.
+  bool prepare(bool known_closed = false);
   void write(uint32_t part, uint32_t parts);
   void finish();
   uint32_t child_vertices() const { return cv_; }

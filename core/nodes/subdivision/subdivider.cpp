@@ -176,6 +176,7 @@ void Subdivider::rebuild(const qe::Mesh& control, const SubdivisionOptions& opti
     E.copy_sources = subdiv::level_to_mesh(level, result_, repair);
     if (!repair.empty()) warnings_.push_back("refined mesh: " + repair);
   };
+  bool parent_closed = false;  // known to have no boundary (set by the level above)
   for (int l = 0; l < options.levels; ++l) {
     Level& cur = E.levels[l];
     Level& next = E.levels[l + 1];
@@ -190,7 +191,7 @@ void Subdivider::rebuild(const qe::Mesh& control, const SubdivisionOptions& opti
       const uint32_t cv = subdiv::primal_child_vertices(cur, split);
       // The last level goes straight into the output mesh when it can.
       subdiv::ChildMeshWriter mesh(cur, split, result_);
-      const bool mesh_direct = last && mesh.prepare();
+      const bool mesh_direct = last && mesh.prepare(parent_closed);
       if (last && !mesh_direct) {
         if (cur.partial_incidence) subdiv::complete_incidence(E.levels[l - 1], split, cur);
         subdiv::split_primal(cur, split, next);
@@ -215,6 +216,7 @@ void Subdivider::rebuild(const qe::Mesh& control, const SubdivisionOptions& opti
       // (write_pending_tables), or never. (Smoothness and closedness are inherited, so
       // none of its child vertices needs its rows now.)
       const bool lists = !(l + 2 == options.levels && primal->direct_form() && smooth_closed(cur));
+      parent_closed = !lists;  // (the next level's: a child of a closed level is closed)
       auto topology = [&] {
         if (mesh_direct)
           for (uint32_t i; (i = next_part.fetch_add(1)) < kMeshParts;) mesh.write(i, kMeshParts);
