@@ -11,7 +11,17 @@ float clean_sharpness(float s) { return std::isfinite(s) ? std::clamp(s, 0.0f, k
 
 Level control_level(const qe::Mesh& m, BoundaryInterpolation boundary, bool triangulate, ControlLevelReport& rep) {
   Level L;
-  L.vertex_count = static_cast<uint32_t>(m.vertex_count());
+  control_level(m, boundary, triangulate, rep, L);
+  return L;
+}
+
+void control_level(const qe::Mesh& m, BoundaryInterpolation boundary, bool triangulate, ControlLevelReport& rep,
+                   Level& L) {
+  // The face loops are gathered apart first: if they are those L already has (the same
+  // control topology rebuilt for another scheme, level count or sharpness), L keeps its
+  // pairing and incidence and only the attributes are redone.
+  const uint32_t vertex_count = static_cast<uint32_t>(m.vertex_count());
+  std::vector<uint32_t> face_begin{0}, face_verts;
   std::vector<uint32_t> corner_rec;  // the mesh edge record of each corner (kNoIndex: a new diagonal)
   std::vector<uint32_t> loop_v, loop_e;
   const size_t guard = 2 * m.edge_capacity() + 1;
@@ -33,20 +43,33 @@ Level control_level(const qe::Mesh& m, BoundaryInterpolation boundary, bool tria
     if (triangulate && n > 3) {
       ++rep.triangulated_facets;
       for (size_t i = 1; i + 1 < n; ++i) {  // fan from the first corner
-        L.face_verts.insert(L.face_verts.end(), {loop_v[0], loop_v[i], loop_v[i + 1]});
+        face_verts.insert(face_verts.end(), {loop_v[0], loop_v[i], loop_v[i + 1]});
         corner_rec.insert(corner_rec.end(), {i == 1 ? loop_e[0] : kNoIndex, loop_e[i], i + 2 == n ? loop_e[n - 1] : kNoIndex});
-        L.face_begin.push_back(static_cast<uint32_t>(L.face_verts.size()));
+        face_begin.push_back(static_cast<uint32_t>(face_verts.size()));
       }
     } else {
-      L.face_verts.insert(L.face_verts.end(), loop_v.begin(), loop_v.end());
+      face_verts.insert(face_verts.end(), loop_v.begin(), loop_v.end());
       corner_rec.insert(corner_rec.end(), loop_e.begin(), loop_e.end());
-      L.face_begin.push_back(static_cast<uint32_t>(L.face_verts.size()));
+      face_begin.push_back(static_cast<uint32_t>(face_verts.size()));
     }
   }
-  L.uniform_face_size = L.face_count() ? L.face_size(0) : 0;
-  for (uint32_t f = 1; f < L.face_count() && L.uniform_face_size; ++f)
-    if (L.face_size(f) != L.uniform_face_size) L.uniform_face_size = 0;
-  rep.unpaired_edges = build_edges(L);
+  rep.topology_reused = L.paired && L.vertex_count == vertex_count && L.face_begin == face_begin &&
+                        L.face_verts == face_verts;
+  if (rep.topology_reused) {
+    std::fill(L.edge_sharpness.begin(), L.edge_sharpness.end(), 0.0f);
+  } else {
+    const Level fresh;  // every derived array and flag back to its default
+    L = fresh;
+    L.vertex_count = vertex_count;
+    L.face_begin.swap(face_begin);
+    L.face_verts.swap(face_verts);
+    L.uniform_face_size = L.face_count() ? L.face_size(0) : 0;
+    for (uint32_t f = 1; f < L.face_count() && L.uniform_face_size; ++f)
+      if (L.face_size(f) != L.uniform_face_size) L.uniform_face_size = 0;
+    L.unpaired_edges = build_edges(L);
+    L.paired = true;
+  }
+  rep.unpaired_edges = L.unpaired_edges;
   for (size_t c = 0; c < corner_rec.size(); ++c) {
     const uint32_t rec = corner_rec[c];
     if (rec != kNoIndex && rec < m.edge_sharpness.size()) {
@@ -68,7 +91,7 @@ Level control_level(const qe::Mesh& m, BoundaryInterpolation boundary, bool tria
   }
   L.face_hole.assign(L.face_count(), 0);
   if (boundary != BoundaryInterpolation::EdgeOnly) {
-    build_incidence(L);
+    if (!rep.topology_reused || L.vedge_begin.size() != size_t(L.vertex_count) + 1) build_incidence(L);
     std::vector<uint8_t> on_boundary(L.vertex_count, 0);
     for (uint32_t e = 0; e < L.edge_count(); ++e)
       if (L.is_boundary_edge(e)) on_boundary[L.edge_verts[2 * e]] = on_boundary[L.edge_verts[2 * e + 1]] = 1;
@@ -81,7 +104,6 @@ Level control_level(const qe::Mesh& m, BoundaryInterpolation boundary, bool tria
           if (on_boundary[L.face_verts[c]]) L.face_hole[f] = 1;
     }
   }
-  return L;
 }
 
 }  // namespace slv::nodes::subdiv

@@ -150,7 +150,8 @@ void Subdivider::rebuild(const qe::Mesh& control, const SubdivisionOptions& opti
   // Levels are kept in the engine between rebuilds (like the tables) so that a rebuild
   // of the same node writes into memory it already has.
   if (E.levels.size() < size_t(options.levels) + 1) E.levels.resize(options.levels + 1);
-  E.levels[0] = subdiv::control_level(control, options.boundary, triangle_only(options.scheme), rep);
+  subdiv::control_level(control, options.boundary, triangle_only(options.scheme), rep, E.levels[0]);
+  stats_.control_topology_kept = rep.topology_reused;
   if (rep.triangulated_facets)
     warnings_.push_back("triangulated " + std::to_string(rep.triangulated_facets) + " non-triangle facet" +
                         (rep.triangulated_facets == 1 ? "" : "s") + " for " + scheme_name(options.scheme));
@@ -184,7 +185,10 @@ void Subdivider::rebuild(const qe::Mesh& control, const SubdivisionOptions& opti
     const bool last = l + 1 == options.levels;
     // A primal split leaves its child with incidence; the control level and the other
     // refiners' levels get it here.
-    if (l == 0 || !primal) subdiv::build_incidence(cur);
+    // (The control level keeps its incidence when its topology was reused.)
+    const bool kept = l == 0 && rep.topology_reused && cur.vedge_begin.size() == size_t(cur.vertex_count) + 1 &&
+                      cur.vface_begin.size() == size_t(cur.vertex_count) + 1;
+    if ((l == 0 && !kept) || (l > 0 && !primal)) subdiv::build_incidence(cur);
     glm::dvec3* dst = nullptr;
     if (primal) {
       const subdiv::Split split = primal->split();

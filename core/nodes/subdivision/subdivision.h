@@ -10,9 +10,11 @@
 // after every rebuild and update; their cost is reported apart (stats().normals_ms).
 //
 // rebuild() refines the topology level by level (compact arrays per level, see
-// level.h), asks the scheme for every child vertex's mask (scheme_*.cpp) and stores
-// the masks as one CSR table per level (stencil_table.h). update_positions() runs
-// only those tables. Masks, sharpness and boundary rules: docs/nodes-subdivision.md.
+// level.h) and computes each level's points: Catmull-Clark and Loop evaluate their
+// masks directly (scheme_*.cpp), the other schemes write every child vertex's mask as
+// one CSR table per level (stencil_table.h) and sweep it. update_positions() runs only
+// the tables; after a direct rebuild, the first update writes them. Masks, sharpness
+// and boundary rules, evaluation: docs/nodes-subdivision.md.
 #pragma once
 
 #include <cstdint>
@@ -93,6 +95,9 @@ class Subdivider {
     // the last writing (part of that update's update_ms).
     uint64_t table_builds = 0;
     double tables_ms = 0;
+    // The last rebuild found the control topology of the one before (another scheme,
+    // level count or sharpness) and kept the control level's edge pairing.
+    bool control_topology_kept = false;
   };
   const Stats& stats() const { return stats_; }
 

@@ -1,8 +1,10 @@
 // Subdivision benchmark: our Subdivider against OpenSubdiv 3.5 (Far) in one process.
-//  1. full refinement: our rebuild (topology, tables, positions and the qe::Mesh of
-//     the last level) vs TopologyRefinerFactory::Create + RefineUniform + PrimvarRefiner;
+//  1. full refinement: our rebuild (topology, positions and the qe::Mesh of the last
+//     level; Catmull-Clark and Loop evaluate the points directly and leave the tables to
+//     the first update) vs TopologyRefinerFactory::Create + RefineUniform + PrimvarRefiner;
 //  2. position-only update: our update_positions (1 and 2 threads) vs
-//     Far::StencilTable::UpdateValues and vs the PrimvarRefiner level sweep;
+//     Far::StencilTable::UpdateValues and vs the PrimvarRefiner level sweep (and the
+//     first update after a rebuild, which writes the tables, on its own line);
 //  3. set-up for updates: our refine loop (topology of the levels above the last +
 //     the tables of every level, one thread) vs StencilTableFactory::Create on an
 //     already refined TopologyRefiner (OpenSubdiv's refinement not counted);
@@ -220,7 +222,18 @@ void run(const char* name, const slv::qe::PolygonSoup& soup, slv::nodes::Scheme 
   // ---- 2. position-only update
   std::vector<glm::dvec3> moved = control.position;
   for (size_t i = 0; i < moved.size(); ++i) moved[i].z += 0.01 * std::sin(double(i));
+  // The first update after a rebuild also writes the tables (Catmull-Clark and Loop
+  // evaluate a rebuild's points without them); the figures below are later updates.
   ours.set_threads(1);
+  double first_update = 1e300, first_tables = 0;
+  for (int r = 0; r < 3; ++r) {
+    ours.rebuild(control, options(scheme, level, false));
+    const double t = time_ms([&] { ours.update_positions(moved); }, 1);
+    if (t < first_update) {
+      first_update = t;
+      first_tables = ours.stats().tables_ms;
+    }
+  }
   const double ours_up1 = time_ms([&] { ours.update_positions(moved); }, 7);
   ours.set_threads(2);
   const double ours_up2 = wall_ms([&] { ours.update_positions(moved); }, 7);
@@ -250,6 +263,8 @@ void run(const char* name, const slv::qe::PolygonSoup& soup, slv::nodes::Scheme 
               " | OSD Primvar sweep %8.1f ms | vs stencils %.2fx / %.2fx, vs primvar %.2fx / %.2fx\n",
               ours_up1, ours_up2, osd_stencil_update, osd_primvar_update, osd_stencil_update / ours_up1,
               osd_stencil_update / ours_up2, osd_primvar_update / ours_up1, osd_primvar_update / ours_up2);
+  std::printf("   first update after a rebuild (it writes the tables too) %.1f ms, of which tables %.1f ms (1 thread)\n",
+              first_update, first_tables);
   ours.set_threads(1);
   const slv::bench::PairedRatio up1 = paired_ratio([&] { ours.update_positions(moved); },
                                                    [&] { st->UpdateValues(ctrl.data(), out.data()); }, 15);
@@ -331,6 +346,11 @@ int main(int argc, char** argv) {
     s.rebuild(cage, options(slv::nodes::Scheme::CatmullClark, 3, true));  // as the node runs it
     std::vector<glm::dvec3> p = cage.position;
     for (auto& q : p) q.z += 0.01;
+    s.set_threads(1);
+    const double first = time_ms([&] { s.update_positions(p); }, 1);
+    std::printf("\n2000-quad cage, Catmull-Clark level 3 (%zu faces): first position update after the rebuild"
+                " (it writes the tables: %.2f ms) %.2f ms, 1 thread",
+                s.result().facet_count(), s.stats().tables_ms, first);
     for (int threads : {1, 2}) {
       s.set_threads(threads);
       slv::util::second_thread_allowed() = threads == 2;  // the normals' split too

@@ -79,6 +79,41 @@ TEST(SubdivisionIncremental, TablesAreWrittenByTheFirstUpdate) {
   }
 }
 
+// A rebuild on the control topology of the one before keeps the control level's edge
+// pairing and incidence; the result must be what a fresh Subdivider gives, through
+// sharpness, scheme, level and boundary-mode changes, and a changed topology must not
+// be taken for the old one.
+TEST(SubdivisionIncremental, RebuildOnTheSameTopologyEqualsAFreshOne) {
+  qe::PolygonSoup soup = test::torus(8, 6);
+  qe::Mesh control = test::to_mesh(soup);
+  nodes::Subdivider kept;
+  auto expect_fresh = [&](const nodes::SubdivisionOptions& o, bool reuse) {
+    kept.rebuild(control, o);
+    EXPECT_EQ(kept.stats().control_topology_kept, reuse);
+    nodes::Subdivider fresh;
+    fresh.rebuild(control, o);
+    EXPECT_FALSE(fresh.stats().control_topology_kept);
+    ASSERT_EQ(kept.result().vertex_count(), fresh.result().vertex_count());
+    EXPECT_EQ(kept.result().position, fresh.result().position);
+    EXPECT_EQ(kept.result().edge_sharpness, fresh.result().edge_sharpness);
+    EXPECT_EQ(kept.result().face_hole, fresh.result().face_hole);
+  };
+  expect_fresh({Scheme::CatmullClark, 2, BoundaryInterpolation::EdgeOnly}, false);
+  for (size_t e = 0; e < 6; ++e) control.edge_sharpness[e] = 2.5f;  // a sharpness slider
+  expect_fresh({Scheme::CatmullClark, 2, BoundaryInterpolation::EdgeOnly}, true);
+  expect_fresh({Scheme::CatmullClark, 3, BoundaryInterpolation::EdgeOnly}, true);
+  expect_fresh({Scheme::DooSabin, 2, BoundaryInterpolation::EdgeOnly}, true);
+  expect_fresh({Scheme::Loop, 2, BoundaryInterpolation::EdgeOnly}, false);  // triangulated: other loops
+  expect_fresh({Scheme::Loop, 2, BoundaryInterpolation::EdgeOnly}, true);
+  for (size_t e = 0; e < 6; ++e) control.edge_sharpness[e] = 0.0f;  // and back
+  expect_fresh({Scheme::Loop, 2, BoundaryInterpolation::EdgeOnly}, true);
+  control = test::to_mesh(test::open_grid(3));                                 // another topology
+  expect_fresh({Scheme::Loop, 2, BoundaryInterpolation::EdgeOnly}, false);
+  expect_fresh({Scheme::Loop, 2, BoundaryInterpolation::None}, true);
+  expect_fresh({Scheme::CatmullClark, 2, BoundaryInterpolation::EdgeAndCorner}, false);
+  expect_fresh({Scheme::CatmullClark, 2, BoundaryInterpolation::EdgeAndCorner}, true);
+}
+
 TEST(SubdivisionIncremental, ThreadCountDoesNotChangeResults) {
   // Big enough that the last level's sweep is split between two threads.
   const qe::Mesh control = test::to_mesh(test::torus(48, 32));
