@@ -226,6 +226,7 @@ void run(const char* name, const slv::qe::PolygonSoup& soup, slv::nodes::Scheme 
   // evaluate a rebuild's points without them); the figures below are later updates.
   ours.set_threads(1);
   double first_update = 1e300, first_tables = 0;
+  const size_t heap_before_tables = heap_bytes();
   for (int r = 0; r < 3; ++r) {
     ours.rebuild(control, options(scheme, level, false));
     const double t = time_ms([&] { ours.update_positions(moved); }, 1);
@@ -234,6 +235,7 @@ void run(const char* name, const slv::qe::PolygonSoup& soup, slv::nodes::Scheme 
       first_tables = ours.stats().tables_ms;
     }
   }
+  const size_t tables_heap = heap_bytes() - heap_before_tables;  // written by the first update
   const double ours_up1 = time_ms([&] { ours.update_positions(moved); }, 7);
   ours.set_threads(2);
   const double ours_up2 = wall_ms([&] { ours.update_positions(moved); }, 7);
@@ -292,9 +294,10 @@ void run(const char* name, const slv::qe::PolygonSoup& soup, slv::nodes::Scheme 
               " ours full rebuild %8.1f ms vs OSD Refine + Create %8.1f ms (ratio %.1fx)\n",
               ours_tables, osd_stencil_create, osd_stencil_create / ours_tables, ours_full1,
               osd_refine_only + osd_stencil_create, (osd_refine_only + osd_stencil_create) / ours_full1);
-  std::printf("   memory: ours (tables + buffers + result mesh) %.1f MB | OSD refiner %.1f MB + stencil table %.1f MB"
-              " | peak RSS so far %.0f MB\n",
-              ours_heap / 1048576.0, osd_refiner_heap / 1048576.0, osd_stencil_heap / 1048576.0, peak_rss_mb());
+  std::printf("   memory: ours (levels + buffers + result mesh) %.1f MB, + tables %.1f MB once an update wrote them"
+              " | OSD refiner %.1f MB + stencil table %.1f MB | peak RSS so far %.0f MB\n",
+              ours_heap / 1048576.0, tables_heap / 1048576.0, osd_refiner_heap / 1048576.0,
+              osd_stencil_heap / 1048576.0, peak_rss_mb());
   delete st;
   delete r;
 
