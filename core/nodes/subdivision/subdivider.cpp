@@ -1,8 +1,8 @@
 // The Subdivider: control mesh -> level 0, the scheme's refiner level by level
 // (keeping the levels and the tables), each level's points, and the last level
 // delivered as a qe::Mesh (level_mesh.h). Position updates sweep the tables; a scheme
-// with a direct form (Catmull-Clark) evaluates a rebuild's points without them and
-// leaves them to the first update.
+// with a direct form (Catmull-Clark, Loop) evaluates a rebuild's points without them
+// and leaves them to the first update.
 #include <algorithm>
 #include <atomic>
 #include <chrono>

@@ -89,10 +89,10 @@ class Subdivider {
     size_t limit_normals = 0, averaged_normals = 0, sector_normal_vertices = 0;
     double normals_ms = 0;
     int two_thread_levels = 0;  // levels of the last rebuild refined by two threads
-    // Times the tables were written for position updates: the first update after a
-    // rebuild writes those of a scheme whose rebuild evaluated its points directly
-    // (Catmull-Clark); the others' come with the rebuild and are not counted. tables_ms:
-    // the last writing (part of that update's update_ms).
+    // Times the tables for position updates were written: by the rebuild for most
+    // schemes, by the first update after it for those whose rebuild evaluates its points
+    // directly (Catmull-Clark, Loop). tables_ms: the last writing by an update (part of
+    // that update's update_ms).
     uint64_t table_builds = 0;
     double tables_ms = 0;
     // The last rebuild found the control topology of the one before (another scheme,
