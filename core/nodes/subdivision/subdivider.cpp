@@ -172,127 +172,149 @@ void Subdivider::rebuild(const qe::Mesh& control, const SubdivisionOptions& opti
   // (Evaluating each row as it is written was measured slower: the gathers then stall
   // the row writing.)
   const glm::dvec3* src = control.position.data();
-  auto last_level_mesh = [&](const Level& level) {  // through the level (not from its parent)
-    std::string repair;
-    E.copy_sources = subdiv::level_to_mesh(level, result_, repair);
-    if (!repair.empty()) warnings_.push_back("refined mesh: " + repair);
-  };
   bool parent_closed = false;  // known to have no boundary (set by the level above)
   for (int l = 0; l < options.levels; ++l) {
     Level& cur = E.levels[l];
-    Level& next = E.levels[l + 1];
-    LevelTable& T = E.tables[l];
-    const bool last = l + 1 == options.levels;
     // A primal split leaves its child with incidence; the control level and the other
     // refiners' levels get it here.
     // (The control level keeps its incidence when its topology was reused.)
     const bool kept = l == 0 && rep.topology_reused && cur.vedge_begin.size() == size_t(cur.vertex_count) + 1 &&
                       cur.vface_begin.size() == size_t(cur.vertex_count) + 1;
     if ((l == 0 && !kept) || (l > 0 && !primal)) subdiv::build_incidence(cur);
-    glm::dvec3* dst = nullptr;
-    if (primal) {
-      const subdiv::Split split = primal->split();
-      const uint32_t cv = subdiv::primal_child_vertices(cur, split);
-      // The last level goes straight into the output mesh when it can.
-      subdiv::ChildMeshWriter mesh(cur, split, result_);
-      const bool mesh_direct = last && mesh.prepare(parent_closed);
-      if (last && !mesh_direct) {
-        if (cur.partial_incidence) subdiv::complete_incidence(E.levels[l - 1], split, cur);
-        subdiv::split_primal(cur, split, next);
-        last_level_mesh(next);
-      }
-      if (last) {
-        if (mesh_direct) subdiv::big_resize(result_.position, cv);
-        dst = result_.position.data();
-      } else {
-        subdiv::big_resize(E.buffers[l], cv);
-        dst = E.buffers[l].data();
-      }
-      E.level_rows[l] = cv;
-      // The level's topology beside its points: the next level's arrays, or the output
-      // mesh. The mesh is written in kMeshParts parts taken in turn by whichever thread
-      // is free (each part's entries are its own), so a thread that is done with the
-      // points helps with the mesh: how the two compare differs by scheme and model.
-      constexpr uint32_t kMeshParts = 16;
-      std::atomic<uint32_t> next_part{0};
-      // The last level's parent, when evaluated directly and smooth and closed, reads
-      // no incidence list in this rebuild: it gets them at the first update
-      // (write_pending_tables), or never. (Smoothness and closedness are inherited, so
-      // none of its child vertices needs its rows now.)
-      const bool lists = !(l + 2 == options.levels && primal->direct_form() && smooth_closed(cur));
-      parent_closed = !lists;  // (the next level's: a child of a closed level is closed)
-      auto topology = [&] {
-        if (mesh_direct)
-          for (uint32_t i; (i = next_part.fetch_add(1)) < kMeshParts;) mesh.write(i, kMeshParts);
-        else if (!last)
-          subdiv::split_primal(cur, split, next, lists);
-      };
-      constexpr uint32_t kParallelRows = 1u << 16;
-      const bool two = threads >= 2 && cv >= kParallelRows && (mesh_direct || !last);
-      if (two) ++stats_.two_thread_levels;
-      if (primal->direct_form()) {
-        // Points without rows (the table is written by the first update that needs it);
-        // on two threads, one thread evaluates them while the other builds the topology.
-        T.reset(0);
-        T.pending = true;
-        auto points = [&, src, dst] { subdiv::primal_points(cur, *primal, src, dst, E.scratch); };
-        if (two) {
-          std::thread other(topology);
-          points();
-          if (mesh_direct) topology();  // the parts left
-          other.join();
-        } else {
-          points();
-          topology();
-        }
-      } else {
-        // Rows, swept as they are written. Two threads: on the last level each writes
-        // and sweeps half of the rows and writes half of the mesh; above it one writes
-        // and sweeps the rows while the other splits the topology (about the same work).
-        const uint32_t parts = two && mesh_direct ? 2 : 1;
-        const uint32_t mid = parts == 2 ? subdiv::primal_middle_row(cur, split) : cv;
-        T.reset(parts);
-        if (parts == 2) T.first_row[1] = mid;
-        auto rows = [&, src, dst](uint32_t part) {
-          const uint32_t r0 = part == 0 ? 0 : mid, r1 = part == 0 ? mid : cv;
-          subdiv::primal_rows(cur, *primal, T.parts[part], r0, r1);
-          subdiv::sweep(T.parts[part], src, dst + r0, 1);
-          if (mesh_direct) mesh.write(part, parts);
-        };
-        if (two) {
-          std::thread other([&] {
-            if (mesh_direct) rows(1);
-            else topology();
-          });
-          rows(0);
-          other.join();
-        } else {
-          rows(0);
-          if (!mesh_direct) topology();
-        }
-      }
-      if (mesh_direct) mesh.finish();
-    } else {
-      T.reset(1);
-      if (options.scheme == Scheme::DooSabin) subdiv::refine_doo_sabin(cur, next, T.parts[0]);
-      else subdiv::refine_sqrt3(cur, next, T.parts[0]);
-      E.level_rows[l] = T.rows();
-      if (last) {
-        last_level_mesh(next);
-        dst = result_.position.data();
-      } else {
-        subdiv::big_resize(E.buffers[l], T.rows());
-        dst = E.buffers[l].data();
-      }
-      subdiv::sweep(T, src, dst, threads);
-    }
-    src = dst;
+    src = primal ? primal_level(l, src, threads, parent_closed) : dual_level(l, src, threads);
   }
   E.last_level_vertices = E.level_rows.back();
   if (!E.tables.front().pending) ++stats_.table_builds;  // written with the rebuild
   E.copy_split_vertices(result_.position);
   stats_.build_ms = ms_since(t0);
   update_normals();
+}
+
+// The last level through its Level arrays (not from its parent): holes, bow-ties.
+void Subdivider::last_level_mesh(const Level& level) {
+  std::string repair;
+  engine_->copy_sources = subdiv::level_to_mesh(level, result_, repair);
+  if (!repair.empty()) warnings_.push_back("refined mesh: " + repair);
+}
+
+// Level l -> l + 1 of a primal scheme: the child's points from src (returned), and its
+// topology (the next level, or the output mesh for the last one). parent_closed: in,
+// whether level l is known to have no boundary; out, the same for level l + 1.
+glm::dvec3* Subdivider::primal_level(int l, const glm::dvec3* src, int threads, bool& parent_closed) {
+  SubdivisionEngine& E = *engine_;
+  const SubdivisionOptions& options = E.options;
+  const subdiv::PrimalScheme* primal = E.primal.get();
+  Level& cur = E.levels[l];
+  Level& next = E.levels[l + 1];
+  LevelTable& T = E.tables[l];
+  const bool last = l + 1 == options.levels;
+  glm::dvec3* dst = nullptr;
+  const subdiv::Split split = primal->split();
+  const uint32_t cv = subdiv::primal_child_vertices(cur, split);
+  // The last level goes straight into the output mesh when it can.
+  subdiv::ChildMeshWriter mesh(cur, split, result_);
+  const bool mesh_direct = last && mesh.prepare(parent_closed);
+  if (last && !mesh_direct) {
+    if (cur.partial_incidence) subdiv::complete_incidence(E.levels[l - 1], split, cur);
+    subdiv::split_primal(cur, split, next);
+    last_level_mesh(next);
+  }
+  if (last) {
+    if (mesh_direct) subdiv::big_resize(result_.position, cv);
+    dst = result_.position.data();
+  } else {
+    subdiv::big_resize(E.buffers[l], cv);
+    dst = E.buffers[l].data();
+  }
+  E.level_rows[l] = cv;
+  // The level's topology beside its points: the next level's arrays, or the output
+  // mesh. The mesh is written in kMeshParts parts taken in turn by whichever thread
+  // is free (each part's entries are its own), so a thread that is done with the
+  // points helps with the mesh: how the two compare differs by scheme and model.
+  constexpr uint32_t kMeshParts = 16;
+  std::atomic<uint32_t> next_part{0};
+  // The last level's parent, when evaluated directly and smooth and closed, reads
+  // no incidence list in this rebuild: it gets them at the first update
+  // (write_pending_tables), or never. (Smoothness and closedness are inherited, so
+  // none of its child vertices needs its rows now.)
+  const bool lists = !(l + 2 == options.levels && primal->direct_form() && smooth_closed(cur));
+  parent_closed = !lists;  // (the next level's: a child of a closed level is closed)
+  auto topology = [&] {
+    if (mesh_direct)
+      for (uint32_t i; (i = next_part.fetch_add(1)) < kMeshParts;) mesh.write(i, kMeshParts);
+    else if (!last)
+      subdiv::split_primal(cur, split, next, lists);
+  };
+  constexpr uint32_t kParallelRows = 1u << 16;
+  const bool two = threads >= 2 && cv >= kParallelRows && (mesh_direct || !last);
+  if (two) ++stats_.two_thread_levels;
+  if (primal->direct_form()) {
+    // Points without rows (the table is written by the first update that needs it);
+    // on two threads, one thread evaluates them while the other builds the topology.
+    T.reset(0);
+    T.pending = true;
+    auto points = [&, src, dst] { subdiv::primal_points(cur, *primal, src, dst, E.scratch); };
+    if (two) {
+      std::thread other(topology);
+      points();
+      if (mesh_direct) topology();  // the parts left
+      other.join();
+    } else {
+      points();
+      topology();
+    }
+  } else {
+    // Rows, swept as they are written. Two threads: on the last level each writes
+    // and sweeps half of the rows and writes half of the mesh; above it one writes
+    // and sweeps the rows while the other splits the topology (about the same work).
+    const uint32_t parts = two && mesh_direct ? 2 : 1;
+    const uint32_t mid = parts == 2 ? subdiv::primal_middle_row(cur, split) : cv;
+    T.reset(parts);
+    if (parts == 2) T.first_row[1] = mid;
+    auto rows = [&, src, dst](uint32_t part) {
+      const uint32_t r0 = part == 0 ? 0 : mid, r1 = part == 0 ? mid : cv;
+      subdiv::primal_rows(cur, *primal, T.parts[part], r0, r1);
+      subdiv::sweep(T.parts[part], src, dst + r0, 1);
+      if (mesh_direct) mesh.write(part, parts);
+    };
+    if (two) {
+      std::thread other([&] {
+        if (mesh_direct) rows(1);
+        else topology();
+      });
+      rows(0);
+      other.join();
+    } else {
+      rows(0);
+      if (!mesh_direct) topology();
+    }
+  }
+  if (mesh_direct) mesh.finish();
+  return dst;
+}
+
+// Level l -> l + 1 of Doo-Sabin or sqrt3: topology and table together, then the sweep.
+glm::dvec3* Subdivider::dual_level(int l, const glm::dvec3* src, int threads) {
+  SubdivisionEngine& E = *engine_;
+  Level& cur = E.levels[l];
+  Level& next = E.levels[l + 1];
+  LevelTable& T = E.tables[l];
+  const SubdivisionOptions& options = E.options;
+  const bool last = l + 1 == options.levels;
+  glm::dvec3* dst = nullptr;
+  T.reset(1);
+  if (options.scheme == Scheme::DooSabin) subdiv::refine_doo_sabin(cur, next, T.parts[0]);
+  else subdiv::refine_sqrt3(cur, next, T.parts[0]);
+  E.level_rows[l] = T.rows();
+  if (last) {
+    last_level_mesh(next);
+    dst = result_.position.data();
+  } else {
+    subdiv::big_resize(E.buffers[l], T.rows());
+    dst = E.buffers[l].data();
+  }
+  subdiv::sweep(T, src, dst, threads);
+  return dst;
 }
 
 void Subdivider::update_positions(const std::vector<glm::dvec3>& control_positions) {

@@ -60,6 +60,9 @@ bool scheme_from_flag(int flag, Scheme& out);
 const char* scheme_name(Scheme s);
 
 struct SubdivisionEngine;  // refined topology and tables (subdivider.cpp)
+namespace subdiv {
+struct Level;
+}
 
 class Subdivider {
  public:
@@ -110,6 +113,10 @@ class Subdivider {
 
  private:
   void run_tables(const std::vector<glm::dvec3>& control_positions);
+  // One level of a rebuild (subdivider.cpp): its points from src, returned.
+  glm::dvec3* primal_level(int level, const glm::dvec3* src, int threads, bool& parent_closed);
+  glm::dvec3* dual_level(int level, const glm::dvec3* src, int threads);
+  void last_level_mesh(const subdiv::Level& level);
   void write_pending_tables(int threads);  // see LevelTable::pending
   void update_normals();  // result_.normal for the current positions (see limit_normals)
 
