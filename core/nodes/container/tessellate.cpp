@@ -172,17 +172,15 @@ void Tessellator::compute_geometry(const qe::Mesh& mesh, scene::MeshBuffers& out
     // Split vertices: one given normal cannot be both sides of a crease, so each sector
     // takes the mesh's normal for it (sector_normal: a subdivision result's one-sided
     // limit normals), else its own angle-weighted normal from the facets around it.
-    bool all_given = true;
+    split_missing_.clear();  // the outputs whose sector the mesh gives no normal for
     for (size_t k = 0; k < split_outputs_.size(); ++k) {
-      const glm::dvec3* g = mesh.sector_normal_at(split_starts_[k]);
-      if (g) out.normals[split_outputs_[k]] = glm::vec3(*g);
-      all_given = all_given && g;
+      if (const glm::dvec3* g = mesh.sector_normal_at(split_starts_[k])) out.normals[split_outputs_[k]] = glm::vec3(*g);
+      else split_missing_.push_back(split_outputs_[k]);
     }
-    if (all_given) return;
+    if (split_missing_.empty()) return;
     split_sum_.assign(nout, glm::vec3(0.0f));
     accumulate_facets(out.positions, split_facets_.data(), split_facets_.size(), split_sum_);
-    for (size_t k = 0; k < split_outputs_.size(); ++k)
-      if (!mesh.sector_normal_at(split_starts_[k])) out.normals[split_outputs_[k]] = unit_or_z(split_sum_[split_outputs_[k]]);
+    for (uint32_t o : split_missing_) out.normals[o] = unit_or_z(split_sum_[o]);
     return;
   }
   const size_t nf = loop_start_.empty() ? 0 : loop_start_.size() - 1;

@@ -64,6 +64,7 @@ class Tessellator {
   std::vector<uint32_t> dup_source_;
   std::vector<uint32_t> split_outputs_;
   std::vector<qe::QEdge> split_starts_;  // per split_outputs_ entry: the sharp edge its sector begins with
+  std::vector<uint32_t> split_missing_;  // scratch: split outputs the mesh gives no sector normal
   std::vector<uint32_t> split_facets_;
   std::vector<glm::vec3> split_sum_;   // scratch for their sector normals
   std::vector<glm::vec3> second_sum_;  // the second thread's normal sums (kept between frames)

@@ -53,8 +53,9 @@ void control_level(const qe::Mesh& m, BoundaryInterpolation boundary, bool trian
       face_begin.push_back(static_cast<uint32_t>(face_verts.size()));
     }
   }
-  rep.topology_reused = L.paired && L.vertex_count == vertex_count && L.face_begin == face_begin &&
-                        L.face_verts == face_verts;
+  // (Equal loops mean equal pairing: a default Level has no faces, and so no edges to
+  // pair, exactly like a mesh without faces.)
+  rep.topology_reused = L.vertex_count == vertex_count && L.face_begin == face_begin && L.face_verts == face_verts;
   if (rep.topology_reused) {
     std::fill(L.edge_sharpness.begin(), L.edge_sharpness.end(), 0.0f);
   } else {
@@ -67,7 +68,6 @@ void control_level(const qe::Mesh& m, BoundaryInterpolation boundary, bool trian
     for (uint32_t f = 1; f < L.face_count() && L.uniform_face_size; ++f)
       if (L.face_size(f) != L.uniform_face_size) L.uniform_face_size = 0;
     L.unpaired_edges = build_edges(L);
-    L.paired = true;
   }
   rep.unpaired_edges = L.unpaired_edges;
   for (size_t c = 0; c < corner_rec.size(); ++c) {

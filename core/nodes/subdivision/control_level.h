@@ -24,6 +24,7 @@ Level control_level(const qe::Mesh& mesh, BoundaryInterpolation boundary, bool t
 // The same into `level`, which keeps its edge pairing and vertex incidence when its face
 // loops are the mesh's (report.topology_reused): a rebuild for another scheme, level
 // count or sharpness on an unchanged control topology skips pairing its edges again.
+// `level` is a default Level or an earlier result of control_level.
 void control_level(const qe::Mesh& mesh, BoundaryInterpolation boundary, bool triangulate,
                    ControlLevelReport& report, Level& level);
 

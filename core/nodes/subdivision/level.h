@@ -65,9 +65,8 @@ struct Level {
   // The offsets above are all there, but of the lists only each vertex's first edge
   // (split_primal without lists; complete_incidence fills them in).
   bool partial_incidence = false;
-  // A control level: its edges were paired by build_edges, which found this many
-  // half-edges it could not pair manifoldly (control_level reuses both).
-  bool paired = false;
+  // A control level: the half-edges build_edges could not pair manifoldly (control_level
+  // reports it again when it keeps the pairing).
   size_t unpaired_edges = 0;
 
   uint32_t face_count() const { return static_cast<uint32_t>(face_begin.size() - 1); }

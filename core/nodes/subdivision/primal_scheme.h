@@ -50,11 +50,15 @@ class PrimalScheme {
   // the edge and vertex points from them, which skips reading the faces' corners
   // again for every edge and vertex (13.4 -> 4.9 ms for a million child vertices).
   // Child vertices the direct form does not cover (sharp, boundary, blended rules)
-  // are appended to `others`, for the refiner to evaluate through their rows.
-  // Only called when direct_form() says the scheme has one.
+  // are appended to `others`, for the refiner to evaluate through their rows; a scheme
+  // without a direct form (direct_form() false, which the refiner asks to plan a
+  // rebuild) leaves them all to their rows, so evaluating this way is right for any.
   virtual bool direct_form() const { return false; }
-  virtual void evaluate_direct(const Level&, const glm::dvec3* /*src*/, glm::dvec3* /*dst*/,
-                               std::vector<uint32_t>& /*others*/) const {}
+  virtual void evaluate_direct(const Level& p, const glm::dvec3* /*src*/, glm::dvec3* /*dst*/,
+                               std::vector<uint32_t>& others) const {
+    const uint32_t n = p.vertex_count + (split() == Split::Quad ? p.face_count() : 0) + p.edge_count();
+    for (uint32_t r = 0; r < n; ++r) others.push_back(r);
+  }
 
   virtual uint32_t regular_vertices(const Level&, uint32_t from, uint32_t /*to*/, RowWriter&) const { return from; }
   virtual uint32_t regular_edges(const Level&, uint32_t from, uint32_t /*to*/, RowWriter&) const { return from; }
@@ -115,11 +119,10 @@ void complete_incidence(const Level& parent, Split split, Level& child);
 // The rows of child vertices [r0, r1) into `table` (its row 0 is child vertex r0).
 void primal_rows(const Level& parent, const PrimalScheme& scheme, StencilTable& table, uint32_t r0 = 0,
                  uint32_t r1 = kNoIndex);
-// The points of every child vertex into dst from src: the scheme's direct evaluation
-// where it has one (its other child vertices through their rows, written into
-// `scratch` and swept), else the rows of the whole level written into `scratch` and
-// swept. Returns scheme.direct_form() (true: `scratch` does not hold the level's table).
-bool primal_points(const Level& parent, const PrimalScheme& scheme, const glm::dvec3* src, glm::dvec3* dst,
+// The points of every child vertex into dst from src, by the scheme's direct
+// evaluation, the child vertices it leaves through their rows (written into `scratch`,
+// which then does not hold the level's table).
+void primal_points(const Level& parent, const PrimalScheme& scheme, const glm::dvec3* src, glm::dvec3* dst,
                    StencilTable& scratch);
 // The child's vertex count, and a row that splits the rows into two halves of about the
 // same work (for two threads).

@@ -439,15 +439,10 @@ void primal_rows(const Level& p, const PrimalScheme& s, StencilTable& t, uint32_
   }
 }
 
-bool primal_points(const Level& p, const PrimalScheme& s, const glm::dvec3* src, glm::dvec3* dst, StencilTable& t) {
-  if (!s.direct_form()) {
-    primal_rows(p, s, t);
-    sweep(t, src, dst, 1);
-    return false;
-  }
+void primal_points(const Level& p, const PrimalScheme& s, const glm::dvec3* src, glm::dvec3* dst, StencilTable& t) {
   std::vector<uint32_t> others;
   s.evaluate_direct(p, src, dst, others);
-  if (others.empty()) return true;
+  if (others.empty()) return;
   // The general rules for the child vertices left over (in any order: every row reads
   // only the level above), then their points.
   const uint32_t F0 = p.vertex_count, E0 = s.split() == Split::Quad ? F0 + p.face_count() : F0;
@@ -463,7 +458,6 @@ bool primal_points(const Level& p, const PrimalScheme& s, const glm::dvec3* src,
   for (size_t i = 0; i < others.size(); ++i)
     dst[others[i]] = row_value(t.indices.data() + t.offsets[i], t.pool.data() + t.wstart[i],
                                t.offsets[i + 1] - t.offsets[i], src);
-  return true;
 }
 
 void refine_primal(const Level& p, const PrimalScheme& s, Level& c, StencilTable& t) {

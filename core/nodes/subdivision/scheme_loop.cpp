@@ -52,7 +52,7 @@ class Loop final : public InlineRunScheme<Loop> {
                        std::vector<uint32_t>& others) const override {
     const uint32_t nv = p.vertex_count, nf = p.face_count(), ne = p.edge_count();
     if (p.uniform_face_size != 3) {  // every Loop level is all triangles; else: rows
-      for (uint32_t r = 0; r < nv + ne; ++r) others.push_back(r);
+      PrimalScheme::evaluate_direct(p, src, dst, others);
       return;
     }
     glm::dvec3* ep = dst + nv;

@@ -96,6 +96,9 @@ bool smooth_closed(const Level& level) {
   return !level.has_holes();
 }
 
+// Levels with fewer child vertices stay on one thread (a thread costs more than it saves).
+constexpr uint32_t kParallelRows = 1u << 16;
+
 int thread_count(int requested) {
   if (requested > 0) return std::min(requested, 2);
   return util::second_thread_allowed() ? 2 : 1;  // the same policy as every per-frame loop
@@ -245,7 +248,6 @@ glm::dvec3* Subdivider::primal_level(int l, const glm::dvec3* src, int threads, 
     else if (!last)
       subdiv::split_primal(cur, split, next, lists);
   };
-  constexpr uint32_t kParallelRows = 1u << 16;
   const bool two = threads >= 2 && cv >= kParallelRows && (mesh_direct || !last);
   if (two) ++stats_.two_thread_levels;
   if (primal->direct_form()) {
@@ -380,17 +382,15 @@ void Subdivider::run_tables(const std::vector<glm::dvec3>& control_positions) {
 // parts on two threads (its sweeps then run one part per thread).
 void Subdivider::write_pending_tables(int threads) {
   SubdivisionEngine& E = *engine_;
+  // A rebuild leaves every level's table pending (a scheme with a direct form) or none.
+  if (E.tables.empty() || !E.tables.front().pending) return;
   const auto t0 = Clock::now();
-  bool wrote = false;
   for (size_t l = 0; l < E.tables.size(); ++l) {
     LevelTable& T = E.tables[l];
-    if (!T.pending) continue;
-    wrote = true;
     Level& parent = E.levels[l];
     const subdiv::PrimalScheme& primal = *E.primal;
     if (parent.partial_incidence) subdiv::complete_incidence(E.levels[l - 1], primal.split(), parent);
     const uint32_t cv = E.level_rows[l];
-    constexpr uint32_t kParallelRows = 1u << 16;
     if (threads < 2 || cv < kParallelRows) {
       T.reset(1);
       subdiv::primal_rows(parent, primal, T.parts[0]);
@@ -403,7 +403,6 @@ void Subdivider::write_pending_tables(int threads) {
     subdiv::primal_rows(parent, primal, T.parts[0], 0, mid);
     other.join();
   }
-  if (!wrote) return;
   ++stats_.table_builds;
   stats_.tables_ms = ms_since(t0);
 }
