@@ -57,17 +57,21 @@ class SubdivisionNode : public ContainerNode {
                                                  " is not implemented by slideview; using Catmull-Clark");
     }
     o.levels = std::max(0, subdivisions.as_int());
-    // Refinement multiplies the facet count by ~4 per level: keep it within memory.
-    size_t facets = std::max<size_t>(1, control().facet_count());
-    int max_levels = 0;
-    for (size_t f = facets; max_levels < 12 && f * 4 <= 8'000'000; f *= 4) ++max_levels;
-    if (o.levels > max_levels) {
+    // One cap for memory and for the subdivider's own level limit, so that one warning
+    // says why (the subdivider would otherwise cap again and warn with another number).
+    const size_t facets = control().facet_count();
+    const nodes::LevelCap cap = nodes::cap_subdivision_levels(facets, subdivisions.as_int());
+    if (cap.levels < o.levels) {
       if (ctx.diags().once(what() + ":levels:" + std::to_string(o.levels)))
-        ctx.diags().warning(subdivisions.source.loc, what() + ": " + std::to_string(o.levels) +
-                                                         " subdivisions of " + std::to_string(facets) +
-                                                         " facets would exceed 8M facets; using " +
-                                                         std::to_string(max_levels));
-      o.levels = max_levels;
+        ctx.diags().warning(subdivisions.source.loc,
+                            what() + ": " + std::to_string(o.levels) + " subdivisions " +
+                                (cap.by_facets ? "of " + std::to_string(facets) + " facets would exceed " +
+                                                     std::to_string(nodes::kMaxSubdivisionFacets / 1'000'000) +
+                                                     "M facets"
+                                               : "are more than the " + std::to_string(cap.levels) +
+                                                     " slideview makes") +
+                                "; using " + std::to_string(cap.levels));
+      o.levels = cap.levels;
     }
     int ib = interpolateboundary.as_int();
     o.boundary = ib == 0 ? nodes::BoundaryInterpolation::None

@@ -111,6 +111,16 @@ Subdivider::~Subdivider() = default;
 Subdivider::Subdivider(Subdivider&&) noexcept = default;
 Subdivider& Subdivider::operator=(Subdivider&&) noexcept = default;
 
+LevelCap cap_subdivision_levels(size_t facets, int requested) {
+  int fit = 0;
+  for (size_t f = std::max<size_t>(1, facets); fit < kMaxSubdivisionLevels && f * 4 <= kMaxSubdivisionFacets; f *= 4)
+    ++fit;
+  LevelCap c;
+  c.levels = std::clamp(requested, 0, fit);
+  c.by_facets = requested > fit && fit < kMaxSubdivisionLevels;
+  return c;
+}
+
 void Subdivider::rebuild(const qe::Mesh& control, const SubdivisionOptions& options_in) {
   const auto t0 = Clock::now();
   warnings_.clear();
@@ -119,11 +129,10 @@ void Subdivider::rebuild(const qe::Mesh& control, const SubdivisionOptions& opti
     warnings_.push_back("subdivisions " + std::to_string(options.levels) + " is negative; using 0");
     options.levels = 0;
   }
-  constexpr int kMaxLevels = 8;
-  if (options.levels > kMaxLevels) {
+  if (options.levels > kMaxSubdivisionLevels) {
     warnings_.push_back("subdivisions " + std::to_string(options.levels) + " is too many; using " +
-                        std::to_string(kMaxLevels));
-    options.levels = kMaxLevels;
+                        std::to_string(kMaxSubdivisionLevels));
+    options.levels = kMaxSubdivisionLevels;
   }
   // The engine is reused: its tables and buffers keep their capacity, so rebuilding the
   // same node (a sharpness slider, a topology edit) does not fault in fresh memory.

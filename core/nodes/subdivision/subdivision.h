@@ -55,6 +55,22 @@ struct SubdivisionOptions {
 // to the eye, and rebuilds (a sharpness slider) stay lean.
 inline constexpr size_t kLimitNormalMaxVertices = 200'000;
 
+// The most levels Subdivider::rebuild makes (more are capped there, with a warning):
+// even one facet grows to 4^8 = 65536 quads.
+inline constexpr int kMaxSubdivisionLevels = 8;
+// A scene's subdivision node also stops before the refined mesh would pass this many
+// facets (refinement multiplies them by about 4 per level), to stay within memory.
+inline constexpr size_t kMaxSubdivisionFacets = 8'000'000;
+
+// The levels a node makes when `requested` are asked of `facets` control facets: at
+// most kMaxSubdivisionLevels, and none past kMaxSubdivisionFacets. by_facets: the
+// facet budget is what stopped it (for the warning's wording).
+struct LevelCap {
+  int levels = 0;
+  bool by_facets = false;
+};
+LevelCap cap_subdivision_levels(size_t facets, int requested);
+
 // Maps an SLF flag value to a scheme; false for values slideview does not implement.
 bool scheme_from_flag(int flag, Scheme& out);
 const char* scheme_name(Scheme s);

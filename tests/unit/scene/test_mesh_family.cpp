@@ -168,6 +168,29 @@ subdivision S type { t } subdivisions { n } instance oOct endinstance endsubdivi
   EXPECT_TRUE(warned);
 }
 
+// Too many levels: one warning, naming the cap that applies, and the result at that
+// level (not a second cap with another number from the subdivider underneath). The
+// facet budget's wording is tested on cap_subdivision_levels (test_bad_input.cpp): a
+// scene reaching it refines to 2M-8M facets, too slow for a unit test.
+TEST(MeshFamily, SubdivisionLevelCapWarnsOnceWithItsReason) {
+  auto warnings = [](SceneFixture& fx) {
+    std::vector<std::string> w;
+    for (const Diagnostic& d : fx.diags.all())
+      if (d.severity == Severity::Warning) w.push_back(d.message);
+    return w;
+  };
+  // 6 facets: 8 levels (393216 facets) fit in 8M; the level cap applies
+  {
+    SceneFixture fx;
+    fx.load(cube_scene(false, "subdivision", "subdivisions 14"));
+    fx.frame();
+    const auto w = warnings(fx);
+    ASSERT_EQ(w.size(), 1u) << fx.diags.format_all();
+    EXPECT_NE(w[0].find("14 subdivisions are more than the 8 slideview makes; using 8"), std::string::npos) << w[0];
+    EXPECT_EQ(stats(fx, "C").facets, 6u << 16);
+  }
+}
+
 TEST(MeshFamily, OffsetHeightOnlyUpdatesPositions) {
   SceneFixture fx;
   fx.load(cube_scene(false, "offset", "type SLF_OFFSET_ANGULAR height { h } width 0.1"));

@@ -58,6 +58,30 @@ TEST(SubdivisionBadInput, LevelsOutOfRange) {
   EXPECT_EQ(d.result().facet_count(), size_t(1) << 16);  // capped at 8 levels
 }
 
+TEST(SubdivisionBadInput, LevelCapByLevelsAndByFacets) {
+  using nodes::cap_subdivision_levels;
+  // Within both caps: as asked (negative is 0; the subdivider warns about it).
+  EXPECT_EQ(cap_subdivision_levels(6, 3).levels, 3);
+  EXPECT_FALSE(cap_subdivision_levels(6, 3).by_facets);
+  EXPECT_EQ(cap_subdivision_levels(6, -1).levels, 0);
+  // 6 facets: 6 * 4^8 = 393216 fit in 8M, so the level cap stops 14.
+  EXPECT_EQ(cap_subdivision_levels(6, 14).levels, 8);
+  EXPECT_FALSE(cap_subdivision_levels(6, 14).by_facets);
+  EXPECT_EQ(cap_subdivision_levels(0, 14).levels, 8);  // an empty control mesh
+  // 4096 facets: 4^5 makes 4M, 4^6 would make 16M.
+  EXPECT_EQ(cap_subdivision_levels(4096, 7).levels, 5);
+  EXPECT_TRUE(cap_subdivision_levels(4096, 7).by_facets);
+  EXPECT_EQ(cap_subdivision_levels(4096, 5).levels, 5);
+  EXPECT_FALSE(cap_subdivision_levels(4096, 5).by_facets);
+  // 123 facets: 123 * 4^8 = 8060928 is past 8M, so 7 levels; 122 * 4^8 fits.
+  EXPECT_EQ(cap_subdivision_levels(123, 8).levels, 7);
+  EXPECT_TRUE(cap_subdivision_levels(123, 8).by_facets);
+  EXPECT_EQ(cap_subdivision_levels(122, 8).levels, 8);
+  // More facets than the budget: the control mesh itself.
+  EXPECT_EQ(cap_subdivision_levels(9'000'000, 2).levels, 0);
+  EXPECT_TRUE(cap_subdivision_levels(9'000'000, 2).by_facets);
+}
+
 TEST(SubdivisionBadInput, NonFiniteAndNegativeSharpness) {
   qe::PolygonSoup soup = test::cube();
   soup.edge_tags = {{0, 1, std::numeric_limits<float>::quiet_NaN()},
