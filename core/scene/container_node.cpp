@@ -56,7 +56,7 @@ void ContainerNode::merge(RefreshContext& ctx) {
       ctx.diags().note(loc(), what() + ": " + summary);
   }
   if (pieces_.empty() && ctx.diags().once(what() + ":empty"))
-    ctx.diags().warning(loc(), what() + ": instances no geometry; nothing to " + keyword());
+    ctx.diags().warning(loc(), what() + ": instances no geometry, so its result is empty");
 }
 
 void ContainerNode::publish(bool topology_changed) {

@@ -8,24 +8,32 @@
 
 namespace slv::scene {
 
-bool parse_number(const std::string& text, double* out) {
+namespace {
+enum class NumberText { Finite, NonFinite, NotANumber };
+
+// What `text` is as a number: finite (its value in *out), a number that is not finite
+// (Tcl's "Inf", "-Inf" and "NaN", out-of-range decimals), or no number at all.
+NumberText classify_number(const std::string& text, double* out) {
   size_t b = text.find_first_not_of(" \t\r\n");
-  if (b == std::string::npos) return false;
+  if (b == std::string::npos) return NumberText::NotANumber;
   size_t e = text.find_last_not_of(" \t\r\n");
   std::string t = text.substr(b, e - b + 1);
-  if (t.empty()) return false;
   if (auto c = constant_value(t)) {
     *out = *c;
-    return true;
+    return NumberText::Finite;
   }
   errno = 0;
   char* end = nullptr;
   double v = std::strtod(t.c_str(), &end);
-  if (end != t.c_str() + t.size()) return false;
-  if (errno == ERANGE && std::isinf(v)) return false;
-  if (std::isnan(v)) return false;
+  if (end != t.c_str() + t.size()) return NumberText::NotANumber;
+  if (!std::isfinite(v)) return NumberText::NonFinite;
   *out = v;
-  return true;
+  return NumberText::Finite;
+}
+}  // namespace
+
+bool parse_number(const std::string& text, double* out) {
+  return classify_number(text, out) == NumberText::Finite;
 }
 
 Slot make_slot(const slf::Scalar& s) {
@@ -75,10 +83,23 @@ bool SlotTable::eval_one(Slot& s, ScriptEngine& engine, Diagnostics& diags) {
     }
     return false;
   }
+  double v = 0.0;
+  const NumberText kind = classify_number(result, &v);
+  if (kind == NumberText::NonFinite) {
+    // An infinity or NaN would reach the geometry as a coordinate, a height or a level
+    // and silently spoil the picture (NaN normals, an infinite bounding box): it is an
+    // error of the script, handled as one.
+    if (!s.reported) {
+      const std::string what = s.source.kind == slf::Scalar::Kind::Macro ? "macro" : "dynamic value";
+      diags.error(s.source.loc, what + " {" + s.source.text + "} gave '" + result +
+                                    "', not a finite number (keeping the last good value)");
+      s.reported = true;
+    }
+    return false;
+  }
   s.reported = false;
   if (result == s.text && s.version > 1) return false;
-  double v = 0.0;
-  bool numeric = parse_number(result, &v);
+  const bool numeric = kind == NumberText::Finite;
   bool changed = result != s.text || numeric != s.has_number || (numeric && v != s.number);
   s.text = std::move(result);
   s.has_number = numeric;

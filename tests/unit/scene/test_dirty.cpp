@@ -75,6 +75,62 @@ TEST(DirtyTracking, FailingDynamicValueKeepsLastGoodValueAndReportsOnce) {
   EXPECT_EQ(reports, 2u);
 }
 
+// A script that yields Tcl's "Inf" or "NaN" (or an out-of-range decimal) is no error to
+// Tcl, but as a coordinate it would make an infinite bounding box and NaN normals: it is
+// reported once as an error of the value, and the last good value is kept.
+TEST(DirtyTracking, NonFiniteDynamicValueIsAnErrorAndKeepsLastGoodValue) {
+  for (const char* bad : {"Inf", "-Inf", "NaN", "1e400", " inf "}) {
+    SceneFixture fx;
+    fx.load(kMovingQuad);
+    FakeEngine eng;
+    eng.vars["cx"] = "3";
+    fx.frame(&eng);
+    eng.vars["cx"] = bad;
+    for (int i = 0; i < 4; ++i) fx.frame(&eng);
+    size_t reports = 0;
+    for (const Diagnostic& d : fx.diags.all())
+      if (d.severity == Severity::Error &&
+          d.message.find("dynamic value { cx } gave '" + std::string(bad) +
+                         "', not a finite number (keeping the last good value)") != std::string::npos) {
+        ++reports;
+        EXPECT_EQ(d.loc.line, 4);
+      }
+    EXPECT_EQ(reports, 1u) << bad << "\n" << fx.diags.format_all();
+    scene::GeometryNode* m = fx.scene->find_geometry("m");
+    EXPECT_DOUBLE_EQ(m->mesh()->position[2].x, 3.0) << bad;
+    EXPECT_FLOAT_EQ(m->stats().bbox_max.x, 3.0f) << bad;
+    // A good value again is taken (and a later bad one reported again).
+    eng.vars["cx"] = "2";
+    fx.frame(&eng);
+    EXPECT_DOUBLE_EQ(m->mesh()->position[2].x, 2.0) << bad;
+  }
+}
+
+// A bare word where a number or flag goes has no value unless it is an SLF_ constant:
+// it is reported at the word (it used to read as 0 silently).
+TEST(DirtyTracking, UnknownWordWhereANumberGoesIsReportedAtTheWord) {
+  SceneFixture fx;
+  fx.load(R"(point a (0 foo 0) endpoint
+point b (SLF_PI 0 $SLF_INFINITY) endpoint
+mesh m
+  vertex v (1 NaN 0) endvertex
+endmesh
+subdivision s type SLF_LOOP subdivisions lots shading SLF_PHONG instance m endinstance endsubdivision
+light l type SLF_AMBIENT endlight
+)");
+  std::vector<std::string> words;
+  for (const Diagnostic& d : fx.diags.all())
+    if (d.severity == Severity::Error && d.message.find("which is no SLF_ constant") != std::string::npos)
+      words.push_back(std::to_string(d.loc.line) + ":" + std::to_string(d.loc.col) + " " + d.message);
+  ASSERT_EQ(words.size(), 3u) << fx.diags.format_all();
+  EXPECT_EQ(words[0], "1:12 point a: argument 1: expected a number but found the word 'foo', "
+                      "which is no SLF_ constant (read as 0)");
+  EXPECT_NE(words[1].find("4:15 mesh m, vertex v: argument 1: expected a number but found the word 'NaN'"),
+            std::string::npos) << words[1];
+  EXPECT_NE(words[2].find("subdivision s: field 'subdivisions': expected a number but found the word 'lots'"),
+            std::string::npos) << words[2];
+}
+
 TEST(DirtyTracking, ScriptsAreCompiledOnce) {
   SceneFixture fx;
   fx.load(kMovingQuad);

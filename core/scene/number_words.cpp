@@ -1,0 +1,58 @@
+#include "scene/number_words.h"
+
+#include "scene/constants.h"
+#include "slf/schema.h"
+
+namespace slv::scene {
+namespace {
+
+// SLF_NULL and SLF_INHERIT have no numeric value but are written where flags go.
+bool is_null_word(const std::string& w) {
+  return w == "SLF_NULL" || w == "$SLF_NULL" || w == "SLF_INHERIT" || w == "$SLF_INHERIT";
+}
+
+size_t check_arg(const std::string& where, const slf::ArgShape& shape, const slf::Arg& arg,
+                 const std::string& what, Diagnostics& diags) {
+  if (shape.type != slf::ValueType::Number && shape.type != slf::ValueType::Flag) return 0;
+  if (shape.keyword_ok) return 0;  // a word is a value here (crosssection's `type circle`)
+  size_t n = 0;
+  for (const slf::Scalar& s : arg.elems) {
+    if (s.kind != slf::Scalar::Kind::Word || s.text.empty() || is_null_word(s.text)) continue;
+    if (constant_value(s.text)) continue;
+    diags.error(s.loc, where + ": " + what + ": expected " +
+                           (shape.type == slf::ValueType::Number ? "a number" : "a flag") +
+                           " but found the word '" + s.text + "', which is no SLF_ constant (read as 0)");
+    ++n;
+  }
+  return n;
+}
+
+// `where` names the statement for the message: "point a", "mesh m, vertex v".
+size_t check(const slf::Statement& st, const slf::StatementSpec& spec, const std::string& outer,
+             Diagnostics& diags) {
+  if (!spec.implemented) return 0;  // kept, not read: nothing is read as 0
+  const std::string where = outer + (outer.empty() ? "" : ", ") + st.keyword + (st.id.empty() ? "" : " " + st.id);
+  size_t n = 0;
+  for (size_t i = 0; i < st.positional.size() && !spec.positional.empty(); ++i) {
+    const slf::ArgShape& shape = spec.positional[std::min(i, spec.positional.size() - 1)];
+    n += check_arg(where, shape, st.positional[i], "argument " + std::to_string(i + 1), diags);
+  }
+  for (const slf::Field& f : st.fields) {
+    const slf::FieldSpec* fs = spec.field(f.name);
+    if (!fs || fs->args.empty()) continue;
+    for (size_t i = 0; i < f.args.size(); ++i)
+      n += check_arg(where, fs->shape(int(i)), f.args[i], "field '" + f.name + "'", diags);
+  }
+  for (const slf::Statement& c : st.children)
+    if (const slf::StatementSpec* cs = spec.child(c.keyword)) n += check(c, *cs, where, diags);
+  return n;
+}
+
+}  // namespace
+
+size_t report_unknown_number_words(const slf::Statement& st, Diagnostics& diags) {
+  const slf::StatementSpec* spec = slf::find_statement(st.keyword);
+  return spec ? check(st, *spec, "", diags) : 0;
+}
+
+}  // namespace slv::scene
