@@ -51,7 +51,7 @@ Material SurfaceNode::material() const {
 PointNode::PointNode(const slf::Statement& st, Diagnostics& d)
     : Node(NodeKind::Point, st.keyword, st.id, st.loc) {
   if (!st.positional.empty()) {
-    for (const slf::Scalar& s : st.positional[0].elems) xyz.push_back(make_slot(s));
+    xyz = make_coordinate_slots(st.positional[0].elems, "point " + st.id, d);
   }
   if (xyz.size() != 3 && !st.positional.empty())
     d.error(st.loc, "point " + st.id + ": expected 3 coordinates, found " +

@@ -26,7 +26,7 @@ MeshNode::MeshNode(const slf::Statement& st, Diagnostics& d)
       v.id = c.id;
       v.loc = c.loc;
       if (!c.positional.empty())
-        for (const slf::Scalar& s : c.positional[0].elems) v.xyz.push_back(make_slot(s));
+        v.xyz = make_coordinate_slots(c.positional[0].elems, "mesh " + st.id + ", vertex " + c.id, d);
       while (v.xyz.size() < 3) v.xyz.push_back(make_number_slot(0.0));
       v.xyz.resize(3);
       if (c.field("normal")) v.normal = read_vec(c, "normal", 3, {0, 0, 1});

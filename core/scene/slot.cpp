@@ -64,6 +64,22 @@ Slot make_number_slot(double v) {
   return make_slot(s);
 }
 
+std::vector<Slot> make_coordinate_slots(const std::vector<slf::Scalar>& elems, const std::string& what,
+                                        Diagnostics& diags) {
+  std::vector<Slot> out;
+  for (const slf::Scalar& e : elems) {
+    Slot s = make_slot(e);
+    s.max_abs = kMaxCoordinate;
+    if (s.has_number && std::fabs(s.number) > kMaxCoordinate) {
+      diags.error(e.loc, what + ": coordinate " + e.text + " is beyond +-1e18, the range slideview draws; using " +
+                             (s.number > 0 ? "1e18" : "-1e18"));
+      s.number = std::copysign(kMaxCoordinate, s.number);
+    }
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
 void SlotTable::compile(ScriptEngine& engine, Diagnostics& diags) {
   for (Slot* s : slots_) {
     if (s->handle >= 0) continue;
@@ -85,6 +101,15 @@ bool SlotTable::eval_one(Slot& s, ScriptEngine& engine, Diagnostics& diags) {
   }
   double v = 0.0;
   const NumberText kind = classify_number(result, &v);
+  if (kind == NumberText::Finite && s.max_abs > 0 && std::fabs(v) > s.max_abs) {
+    if (!s.reported) {
+      const std::string what = s.source.kind == slf::Scalar::Kind::Macro ? "macro" : "dynamic value";
+      diags.error(s.source.loc, what + " {" + s.source.text + "} gave " + result +
+                                    ", beyond +-1e18, the range slideview draws (keeping the last good value)");
+      s.reported = true;
+    }
+    return false;
+  }
   if (kind == NumberText::NonFinite) {
     // An infinity or NaN would reach the geometry as a coordinate, a height or a level
     // and silently spoil the picture (NaN normals, an infinite bounding box): it is an

@@ -22,6 +22,7 @@ struct Slot {
   int handle = -1;         // script handle (dynamic, macro), -1 for literals
   uint64_t version = 1;    // bumps whenever the value changes
   bool reported = false;   // the last error was reported (report once)
+  double max_abs = 0.0;    // > 0: values beyond +-max_abs are errors (coordinates)
 
   bool is_dynamic() const { return source.kind == slf::Scalar::Kind::Dynamic; }
   bool is_script() const { return handle >= 0 || !source.is_literal(); }
@@ -33,6 +34,18 @@ struct Slot {
 // now; scripts get a value when evaluated.
 Slot make_slot(const slf::Scalar& s);
 Slot make_number_slot(double v);
+
+// The largest coordinate slideview accepts: the renderer works in floats and squares
+// coordinates (lengths, normals), and 1e18^2 is still well inside float range, while
+// a script gone astray (exp(500) = 1e217) would draw infinities and NaN normals.
+inline constexpr double kMaxCoordinate = 1e18;
+
+// Makes the slots of a point's or vertex's coordinates: literals beyond
+// kMaxCoordinate are reported (at the literal) and clamped; dynamic values beyond it
+// are errors that keep the last good value (SlotTable::evaluate).
+// `what` names the owner in messages ("point b").
+std::vector<Slot> make_coordinate_slots(const std::vector<slf::Scalar>& elems, const std::string& what,
+                                        Diagnostics& diags);
 
 // Parses a Tcl result or a literal word as a number: a decimal number, or an SLF_
 // constant name (also "$SLF_NAME"). Returns false if neither.

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "fake_engine.h"
 #include "scene_fixture.h"
 
@@ -104,6 +106,32 @@ TEST(DirtyTracking, NonFiniteDynamicValueIsAnErrorAndKeepsLastGoodValue) {
     fx.frame(&eng);
     EXPECT_DOUBLE_EQ(m->mesh()->position[2].x, 2.0) << bad;
   }
+}
+
+// Coordinates beyond +-1e18 (finite, but squared lengths overflow the renderer's floats
+// and areas overflow doubles): a literal is reported and clamped, a dynamic value is an
+// error that keeps the last good value; nothing non-finite reaches the geometry.
+TEST(DirtyTracking, CoordinatesBeyondTheDrawableRangeAreErrors) {
+  SceneFixture fx;
+  fx.load(std::string(kMovingQuad) + "point far (-1e200 0 1e18) endpoint\n");
+  FakeEngine eng;
+  eng.vars["cx"] = "2";
+  fx.frame(&eng);
+  eng.vars["cx"] = "1.5e217";  // exp(500)
+  for (int i = 0; i < 3; ++i) fx.frame(&eng);
+  std::vector<std::string> errors;
+  for (const Diagnostic& d : fx.diags.all())
+    if (d.severity == Severity::Error) errors.push_back(std::to_string(d.loc.line) + " " + d.message);
+  ASSERT_EQ(errors.size(), 2u) << fx.diags.format_all();
+  EXPECT_EQ(errors[0], "7 point far: coordinate -1e200 is beyond +-1e18, the range slideview draws; using -1e18");
+  EXPECT_EQ(errors[1], "4 dynamic value { cx } gave 1.5e217, beyond +-1e18, the range slideview draws "
+                       "(keeping the last good value)");
+  const auto* far = fx.scene->find_point("far");
+  ASSERT_NE(far, nullptr);
+  EXPECT_EQ(far->position(), glm::dvec3(-1e18, 0, 1e18));  // 1e18 itself is in range
+  scene::GeometryNode* m = fx.scene->find_geometry("m");
+  EXPECT_DOUBLE_EQ(m->mesh()->position[2].x, 2.0);
+  EXPECT_TRUE(std::isfinite(m->stats().bbox_max.x));
 }
 
 // A bare word where a number or flag goes has no value unless it is an SLF_ constant:
