@@ -320,11 +320,42 @@ std::string tcl_text(const std::string& script) {
 bool Session::run_block(const slf::TclBlock& block) {
   const char* kind = block.kind == slf::TclBlock::Kind::Init ? "tclinit" : "tclupdate";
   std::string text = tcl_text(block.script);
-  if (Tcl_EvalEx(scene_interp_, text.c_str(), static_cast<int>(text.size()), TCL_EVAL_GLOBAL) != TCL_OK) {
+  const slf::TclBlock* outer = running_block_;
+  running_block_ = &block;
+  const int code = Tcl_EvalEx(scene_interp_, text.c_str(), static_cast<int>(text.size()), TCL_EVAL_GLOBAL);
+  running_block_ = outer;
+  if (code != TCL_OK) {
     report_error(block.loc, kind);
     return false;
   }
   return true;
+}
+
+SourceLoc Session::command_location() {
+  if (!running_block_) return {};
+  // `info frame 1` is the outermost frame: the block's top-level command, whose "line"
+  // counts from the block's first line (as -errorline does, see report_error). The
+  // interpreter's result is the caller's (a `slide` command's arguments are already
+  // read), but it is saved and restored all the same.
+  Tcl_Obj* saved = Tcl_GetObjResult(scene_interp_);
+  Tcl_IncrRefCount(saved);
+  SourceLoc loc{};
+  if (Tcl_EvalEx(scene_interp_, "info frame 1", -1, 0) == TCL_OK) {
+    Tcl_Obj* key = Tcl_NewStringObj("line", -1);
+    Tcl_IncrRefCount(key);
+    Tcl_Obj* v = nullptr;
+    int line = 0;
+    if (Tcl_DictObjGet(nullptr, Tcl_GetObjResult(scene_interp_), key, &v) == TCL_OK && v &&
+        Tcl_GetIntFromObj(nullptr, v, &line) == TCL_OK && line > 0) {
+      loc = running_block_->loc;
+      loc.line += line - 1;
+      loc.col = 0;
+    }
+    Tcl_DecrRefCount(key);
+  }
+  Tcl_SetObjResult(scene_interp_, saved);
+  Tcl_DecrRefCount(saved);
+  return loc;
 }
 
 bool Session::eval(const std::string& script, const std::string& what) {

@@ -74,6 +74,12 @@ class Session {
   // Reports the interpreter's current error (result + -errorline mapped into `loc`).
   void report_error(SourceLoc loc, const std::string& what);
 
+  // Where the Tcl command running now was written, for the statements `slide create`
+  // makes: the line, in the scene file, of the top-level command of the tclinit or
+  // tclupdate block being run (the `slide create` itself, or the loop or proc call it
+  // runs in). Unknown ({}) outside blocks (Tk callbacks, --eval).
+  SourceLoc command_location();
+
  private:
   void define_constants();
   void setup_paths();
@@ -91,6 +97,7 @@ class Session {
   bool tk_loaded_ = false;
   bool exit_requested_ = false;
   int exit_code_ = 0;
+  const slf::TclBlock* running_block_ = nullptr;  // set while run_block runs it
 };
 
 }  // namespace slv::tcl

@@ -22,7 +22,7 @@ int fail(Tcl_Interp* interp, const std::string& msg) {
 std::optional<slf::Statement> build(Session& s, Tcl_Interp* interp, const std::string& type,
                                     const Words& words, std::string* error) {
   Diagnostics local(nullptr);
-  auto st = slf::statement_from_command(type, words, SourceLoc{}, local);
+  auto st = slf::statement_from_command(type, words, s.command_location(), local);
   std::string msg;
   for (const Diagnostic& d : local.all()) {
     if (d.severity == Severity::Error) msg += (msg.empty() ? "" : "; ") + d.message;

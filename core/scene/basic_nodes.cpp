@@ -54,7 +54,7 @@ PointNode::PointNode(const slf::Statement& st, Diagnostics& d)
     xyz = make_coordinate_slots(st.positional[0].elems, "point " + st.id, d);
   }
   if (xyz.size() != 3 && !st.positional.empty())
-    d.error(st.loc, "point " + st.id + ": expected 3 coordinates, found " +
+    d.error_once(st.loc, "point " + st.id + ": expected 3 coordinates, found " +
                         std::to_string(xyz.size()));
   while (xyz.size() < 3) xyz.push_back(make_number_slot(0.0));
   xyz.resize(3);
@@ -75,7 +75,7 @@ void FaceNode::resolve(Scene& s, Diagnostics& d) {
   points.clear();
   for (const std::string& p : point_ids) {
     const PointNode* pn = s.find_point(p);
-    if (!pn) d.error(loc(), "face " + id() + ": unknown point '" + p + "'");
+    if (!pn) d.error_once(loc(), "face " + id() + ": unknown point '" + p + "'");
     points.push_back(pn);
   }
   if (points.size() < 3)
@@ -84,7 +84,7 @@ void FaceNode::resolve(Scene& s, Diagnostics& d) {
   surface = nullptr;
   if (!surface_id.empty()) {
     surface = s.find_surface(surface_id);
-    if (!surface) d.error(loc(), "face " + id() + ": unknown surface '" + surface_id + "'");
+    if (!surface) d.error_once(loc(), "face " + id() + ": unknown surface '" + surface_id + "'");
   }
 }
 
@@ -144,7 +144,7 @@ void ViewportNode::collect_slots(SlotTable& t) {
 void ViewportNode::resolve(Scene& s, Diagnostics& d) {
   window = s.find_window(window_id);
   if (!window)
-    d.error(loc(), "viewport " + id() + ": unknown window '" + window_id + "'");
+    d.error_once(loc(), "viewport " + id() + ": unknown window '" + window_id + "'");
 }
 
 // ---- render -------------------------------------------------------------------------
@@ -170,7 +170,7 @@ RenderNode::RenderNode(const slf::Statement& st, Diagnostics& d)
   camera = parse_path(positional_word(st, first), positional_loc(st, first));
   root = parse_path(positional_word(st, first + 1), positional_loc(st, first + 1));
   if (camera.text.empty() || root.text.empty())
-    d.error(st.loc, "render " + viewport_id + ": expected a camera path and a root path");
+    d.error_once(st.loc, "render " + viewport_id + ": expected a camera path and a root path");
   for (const slf::Field* f : st.fields_named("light"))
     for (const slf::Arg& a : f->args)
       for (const slf::Scalar& s : a.elems) lights.push_back(parse_path(s.text, s.loc));
@@ -179,7 +179,7 @@ RenderNode::RenderNode(const slf::Statement& st, Diagnostics& d)
 void RenderNode::resolve(Scene& s, Diagnostics& d) {
   viewport = s.find_viewport(viewport_id);
   std::string what = "render " + viewport_id;
-  if (!viewport) d.error(loc(), what + ": unknown viewport '" + viewport_id + "'");
+  if (!viewport) d.error_once(loc(), what + ": unknown viewport '" + viewport_id + "'");
   bool ok = viewport != nullptr;
   ok &= s.check_path(camera, what + " camera", d);
   ok &= s.check_path(root, what + " root", d);

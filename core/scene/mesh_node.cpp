@@ -33,10 +33,10 @@ MeshNode::MeshNode(const slf::Statement& st, Diagnostics& d)
       if (c.field("texture")) v.texture = read_vec(c, "texture", 3, {0, 0, 0});
       v.property = read_word(c, "vertexproperty");
       if (!v.property.empty() && !vertex_type.count(v.property))
-        d.error(c.loc, "mesh " + id() + ": vertex " + v.id + " names unknown vertexproperty '" +
+        d.error_once(c.loc, "mesh " + id() + ": vertex " + v.id + " names unknown vertexproperty '" +
                            v.property + "'");
       if (!index.emplace(v.id, static_cast<uint32_t>(vertices.size())).second)
-        d.error(c.loc, "mesh " + id() + ": vertex '" + v.id + "' defined twice");
+        d.error_once(c.loc, "mesh " + id() + ": vertex '" + v.id + "' defined twice");
       vertices.push_back(std::move(v));
     }
   }
@@ -48,7 +48,7 @@ MeshNode::MeshNode(const slf::Statement& st, Diagnostics& d)
         for (const std::string& vid : list_words(c.positional[0])) {
           auto it = index.find(vid);
           if (it == index.end()) {
-            d.error(c.loc, "mesh " + id() + ": facet " + c.id + " names unknown vertex '" + vid + "'");
+            d.error_once(c.loc, "mesh " + id() + ": facet " + c.id + " names unknown vertex '" + vid + "'");
             ok = false;
           } else {
             loop.push_back(it->second);
@@ -68,11 +68,11 @@ MeshNode::MeshNode(const slf::Statement& st, Diagnostics& d)
       }
       e.property = read_word(c, "edgeproperty");
       if (!e.property.empty() && !edge_sharpness.count(e.property))
-        d.error(c.loc, "mesh " + id() + ": edge " + e.id + " names unknown edgeproperty '" +
+        d.error_once(c.loc, "mesh " + id() + ": edge " + e.id + " names unknown edgeproperty '" +
                            e.property + "'");
       for (const std::string& vid : {e.v0, e.v1})
         if (!index.count(vid))
-          d.error(c.loc, "mesh " + id() + ": edge " + e.id + " names unknown vertex '" + vid + "'");
+          d.error_once(c.loc, "mesh " + id() + ": edge " + e.id + " names unknown vertex '" + vid + "'");
       edges.push_back(std::move(e));
     }
   }
@@ -130,7 +130,7 @@ void MeshNode::build(Diagnostics& d) {
     auto a = index.find(e.v0), b = index.find(e.v1);
     if (a != index.end() && b != index.end()) q = qe::find_edge(mesh_, a->second, b->second);
     if (q == qe::kNone && a != index.end() && b != index.end())
-      d.error(e.loc, what + ": edge " + e.id + " (" + e.v0 + " " + e.v1 + ") is not an edge of the mesh");
+      d.error_once(e.loc, what + ": edge " + e.id + " (" + e.v0 + " " + e.v1 + ") is not an edge of the mesh");
     tagged_edges_.push_back(q);
   }
   ++stats_.topology_builds;

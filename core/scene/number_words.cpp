@@ -19,7 +19,7 @@ size_t check_arg(const std::string& where, const slf::ArgShape& shape, const slf
   for (const slf::Scalar& s : arg.elems) {
     if (s.kind != slf::Scalar::Kind::Word || s.text.empty() || is_null_word(s.text)) continue;
     if (constant_value(s.text)) continue;
-    diags.error(s.loc, where + ": " + what + ": expected " +
+    diags.error_once(s.loc, where + ": " + what + ": expected " +
                            (shape.type == slf::ValueType::Number ? "a number" : "a flag") +
                            " but found the word '" + s.text + "', which is no SLF_ constant (read as 0)");
     ++n;

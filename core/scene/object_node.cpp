@@ -30,7 +30,7 @@ void ObjectNode::resolve(Scene& s, Diagnostics& d) {
   faces.clear();
   for (const std::string& f : face_ids) {
     const FaceNode* fn = s.find_face(f);
-    if (!fn) d.error(loc(), "object " + id() + ": unknown face '" + f + "'");
+    if (!fn) d.error_once(loc(), "object " + id() + ": unknown face '" + f + "'");
     else faces.push_back(fn);
   }
   resolved_ = true;

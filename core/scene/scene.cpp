@@ -256,7 +256,7 @@ Node* Scene::resolve_path(const Path& p, glm::dmat4* world) const {
 bool Scene::check_path(const Path& p, const std::string& what, Diagnostics& d) const {
   if (p.text.empty()) return false;
   if (!resolve_path(p, nullptr)) {
-    d.error(p.loc, what + ": path '" + p.text + "' does not name an instanced node");
+    d.error_once(p.loc, what + ": path '" + p.text + "' does not name an instanced node");
     return false;
   }
   return true;

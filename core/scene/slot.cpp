@@ -71,7 +71,7 @@ std::vector<Slot> make_coordinate_slots(const std::vector<slf::Scalar>& elems, c
     Slot s = make_slot(e);
     s.max_abs = kMaxCoordinate;
     if (s.has_number && std::fabs(s.number) > kMaxCoordinate) {
-      diags.error(e.loc, what + ": coordinate " + e.text + " is beyond +-1e18, the range slideview draws; using " +
+      diags.error_once(e.loc, what + ": coordinate " + e.text + " is beyond +-1e18, the range slideview draws; using " +
                              (s.number > 0 ? "1e18" : "-1e18"));
       s.number = std::copysign(kMaxCoordinate, s.number);
     }

@@ -41,6 +41,12 @@ void Diagnostics::add(Diagnostic d) {
 
 bool Diagnostics::once(std::string_view key) { return seen_.emplace(key).second; }
 
+void Diagnostics::error_once(SourceLoc loc, const std::string& message) {
+  const std::string key = "error@" + std::to_string(loc.file) + ":" + std::to_string(loc.line) + ":" +
+                          std::to_string(loc.col) + ":" + message;
+  if (once(key)) error(loc, message);
+}
+
 std::string Diagnostics::format_location(SourceLoc loc) const {
   std::string s = files_ ? files_->path(loc.file) : std::string("<input>");
   if (loc.line > 0) {

@@ -52,6 +52,10 @@ class Diagnostics {
 
   // Reports only the first time `key` is seen (per-frame problems are reported once).
   bool once(std::string_view key);
+  // error() the first time this message is given for this place: for problems found
+  // when the scene is resolved again, which happens whenever its structure changes
+  // (a tclupdate that re-creates a node does so every frame).
+  void error_once(SourceLoc loc, const std::string& message);
 
   const std::vector<Diagnostic>& all() const { return list_; }
   size_t error_count() const { return errors_; }

@@ -136,6 +136,54 @@ TEST_F(TclFixture, TclinitErrorIsReportedAtItsFileLine) {
   EXPECT_EQ(eval("set ok"), "1");
 }
 
+// Statements made by `slide create` carry the line of the block's top-level command
+// that made them, so what the scene later says about them points into the file: the
+// command itself, or the loop / proc call it ran in. Outside blocks: no location.
+TEST_F(TclFixture, SlideCreatedStatementsAreReportedAtTheirBlockLine) {
+  start(std::string(kTri) +            // lines 1-2
+        "\n"                            // 3
+        "tclinit {\n"                   // 4
+        "  proc mk {id} {\n"            // 5
+        "    slide create face $id {a b nowhere}\n"
+        "  }\n"
+        "  slide create face f1 {a b gone}\n"  // 8
+        "  foreach i {1 2} {\n"         // 9
+        "    set x $i\n"
+        "    slide create face g$i [list a b lost$i]\n"
+        "  }\n"
+        "  mk h\n"                      // 13
+        "}\n"
+        "tclupdate {\n"                 // 15
+        "  slide create face u {a b late}\n"  // 16
+        "}\n");
+  frame();
+  EXPECT_EQ(eval("slide create face w {a b never}"), "w");  // outside any block
+  scene.resolve();
+  scene.refresh();
+  auto line_of = [&](const std::string& what) {
+    const Diagnostic* d = find_diag(what);
+    return d ? d->loc.line : -1;
+  };
+  EXPECT_EQ(line_of("face f1: unknown point 'gone'"), 8);
+  EXPECT_EQ(line_of("face g1: unknown point 'lost1'"), 9);
+  EXPECT_EQ(line_of("face g2: unknown point 'lost2'"), 9);
+  EXPECT_EQ(line_of("face h: unknown point 'nowhere'"), 13);
+  EXPECT_EQ(line_of("face u: unknown point 'late'"), 16);
+  EXPECT_EQ(line_of("face w: unknown point 'never'"), 0);
+  // The tclupdate re-creates face u every frame, so the scene is resolved again every
+  // frame: each problem is still reported once, not once per frame.
+  for (int i = 0; i < 3; ++i) frame();
+  auto count = [&](const std::string& what) {
+    int n = 0;
+    for (const Diagnostic& d : diags.all()) n += d.message.find(what) != std::string::npos;
+    return n;
+  };
+  EXPECT_EQ(count("face u: unknown point 'late'"), 1) << diags.format_all();
+  EXPECT_EQ(count("face f1: unknown point 'gone'"), 1);
+  // The command's result is its own (the location lookup leaves it alone).
+  EXPECT_EQ(eval("set r [slide create point q {1 2 3}]; set r"), "q");
+}
+
 TEST_F(TclFixture, FailingDynamicValueIsReportedOnceWithItsLocation) {
   start(std::string(kTri) + "object o (f) lod { expr $undefinedVar } endobject\n");
   for (int i = 0; i < 4; ++i) frame();
