@@ -49,10 +49,16 @@ class Flattener {
     attr = inherit(attr, g.common.surface, g.common.shading, g.common.lod, scene_);
     if (attr.lod == Lod::Off) return;
     if (g.draws_instances()) {
+      // A group met again on the way down instances itself (reported when the scene
+      // was refreshed): cut there. Only depth would stop it otherwise, after drawing
+      // the chain 64 levels deep, and exponentially often if it instances itself twice.
+      if (std::find(path_.begin(), path_.end(), &g) != path_.end()) return;
+      path_.push_back(&g);
       for (const Instance& in : g.instance_list()->items) {
         Attr a = inherit(attr, in.surface, in.shading, in.lod, scene_);
         emit(in.target, m * in.matrix(), a, view, depth + 1);
       }
+      path_.pop_back();
       return;
     }
     const GeometryOutput& out = g.output();
@@ -116,6 +122,7 @@ class Flattener {
  private:
   const Scene& scene_;
   Frame& frame_;
+  std::vector<const GeometryNode*> path_;  // the groups being drawn into, outermost first
   glm::dvec3 lo_{1e300}, hi_{-1e300};
   bool any_ = false;
 };

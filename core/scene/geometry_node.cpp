@@ -12,19 +12,24 @@ void GeometryNode::collect_slots(SlotTable& t) {
   for (Slot& s : common.texture) t.add(&s);
 }
 
-void RefreshContext::refresh(GeometryNode& node) {
-  if (node.refreshed_frame == frame_) return;
+bool RefreshContext::refresh(GeometryNode& node) {
+  if (node.refreshed_frame == frame_) return true;
   if (node.refreshing) {
-    if (diags_.once("cycle:" + node.id()))
-      diags_.error(node.loc(), node.keyword() + " " + node.id() +
-                                   ": instances itself (a cycle in the scene graph); "
-                                   "the cycle is cut here");
-    return;
+    report_cycle(node);
+    return false;
   }
   node.refreshing = true;
   node.refresh(*this);
   node.refreshing = false;
   node.refreshed_frame = frame_;
+  return true;
+}
+
+void RefreshContext::report_cycle(const Node& node) {
+  if (diags_.once("cycle:" + node.id()))
+    diags_.error(node.loc(), node.keyword() + " " + node.id() +
+                                 ": instances itself (a cycle in the scene graph); "
+                                 "the cycle is cut here");
 }
 
 }  // namespace slv::scene

@@ -85,7 +85,7 @@ void InstanceList::resolve(Scene& s, const std::string& owner, Diagnostics& d) {
   for (Instance& in : items) {
     in.target = s.find_node(in.target_id);
     if (!in.target)
-      d.error(in.loc, owner + ": instance of unknown node '" + in.target_id + "'");
+      d.error_once(in.loc, owner + ": instance of unknown node '" + in.target_id + "'");
   }
 }
 
@@ -110,10 +110,12 @@ void GroupNode::refresh(RefreshContext& ctx) {
     if (in.target && in.target->is_geometry()) ctx.refresh(static_cast<GeometryNode&>(*in.target));
 }
 
+// `groups` is the chain of groups being walked into: a group met again on it instances
+// itself, and is cut there (walking on would repeat the chain 64 levels deep, and
+// exponentially often when a group instances itself twice).
 static void gather(RefreshContext& ctx, const InstanceList& list, const glm::dmat4& parent,
-                   const std::string& prefix, int depth, std::vector<MergeInputPiece>& out,
-                   uint64_t& tsig, uint64_t& gsig) {
-  if (depth > 64) return;  // cycles are reported by RefreshContext
+                   const std::string& prefix, std::vector<const Node*>& groups,
+                   std::vector<MergeInputPiece>& out, uint64_t& tsig, uint64_t& gsig) {
   for (const Instance& in : list.items) {
     if (!in.target || !in.target->is_geometry()) continue;
     // An instance switched off (lod SLF_OFF) contributes nothing to the merge; switching
@@ -121,7 +123,11 @@ static void gather(RefreshContext& ctx, const InstanceList& list, const glm::dma
     tsig = mix(tsig, in.lod.as_int() == 0 ? 3 : 4);
     if (in.lod.as_int() == 0) continue;
     auto& g = static_cast<GeometryNode&>(*in.target);
-    ctx.refresh(g);
+    if (!ctx.refresh(g)) continue;  // a container instancing itself: cut (reported)
+    if (std::find(groups.begin(), groups.end(), &g) != groups.end()) {
+      ctx.report_cycle(g);
+      continue;
+    }
     glm::dmat4 m = parent * in.matrix();
     // A mirrored placement reverses the facets it contributes: that is a topology change.
     tsig = mix(tsig, glm::determinant(m) < 0.0 ? 1 : 2);
@@ -129,7 +135,9 @@ static void gather(RefreshContext& ctx, const InstanceList& list, const glm::dma
     gsig = mix(gsig, in.transform_version());
     if (g.kind() == NodeKind::Group) {
       tsig = mix(tsig, reinterpret_cast<uintptr_t>(&g));
-      gather(ctx, static_cast<GroupNode&>(g).instances, m, path, depth + 1, out, tsig, gsig);
+      groups.push_back(&g);
+      gather(ctx, static_cast<GroupNode&>(g).instances, m, path, groups, out, tsig, gsig);
+      groups.pop_back();
       continue;
     }
     MergeInputPiece p;
@@ -148,7 +156,8 @@ void gather_pieces(RefreshContext& ctx, const InstanceList& list, std::vector<Me
   out.clear();
   topology_sig = 11;
   geometry_sig = 13;
-  gather(ctx, list, glm::dmat4(1.0), "", 0, out, topology_sig, geometry_sig);
+  std::vector<const Node*> groups;
+  gather(ctx, list, glm::dmat4(1.0), "", groups, out, topology_sig, geometry_sig);
 }
 
 }  // namespace slv::scene

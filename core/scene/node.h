@@ -102,8 +102,14 @@ class RefreshContext {
   Scene& scene() { return scene_; }
   Diagnostics& diags() { return diags_; }
   uint64_t frame() const { return frame_; }
-  // Refreshes `node` if it was not refreshed this frame (cycles are cut and reported).
-  void refresh(class GeometryNode& node);
+  // Refreshes `node` if it was not refreshed this frame. Returns false when `node` is
+  // being refreshed already (it instances itself, through any chain): the cycle is
+  // reported once and cut there, and the caller must leave `node` out, since its
+  // output is still the previous frame's (taking it in would feed a container its own
+  // result, growing it every frame).
+  bool refresh(class GeometryNode& node);
+  // The same cycle met by a walk that does not refresh (a group instancing itself).
+  void report_cycle(const Node& node);
 
  private:
   Scene& scene_;

@@ -263,3 +263,48 @@ group b instance a endinstance endgroup
   scene::Frame f = fx.frame();
   EXPECT_EQ(f.windows.size(), 1u);
 }
+
+// A node instancing itself, directly or through other nodes, is reported once and cut:
+// a container then keeps its own input (it used to take its previous result in too and
+// grow every frame), and a group instancing itself twice is drawn and merged once (the
+// walks used to recurse 64 levels deep, 2^64 times: a hang).
+TEST(SceneBuild, CyclesAreCutWhereTheyCloseAndReportedOnce) {
+  SceneFixture fx;
+  fx.load(std::string(kTriangle) + R"(
+object o (f) endobject
+subdivision s subdivisions 1 instance o endinstance instance s endinstance endsubdivision
+group g instance g endinstance instance g endinstance instance o endinstance endgroup
+subdivision t subdivisions 0 instance g endinstance endsubdivision
+offset q instance r endinstance endoffset
+dual r instance q endinstance instance o endinstance enddual
+)");
+  for (int i = 0; i < 4; ++i) {
+    scene::Frame f = fx.frame();
+    const auto& s = fx.scene->find_geometry("s")->stats();
+    EXPECT_EQ(s.facets, 3u) << "frame " << i;  // o's triangle, refined once; not s itself
+    EXPECT_EQ(s.topology_builds, 1u);
+    EXPECT_EQ(fx.scene->find_geometry("t")->stats().facets, 1u);  // g's o, once
+    size_t drawn_o = 0;
+    for (const auto& it : f.windows.at(0).views.at(0).items) drawn_o += it.node_id == "o";
+    EXPECT_EQ(drawn_o, 0u);  // o is instanced, so no root; g is instanced by t
+  }
+  size_t reports = 0;
+  for (const Diagnostic& d : fx.diags.all())
+    if (d.message.find("instances itself") != std::string::npos) ++reports;
+  EXPECT_EQ(reports, 3u) << fx.diags.format_all();  // s, g, and one of q / r
+  EXPECT_TRUE(fx.has_error_containing("subdivision s: instances itself"));
+  EXPECT_TRUE(fx.has_error_containing("group g: instances itself"));
+}
+
+TEST(SceneBuild, AGroupInstancingItselfTwiceIsDrawnOnce) {
+  SceneFixture fx;
+  fx.load(std::string(kTriangle) + R"(
+object o (f) endobject
+group g instance g endinstance instance g endinstance instance o endinstance endgroup
+group gWorld instance g endinstance endgroup
+)");
+  scene::Frame f = fx.frame();
+  size_t drawn_o = 0;
+  for (const auto& it : f.windows.at(0).views.at(0).items) drawn_o += it.node_id == "o";
+  EXPECT_EQ(drawn_o, 1u);
+}
