@@ -1,7 +1,9 @@
 #ifdef SLV_HAVE_OVERLAY
 #include "main/overlay_model.h"
 
+#include <algorithm>
 #include <set>
+#include <vector>
 #include <sstream>
 
 #include "main/app.h"
@@ -11,16 +13,23 @@ namespace slv::app {
 
 namespace {
 
-void add_tree(const scene::Node* n, int depth, overlay::OverlayModel& m, int guard) {
-  if (!n || guard > 32) return;
-  m.tree.push_back({n->id(), n->keyword() + " " + n->id(), depth});
-  if (!n->is_geometry()) return;
+// `path` holds the nodes from the root down to n's parent: a node met again on it
+// instances itself, and is listed once more but not expanded (expanding it would
+// repeat the chain, exponentially often when a node instances itself twice).
+void add_tree(const scene::Node* n, int depth, overlay::OverlayModel& m,
+              std::vector<const scene::Node*>& path) {
+  if (!n) return;
+  const bool cycle = std::find(path.begin(), path.end(), n) != path.end();
+  m.tree.push_back({n->id(), n->keyword() + " " + n->id() + (cycle ? " (instances itself: cut)" : ""), depth});
+  if (cycle || !n->is_geometry()) return;
   const scene::InstanceList* l = static_cast<const scene::GeometryNode*>(n)->instance_list();
   if (!l) return;
+  path.push_back(n);
   for (const scene::Instance& in : l->items) {
     m.tree.push_back({in.target_id, "instance " + in.id + " -> " + in.target_id, depth + 1});
-    add_tree(in.target, depth + 2, m, guard + 1);
+    add_tree(in.target, depth + 2, m, path);
   }
+  path.pop_back();
 }
 
 std::string scalar_text(const slf::Scalar& s) {
@@ -47,8 +56,9 @@ void fill_overlay_model(App& app, overlay::OverlayModel& m) {
     if (n->is_geometry())
       if (const scene::InstanceList* l = static_cast<scene::GeometryNode*>(n)->instance_list())
         for (const scene::Instance& in : l->items) instanced.insert(in.target);
+  std::vector<const scene::Node*> path;
   for (scene::Node* n : s.nodes())
-    if (n->is_geometry() && !instanced.count(n)) add_tree(n, 0, m, 0);
+    if (n->is_geometry() && !instanced.count(n)) add_tree(n, 0, m, path);
   m.fields.clear();
   if (scene::GeometryNode* g = s.find_geometry(m.selected))
     if (const slf::Statement* st = s.statement_of(g))

@@ -5,13 +5,19 @@
 #   F1 shows and hides the ImGui overlay the same way,
 #   s writes slideview-1.png (the window's picture) into the scene's folder,
 #   a left drag rotates (trackball), Home resets the view exactly, the wheel zooms,
-#   Esc quits with status 0.
+#   Esc quits with status 1 (the scene has one error: the cycle added below).
 source "$(dirname "$0")/gui_lib.sh"
 gui_init "$@"
 need_display
 
-# The scene is copied so that `s` writes its PNG into the work folder.
+# The scene is copied so that `s` writes its PNG into the work folder. A group that
+# instances itself twice is added under a root the render does not draw: the overlay's
+# scene tree (F1) lists it once, cut (it used to expand it 2^32 times: a hang).
 cp "$GUI_DIR/scenes/static-scene.slf" "$WORK/scene.slf"
+cat >> "$WORK/scene.slf" <<'EOF'
+group gLoop instance gLoop endinstance instance gLoop endinstance endgroup
+group gLoopRoot instance gLoop endinstance endgroup
+EOF
 start_viewer --size 320x240 --script "$GUI_DIR/shot_ready.tcl" "$WORK/scene.slf"
 wait_file "$WORK/ready" 60
 win=$(wait_window wStatic 30)
@@ -76,5 +82,6 @@ until_same reset2 start
 
 xdotool key Escape
 wait_viewer 20
-[ "$VIEWER_STATUS" = 0 ] || fail "Esc should quit with status 0, got $VIEWER_STATUS"
+[ "$VIEWER_STATUS" = 1 ] || fail "Esc should quit with status 1 (the scene reports its cycle), got $VIEWER_STATUS"
+grep -q "group gLoop: instances itself" "$WORK/viewer.log" || fail "the cycle was not reported"
 note "PASS"
