@@ -1,5 +1,8 @@
 #include "tcl/session.h"
 
+#include "tcl/time_limit.h"
+
+#include <cstdio>
 #include <cstdlib>
 #include <array>
 #include <filesystem>
@@ -118,7 +121,7 @@ Session::Session(scene::Scene& scene, Diagnostics& diags, Host* host, SessionOpt
   } else {
     scene_interp_ = master_;
   }
-  engine_ = std::make_unique<TclEngine>(scene_interp_);
+  engine_ = std::make_unique<TclEngine>(scene_interp_, options_.limits.dynamic_value);
   define_constants();
   setup_paths();
   install_commands();
@@ -302,8 +305,17 @@ void Session::report_error(SourceLoc loc, const std::string& what) {
         break;
       }
   }
+  if (msg == "time limit exceeded")
+    msg += limit_note(what == "tclinit" ? options_.limits.tclinit
+                      : what == "tclupdate" ? options_.limits.tclupdate : options_.limits.events);
   if (!diags_.once(std::to_string(loc.file) + ":" + std::to_string(loc.line) + ":" + what + ":" + msg)) return;
   diags_.error(loc, "Tcl error in " + what + ": " + msg);
+}
+
+std::string limit_note(double seconds) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, ": it ran longer than %g s (an endless loop?) and was stopped", seconds);
+  return buf;
 }
 
 std::string tcl_text(const std::string& script) {
@@ -322,7 +334,12 @@ bool Session::run_block(const slf::TclBlock& block) {
   std::string text = tcl_text(block.script);
   const slf::TclBlock* outer = running_block_;
   running_block_ = &block;
-  const int code = Tcl_EvalEx(scene_interp_, text.c_str(), static_cast<int>(text.size()), TCL_EVAL_GLOBAL);
+  int code;
+  {
+    TimeLimit limit(scene_interp_, block.kind == slf::TclBlock::Kind::Init ? options_.limits.tclinit
+                                                                             : options_.limits.tclupdate);
+    code = Tcl_EvalEx(scene_interp_, text.c_str(), static_cast<int>(text.size()), TCL_EVAL_GLOBAL);
+  }
   running_block_ = outer;
   if (code != TCL_OK) {
     report_error(block.loc, kind);
@@ -403,6 +420,7 @@ bool Session::set_var(const std::string& name, const std::string& value) {
 
 int Session::process_events(int max_events) {
   int n = 0;
+  TimeLimit limit(scene_interp_, options_.limits.events);
   while (n < max_events && Tcl_DoOneEvent(TCL_DONT_WAIT | TCL_ALL_EVENTS)) ++n;
   return n;
 }

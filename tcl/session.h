@@ -17,6 +17,7 @@
 #include "slf/ast.h"
 #include "tcl/host.h"
 #include "tcl/tcl_engine.h"
+#include "tcl/time_limit.h"
 #include "util/diagnostics.h"
 
 namespace slv::tcl {
@@ -27,6 +28,7 @@ struct SessionOptions {
   std::string scene_dir;     // folder of the main .slf file (for `source`, imports)
   std::string lib_dir;       // our tcl/lib; empty = the built-in default
   bool verbose = false;
+  TclLimits limits;          // how long scene scripts may run (no hang on `while 1 {}`)
 };
 
 // A scene's Tcl text with CRLF line ends made LF (as Tcl's `source` would).

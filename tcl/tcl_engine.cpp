@@ -1,5 +1,7 @@
 #include "tcl/tcl_engine.h"
 
+#include "tcl/time_limit.h"
+
 #include "tcl/session.h"
 
 namespace slv::tcl {
@@ -22,9 +24,16 @@ bool TclEngine::evaluate(int handle, std::string* result, std::string* error) {
     return false;
   }
   // Global scope (uplevel #0), as the spec says dynamic values are evaluated.
-  int code = Tcl_EvalObjEx(interp_, scripts_[static_cast<size_t>(handle)], TCL_EVAL_GLOBAL);
+  int code;
+  {
+    TimeLimit limit(interp_, seconds_);
+    code = Tcl_EvalObjEx(interp_, scripts_[static_cast<size_t>(handle)], TCL_EVAL_GLOBAL);
+  }
   if (code != TCL_OK) {
-    if (error) *error = Tcl_GetStringResult(interp_);
+    if (error) {
+      *error = Tcl_GetStringResult(interp_);
+      if (*error == "time limit exceeded") *error += limit_note(seconds_);
+    }
     Tcl_ResetResult(interp_);
     return false;
   }

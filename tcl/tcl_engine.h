@@ -13,13 +13,15 @@ namespace slv::tcl {
 
 class TclEngine : public scene::ScriptEngine {
  public:
-  explicit TclEngine(Tcl_Interp* interp) : interp_(interp) {}
+  // Each evaluation may run `seconds` (tcl/time_limit.h).
+  TclEngine(Tcl_Interp* interp, double seconds) : interp_(interp), seconds_(seconds) {}
   ~TclEngine() override;
   int compile(const std::string& script) override;
   bool evaluate(int handle, std::string* result, std::string* error) override;
 
  private:
   Tcl_Interp* interp_;
+  double seconds_;
   std::vector<Tcl_Obj*> scripts_;
 };
 

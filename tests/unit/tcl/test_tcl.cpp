@@ -23,10 +23,13 @@ struct TclFixture : ::testing::Test {
   std::unique_ptr<tcl::Session> session;
   slf::SceneFile file;
 
+  tcl::TclLimits limits;  // tests that need short ones set them before start()
+
   void start(const std::string& text, bool safe = false) {
     file = slf::parse_string(text, "test.slf", files, diags);
     scene.add_file(file);
     tcl::SessionOptions o;
+    o.limits = limits;
     o.safe = safe;
     o.want_tk = false;
     o.lib_dir = SLV_TCL_LIB_DIR;
@@ -182,6 +185,36 @@ TEST_F(TclFixture, SlideCreatedStatementsAreReportedAtTheirBlockLine) {
   EXPECT_EQ(count("face f1: unknown point 'gone'"), 1);
   // The command's result is its own (the location lookup leaves it alone).
   EXPECT_EQ(eval("set r [slide create point q {1 2 3}]; set r"), "q");
+}
+
+// No script hangs the viewer: an endless loop in a tclinit, a tclupdate or a dynamic
+// value is stopped at its time limit (even inside `catch`), reported once at its place,
+// and the rest of the scene runs; the interpreter works again afterwards.
+TEST_F(TclFixture, EndlessScriptsAreStoppedAtTheirTimeLimit) {
+  limits.tclinit = 0.2;
+  limits.tclupdate = 0.2;
+  limits.dynamic_value = 0.1;
+  start(std::string(kTri) +                                     // 1-2
+        "tclinit {\n  set before 1\n  catch { while 1 {} }\n  set after 1\n}\n"  // 3-7
+        "tclinit { set second 1 }\n"                              // 8
+        "tclupdate {\n  while 1 {}\n}\n"                         // 9-11
+        "object o (f) lod { while 1 {} } endobject\n");           // 12
+  EXPECT_EQ(eval("set before"), "1");
+  EXPECT_EQ(eval("info exists after"), "0");  // catch did not swallow the limit
+  EXPECT_EQ(eval("set second"), "1");         // the next block ran
+  for (int i = 0; i < 3; ++i) frame();
+  auto lines_of = [&](const std::string& what) {
+    std::vector<int> lines;
+    for (const Diagnostic& d : diags.all())
+      if (d.severity == Severity::Error && d.message.find(what) != std::string::npos &&
+          d.message.find("time limit exceeded: it ran longer than") != std::string::npos)
+        lines.push_back(d.loc.line);
+    return lines;
+  };
+  EXPECT_EQ(lines_of("Tcl error in tclinit"), std::vector<int>{5}) << diags.format_all();
+  EXPECT_EQ(lines_of("Tcl error in tclupdate"), std::vector<int>{10});
+  EXPECT_EQ(lines_of("Tcl error in dynamic value { while 1 {} }"), std::vector<int>{12});
+  EXPECT_EQ(eval("expr {6 * 7}"), "42");
 }
 
 TEST_F(TclFixture, FailingDynamicValueIsReportedOnceWithItsLocation) {
