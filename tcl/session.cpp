@@ -419,6 +419,10 @@ bool Session::set_var(const std::string& name, const std::string& value) {
 }
 
 int Session::process_events(int max_events) {
+  // Past a script's deadline every Tcl command fails at once, and each event's
+  // callback would fail into the background-error handler, which fails too: no events
+  // until the script has returned.
+  if (limit_exceeded()) return 0;
   int n = 0;
   TimeLimit limit(scene_interp_, options_.limits.events);
   while (n < max_events && Tcl_DoOneEvent(TCL_DONT_WAIT | TCL_ALL_EVENTS)) ++n;

@@ -82,6 +82,11 @@ class Session {
   // runs in). Unknown ({}) outside blocks (Tk callbacks, --eval).
   SourceLoc command_location();
 
+  // The script running now has passed its time limit (tcl/time_limit.h): C++ loops that
+  // run on its behalf (`slide frames N`) stop too, since Tcl itself checks its limits
+  // only between Tcl commands.
+  bool limit_exceeded() const { return Tcl_LimitExceeded(scene_interp_) != 0; }
+
  private:
   void define_constants();
   void setup_paths();

@@ -23,14 +23,15 @@ struct TclLimits {
 // " : it ran longer than N s (an endless loop?) and was stopped", for the message.
 std::string limit_note(double seconds);
 
-// Sets the deadline now + seconds for its lifetime. Nested limits (a tclinit running
-// `slide frames`, which evaluates dynamic values) never extend an outer deadline, and
-// the outer one is restored on the way out.
+// Sets the deadline now + seconds for its lifetime. Inside another limit (a tclinit
+// running `slide frames`, which runs tclupdate blocks, dynamic values and events) it
+// leaves the outer deadline alone: setting or resetting a limit clears Tcl's "exceeded"
+// state, which would let the outer script's C++ loop run on after its deadline.
 class TimeLimit {
  public:
   TimeLimit(Tcl_Interp* interp, double seconds) : interp_(interp) {
-    outer_ = Tcl_LimitTypeEnabled(interp, TCL_LIMIT_TIME);
-    if (outer_) Tcl_LimitGetTime(interp, &outer_time_);
+    nested_ = Tcl_LimitTypeEnabled(interp, TCL_LIMIT_TIME);
+    if (nested_) return;
     Tcl_Time t;
     Tcl_GetTime(&t);
     const long whole = static_cast<long>(seconds);
@@ -40,25 +41,18 @@ class TimeLimit {
       t.sec += 1;
       t.usec -= 1000000;
     }
-    if (outer_ && (outer_time_.sec < t.sec || (outer_time_.sec == t.sec && outer_time_.usec < t.usec)))
-      t = outer_time_;
     Tcl_LimitSetTime(interp, &t);
     Tcl_LimitTypeSet(interp, TCL_LIMIT_TIME);
   }
   ~TimeLimit() {
-    if (outer_) {
-      Tcl_LimitSetTime(interp_, &outer_time_);
-    } else {
-      Tcl_LimitTypeReset(interp_, TCL_LIMIT_TIME);
-    }
+    if (!nested_) Tcl_LimitTypeReset(interp_, TCL_LIMIT_TIME);
   }
   TimeLimit(const TimeLimit&) = delete;
   TimeLimit& operator=(const TimeLimit&) = delete;
 
  private:
   Tcl_Interp* interp_;
-  bool outer_ = false;
-  Tcl_Time outer_time_{};
+  bool nested_ = false;
 };
 
 }  // namespace slv::tcl

@@ -126,6 +126,12 @@ bool App::run_frames(int n, std::string* error) {
   }
   ++nested_frames_;
   for (int i = 0; i < n && !exit_requested_; ++i) {
+    if (session_->limit_exceeded()) {
+      *error = "stopped after " + std::to_string(i) + " of " + std::to_string(n) +
+               " frames: the calling script ran past its time limit";
+      --nested_frames_;
+      return false;
+    }
     step();
     time_ += options_.dt;
     if (display_) {

@@ -141,7 +141,16 @@ class GeneralFaceNode : public GeometryNode {
       if (want_voronoi) draw_voronoi(ctx, vd, lo, hi);
       if (want_offsets) {
         std::vector<std::string> warns;
-        auto sets = cache_.offsets(offsets_.as_int(), offsetmin_.number, offsetmax_.number, tol_, &warns);
+        int n = offsets_.as_int();
+        if (n > nodes::kMaxOffsetSets) {
+          if (ctx.diags().once(id() + ":offsets:" + std::to_string(n)))
+            ctx.diags().warning(offsets_.source.loc, "generalface " + id() + ": offsets " + std::to_string(n) +
+                                                         " is more than the " + std::to_string(nodes::kMaxOffsetSets) +
+                                                         " slideview draws; using " +
+                                                         std::to_string(nodes::kMaxOffsetSets));
+          n = nodes::kMaxOffsetSets;
+        }
+        auto sets = cache_.offsets(n, offsetmin_.number, offsetmax_.number, tol_, &warns);
         for (const std::string& w : warns)
           if (ctx.diags().once(id() + ":off:" + w)) ctx.diags().warning(loc(), "generalface " + id() + ": " + w);
         std::vector<std::vector<glm::dvec3>> off3;

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -26,7 +27,12 @@ struct Slot {
 
   bool is_dynamic() const { return source.kind == slf::Scalar::Kind::Dynamic; }
   bool is_script() const { return handle >= 0 || !source.is_literal(); }
-  int as_int() const { return static_cast<int>(number); }
+  // Truncated toward 0 and clamped to int's range (a cast of 1e300 would be undefined).
+  int as_int() const {
+    if (!(number > -2147483648.0)) return number != number ? 0 : std::numeric_limits<int>::min();
+    if (!(number < 2147483648.0)) return std::numeric_limits<int>::max();
+    return static_cast<int>(number);
+  }
   bool as_bool() const { return number != 0.0; }
 };
 

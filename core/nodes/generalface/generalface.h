@@ -114,6 +114,11 @@ std::vector<OffsetContour> offset_contours(const SegmentVoronoi& vd, double d, d
 // Offset distances of the seed's fields: N sets spaced evenly from offsetmin to offsetmax.
 std::vector<double> offset_distances(int offsets, double offsetmin, double offsetmax);
 
+// The most offset sets a generalface draws (more are capped by the scene node, with a
+// warning): each is traced over the whole diagram, and a thousand lines between two
+// distances are already closer than pixels.
+inline constexpr int kMaxOffsetSets = 1000;
+
 // The scene layer's cache: the diagram is rebuilt only when the contours, the accuracy
 // or the tolerance change; offset sets are re-traced from it (counters show which ran).
 class OffsetCache {

@@ -217,6 +217,24 @@ TEST_F(TclFixture, EndlessScriptsAreStoppedAtTheirTimeLimit) {
   EXPECT_EQ(eval("expr {6 * 7}"), "42");
 }
 
+// A limit inside another (a tclinit's `slide frames` runs tclupdate blocks and dynamic
+// values under their own limits) keeps the outer deadline, and leaves Tcl's "exceeded"
+// state set when it ends, so the outer script's C++ loop sees it and stops.
+TEST_F(TclFixture, NestedTimeLimitsKeepTheOuterDeadline) {
+  start(kTri);
+  Tcl_Interp* in = session->interp();
+  {
+    tcl::TimeLimit outer(in, 0.2);
+    for (int i = 0; i < 3; ++i) {
+      tcl::TimeLimit inner(in, 30.0);  // would allow 30 s on its own
+      EXPECT_NE(Tcl_EvalEx(in, "while 1 {}", -1, TCL_EVAL_GLOBAL), TCL_OK);
+    }
+    EXPECT_TRUE(session->limit_exceeded());
+  }
+  EXPECT_FALSE(session->limit_exceeded());  // the outermost limit's end resets it
+  EXPECT_EQ(eval("expr {6 * 7}"), "42");
+}
+
 TEST_F(TclFixture, FailingDynamicValueIsReportedOnceWithItsLocation) {
   start(std::string(kTri) + "object o (f) lod { expr $undefinedVar } endobject\n");
   for (int i = 0; i < 4; ++i) frame();
