@@ -18,7 +18,7 @@ namespace {
 // repeat the chain, exponentially often when a node instances itself twice).
 void add_tree(const scene::Node* n, int depth, overlay::OverlayModel& m,
               std::vector<const scene::Node*>& path) {
-  if (!n) return;
+  if (!n || path.size() > size_t(scene::kMaxInstanceDepth)) return;  // too deep: cut (reported)
   const bool cycle = std::find(path.begin(), path.end(), n) != path.end();
   m.tree.push_back({n->id(), n->keyword() + " " + n->id() + (cycle ? " (instances itself: cut)" : ""), depth});
   if (cycle || !n->is_geometry()) return;

@@ -44,7 +44,7 @@ class Flattener {
   Flattener(const Scene& s, Frame& f) : scene_(s), frame_(f) {}
 
   void emit(Node* node, const glm::dmat4& m, Attr attr, View& view, int depth) {
-    if (!node || !node->is_geometry() || depth > 64) return;
+    if (!node || !node->is_geometry() || depth > kMaxInstanceDepth) return;  // reported by refresh
     auto& g = static_cast<GeometryNode&>(*node);
     attr = inherit(attr, g.common.surface, g.common.shading, g.common.lod, scene_);
     if (attr.lod == Lod::Off) return;

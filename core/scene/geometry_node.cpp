@@ -18,11 +18,24 @@ bool RefreshContext::refresh(GeometryNode& node) {
     report_cycle(node);
     return false;
   }
+  if (depth_ >= kMaxInstanceDepth) {
+    report_too_deep(node);
+    return false;
+  }
   node.refreshing = true;
+  ++depth_;
   node.refresh(*this);
+  --depth_;
   node.refreshing = false;
   node.refreshed_frame = frame_;
   return true;
+}
+
+void RefreshContext::report_too_deep(const Node& node) {
+  if (diags_.once("instance-depth"))  // one chain that deep makes many such cuts: say it once
+    diags_.error(node.loc(), node.keyword() + " " + node.id() + ": instanced more than " +
+                                 std::to_string(kMaxInstanceDepth) +
+                                 " levels deep (instances of instances ...); it is left out there");
 }
 
 void RefreshContext::report_cycle(const Node& node) {

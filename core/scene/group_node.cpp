@@ -128,6 +128,10 @@ static void gather(RefreshContext& ctx, const InstanceList& list, const glm::dma
       ctx.report_cycle(g);
       continue;
     }
+    if (g.kind() == NodeKind::Group && groups.size() >= size_t(kMaxInstanceDepth)) {
+      ctx.report_too_deep(g);
+      continue;
+    }
     glm::dmat4 m = parent * in.matrix();
     // A mirrored placement reverses the facets it contributes: that is a topology change.
     tsig = mix(tsig, glm::determinant(m) < 0.0 ? 1 : 2);

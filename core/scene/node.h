@@ -95,6 +95,11 @@ struct GeometryOutput {
   uint64_t geometry_version = 0;  // bumps when positions changed
 };
 
+// How deep instances may nest (a group in a group ...): deeper chains are cut, with
+// one error, by every walk over them (refresh, merge, draw list, overlay tree), which
+// all recurse: a file nesting 20000 groups overflowed the stack.
+inline constexpr int kMaxInstanceDepth = 64;
+
 class RefreshContext {
  public:
   RefreshContext(Scene& scene, Diagnostics& diags, uint64_t frame)
@@ -103,18 +108,22 @@ class RefreshContext {
   Diagnostics& diags() { return diags_; }
   uint64_t frame() const { return frame_; }
   // Refreshes `node` if it was not refreshed this frame. Returns false when `node` is
-  // being refreshed already (it instances itself, through any chain): the cycle is
+  // nested too deep (kMaxInstanceDepth) or being refreshed already (it instances
+  // itself, through any chain): the cycle is
   // reported once and cut there, and the caller must leave `node` out, since its
   // output is still the previous frame's (taking it in would feed a container its own
   // result, growing it every frame).
   bool refresh(class GeometryNode& node);
   // The same cycle met by a walk that does not refresh (a group instancing itself).
   void report_cycle(const Node& node);
+  // A chain of instances deeper than kMaxInstanceDepth, cut at `node`.
+  void report_too_deep(const Node& node);
 
  private:
   Scene& scene_;
   Diagnostics& diags_;
   uint64_t frame_;
+  int depth_ = 0;  // refresh() calls in progress
 };
 
 // Common geometry fields: solid, surface, shading, lod, ribbegin, ribend, texture.

@@ -308,3 +308,26 @@ group gWorld instance g endinstance endgroup
   for (const auto& it : f.windows.at(0).views.at(0).items) drawn_o += it.node_id == "o";
   EXPECT_EQ(drawn_o, 1u);
 }
+
+// Instances nested deeper than kMaxInstanceDepth are cut, with one error: every walk over
+// them recurses, and 20000 nested groups overflowed the stack.
+TEST(SceneBuild, InstanceChainsDeeperThanTheLimitAreCutOnce) {
+  constexpr int kLevels = 20000;
+  std::string text = std::string(kTriangle) + "object o (f) endobject\n";
+  for (int i = 0; i < kLevels; ++i)
+    text += "group g" + std::to_string(i) + " instance g" + std::to_string(i + 1) + " endinstance endgroup\n";
+  text += "group g" + std::to_string(kLevels) + " instance o endinstance endgroup\n";
+  text += "subdivision s instance g0 endinstance endsubdivision\n";
+  text += "group shallow instance g" + std::to_string(kLevels - 10) + " endinstance endgroup\n";
+  text += "subdivision t instance shallow endinstance endsubdivision\n";
+  SceneFixture fx;
+  fx.load(text);
+  fx.frame();
+  fx.frame();
+  size_t reports = 0;
+  for (const Diagnostic& d : fx.diags.all())
+    if (d.message.find("levels deep") != std::string::npos) ++reports;
+  EXPECT_EQ(reports, 1u);
+  EXPECT_EQ(fx.scene->find_geometry("s")->stats().facets, 0u);  // o is 20001 levels down
+  EXPECT_EQ(fx.scene->find_geometry("t")->stats().facets, 1u);  // 12 levels: within the limit
+}
