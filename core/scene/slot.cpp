@@ -89,39 +89,27 @@ void SlotTable::compile(ScriptEngine& engine, Diagnostics& diags) {
 }
 
 bool SlotTable::eval_one(Slot& s, ScriptEngine& engine, Diagnostics& diags) {
-  std::string result, error;
-  if (!engine.evaluate(s.handle, &result, &error)) {
+  // A failing value keeps its last good value and is reported once, until it succeeds
+  // again: "<lead>dynamic value {script}<problem> (keeping the last good value)".
+  auto keep_last = [&](const char* lead, const std::string& problem) {
     if (!s.reported) {
-      std::string what = s.source.kind == slf::Scalar::Kind::Macro ? "macro" : "dynamic value";
-      diags.error(s.source.loc, "Tcl error in " + what + " {" + s.source.text +
-                                    "}: " + error + " (keeping the last good value)");
+      const std::string what = s.source.kind == slf::Scalar::Kind::Macro ? "macro" : "dynamic value";
+      diags.error(s.source.loc,
+                  lead + what + " {" + s.source.text + "}" + problem + " (keeping the last good value)");
       s.reported = true;
     }
     return false;
-  }
+  };
+  std::string result, error;
+  if (!engine.evaluate(s.handle, &result, &error)) return keep_last("Tcl error in ", ": " + error);
   double v = 0.0;
   const NumberText kind = classify_number(result, &v);
-  if (kind == NumberText::Finite && s.max_abs > 0 && std::fabs(v) > s.max_abs) {
-    if (!s.reported) {
-      const std::string what = s.source.kind == slf::Scalar::Kind::Macro ? "macro" : "dynamic value";
-      diags.error(s.source.loc, what + " {" + s.source.text + "} gave " + result +
-                                    ", beyond +-1e18, the range slideview draws (keeping the last good value)");
-      s.reported = true;
-    }
-    return false;
-  }
-  if (kind == NumberText::NonFinite) {
-    // An infinity or NaN would reach the geometry as a coordinate, a height or a level
-    // and silently spoil the picture (NaN normals, an infinite bounding box): it is an
-    // error of the script, handled as one.
-    if (!s.reported) {
-      const std::string what = s.source.kind == slf::Scalar::Kind::Macro ? "macro" : "dynamic value";
-      diags.error(s.source.loc, what + " {" + s.source.text + "} gave '" + result +
-                                    "', not a finite number (keeping the last good value)");
-      s.reported = true;
-    }
-    return false;
-  }
+  // An infinity or NaN, or a coordinate past the drawable range, would reach the
+  // geometry and silently spoil the picture (NaN normals, an infinite bounding box): an
+  // error of the script, handled as one.
+  if (kind == NumberText::NonFinite) return keep_last("", " gave '" + result + "', not a finite number");
+  if (kind == NumberText::Finite && s.max_abs > 0 && std::fabs(v) > s.max_abs)
+    return keep_last("", " gave " + result + ", beyond +-1e18, the range slideview draws");
   s.reported = false;
   if (result == s.text && s.version > 1) return false;
   const bool numeric = kind == NumberText::Finite;
