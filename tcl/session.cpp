@@ -312,12 +312,6 @@ void Session::report_error(SourceLoc loc, const std::string& what) {
   diags_.error(loc, "Tcl error in " + what + ": " + msg);
 }
 
-std::string limit_note(double seconds) {
-  char buf[96];
-  std::snprintf(buf, sizeof buf, ": it ran longer than %g s (an endless loop?) and was stopped", seconds);
-  return buf;
-}
-
 std::string tcl_text(const std::string& script) {
   // Scenes written on Windows have CRLF line ends; Tcl's `source` translates them, and
   // a backslash-CR would otherwise not continue a line.

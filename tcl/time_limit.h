@@ -4,6 +4,7 @@
 // cannot swallow, and the caller reports it like any Tcl error.
 #pragma once
 
+#include <cstdio>
 #include <string>
 
 #include <tcl.h>
@@ -20,8 +21,13 @@ struct TclLimits {
   double events = 10.0;  // Tk callbacks, per process_events
 };
 
-// " : it ran longer than N s (an endless loop?) and was stopped", for the message.
-std::string limit_note(double seconds);
+// ": it ran longer than N s (an endless loop?) and was stopped", appended to Tcl's
+// "time limit exceeded" in our messages.
+inline std::string limit_note(double seconds) {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, ": it ran longer than %g s (an endless loop?) and was stopped", seconds);
+  return buf;
+}
 
 // Sets the deadline now + seconds for its lifetime. Inside another limit (a tclinit
 // running `slide frames`, which runs tclupdate blocks, dynamic values and events) it

@@ -27,7 +27,7 @@ Slot read_scalar(const slf::Statement& st, std::string_view name, double def) {
   return make_number_slot(def);
 }
 
-static bool is_null_word(const std::string& w) {
+bool is_null_word(const std::string& w) {
   return w.empty() || w == "SLF_INHERIT" || w == "SLF_NULL" || w == "$SLF_INHERIT" ||
          w == "$SLF_NULL";
 }

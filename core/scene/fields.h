@@ -23,6 +23,9 @@ std::vector<Slot> read_vec(const slf::Statement& st, std::string_view name, size
 // A one-scalar field, or a literal default.
 Slot read_scalar(const slf::Statement& st, std::string_view name, double def);
 
+// "", SLF_NULL or SLF_INHERIT (also with a `$`): no id, no value, "inherit".
+bool is_null_word(const std::string& w);
+
 // A one-word field (an id: `surface sRed`), or "" if absent. SLF_INHERIT / SLF_NULL
 // read as "".
 std::string read_word(const slf::Statement& st, std::string_view name);

@@ -1,15 +1,11 @@
 #include "scene/number_words.h"
 
 #include "scene/constants.h"
+#include "scene/fields.h"
 #include "slf/schema.h"
 
 namespace slv::scene {
 namespace {
-
-// SLF_NULL and SLF_INHERIT have no numeric value but are written where flags go.
-bool is_null_word(const std::string& w) {
-  return w == "SLF_NULL" || w == "$SLF_NULL" || w == "SLF_INHERIT" || w == "$SLF_INHERIT";
-}
 
 size_t check_arg(const std::string& where, const slf::ArgShape& shape, const slf::Arg& arg,
                  const std::string& what, Diagnostics& diags) {
@@ -17,7 +13,8 @@ size_t check_arg(const std::string& where, const slf::ArgShape& shape, const slf
   if (shape.keyword_ok) return 0;  // a word is a value here (crosssection's `type circle`)
   size_t n = 0;
   for (const slf::Scalar& s : arg.elems) {
-    if (s.kind != slf::Scalar::Kind::Word || s.text.empty() || is_null_word(s.text)) continue;
+    // (SLF_NULL and SLF_INHERIT have no numeric value but are written where flags go.)
+    if (s.kind != slf::Scalar::Kind::Word || is_null_word(s.text)) continue;
     if (constant_value(s.text)) continue;
     diags.error_once(s.loc, where + ": " + what + ": expected " +
                            (shape.type == slf::ValueType::Number ? "a number" : "a flag") +
