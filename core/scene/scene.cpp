@@ -4,7 +4,7 @@
 
 #include "scene/group_node.h"
 #include "scene/node_factory.h"
-#include "scene/number_words.h"
+#include "scene/literal_checks.h"
 
 namespace slv::scene {
 
@@ -38,7 +38,7 @@ Node* Scene::add(const slf::Statement& st) {
     diags_.error(st.loc, "'" + st.keyword + "' is not a statement that creates a node");
     return nullptr;
   }
-  report_unknown_number_words(st, diags_);
+  check_literals(st, diags_);
   return adopt(factory(st, diags_), st);
 }
 

@@ -159,6 +159,34 @@ light l type SLF_AMBIENT endlight
             std::string::npos) << words[2];
 }
 
+// A flag field's literal must be one of its family's values; anything else is warned
+// about at the value (the nodes would silently read it as some other value). Valid
+// values, SLF_ names and the families' edges pass.
+TEST(DirtyTracking, FlagValuesOutsideTheirFamilyAreWarnedAtTheValue) {
+  SceneFixture fx;
+  fx.load(R"(point a (0 0 0) endpoint point b (1 0 0) endpoint point c (0 1 0) endpoint
+face f (a b c) endface
+object o (f) shading 99 solid SLF_HOLLOW lod 2.5 endobject
+object ok (f) shading SLF_PHONG solid 1 lod 3 endobject
+light l type 4 endlight
+light l2 type SLF_SPOT endlight
+camera c projection -1 endcamera
+terrain t (a b c) accuracy SLF_EXACT endterrain
+terrain t2 (a b c) accuracy 3 endterrain
+)");
+  std::vector<std::string> w;
+  for (const Diagnostic& d : fx.diags.all())
+    if (d.severity == Severity::Warning && d.message.find("is not one of") != std::string::npos)
+      w.push_back(std::to_string(d.loc.line) + ":" + std::to_string(d.loc.col) + " " + d.message);
+  ASSERT_EQ(w.size(), 5u) << fx.diags.format_all();
+  EXPECT_EQ(w[0], "3:22 object o: shading 99 is not one of SLF_INHERIT, SLF_WIRE, SLF_FLAT, SLF_GOURAUD, "
+                  "SLF_PHONG (0-4)");
+  EXPECT_NE(w[1].find("object o: lod 2.5 is not one of"), std::string::npos) << w[1];
+  EXPECT_NE(w[2].find("light l: type 4 is not one of SLF_AMBIENT"), std::string::npos) << w[2];
+  EXPECT_NE(w[3].find("camera c: projection -1 is not one of"), std::string::npos) << w[3];
+  EXPECT_NE(w[4].find("terrain t2: accuracy 3 is not one of"), std::string::npos) << w[4];
+}
+
 TEST(DirtyTracking, ScriptsAreCompiledOnce) {
   SceneFixture fx;
   fx.load(kMovingQuad);
