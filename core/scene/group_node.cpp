@@ -123,7 +123,7 @@ static void gather(RefreshContext& ctx, const InstanceList& list, const glm::dma
     tsig = mix(tsig, in.lod.as_int() == 0 ? 3 : 4);
     if (in.lod.as_int() == 0) continue;
     auto& g = static_cast<GeometryNode&>(*in.target);
-    if (!ctx.refresh(g)) continue;  // a container instancing itself: cut (reported)
+    if (!ctx.refresh(g)) continue;  // instances itself, or nested too deep: cut (reported)
     if (std::find(groups.begin(), groups.end(), &g) != groups.end()) {
       ctx.report_cycle(g);
       continue;
