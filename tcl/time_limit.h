@@ -11,9 +11,9 @@
 
 namespace slv::tcl {
 
-// Seconds each kind of evaluation may run (SessionOptions::limits). Generous: real
-// tclinit blocks that build thousands of points take well under a second (the corpus:
-// at most ~2 s). Tests make them short.
+// Seconds each kind of evaluation may run (SessionOptions::limits). Generous: every
+// corpus scene loads, tclinit included, in at most 0.33 s (`--check`, 17 Dec). Tests
+// make them short.
 struct TclLimits {
   double tclinit = 60.0;
   double tclupdate = 10.0;
