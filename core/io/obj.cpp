@@ -169,6 +169,10 @@ bool read_obj(std::string_view data, qe::PolygonSoup& s, std::string* error, con
       else s.vertex_sharpness[v] = sharp;
     }
   }
+  // OBJ ignores what it does not know, so any file (binary data, another format) reads
+  // as an OBJ without facets: say so instead of making an empty mesh.
+  if (s.facet_count() == 0)
+    return fail("no facets ('f' lines) in " + std::to_string(sc.line()) + " lines: not an OBJ mesh");
   return true;
 }
 

@@ -102,6 +102,9 @@ TEST(Obj, ErrorsNameTheLine) {
   EXPECT_FALSE(read_obj("v 0 0 0\nt corner 1/1/0 2 10\nv 1 0 0\n", s, &err, "x.obj"));
   EXPECT_EQ(err, "x.obj:2: 't corner' names vertex 2 but there are 2 (indices are 0-based)");
   EXPECT_TRUE(s.positions.empty());  // a failed read leaves an empty soup
+  // OBJ skips what it does not know, so anything reads as OBJ: no facets is an error.
+  EXPECT_FALSE(read_obj("PK\x03\x04 binary\n\x01\x02\nv 0 0 0\n", s, &err, "x.obj"));
+  EXPECT_EQ(err, "x.obj:3: no facets ('f' lines) in 3 lines: not an OBJ mesh");
 }
 
 TEST(Off, RoundTripIsExact) {
