@@ -41,7 +41,7 @@ size_t check_flag_value(const std::string& where, const slf::Statement& st, cons
         else if (s.kind != slf::Scalar::Kind::Word || !constant_value(s.text)) continue;
         else v = *constant_value(s.text);
         if (v == double(int(v)) && v >= fam.lo && v <= fam.hi) continue;
-        diags.warning(s.loc, where + ": " + f.name + " " + (s.text.empty() ? std::to_string(v) : s.text) +
+        diags.warning_once(s.loc, where + ": " + f.name + " " + (s.text.empty() ? std::to_string(v) : s.text) +
                                  " is not one of " + std::string(fam.names) + " (" + std::to_string(fam.lo) +
                                  "-" + std::to_string(fam.hi) + ")");
         ++n;

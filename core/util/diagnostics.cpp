@@ -41,10 +41,19 @@ void Diagnostics::add(Diagnostic d) {
 
 bool Diagnostics::once(std::string_view key) { return seen_.emplace(key).second; }
 
+namespace {
+std::string place_key(const char* kind, SourceLoc loc, const std::string& message) {
+  return std::string(kind) + "@" + std::to_string(loc.file) + ":" + std::to_string(loc.line) + ":" +
+         std::to_string(loc.col) + ":" + message;
+}
+}  // namespace
+
 void Diagnostics::error_once(SourceLoc loc, const std::string& message) {
-  const std::string key = "error@" + std::to_string(loc.file) + ":" + std::to_string(loc.line) + ":" +
-                          std::to_string(loc.col) + ":" + message;
-  if (once(key)) error(loc, message);
+  if (once(place_key("error", loc, message))) error(loc, message);
+}
+
+void Diagnostics::warning_once(SourceLoc loc, const std::string& message) {
+  if (once(place_key("warning", loc, message))) warning(loc, message);
 }
 
 std::string Diagnostics::format_location(SourceLoc loc) const {

@@ -56,6 +56,7 @@ class Diagnostics {
   // when the scene is resolved again, which happens whenever its structure changes
   // (a tclupdate that re-creates a node does so every frame).
   void error_once(SourceLoc loc, const std::string& message);
+  void warning_once(SourceLoc loc, const std::string& message);  // the same for warnings
 
   const std::vector<Diagnostic>& all() const { return list_; }
   size_t error_count() const { return errors_; }
