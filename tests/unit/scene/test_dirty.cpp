@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "fake_engine.h"
 #include "scene_fixture.h"
@@ -213,4 +214,14 @@ object o (f) endobject
   EXPECT_EQ(o->stats().topology_builds, 1u);
   EXPECT_EQ(o->stats().geometry_updates, 1u);
   EXPECT_FLOAT_EQ(o->output().buffers.bbox_max.x, 7.0f);
+}
+
+// Integer reads of any number are defined: truncated toward 0, clamped to int's range
+// (a plain cast of 1e300 is undefined behaviour), NaN as 0.
+TEST(DirtyTracking, IntegerReadsOfHugeValuesClamp) {
+  EXPECT_EQ(scene::make_number_slot(1e300).as_int(), std::numeric_limits<int>::max());
+  EXPECT_EQ(scene::make_number_slot(-1e300).as_int(), std::numeric_limits<int>::min());
+  EXPECT_EQ(scene::make_number_slot(2147483647.9).as_int(), std::numeric_limits<int>::max());
+  EXPECT_EQ(scene::make_number_slot(-3.9).as_int(), -3);
+  EXPECT_EQ(scene::make_number_slot(std::nan("")).as_int(), 0);
 }
