@@ -1,7 +1,5 @@
 #include "tcl/tcl_engine.h"
 
-#include "tcl/time_limit.h"
-
 #include "tcl/session.h"
 
 namespace slv::tcl {
@@ -25,14 +23,23 @@ bool TclEngine::evaluate(int handle, std::string* result, std::string* error) {
   }
   // Global scope (uplevel #0), as the spec says dynamic values are evaluated.
   int code;
-  {
+  if (pass_) {
+    code = Tcl_EvalObjEx(interp_, scripts_[static_cast<size_t>(handle)], TCL_EVAL_GLOBAL);
+  } else {
     TimeLimit limit(interp_, seconds_);
     code = Tcl_EvalObjEx(interp_, scripts_[static_cast<size_t>(handle)], TCL_EVAL_GLOBAL);
   }
   if (code != TCL_OK) {
+    const bool timed_out = Tcl_LimitExceeded(interp_);
     if (error) {
       *error = Tcl_GetStringResult(interp_);
-      if (*error == "time limit exceeded") *error += limit_note(seconds_);
+      if (timed_out) *error += limit_note(seconds_);
+    }
+    // The deadline is spent: the pass's remaining values get one of their own (inside
+    // an outer script's limit this is a no-op, and they fail with that script).
+    if (timed_out && pass_) {
+      pass_.reset();
+      pass_.emplace(interp_, seconds_);
     }
     Tcl_ResetResult(interp_);
     return false;

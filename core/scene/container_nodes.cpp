@@ -60,7 +60,7 @@ class SubdivisionNode : public ContainerNode {
     // One cap for memory and for the subdivider's own level limit, so that one warning
     // says why (the subdivider would otherwise cap again and warn with another number).
     const size_t facets = control().facet_count();
-    const nodes::LevelCap cap = nodes::cap_subdivision_levels(facets, subdivisions.as_int());
+    const nodes::LevelCap cap = nodes::cap_subdivision_levels(facets, o.levels);
     if (cap.levels < o.levels) {
       if (ctx.diags().once(what() + ":levels:" + std::to_string(o.levels)))
         ctx.diags().warning(subdivisions.source.loc,

@@ -1,10 +1,12 @@
 #include "scene/literal_checks.h"
 
+#include <cmath>
+#include <optional>
+#include <string_view>
+
 #include "scene/constants.h"
 #include "scene/fields.h"
 #include "slf/schema.h"
-
-#include <string_view>
 
 namespace slv::scene {
 namespace {
@@ -36,12 +38,11 @@ size_t check_flag_value(const std::string& where, const slf::Statement& st, cons
     size_t n = 0;
     for (const slf::Arg& a : f.args)
       for (const slf::Scalar& s : a.elems) {
-        double v = 0;
+        std::optional<double> v;
         if (s.kind == slf::Scalar::Kind::Number) v = s.number;
-        else if (s.kind != slf::Scalar::Kind::Word || !constant_value(s.text)) continue;
-        else v = *constant_value(s.text);
-        if (v == double(int(v)) && v >= fam.lo && v <= fam.hi) continue;
-        diags.warning_once(s.loc, where + ": " + f.name + " " + (s.text.empty() ? std::to_string(v) : s.text) +
+        else if (s.kind == slf::Scalar::Kind::Word) v = constant_value(s.text);
+        if (!v || (std::trunc(*v) == *v && *v >= fam.lo && *v <= fam.hi)) continue;
+        diags.warning_once(s.loc, where + ": " + f.name + " " + (s.text.empty() ? std::to_string(*v) : s.text) +
                                  " is not one of " + std::string(fam.names) + " (" + std::to_string(fam.lo) +
                                  "-" + std::to_string(fam.hi) + ")");
         ++n;

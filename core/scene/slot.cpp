@@ -81,6 +81,7 @@ std::vector<Slot> make_coordinate_slots(const std::vector<slf::Scalar>& elems, c
 }
 
 void SlotTable::compile(ScriptEngine& engine, Diagnostics& diags) {
+  ScriptPass pass(engine);
   for (Slot* s : slots_) {
     if (s->handle >= 0) continue;
     s->handle = engine.compile(s->source.text);
@@ -102,6 +103,10 @@ bool SlotTable::eval_one(Slot& s, ScriptEngine& engine, Diagnostics& diags) {
   };
   std::string result, error;
   if (!engine.evaluate(s.handle, &result, &error)) return keep_last("Tcl error in ", ": " + error);
+  if (result == s.text && s.version > 1) {  // unchanged (and so already accepted): most frames
+    s.reported = false;
+    return false;
+  }
   double v = 0.0;
   const NumberText kind = classify_number(result, &v);
   // An infinity or NaN, or a coordinate past the drawable range, would reach the
@@ -111,7 +116,6 @@ bool SlotTable::eval_one(Slot& s, ScriptEngine& engine, Diagnostics& diags) {
   if (kind == NumberText::Finite && s.max_abs > 0 && std::fabs(v) > s.max_abs)
     return keep_last("", " gave " + result + ", beyond +-1e18, the range slideview draws");
   s.reported = false;
-  if (result == s.text && s.version > 1) return false;
   const bool numeric = kind == NumberText::Finite;
   bool changed = result != s.text || numeric != s.has_number || (numeric && v != s.number);
   s.text = std::move(result);
@@ -123,6 +127,7 @@ bool SlotTable::eval_one(Slot& s, ScriptEngine& engine, Diagnostics& diags) {
 
 size_t SlotTable::evaluate(ScriptEngine& engine, Diagnostics& diags) {
   size_t changed = 0;
+  ScriptPass pass(engine);
   for (Slot* s : slots_)
     if (s->source.kind == slf::Scalar::Kind::Dynamic && s->handle >= 0)
       changed += eval_one(*s, engine, diags) ? 1 : 0;

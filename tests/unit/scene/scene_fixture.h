@@ -3,6 +3,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "scene/scene.h"
 #include "slf/parser.h"
@@ -26,6 +27,15 @@ struct SceneFixture {
     scene::Frame f;
     scene->build_frame(f);
     return f;
+  }
+  // "line:col message" of every diagnostic of this severity whose message contains
+  // `part`, in the order given (what the tests of located messages compare).
+  std::vector<std::string> located(Severity sev, const std::string& part) const {
+    std::vector<std::string> out;
+    for (const Diagnostic& d : diags.all())
+      if (d.severity == sev && d.message.find(part) != std::string::npos)
+        out.push_back(std::to_string(d.loc.line) + ":" + std::to_string(d.loc.col) + " " + d.message);
+    return out;
   }
   bool has_error_containing(const std::string& s) const {
     for (const Diagnostic& d : diags.all())

@@ -120,12 +120,10 @@ TEST(DirtyTracking, CoordinatesBeyondTheDrawableRangeAreErrors) {
   fx.frame(&eng);
   eng.vars["cx"] = "1.5e217";  // exp(500)
   for (int i = 0; i < 3; ++i) fx.frame(&eng);
-  std::vector<std::string> errors;
-  for (const Diagnostic& d : fx.diags.all())
-    if (d.severity == Severity::Error) errors.push_back(std::to_string(d.loc.line) + " " + d.message);
+  const std::vector<std::string> errors = fx.located(Severity::Error, "");
   ASSERT_EQ(errors.size(), 2u) << fx.diags.format_all();
-  EXPECT_EQ(errors[0], "7 point far: coordinate -1e200 is beyond +-1e18, the range slideview draws; using -1e18");
-  EXPECT_EQ(errors[1], "4 dynamic value { cx } gave 1.5e217, beyond +-1e18, the range slideview draws "
+  EXPECT_EQ(errors[0], "7:12 point far: coordinate -1e200 is beyond +-1e18, the range slideview draws; using -1e18");
+  EXPECT_EQ(errors[1], "4:13 dynamic value { cx } gave 1.5e217, beyond +-1e18, the range slideview draws "
                        "(keeping the last good value)");
   const auto* far = fx.scene->find_point("far");
   ASSERT_NE(far, nullptr);
@@ -147,10 +145,7 @@ endmesh
 subdivision s type SLF_LOOP subdivisions lots shading SLF_PHONG instance m endinstance endsubdivision
 light l type SLF_AMBIENT endlight
 )");
-  std::vector<std::string> words;
-  for (const Diagnostic& d : fx.diags.all())
-    if (d.severity == Severity::Error && d.message.find("which is no SLF_ constant") != std::string::npos)
-      words.push_back(std::to_string(d.loc.line) + ":" + std::to_string(d.loc.col) + " " + d.message);
+  const std::vector<std::string> words = fx.located(Severity::Error, "which is no SLF_ constant");
   ASSERT_EQ(words.size(), 3u) << fx.diags.format_all();
   EXPECT_EQ(words[0], "1:12 point a: argument 1: expected a number but found the word 'foo', "
                       "which is no SLF_ constant (read as 0)");
@@ -175,10 +170,7 @@ camera c projection -1 endcamera
 terrain t (a b c) accuracy SLF_EXACT endterrain
 terrain t2 (a b c) accuracy 3 endterrain
 )");
-  std::vector<std::string> w;
-  for (const Diagnostic& d : fx.diags.all())
-    if (d.severity == Severity::Warning && d.message.find("is not one of") != std::string::npos)
-      w.push_back(std::to_string(d.loc.line) + ":" + std::to_string(d.loc.col) + " " + d.message);
+  const std::vector<std::string> w = fx.located(Severity::Warning, "is not one of");
   ASSERT_EQ(w.size(), 5u) << fx.diags.format_all();
   EXPECT_EQ(w[0], "3:22 object o: shading 99 is not one of SLF_INHERIT, SLF_WIRE, SLF_FLAT, SLF_GOURAUD, "
                   "SLF_PHONG (0-4)");

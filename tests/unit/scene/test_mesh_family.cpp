@@ -173,18 +173,12 @@ subdivision S type { t } subdivisions { n } instance oOct endinstance endsubdivi
 // facet budget's wording is tested on cap_subdivision_levels (test_bad_input.cpp): a
 // scene reaching it refines to 2M-8M facets, too slow for a unit test.
 TEST(MeshFamily, SubdivisionLevelCapWarnsOnceWithItsReason) {
-  auto warnings = [](SceneFixture& fx) {
-    std::vector<std::string> w;
-    for (const Diagnostic& d : fx.diags.all())
-      if (d.severity == Severity::Warning) w.push_back(d.message);
-    return w;
-  };
   // 6 facets: 8 levels (393216 facets) fit in 8M; the level cap applies
   {
     SceneFixture fx;
     fx.load(cube_scene(false, "subdivision", "subdivisions 14"));
     fx.frame();
-    const auto w = warnings(fx);
+    const auto w = fx.located(Severity::Warning, "");
     ASSERT_EQ(w.size(), 1u) << fx.diags.format_all();
     EXPECT_NE(w[0].find("14 subdivisions are more than the 8 slideview makes; using 8"), std::string::npos) << w[0];
     EXPECT_EQ(stats(fx, "C").facets, 6u << 16);

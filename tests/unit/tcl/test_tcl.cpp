@@ -189,7 +189,8 @@ TEST_F(TclFixture, SlideCreatedStatementsAreReportedAtTheirBlockLine) {
 
 // No script hangs the viewer: an endless loop in a tclinit, a tclupdate or a dynamic
 // value is stopped at its time limit (even inside `catch`), reported once at its place,
-// and the rest of the scene runs; the interpreter works again afterwards.
+// and the rest of the scene runs (the frame's later dynamic values too, though the
+// values share one deadline per pass); the interpreter works again afterwards.
 TEST_F(TclFixture, EndlessScriptsAreStoppedAtTheirTimeLimit) {
   limits.tclinit = 0.2;
   limits.tclupdate = 0.2;
@@ -198,7 +199,10 @@ TEST_F(TclFixture, EndlessScriptsAreStoppedAtTheirTimeLimit) {
         "tclinit {\n  set before 1\n  catch { while 1 {} }\n  set after 1\n}\n"  // 3-7
         "tclinit { set second 1 }\n"                              // 8
         "tclupdate {\n  while 1 {}\n}\n"                         // 9-11
-        "object o (f) lod { while 1 {} } endobject\n");           // 12
+        "object o (f) lod { while 1 {} } endobject\n"             // 12
+        // 13: after it, in the same pass; a loop, so that Tcl checks its limit
+        "object o2 (f) solid { set k 0; foreach i {1 2 3 4 5 6 7 8 9 10 11 12} { incr k }; expr {$k > 99} }"
+        " endobject\n");
   EXPECT_EQ(eval("set before"), "1");
   EXPECT_EQ(eval("info exists after"), "0");  // catch did not swallow the limit
   EXPECT_EQ(eval("set second"), "1");         // the next block ran
@@ -214,6 +218,8 @@ TEST_F(TclFixture, EndlessScriptsAreStoppedAtTheirTimeLimit) {
   EXPECT_EQ(lines_of("Tcl error in tclinit"), std::vector<int>{5}) << diags.format_all();
   EXPECT_EQ(lines_of("Tcl error in tclupdate"), std::vector<int>{10});
   EXPECT_EQ(lines_of("Tcl error in dynamic value { while 1 {} }"), std::vector<int>{12});
+  // The values after the endless one in the same pass get a deadline of their own.
+  EXPECT_EQ(find_diag("incr k"), nullptr) << diags.format_all();
   EXPECT_EQ(eval("expr {6 * 7}"), "42");
 }
 
