@@ -11,7 +11,7 @@
 
 #include <tk.h>
 
-#include "scene/constants.h"
+#include "slf/flags.h"
 #include "tcl/slide_command.h"
 
 #ifndef SLV_TCL_LIB_DIR
@@ -134,14 +134,14 @@ Session::~Session() {
 }
 
 void Session::define_constants() {
-  for (const scene::Constant& c : scene::all_constants()) {
+  for (const slf::Constant& c : slf::all_constants()) {
     std::string name(c.name);
     Tcl_Obj* v = (c.value == static_cast<double>(static_cast<long>(c.value)) && c.value < 1e15)
                      ? Tcl_NewLongObj(static_cast<long>(c.value))
                      : Tcl_NewDoubleObj(c.value);
     Tcl_SetVar2Ex(scene_interp_, name.c_str(), nullptr, v, TCL_GLOBAL_ONLY);
   }
-  Tcl_SetVar2Ex(scene_interp_, "SLF_PI", nullptr, Tcl_NewDoubleObj(scene::kPi), TCL_GLOBAL_ONLY);
+  Tcl_SetVar2Ex(scene_interp_, "SLF_PI", nullptr, Tcl_NewDoubleObj(slf::kPi), TCL_GLOBAL_ONLY);
   Tcl_SetVar2Ex(scene_interp_, "SLF_NULL", nullptr, Tcl_NewStringObj("", 0), TCL_GLOBAL_ONLY);
   set_time(0.0, 0);
 }

@@ -2,7 +2,7 @@
 
 #include <sstream>
 
-#include "scene/group_node.h"
+#include "scene/instances.h"
 #include "scene/stats.h"
 #include "slf/command.h"
 #include "tcl/session.h"

@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "main/app.h"
-#include "scene/group_node.h"
+#include "scene/instances.h"
 
 namespace slv::app {
 

@@ -15,12 +15,23 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include "draw/draw_buffers.h"
+#include "slf/flags.h"
+
 namespace slv::scene {
 
+// The draw buffers live below the algorithms (draw/); the scene speaks of them by
+// these names.
+using draw::LineSet;
+using draw::MeshBuffers;
+using draw::Overlay;
+using draw::OverlayKind;
+using draw::PointSet;
+
 // Values are those of the SLF_ constants (spec 4.1).
-enum class Shading : int { Inherit = 0, Wire = 1, Flat = 2, Gouraud = 3, Phong = 4 };
-enum class Lod : int { Off = 0, Bound = 1, Edges = 2, Full = 3 };
-enum class LightType : int { Ambient = 0, Directional = 1, Point = 2, Spot = 3 };
+using slf::LightType;
+using slf::Lod;
+using slf::Shading;
 
 struct Material {
   glm::vec3 color{0.5f, 0.5f, 0.5f};
@@ -28,42 +39,6 @@ struct Material {
   float exponent = 1.0f;
   float metallic = 0.0f;
 };
-
-// Triangulated geometry of one node in its own frame.
-struct MeshBuffers {
-  uint64_t id = 0;                // unique per buffer set, for the renderer's cache
-  uint64_t topology_version = 0;  // bumps when `triangles`/`edges`/batches change
-  uint64_t geometry_version = 0;  // bumps when positions/normals/colors change
-  std::vector<glm::vec3> positions;
-  std::vector<glm::vec3> normals;     // per vertex (smooth); same size as positions
-  std::vector<glm::vec4> colors;      // optional per-vertex colours (unlit overlays)
-  std::vector<uint32_t> triangles;    // 3 indices per triangle (facets fan-triangulated)
-  std::vector<uint32_t> edges;        // 2 indices per polygon edge (for WIRE and LOD EDGES)
-  // Consecutive triangle ranges with their own surface (faces with a `surface` field).
-  struct Batch {
-    uint32_t first_triangle = 0, triangle_count = 0;
-    int surface = -1;  // index into Frame::materials, -1 = the item's material
-  };
-  std::vector<Batch> batches;         // empty = one batch, the item's material
-  glm::vec3 bbox_min{0.0f}, bbox_max{0.0f};
-};
-
-// Lines in world space (pairs of points): control meshes, boundary edges, Voronoi.
-struct LineSet {
-  std::vector<glm::vec3> points;  // 2 per segment
-  glm::vec4 color{1.0f};
-  float width_px = 1.0f;
-  bool on_top = false;  // drawn without depth test (boundary highlight)
-};
-
-struct PointSet {
-  std::vector<glm::vec3> points;
-  glm::vec4 color{1.0f};
-  float size_px = 6.0f;
-};
-
-// What an overlay is, so the viewer can toggle each kind.
-enum class OverlayKind { ControlMesh, Boundary, Wireframe, Delaunay, Voronoi, Sites, Contours, Offsets, Normals, Other };
 
 struct DrawItem {
   const MeshBuffers* mesh = nullptr;
@@ -74,13 +49,6 @@ struct DrawItem {
   bool solid = true;     // SLF_SOLID: back faces culled; SLF_HOLLOW: both sides lit
   bool unlit = false;    // use per-vertex colours as they are (Voronoi cones)
   std::string node_id;   // for picking and the overlay's scene tree
-};
-
-struct Overlay {
-  OverlayKind kind = OverlayKind::Other;
-  LineSet lines;
-  PointSet points;
-  glm::mat4 model{1.0f};
 };
 
 struct Light {

@@ -9,7 +9,13 @@
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 
-#include "scene/group_node.h"
+#include "scene/instances.h"
+#include "scene/nodes/camera.h"
+#include "scene/nodes/light.h"
+#include "scene/nodes/render.h"
+#include "scene/nodes/surface.h"
+#include "scene/nodes/viewport.h"
+#include "scene/nodes/window.h"
 #include "scene/scene.h"
 
 namespace slv::scene {
@@ -34,7 +40,7 @@ Attr inherit(Attr a, const Slot& surface, const Slot& shading, const Slot& lod, 
   return a;
 }
 
-glm::vec3 vec3_of(const std::vector<Slot>& v, size_t i = 0) {
+glm::vec3 vec3_of(std::span<const Slot> v, size_t i = 0) {
   return {static_cast<float>(v[i].number), static_cast<float>(v[i + 1].number),
           static_cast<float>(v[i + 2].number)};
 }
@@ -55,7 +61,7 @@ class Flattener {
       if (std::find(path_.begin(), path_.end(), &g) != path_.end()) return;
       path_.push_back(&g);
       for (const Instance& in : g.instance_list()->items) {
-        Attr a = inherit(attr, in.surface, in.shading, in.lod, scene_);
+        Attr a = inherit(attr, in.surface(), in.shading(), in.lod(), scene_);
         emit(in.target, m * in.matrix(), a, view, depth + 1);
       }
       path_.pop_back();
@@ -84,7 +90,7 @@ class Flattener {
                           : Material{};
       item.shading = attr.shading == Shading::Inherit ? Shading::Flat : attr.shading;
       item.lod = attr.lod;
-      item.solid = g.common.solid.as_int() == 0;
+      item.solid = g.common.solid.as_int() == 0;  // SLF_SOLID
       item.node_id = g.id();
       view.items.push_back(item);
       grow_bbox(out.buffers, m);
@@ -127,17 +133,18 @@ class Flattener {
   bool any_ = false;
 };
 
-Light light_from(const LightNode& ln, const glm::dmat4& m) {
+Light light_from(const LightNode& ln, const glm::dmat4& m, Diagnostics& diags) {
+  const FieldValues& f = ln.fields();
   Light l;
-  l.type = static_cast<LightType>(std::clamp(ln.type.as_int(), 0, 3));
-  l.color = vec3_of(ln.color);
+  l.type = ln.type(diags);
+  l.color = vec3_of(f.slots("color"));
   l.position = glm::vec3(m * glm::dvec4(0, 0, 0, 1));
   glm::dvec3 d = glm::dvec3(m * glm::dvec4(0, 0, -1, 0));
   l.direction = glm::length(d) > 0 ? glm::vec3(glm::normalize(d)) : glm::vec3(0, 0, -1);
-  l.deaddistance = static_cast<float>(ln.deaddistance.number);
-  l.falloff = static_cast<float>(ln.falloff.number);
-  l.angularfalloff = static_cast<float>(ln.angularfalloff.number);
-  l.angle_deg = static_cast<float>(ln.angle.number);
+  l.deaddistance = static_cast<float>(f.scalar("deaddistance").number);
+  l.falloff = static_cast<float>(f.scalar("falloff").number);
+  l.angularfalloff = static_cast<float>(f.scalar("angularfalloff").number);
+  l.angle_deg = static_cast<float>(f.scalar("angle").number);
   return l;
 }
 
@@ -235,36 +242,40 @@ void Scene::build_frame(Frame& frame, const FrameOptions& options) {
     if (wit == frame.windows.end()) {
       WindowFrame w;
       w.id = wn->id();
-      w.background = vec3_of(wn->background);
+      const FieldValues& wf = wn->fields();
+      std::span<const Slot> size = wf.slots("size"), origin = wf.slots("origin");
+      w.background = vec3_of(wf.slots("background"));
       // Window sizes are fractions of the screen; headless runs use a nominal
       // 1600x1200 screen, so the default size (0.5 0.5) is 800x600.
-      w.width_hint = std::clamp(static_cast<int>(std::lround(wn->size[0].number * options.screen_width)), 16, 8192);
-      w.height_hint = std::clamp(static_cast<int>(std::lround(wn->size[1].number * options.screen_height)), 16, 8192);
-      w.origin_x = static_cast<float>(wn->origin[0].number);
-      w.origin_y = static_cast<float>(wn->origin[1].number);
-      w.resize = wn->resize.as_bool();
-      w.ratio = wn->ratio.as_bool();
+      w.width_hint = std::clamp(static_cast<int>(std::lround(size[0].number * options.screen_width)), 16, 8192);
+      w.height_hint = std::clamp(static_cast<int>(std::lround(size[1].number * options.screen_height)), 16, 8192);
+      w.origin_x = static_cast<float>(origin[0].number);
+      w.origin_y = static_cast<float>(origin[1].number);
+      w.resize = wf.scalar("resize").as_bool();
+      w.ratio = wf.scalar("ratio").as_bool();
       frame.windows.push_back(std::move(w));
       wit = frame.windows.end() - 1;
     }
     View v;
-    v.x = static_cast<float>(r->viewport->origin[0].number);
-    v.y = static_cast<float>(r->viewport->origin[1].number);
-    v.w = static_cast<float>(r->viewport->size[0].number);
-    v.h = static_cast<float>(r->viewport->size[1].number);
-    v.keep_ratio = wn->ratio.as_bool();
+    std::span<const Slot> vo = r->viewport->fields().slots("origin"), vs = r->viewport->fields().slots("size");
+    v.x = static_cast<float>(vo[0].number);
+    v.y = static_cast<float>(vo[1].number);
+    v.w = static_cast<float>(vs[0].number);
+    v.h = static_cast<float>(vs[1].number);
+    v.keep_ratio = wn->fields().scalar("ratio").as_bool();
     v.tcltag = r->tcltag;
     glm::dmat4 cam_world(1.0);
     Node* cam = resolve_path(r->camera, &cam_world);
     if (cam && cam->kind() == NodeKind::Camera) {
       const auto& c = static_cast<const CameraNode&>(*cam);
-      v.perspective = c.projection.as_int() != 0;
-      v.left = static_cast<float>(c.frustum[0].number);
-      v.bottom = static_cast<float>(c.frustum[1].number);
-      v.zfar = static_cast<float>(-c.frustum[2].number);
-      v.right = static_cast<float>(c.frustum[3].number);
-      v.top = static_cast<float>(c.frustum[4].number);
-      v.znear = static_cast<float>(-c.frustum[5].number);
+      v.perspective = c.projection(diags_) != slf::Projection::Parallel;
+      std::span<const Slot> frustum = c.frustum();
+      v.left = static_cast<float>(frustum[0].number);
+      v.bottom = static_cast<float>(frustum[1].number);
+      v.zfar = static_cast<float>(-frustum[2].number);
+      v.right = static_cast<float>(frustum[3].number);
+      v.top = static_cast<float>(frustum[4].number);
+      v.znear = static_cast<float>(-frustum[5].number);
       v.view = glm::mat4(glm::inverse(cam_world));
       v.eye = glm::vec3(cam_world[3]);
     } else if (diags_.once("render-camera:" + r->camera.text)) {
@@ -275,7 +286,7 @@ void Scene::build_frame(Frame& frame, const FrameOptions& options) {
       glm::dmat4 lw(1.0);
       Node* ln = resolve_path(lp, &lw);
       if (ln && ln->kind() == NodeKind::Light)
-        v.lights.push_back(light_from(static_cast<const LightNode&>(*ln), lw));
+        v.lights.push_back(light_from(static_cast<const LightNode&>(*ln), lw, diags_));
       else if (diags_.once("render-light:" + lp.text))
         diags_.error(lp.loc, "render " + r->viewport_id + ": '" + lp.text + "' is not a light");
     }

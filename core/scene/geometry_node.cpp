@@ -1,15 +1,81 @@
-#include "scene/node.h"
+// The node base: fields from the declaration, and the one refresh skeleton.
+#include <cassert>
+#include <chrono>
+#include <stdexcept>
 
+#include "quadedge/checks.h"
+#include "scene/mesh_output.h"
+#include "scene/node.h"
 #include "scene/scene.h"
+#include "slf/schema.h"
 
 namespace slv::scene {
 
-void GeometryNode::collect_slots(SlotTable& t) {
-  t.add(&common.solid);
-  t.add(&common.surface);
-  t.add(&common.shading);
-  t.add(&common.lod);
-  for (Slot& s : common.texture) t.add(&s);
+namespace {
+const slf::StatementSpec& declaration_of(const slf::Statement& st) {
+  const slf::StatementSpec* spec = slf::find_statement(st.keyword);
+  if (!spec) throw std::logic_error("'" + st.keyword + "' has no declaration (slf/schema.cpp)");
+  return *spec;
+}
+std::string what_of(const slf::Statement& st) { return st.id.empty() ? st.keyword : st.keyword + " " + st.id; }
+// The common attributes, or their defaults for kinds that do not declare them (the
+// parsed-but-unsupported fog, crosssection, controlpoint).
+const Slot& common_slot(const FieldValues& f, std::string_view name) {
+  static const Slot solid = make_number_slot(0), surface = [] {
+    Slot s;
+    s.source.kind = slf::Scalar::Kind::Word;
+    return s;
+  }(), shading = make_number_slot(0), lod = make_number_slot(3);
+  if (f.declares(name)) return f.scalar(name);
+  return name == "solid" ? solid : name == "surface" ? surface : name == "shading" ? shading : lod;
+}
+}  // namespace
+
+Node::Node(NodeKind kind, const slf::Statement& st, Diagnostics& d)
+    : fields_(declaration_of(st), st, what_of(st), d), kind_(kind), keyword_(st.keyword), id_(st.id), loc_(st.loc) {}
+
+GeometryNode::GeometryNode(NodeKind kind, const slf::Statement& st, Diagnostics& d)
+    : Node(kind, st, d),
+      common{common_slot(fields_, "solid"), common_slot(fields_, "surface"), common_slot(fields_, "shading"),
+             common_slot(fields_, "lod")},
+      publisher_(std::make_unique<MeshPublisher>()) {}
+
+GeometryNode::~GeometryNode() = default;
+
+void GeometryNode::publish(bool topology_changed) {
+  static const qe::Mesh empty;
+  const qe::Mesh* m = mesh();
+  publisher_->publish(m ? *m : empty, out_, stats_, topology_changed);
+}
+
+void GeometryNode::refresh(RefreshContext& ctx) {
+  InputSignatures in{fields_.signature(slf::Role::Topology), fields_.signature(slf::Role::Geometry),
+                     fields_.signature(slf::Role::View)};
+  add_inputs(ctx, in);
+  const bool topology = !evaluated_ || in.topology != last_.topology;
+  const bool geometry = !topology && in.geometry != last_.geometry;
+  const bool view = topology || geometry || in.view != last_.view;
+  if (!view) return;
+  const auto t0 = std::chrono::steady_clock::now();
+  last_ = in;
+  evaluated_ = true;
+  if (topology || geometry) {
+    bool topology_changed = true;
+    if (topology) evaluate_topology(ctx);
+    else topology_changed = evaluate_geometry(ctx);
+    ++(topology_changed ? stats_.topology_builds : stats_.geometry_updates);
+    publish(topology_changed);
+#ifndef NDEBUG
+    // The kernel's invariants after every evaluation (debug builds): a node that
+    // corrupts its mesh is caught where it did, not where the mesh is next read.
+    if (const qe::Mesh* m = mesh()) {
+      std::vector<std::string> problems = qe::check_mesh(*m, 3);
+      if (!problems.empty()) throw std::logic_error(keyword() + " " + id() + ": " + problems.front());
+    }
+#endif
+  }
+  evaluate_view(ctx);
+  stats_.eval_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
 bool RefreshContext::refresh(GeometryNode& node) {

@@ -2,9 +2,10 @@
 // when the scene takes the statement (file or `slide create`), each reported at the value:
 //  - a bare word where a number or a flag goes must be an SLF_ constant (spec 11.1); any
 //    other word (`foo`, `Inf`, `NaN`, a misspelt flag) would silently read as 0: error;
-//  - a flag field's number must be one of its family's values (`shading 99`, `lod 55`,
-//    a light `type 7`): the nodes would read it as some other value: warning.
-// (Dynamic values are checked by the nodes that read them, as they change.)
+//  - a flag field's number must be one of its declared family's values (`shading 99`,
+//    `lod 55`, a light `type 7`): warning; the node uses the field's default.
+// (Dynamic values get the same check, with the same message, when a node reads them:
+// FieldValues::flag.)
 #pragma once
 
 #include "slf/ast.h"

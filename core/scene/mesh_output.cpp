@@ -23,6 +23,24 @@ void MeshPublisher::publish(const qe::Mesh& m, GeometryOutput& out, NodeStats& s
   stats.geometry_updates = updates;
 }
 
+Overlay sites_overlay(const std::vector<glm::dvec3>& points) {
+  Overlay o;
+  o.kind = OverlayKind::Sites;
+  o.points.color = glm::vec4(1.0f, 0.35f, 0.1f, 1.0f);
+  o.points.size_px = 7.0f;
+  for (const glm::dvec3& p : points) o.points.points.push_back(glm::vec3(p));
+  return o;
+}
+
+void report_messages(Diagnostics& d, const Node& node, const std::vector<std::string>& warnings,
+                     const std::vector<std::string>& errors) {
+  const std::string who = node.keyword() + " " + node.id();
+  for (const std::string& m : warnings)
+    if (d.once(who + ":" + m)) d.warning(node.loc(), who + ": " + m);
+  for (const std::string& m : errors)
+    if (d.once(who + ":" + m)) d.error(node.loc(), who + ": " + m);
+}
+
 void mesh_stats(const qe::Mesh& m, NodeStats& s) {
   qe::Topology t = qe::topology(m);
   s.vertices = t.vertices;

@@ -3,7 +3,7 @@
 // (the yellow control mesh, the red boundary highlight).
 #pragma once
 
-#include "nodes/container/tessellate.h"
+#include "draw/tessellate.h"
 #include "quadedge/mesh.h"
 #include "scene/node.h"
 
@@ -25,8 +25,15 @@ class MeshPublisher {
   void publish(const qe::Mesh& m, GeometryOutput& out, NodeStats& stats, bool topology_changed);
 
  private:
-  nodes::Tessellator tess_;
+  draw::Tessellator tess_;
 };
+
+// The sites a node draws (terrain and generalface vertices), as orange dots.
+Overlay sites_overlay(const std::vector<glm::dvec3>& points);
+
+// An algorithm's warnings and errors, each reported once, at the node: "terrain T: ...".
+void report_messages(Diagnostics& d, const Node& node, const std::vector<std::string>& warnings,
+                     const std::vector<std::string>& errors);
 
 // Sets a node-specific counter in stats.extra (added the first time).
 void set_extra(NodeStats& stats, const std::string& key, double value);

@@ -3,11 +3,18 @@
 // frame, which the frame builder draws and container nodes (subdivision, offset, dual,
 // mirror) merge.
 //
-// Dirty tracking: each frame every node is refreshed once (children first, through
-// RefreshContext::refresh). A node compares the versions of its inputs (its slots'
-// versions, its children's output versions) with those of its last evaluation and
-// does no work when nothing changed; otherwise it rebuilds topology or only
-// positions, and bumps its output's topology_version / geometry_version.
+// Every node is made from a statement and the statement's declaration (slf/schema.h):
+// its fields become slots in `fields_` (FieldValues), which reach the slot table
+// without the node listing them.
+//
+// Dirty tracking: each frame every geometry node is refreshed once (children first,
+// through RefreshContext::refresh), by one skeleton, GeometryNode::refresh: it gathers
+// the node's input signatures by role (the declared fields' slot versions, plus what
+// the node adds in add_inputs: point lists, instanced pieces), compares them with those
+// of the last evaluation, and calls evaluate_topology, evaluate_geometry or
+// evaluate_view accordingly; it times the evaluation, counts topology builds and
+// geometry updates, publishes the result and (in debug builds) checks the result's
+// kernel invariants. A node writes only its evaluations.
 #pragma once
 
 #include <cstdint>
@@ -20,7 +27,9 @@
 #include "quadedge/builder.h"
 #include "quadedge/mesh.h"
 #include "scene/draw_list.h"
+#include "scene/field_values.h"
 #include "scene/slot.h"
+#include "slf/ast.h"
 #include "util/diagnostics.h"
 
 namespace slv::scene {
@@ -34,15 +43,10 @@ enum class NodeKind {
   Unsupported,  // parsed statements whose node kind is not implemented yet
 };
 
-// Combines versions into one signature (order-sensitive).
-inline uint64_t mix(uint64_t h, uint64_t v) {
-  return (h ^ (v + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2))) * 0xff51afd7ed558ccdull;
-}
-
 class Node {
  public:
-  Node(NodeKind kind, std::string keyword, std::string id, SourceLoc loc)
-      : kind_(kind), keyword_(std::move(keyword)), id_(std::move(id)), loc_(loc) {}
+  // Reads the statement's fields by its declaration (slf::find_statement).
+  Node(NodeKind kind, const slf::Statement& st, Diagnostics& d);
   virtual ~Node() = default;
   Node(const Node&) = delete;
   Node& operator=(const Node&) = delete;
@@ -52,12 +56,16 @@ class Node {
   const std::string& id() const { return id_; }
   SourceLoc loc() const { return loc_; }
 
-  // Hands every scripted slot to the table (called after creation).
-  virtual void collect_slots(SlotTable&) {}
+  // Hands every scripted slot to the table (called after creation): the declared
+  // fields' slots; nodes with slots of their own (coordinates, instances) add those.
+  virtual void collect_slots(SlotTable& t) { fields_.collect(t); }
   // Resolves names to nodes (after every tclinit block ran). Unresolved names are
   // diagnostics naming this statement.
   virtual void resolve(Scene&, Diagnostics&) {}
   virtual bool is_geometry() const { return false; }
+
+ protected:
+  FieldValues fields_;
 
  private:
   NodeKind kind_;
@@ -126,38 +134,69 @@ class RefreshContext {
   int depth_ = 0;  // refresh() calls in progress
 };
 
-// Common geometry fields: solid, surface, shading, lod, ribbegin, ribend, texture.
+// The attributes every geometry node takes (solid, surface, shading, lod), which the
+// frame builder reads: references into the node's fields.
 struct CommonFields {
-  Slot solid, surface, shading, lod;
-  std::string ribbegin, ribend;
-  std::vector<Slot> texture;  // kept; used by parametric primitives later
+  const Slot& solid;
+  const Slot& surface;
+  const Slot& shading;
+  const Slot& lod;
+};
+
+// The signatures of a node's inputs by role, as the refresh skeleton compares them.
+struct InputSignatures {
+  uint64_t topology = 0, geometry = 0, view = 0;
 };
 
 class GeometryNode : public Node {
  public:
-  using Node::Node;
+  GeometryNode(NodeKind kind, const slf::Statement& st, Diagnostics& d);
+  ~GeometryNode() override;
   bool is_geometry() const override { return true; }
 
-  CommonFields common;
+  const CommonFields common;
   const GeometryOutput& output() const { return out_; }
   const NodeStats& stats() const { return stats_; }
-  // Warnings and errors this node raised in its last evaluation, for the overlay.
   uint64_t refreshed_frame = 0;
   bool refreshing = false;
 
-  // Brings output() up to date; called once per frame through RefreshContext.
-  virtual void refresh(RefreshContext& ctx) = 0;
+  // Brings output() up to date; called once per frame through RefreshContext. The one
+  // refresh skeleton: see the top of this file.
+  void refresh(RefreshContext& ctx);
   // Mesh-family nodes publish their quad-edge mesh (export, stats); others nullptr.
   virtual const qe::Mesh* mesh() const { return nullptr; }
   // Group-like nodes (group, subdivision, offset, dual, mirror) have instances.
   virtual const InstanceList* instance_list() const { return nullptr; }
   // Containers draw their own output, not their instances; groups draw through.
   virtual bool draws_instances() const { return false; }
-  void collect_slots(SlotTable& t) override;
 
  protected:
+  // Inputs besides the declared fields, mixed into `in` by role: the points a node
+  // takes, the pieces a container merges (refreshing them first). Runs every frame.
+  virtual void add_inputs(RefreshContext&, InputSignatures&) {}
+  // A topology input changed (or this is the first evaluation): rebuild the result.
+  virtual void evaluate_topology(RefreshContext& ctx) = 0;
+  // Only geometry inputs changed: move the result's positions. Returns true when the
+  // result's topology changed anyway (moved points flip a triangulation's edges); by
+  // default a node re-evaluates its topology.
+  virtual bool evaluate_geometry(RefreshContext& ctx) {
+    evaluate_topology(ctx);
+    return true;
+  }
+  // Anything changed: redo what the node draws beside its result (overlays, extra
+  // surfaces, whether the surface is drawn).
+  virtual void evaluate_view(RefreshContext&) {}
+  // Makes out_ (buffers, facets for containers, versions) and the counts of stats_
+  // from the result; by default from mesh() through a MeshPublisher.
+  virtual void publish(bool topology_changed);
+
   GeometryOutput out_;
   NodeStats stats_;
+
+ private:
+  std::unique_ptr<class MeshPublisher> publisher_;
+  InputSignatures last_;
+  bool evaluated_ = false;
 };
 
 }  // namespace slv::scene

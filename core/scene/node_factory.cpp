@@ -1,13 +1,28 @@
 #include "scene/node_factory.h"
 
+#include <stdexcept>
 #include <string>
 
-#include "scene/basic_nodes.h"
-#include "scene/group_node.h"
-#include "scene/container_node.h"
-#include "scene/mesh_node.h"
-#include "scene/point_cloud_nodes.h"
-#include "scene/object_node.h"
+#include "scene/nodes/camera.h"
+#include "scene/nodes/convexhull.h"
+#include "scene/nodes/dual.h"
+#include "scene/nodes/face.h"
+#include "scene/nodes/generalface.h"
+#include "scene/nodes/group.h"
+#include "scene/nodes/light.h"
+#include "scene/nodes/mesh.h"
+#include "scene/nodes/mirror.h"
+#include "scene/nodes/object.h"
+#include "scene/nodes/offset.h"
+#include "scene/nodes/point.h"
+#include "scene/nodes/render.h"
+#include "scene/nodes/subdivision.h"
+#include "scene/nodes/surface.h"
+#include "scene/nodes/terrain.h"
+#include "scene/nodes/unsupported.h"
+#include "scene/nodes/viewport.h"
+#include "scene/nodes/window.h"
+#include "slf/schema.h"
 
 namespace slv::scene {
 
@@ -22,44 +37,50 @@ struct Entry {
   NodeFactory factory;
 };
 
+// One line per implemented statement kind.
 constexpr Entry kFactories[] = {
-    {"surface", make<SurfaceNode>},   {"point", make<PointNode>},
-    {"face", make<FaceNode>},         {"object", make<ObjectNode>},
-    {"group", make<GroupNode>},       {"arealight", make<GroupNode>},
-    {"camera", make<CameraNode>},     {"light", make<LightNode>},
-    {"window", make<WindowNode>},     {"viewport", make<ViewportNode>},
+    {"surface", make<SurfaceNode>},       {"point", make<PointNode>},
+    {"face", make<FaceNode>},             {"object", make<ObjectNode>},
+    {"group", make<GroupNode>},           {"arealight", make<GroupNode>},
+    {"camera", make<CameraNode>},         {"light", make<LightNode>},
+    {"window", make<WindowNode>},         {"viewport", make<ViewportNode>},
     {"render", make<RenderNode>},
     // The mesh family (seed chapter "Mesh Nodes").
-    {"mesh", make<MeshNode>},               {"convexhull", make_convexhull_node},
-    {"terrain", make_terrain_node},          {"generalface", make_generalface_node},
-    {"subdivision", make_subdivision_node},  {"offset", make_offset_node},
-    {"dual", make_dual_node},               {"mirror", make_mirror_node},
-    // Parsed, drawn by a later issue: primitives, curves, sweeps, CSG, fog.
-    {"sphere", make<UnsupportedNode>},      {"cylinder", make<UnsupportedNode>},
-    {"cone", make<UnsupportedNode>},        {"disk", make<UnsupportedNode>},
-    {"ring", make<UnsupportedNode>},        {"torus", make<UnsupportedNode>},
-    {"cyclide", make<UnsupportedNode>},     {"bsplinecurve", make<UnsupportedNode>},
-    {"beziercurve", make<UnsupportedNode>}, {"polyline", make<UnsupportedNode>},
-    {"crosssection", make<UnsupportedNode>},{"controlpoint", make<UnsupportedNode>},
-    {"sweep", make<UnsupportedNode>},       {"sweepmorph", make<UnsupportedNode>},
-    {"bsplinepatch", make<UnsupportedNode>},{"bezeirpatch", make<UnsupportedNode>},
-    {"nurbpatch", make<UnsupportedNode>},   {"union", make<UnsupportedNode>},
-    {"difference", make<UnsupportedNode>},  {"intersection", make<UnsupportedNode>},
-    {"fog", make<UnsupportedNode>},
+    {"mesh", make<MeshNode>},             {"convexhull", make<ConvexHullNode>},
+    {"terrain", make<TerrainNode>},       {"generalface", make<GeneralFaceNode>},
+    {"subdivision", make<SubdivisionNode>}, {"offset", make<OffsetNode>},
+    {"dual", make<DualNode>},             {"mirror", make<MirrorNode>},
 };
+
+// Checks the table against the declarations once: every entry must be a declared,
+// implemented top-level statement kind.
+const std::span<const Entry> checked_factories() {
+  static const bool checked = [] {
+    for (const Entry& e : kFactories) {
+      const slf::StatementSpec* spec = slf::find_statement(e.keyword);
+      if (!spec || !spec->top_level || !spec->implemented)
+        throw std::logic_error("node factory: '" + std::string(e.keyword) +
+                               "' is not a declared, implemented statement kind (slf/schema.cpp)");
+    }
+    return true;
+  }();
+  (void)checked;
+  return kFactories;
+}
 }  // namespace
 
 NodeFactory find_node_factory(std::string_view keyword) {
-  for (const Entry& e : kFactories)
+  for (const Entry& e : checked_factories())
     if (e.keyword == keyword) return e.factory;
+  const slf::StatementSpec* spec = slf::find_statement(keyword);
+  if (spec && spec->top_level && !spec->implemented) return make<UnsupportedNode>;
   return nullptr;
 }
 
-UnsupportedNode::UnsupportedNode(const slf::Statement& st, Diagnostics& d)
-    : GeometryNode(NodeKind::Unsupported, st.keyword, st.id, st.loc) {
-  if (d.once("unsupported:" + st.keyword))
-    d.warning(st.loc, "'" + st.keyword + "' statements are parsed but not yet supported: " +
-                          st.keyword + " " + st.id + " draws nothing");
+std::vector<std::string_view> implemented_node_keywords() {
+  std::vector<std::string_view> out;
+  for (const Entry& e : checked_factories()) out.push_back(e.keyword);
+  return out;
 }
 
 }  // namespace slv::scene

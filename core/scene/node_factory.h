@@ -1,6 +1,7 @@
-// keyword -> node constructor. Each node family adds one line to the table in
-// node_factory.cpp; statements the schema parses but no node implements yet become
-// UnsupportedNodes (a warning, nothing drawn, instancing them is not an error).
+// statement kind -> node constructor. Every entry names a declared statement kind
+// (slf/schema.cpp): the table is checked against the declarations when first used,
+// and a keyword that is declared nowhere cannot be registered. Declared kinds that no
+// node implements yet (`implemented = false`) become UnsupportedNodes.
 #pragma once
 
 #include <memory>
@@ -13,13 +14,10 @@ namespace slv::scene {
 
 using NodeFactory = std::unique_ptr<Node> (*)(const slf::Statement&, Diagnostics&);
 
-// nullptr for keywords that are not nodes (e.g. tclinit) or unknown.
+// nullptr for keywords that are not nodes (instance, the mesh's children) or unknown.
 NodeFactory find_node_factory(std::string_view keyword);
 
-class UnsupportedNode : public GeometryNode {
- public:
-  UnsupportedNode(const slf::Statement& st, Diagnostics& d);
-  void refresh(RefreshContext&) override {}
-};
+// The keywords with a factory of their own (not UnsupportedNode), for the tests.
+std::vector<std::string_view> implemented_node_keywords();
 
 }  // namespace slv::scene

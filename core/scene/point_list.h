@@ -8,7 +8,7 @@
 
 #include <glm/vec3.hpp>
 
-#include "scene/basic_nodes.h"
+#include "scene/nodes/point.h"
 #include "scene/scene.h"
 
 namespace slv::scene {

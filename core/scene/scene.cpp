@@ -2,7 +2,13 @@
 
 #include <algorithm>
 
-#include "scene/group_node.h"
+#include "scene/instances.h"
+#include "scene/nodes/face.h"
+#include "scene/nodes/point.h"
+#include "scene/nodes/render.h"
+#include "scene/nodes/surface.h"
+#include "scene/nodes/viewport.h"
+#include "scene/nodes/window.h"
 #include "scene/node_factory.h"
 #include "scene/literal_checks.h"
 

@@ -9,15 +9,22 @@
 #include <string_view>
 #include <vector>
 
-#include "scene/basic_nodes.h"
 #include "scene/draw_list.h"
 #include "scene/node.h"
+#include "scene/path.h"
 #include "scene/script_engine.h"
 #include "scene/slot.h"
 #include "slf/ast.h"
 #include "util/diagnostics.h"
 
 namespace slv::scene {
+
+class PointNode;
+class FaceNode;
+class SurfaceNode;
+class WindowNode;
+class ViewportNode;
+class RenderNode;
 
 struct FrameOptions {
   int default_width = 800, default_height = 600;     // the default view's window

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 
-#include "scene/constants.h"
+#include "slf/flags.h"
 
 namespace slv::scene {
 
@@ -18,7 +18,7 @@ NumberText classify_number(const std::string& text, double* out) {
   if (b == std::string::npos) return NumberText::NotANumber;
   size_t e = text.find_last_not_of(" \t\r\n");
   std::string t = text.substr(b, e - b + 1);
-  if (auto c = constant_value(t)) {
+  if (auto c = slf::constant_value(t)) {
     *out = *c;
     return NumberText::Finite;
   }

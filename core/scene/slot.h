@@ -15,6 +15,11 @@
 
 namespace slv::scene {
 
+// Combines versions into one signature (order-sensitive).
+inline uint64_t mix(uint64_t h, uint64_t v) {
+  return (h ^ (v + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2))) * 0xff51afd7ed558ccdull;
+}
+
 struct Slot {
   slf::Scalar source;      // what was written
   double number = 0.0;     // current value as a number (flags resolved to their value)

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "io/mesh_io.h"
-#include "scene/object_node.h"
+#include "scene/nodes/object.h"
 
 namespace slv::scene {
 

@@ -4,7 +4,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "scene/constants.h"
+#include "slf/flags.h"
 
 namespace slv::scene {
 
@@ -26,7 +26,7 @@ glm::dmat4 rotate_matrix(const glm::dvec3& axis, double degrees) {
   double len = glm::length(axis);
   if (!(len > 0.0) || !std::isfinite(len)) return glm::dmat4(1.0);
   glm::dvec3 a = axis / len;
-  double r = degrees * kPi / 180.0, c = std::cos(r), s = std::sin(r), t = 1.0 - c;
+  double r = degrees * slf::kPi / 180.0, c = std::cos(r), s = std::sin(r), t = 1.0 - c;
   glm::dmat4 m(1.0);
   // Rodrigues' formula; glm matrices are column-major: m[col][row].
   m[0][0] = t * a.x * a.x + c;       m[1][0] = t * a.x * a.y - s * a.z; m[2][0] = t * a.x * a.z + s * a.y;

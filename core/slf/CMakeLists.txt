@@ -4,7 +4,9 @@ add_library(slv_slf STATIC
   ast.cpp
   lexer.cpp
   schema.cpp
+  flags.cpp
   parser.cpp
   command.cpp
 )
-target_link_libraries(slv_slf PUBLIC slv_util)
+# schema.cpp names the algorithms' enums (header-only): a flag field declares what it reads as.
+target_link_libraries(slv_slf PUBLIC slv_util glm::glm)

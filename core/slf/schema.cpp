@@ -2,6 +2,11 @@
 // "Mesh Nodes" chapter, and the fields that real corpus files use.
 #include "slf/schema.h"
 
+#include "algorithms/delaunay/delaunay.h"
+#include "algorithms/offset/offset.h"
+#include "algorithms/subdivision/subdivision.h"
+#include "geom/predicates.h"
+
 #include <algorithm>
 #include <cctype>
 #include <deque>
@@ -65,19 +70,66 @@ ArgShape id_list(std::string_view hint = "( id ... )") {
 }
 
 // ---- fields ----------------------------------------------------------------------
-FieldSpec num(std::string_view n) { return {n, {scalar(ValueType::Number)}, 1, 1}; }
-FieldSpec flag(std::string_view n) { return {n, {scalar(ValueType::Flag)}, 1, 1}; }
-FieldSpec idf(std::string_view n) { return {n, {scalar(ValueType::Id)}, 1, 1}; }
+// Each helper makes one field declaration; the arguments after the name are its
+// default (where it has one) and its role.
+using R = Role;
+
+FieldSpec num(std::string_view n, double def, Role r = R::Frame) {
+  FieldSpec f{n, {scalar(ValueType::Number)}, 1, 1};
+  f.role = r;
+  f.defaults = {def};
+  return f;
+}
+// A flag read as a C++ enum (scene::FieldValues::flag<E>).
+template <class E>
+FieldSpec flag(std::string_view n, const FlagFamily& fam, E def, Role r) {
+  FieldSpec f{n, {scalar(ValueType::Flag)}, 1, 1};
+  f.role = r;
+  f.defaults = {static_cast<double>(static_cast<int>(def))};
+  f.family = &fam;
+  f.enum_type = &typeid(E);
+  return f;
+}
+// A flag read as a number: on/off switches, solidity.
+FieldSpec flag(std::string_view n, const FlagFamily& fam, double def, Role r) {
+  FieldSpec f{n, {scalar(ValueType::Flag)}, 1, 1};
+  f.role = r;
+  f.defaults = {def};
+  f.family = &fam;
+  return f;
+}
+FieldSpec on_off(std::string_view n, bool def, Role r) { return flag(n, flags::on_off, def ? 1.0 : 0.0, r); }
+FieldSpec idf(std::string_view n, Role r = R::Frame) {
+  FieldSpec f{n, {scalar(ValueType::Id)}, 1, 1};
+  f.role = r;
+  return f;
+}
 FieldSpec str(std::string_view n) { return {n, {scalar(ValueType::String)}, 1, 1}; }
-FieldSpec any(std::string_view n) { return {n, {scalar(ValueType::Any)}, 1, 1}; }
-FieldSpec triple(std::string_view n, std::string_view hint = "( x y z )") {
-  return {n, {list(3, hint)}, 1, 1};
+FieldSpec any(std::string_view n, Role r) {
+  FieldSpec f{n, {scalar(ValueType::Any)}, 1, 1};
+  f.role = r;
+  return f;
 }
-FieldSpec pair(std::string_view n, std::string_view hint = "( x y )") {
-  return {n, {list(2, hint)}, 1, 1};
+FieldSpec kept(FieldSpec f) {
+  f.role = R::Kept;
+  f.defaults.clear();
+  return f;
 }
-FieldSpec ids(std::string_view n, std::string_view hint = "( id ... )") {
-  return {n, {id_list(hint)}, 1, 1};
+FieldSpec triple(std::string_view n, std::string_view hint, std::vector<double> def, Role r = R::Frame) {
+  FieldSpec f{n, {list(3, hint)}, 1, 1};
+  f.role = r;
+  f.defaults = std::move(def);
+  return f;
+}
+FieldSpec pair(std::string_view n, std::string_view hint, std::vector<double> def) {
+  FieldSpec f{n, {list(2, hint)}, 1, 1};
+  f.defaults = std::move(def);
+  return f;
+}
+FieldSpec ids(std::string_view n, std::string_view hint = "( id ... )", Role r = R::Frame) {
+  FieldSpec f{n, {id_list(hint)}, 1, 1};
+  f.role = r;
+  return f;
 }
 
 FieldSpec rotate_axis_angle() {
@@ -100,16 +152,32 @@ Fields operator+(Fields a, const Fields& b) {
 }
 
 Fields rib() { return {str("ribbegin"), str("ribend")}; }
+// Attributes that instances, groups and faces pass down (spec 3.4, 11.5): the
+// innermost explicit value wins; SLF_INHERIT (0) defers upward.
+FieldSpec surface_ref() { return idf("surface"); }
+FieldSpec shading() { return flag("shading", flags::shading, Shading::Inherit, R::Frame); }
+FieldSpec lod() { return flag("lod", flags::lod, Lod::Full, R::Frame); }
+FieldSpec solid() { return flag("solid", flags::solid, 0.0, R::Frame); }  // SLF_SOLID
 // The fields every geometry node takes (spec 3.4).
-Fields common_geometry() {
-  return Fields{texture(4), flag("solid"), idf("surface"), flag("shading"), flag("lod")} +
-         rib();
-}
+Fields common_geometry() { return Fields{texture(4), solid(), surface_ref(), shading(), lod()} + rib(); }
 // group-like containers (spec 3.7; solid too, since slideui's group panel sets it).
-Fields group_attrs() {
-  return Fields{idf("surface"), flag("shading"), flag("lod"), flag("solid")} + rib();
+Fields group_attrs() { return Fields{surface_ref(), shading(), lod(), solid()} + rib(); }
+Fields transforms() {
+  Fields f = {triple("translate", "( x y z )", {}), triple("scale", "( x y z )", {}), rotate_axis_angle()};
+  for (FieldSpec& t : f) t.role = R::Transform, t.repeats = true;
+  return f;
 }
-Fields transforms() { return {triple("translate"), triple("scale"), rotate_axis_angle()}; }
+FieldSpec accuracy(Role r) { return flag("accuracy", flags::accuracy, geom::Accuracy::Float, r); }
+FieldSpec drawcontrols() { return on_off("drawcontrols", false, R::View); }
+// Vertices closer than this are welded when a container merges its instances
+// (0: the merge's own default, algorithms/container/merge.h).
+FieldSpec mergeepsilon() { return num("mergeepsilon", 0.0, R::Topology); }
+
+FieldSpec frustum() {
+  FieldSpec f{"frustum", {list(3, "( xmin ymin zmin )"), list(3, "( xmax ymax zmax )")}, 2, 2};
+  f.defaults = {-0.5, -0.5, -100.0, 0.5, 0.5, -0.01};
+  return f;
+}
 
 // ---- the table -------------------------------------------------------------------
 struct Table {
@@ -154,16 +222,16 @@ StatementSpec part(std::string_view kw, std::string_view parent, bool has_id,
 
 Table::Table() {
   const ValueType Id = ValueType::Id;
+  using namespace flags;
 
   // Children shared by several parents.
   StatementSpec& lookat =
       add(part("lookat", "instance", false, {},
-               {triple("eye"), triple("target"), triple("up")}),
+               {triple("eye", "( x y z )", {0, 0, 0}), triple("target", "( x y z )", {0, 0, -1}),
+                triple("up", "( x y z )", {0, 1, 0})}),
           false);
   StatementSpec inst = part("instance", "group", false, {scalar(Id)},
-                            Fields{idf("id"), idf("surface"), flag("shading"), flag("lod"),
-                                   flag("solid")} +
-                                transforms());
+                            Fields{idf("id"), surface_ref(), shading(), lod(), solid()} + transforms());
   inst.children = {&lookat};
   const StatementSpec* instance = &add(std::move(inst));  // listed: `slide create instance`
 
@@ -173,148 +241,158 @@ Table::Table() {
     return s;
   };
 
-  // ---- attributes and basic geometry (issue 2) ----
+  // ---- attributes and basic geometry (spec 3.1-3.5, 3.7-3.16) ----
   add(make("surface", Category::Attribute, true, {},
-           Fields{triple("color", "( r g b )"), triple("reflectivity", "( ka kd ks )"),
-                  num("exponent"), num("metallic"),
+           Fields{triple("color", "( r g b )", {0.5, 0.5, 0.5}),
+                  triple("reflectivity", "( ka kd ks )", {1.0, 1.0, 1.0}), num("exponent", 1.0),
+                  num("metallic", 0.0),
                   FieldSpec{"bitmap", {scalar(ValueType::String), scalar(ValueType::Flag)}, 1, 2}} +
                rib()));
   add(make("point", Category::Attribute, true, {list(3, "( x y z )")}, {texture(1)}));
-  add(make("face", Category::Attribute, true, {id_list("( point ... )")},
-           {idf("surface"), flag("shading"), flag("lod")}));
+  add(make("face", Category::Attribute, true, {id_list("( point ... )")}, {surface_ref(), shading(), lod()}));
   add(make("object", Category::Geometry, true, {id_list("( face ... )")}, common_geometry()));
   add(container("group", group_attrs()));
   add(make("camera", Category::Camera, true, {},
-           {flag("projection"),
-            FieldSpec{"frustum", {list(3, "( xmin ymin zmin )"), list(3, "( xmax ymax zmax )")},
-                      2, 2}}));
+           {flag("projection", flags::projection, Projection::Perspective, R::Frame),
+            frustum()}));
   add(make("light", Category::Light, true, {},
-           {flag("type"), triple("color", "( r g b )"), num("deaddistance"), num("falloff"),
-            num("angularfalloff"), num("angle")}));
+           {flag("type", flags::light_type, LightType::Ambient, R::Frame), triple("color", "( r g b )", {1, 1, 1}),
+            num("deaddistance", 1.0), num("falloff", 0.0), num("angularfalloff", 1.0), num("angle", 30.0)}));
   add(make("window", Category::Display, true, {},
-           {triple("background", "( r g b )"), pair("origin"), pair("size", "( w h )"),
-            flag("resize"), flag("ratio")}));
+           {triple("background", "( r g b )", {0, 0, 0}), pair("origin", "( x y )", {0.25, 0.25}),
+            pair("size", "( w h )", {0.5, 0.5}), on_off("resize", true, R::Frame), on_off("ratio", true, R::Frame)}));
   add(make("viewport", Category::Display, true, {scalar(Id)},
-           {pair("origin"), pair("size", "( w h )")}));
-  add(make("render", Category::Display, false, {scalar(Id), scalar(Id), scalar(Id)},
-           {idf("light"), idf("tcltag")}));
+           {pair("origin", "( x y )", {0, 0}), pair("size", "( w h )", {1, 1})}));
   {
-    StatementSpec s = container("arealight", Fields{triple("color", "( r g b )"),
-                                                    num("samples")} + group_attrs(),
-                                Category::Light);
-    add(std::move(s));
+    FieldSpec light = idf("light");
+    light.repeats = true;
+    add(make("render", Category::Display, false, {scalar(Id), scalar(Id), scalar(Id)}, {light, idf("tcltag")}));
   }
+  add(container("arealight", Fields{triple("color", "( r g b )", {1, 1, 1}), num("samples", 1)} + group_attrs(),
+                Category::Light));
 
   // ---- the mesh family (spec 3.17, 11.3; seed chapter) ----
   {
-    StatementSpec& vprop = add(part("vertexproperty", "mesh", true, {}, {flag("type")}), false);
+    StatementSpec& vprop = add(
+        part("vertexproperty", "mesh", true, {}, {flag("type", vertex_type, VertexType::Smooth, R::Topology)}),
+        false);
     StatementSpec& vertex = add(part("vertex", "mesh", true, {list(3, "( x y z )")},
-                                     {triple("normal", "( nx ny nz )"), texture(1),
+                                     {triple("normal", "( nx ny nz )", {}, R::Geometry), texture(1),
                                       idf("vertexproperty")}),
                                 false);
     StatementSpec& facet = add(part("facet", "mesh", true, {id_list("( vertex ... )")}, {}), false);
-    StatementSpec& eprop = add(part("edgeproperty", "mesh", true, {}, {num("sharpness")}), false);
-    StatementSpec& edge = add(part("edge", "mesh", true, {list(2, "( vertex vertex )", Id)},
-                                   {idf("edgeproperty")}),
-                              false);
+    StatementSpec& eprop =
+        add(part("edgeproperty", "mesh", true, {}, {num("sharpness", 0.0, R::Topology)}), false);
+    StatementSpec& edge =
+        add(part("edge", "mesh", true, {list(2, "( vertex vertex )", Id)}, {idf("edgeproperty")}), false);
     StatementSpec m = make("mesh", Category::Geometry, true, {}, common_geometry());
     m.children = {&vprop, &vertex, &facet, &eprop, &edge};
     add(std::move(m));
   }
-  const Fields delaunay = {flag("type"), flag("voronoi"), flag("accuracy"), flag("random")};
-  const Fields extras = {flag("cleanupcontour"), flag("millingcontour"),
-                         num("individualvoronoimin"), num("individualvoronoimax"),
-                         flag("drawindividualvoronoi"), flag("drawvoronoi"), flag("drawheight"),
-                         flag("drawmillingcontour")};
+  // The 2015 viewer's extra terrain and generalface fields (spec 11.3).
+  const Fields extras = {kept(on_off("cleanupcontour", false, R::Kept)),
+                         kept(on_off("millingcontour", false, R::Kept)),
+                         kept(num("individualvoronoimin", 0)),
+                         kept(num("individualvoronoimax", 0)),
+                         kept(on_off("drawindividualvoronoi", false, R::Kept)),
+                         kept(on_off("drawvoronoi", false, R::Kept)),
+                         kept(on_off("drawheight", false, R::Kept)),
+                         kept(on_off("drawmillingcontour", false, R::Kept))};
   add(make("convexhull", Category::Geometry, true, {id_list("( point ... )")},
-           common_geometry()));
+           Fields{accuracy(R::Topology)} + common_geometry()));
   add(make("terrain", Category::Geometry, true, {id_list("( point ... )")},
-           delaunay + Fields{flag("drawdelaunay"), flag("drawvertices")} + extras +
-               common_geometry()));
+           Fields{flag("type", delaunay_type, algo::DelaunayType::DivideAndConquerAlternating, R::Topology),
+                  flag("voronoi", voronoi_type, VoronoiType::Off, R::View), accuracy(R::Topology),
+                  on_off("random", false, R::Topology), on_off("drawdelaunay", true, R::View),
+                  on_off("drawvertices", false, R::View)} +
+               extras + common_geometry()));
   {
-    FieldSpec contour = ids("contour", "( point ... )");
+    FieldSpec contour = ids("contour", "( point ... )", R::Topology);
+    contour.repeats = true;
+    // No default type: without one, the seed's y-monotone sweep; a given type picks a
+    // terrain Delaunay algorithm as the starting triangulation.
+    FieldSpec type = flag("type", delaunay_type, algo::DelaunayType::DivideAndConquerAlternating, R::Topology);
+    type.defaults.clear();
     add(make("generalface", Category::Geometry, true, {id_list("( point ... )")},
-             Fields{contour} + delaunay +
-                 Fields{num("offsets"), num("offsetmin"), num("offsetmax"), flag("drawcontours"),
-                        flag("drawvertices"), flag("drawCDT"), flag("drawoffset")} +
+             Fields{contour, type, flag("voronoi", voronoi_type, VoronoiType::Off, R::View), accuracy(R::Topology),
+                    on_off("random", false, R::Topology), num("offsets", 0, R::View), num("offsetmin", 0, R::View),
+                    num("offsetmax", 0, R::View), on_off("drawcontours", false, R::View),
+                    on_off("drawvertices", false, R::View), on_off("drawCDT", true, R::View),
+                    on_off("drawoffset", false, R::View)} +
                  extras + common_geometry()));
   }
   add(container("subdivision",
-                Fields{flag("type"), num("subdivisions"), flag("drawcontrols"),
-                       flag("drawvertices"), flag("drawcurrent"), flag("errormetric"),
-                       num("tolerance"), num("facetsmax"), any("uknots"), any("uorder"),
-                       any("vknots"), any("vorder"), flag("interpolateboundary"),
-                       num("mergeepsilon")} +
+                Fields{flag("type", subdivision_type, algo::Scheme::CatmullClark, R::Topology),
+                       num("subdivisions", 0, R::Topology), drawcontrols(),
+                       kept(on_off("drawvertices", false, R::Kept)), kept(on_off("drawcurrent", false, R::Kept)),
+                       kept(flag("errormetric", error_metric, 0.0, R::Kept)), kept(num("tolerance", 0)),
+                       kept(num("facetsmax", 0)), any("uknots", R::Kept), any("uorder", R::Kept),
+                       any("vknots", R::Kept), any("vorder", R::Kept),
+                       flag("interpolateboundary", boundary_interpolation, algo::BoundaryInterpolation::EdgeOnly,
+                            R::Topology),
+                       mergeepsilon()} +
                     common_geometry()));
-  add(container("offset", Fields{flag("type"), num("height"), num("width"), flag("drawcontrols"),
-                                 num("mergeepsilon")} +
+  add(container("offset", Fields{flag("type", offset_type, algo::OffsetType::Angular, R::Topology),
+                                 num("height", 0, R::Geometry), num("width", 0, R::Geometry), drawcontrols(),
+                                 mergeepsilon()} +
                               common_geometry()));
-  add(container("dual", Fields{flag("drawcontrols"), num("mergeepsilon")} + common_geometry()));
-  add(container("mirror", Fields{flag("drawcontrols"), num("mergeepsilon")} + common_geometry()));
+  add(container("dual", Fields{drawcontrols(), mergeepsilon()} + common_geometry()));
+  add(container("mirror", Fields{drawcontrols(), mergeepsilon()} + common_geometry()));
 
   // ---- parsed and kept; built by later issues (spec 3.6, 3.18, 3.19) ----
+  // Their fields have no defaults or roles yet: no node reads them.
   auto later = [&](StatementSpec s) {
     s.implemented = false;
     return &add(std::move(s));
   };
+  auto n = [](std::string_view name) { return FieldSpec{name, {scalar(ValueType::Number)}, 1, 1}; };
+  auto f = [](std::string_view name) { return FieldSpec{name, {scalar(ValueType::Flag)}, 1, 1}; };
   // Primitives share one field set: the ones seen in real files (3.6) plus the
   // obvious counterparts (a ring's radii, theta/phi ranges).
-  const Fields prim = {num("radius"), num("height"), num("zmin"), num("zmax"),
-                       num("thetamin"), num("thetamax"), num("phimin"), num("phimax"),
-                       num("thetaslices"), num("phislices"), flag("begincap"),
-                       flag("endcap"), num("majorradius"), num("minorradius"),
-                       num("innerradius"), num("outerradius")};
+  const Fields prim = {n("radius"),      n("height"),      n("zmin"),        n("zmax"),
+                       n("thetamin"),    n("thetamax"),    n("phimin"),      n("phimax"),
+                       n("thetaslices"), n("phislices"),   f("begincap"),    f("endcap"),
+                       n("majorradius"), n("minorradius"), n("innerradius"), n("outerradius")};
   for (std::string_view kw : {"sphere", "cylinder", "cone", "disk", "ring", "torus", "cyclide"})
     later(make(kw, Category::Geometry, true, {}, prim + common_geometry()));
   {
     StatementSpec cp = make("controlpoint", Category::Attribute, true, {},
-                            Fields{idf("point"), triple("scale", "( sx sy sz )"),
-                                   triple("rotate", "( rx ry rz )"), idf("crosssection")} +
+                            Fields{idf("point"), triple("scale", "( sx sy sz )", {}),
+                                   triple("rotate", "( rx ry rz )", {}), idf("crosssection")} +
                                 rib());
     cp.end_keywords = {"endcontrolpoint", "endpoint"};  // the spec's table says endpoint
     later(std::move(cp));
   }
-  const Fields curve = {flag("drawcontrols"), num("slices"), flag("closed")};
+  const Fields curve = {f("drawcontrols"), n("slices"), f("closed")};
   later(make("bsplinecurve", Category::Geometry, true, {},
-             Fields{num("order"), FieldSpec{"knotlist", {list_range(0, -1, "( k0 k1 ... )")}, 1, 1},
-                    num("knots"), ids("controlpointlist")} +
+             Fields{n("order"), FieldSpec{"knotlist", {list_range(0, -1, "( k0 k1 ... )")}, 1, 1}, n("knots"),
+                    ids("controlpointlist")} +
                  curve + common_geometry()));
-  later(make("beziercurve", Category::Geometry, true, {},
-             Fields{ids("controlpointlist")} + curve + common_geometry()));
+  later(make("beziercurve", Category::Geometry, true, {}, Fields{ids("controlpointlist")} + curve + common_geometry()));
   later(make("polyline", Category::Geometry, true, {},
-             Fields{ids("pointlist"), flag("drawpoints")} + curve + common_geometry()));
+             Fields{ids("pointlist"), f("drawpoints")} + curve + common_geometry()));
   later(make("crosssection", Category::Attribute, true, {},
-             Fields{FieldSpec{"type", {keyword_ok(scalar(ValueType::Flag)), scalar(Id)},
-                              1, 2},
-                    idf("surface"), num("radius"), num("slices"), num("outerradius"),
-                    num("innerradius")} +
+             Fields{FieldSpec{"type", {keyword_ok(scalar(ValueType::Flag)), scalar(Id)}, 1, 2}, idf("surface"),
+                    n("radius"), n("slices"), n("outerradius"), n("innerradius")} +
                  rib()));
   {
-    StatementSpec& transform =
-        add(part("transform", "crosssection", false, {}, transforms()), false);
+    StatementSpec& transform = add(part("transform", "crosssection", false, {}, transforms()), false);
     StatementSpec& path = add(part("path", "sweep", false, {scalar(Id)},
-                                   {flag("closed"), flag("minimizetorsion"), num("symmetry"),
-                                    num("azimuth"), num("twist")}),
+                                   {f("closed"), f("minimizetorsion"), n("symmetry"), n("azimuth"), n("twist")}),
                               false);
     StatementSpec cs = part("crosssection", "sweep", false, {scalar(Id)},
-                            {idf("surface"), flag("orientation"), flag("begincap"),
-                             flag("endcap")});
+                            {idf("surface"), f("orientation"), f("begincap"), f("endcap")});
     cs.children = {&transform};
     StatementSpec& sweep_cs = add(std::move(cs), false);
     StatementSpec sw = make("sweep", Category::Geometry, true, {},
-                            Fields{flag("drawpath"), flag("drawsweep"), flag("drawcontrols"),
-                                   flag("meshtype"), num("slices")} +
+                            Fields{f("drawpath"), f("drawsweep"), f("drawcontrols"), f("meshtype"), n("slices")} +
                                 common_geometry());
     sw.children = {&path, &sweep_cs};
     later(std::move(sw));
   }
   later(make("fog", Category::Display, true, {},
-             {flag("type"), triple("color", "( r g b )"), num("start"), num("end"),
-              num("density")}));
-  for (std::string_view kw : {"union", "difference", "intersection"}) {
-    StatementSpec s = container(kw, common_geometry());
-    later(std::move(s));
-  }
+             {f("type"), triple("color", "( r g b )", {}), n("start"), n("end"), n("density")}));
+  for (std::string_view kw : {"union", "difference", "intersection"}) later(container(kw, common_geometry()));
 
   // Resynchronization keywords: file-level keywords that are never a field or a
   // child name anywhere.

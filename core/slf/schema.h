@@ -1,14 +1,23 @@
-// The SLIDE statement table: which statements exist, their positional arguments,
-// their fields with argument shapes, and the child statements each may contain.
+// The statement declarations: every statement kind of the SLIDE language, declared
+// once. A declaration gives the keyword, the positional arguments, the child
+// statements, and for every field its argument shape, its default, its flag family
+// (flags.h: the SLF_ names, their numbers, the C++ enum it reads as) and its role in
+// dirty tracking (topology, geometry or view input, or read by the frame builder).
 //
-// One table serves the .slf parser (parser.h) and the Tcl `slide create` command
-// (command.h), so a statement means the same thing whichever way it was written.
-// The scene builder walks Statements by these names. See docs/language.md.
+// From this one table come: the grammar of the .slf parser (parser.h) and of the Tcl
+// `slide create/set/get` options (command.h), the range check of every flag field
+// (scene/literal_checks.h at the literal, scene::FieldValues for dynamic values), the
+// slots of every node with their change signatures (scene/field_values.h), and the
+// node factory's keys (scene/node_factory.cpp refuses a keyword declared nowhere).
+// See docs/architecture.md, "Adding a field".
 #pragma once
 
 #include <string>
 #include <string_view>
+#include <typeinfo>
 #include <vector>
+
+#include "slf/flags.h"
 
 namespace slv::slf {
 
@@ -31,12 +40,33 @@ struct ArgShape {
   bool count_ok(int n) const { return n >= min && (max < 0 || n <= max); }
 };
 
+// What a field's change means to the node that reads it (scene::GeometryNode's
+// refresh compares the fields of each role separately).
+enum class Role : unsigned char {
+  Topology,  // a change rebuilds the node's topology: a type, a level count
+  Geometry,  // a change moves positions only: a height, a width
+  View,      // a change redraws only what the node draws beside its result: overlays
+  Frame,     // read where it is used, not by the node: surface, shading, camera, light
+  Kept,      // parsed and kept, not implemented: warns once where it is written
+  Transform, // translate, scale, rotate: applied in written order among lookat blocks,
+             // so the instance reads them from the statement itself
+};
+
 // `name arg...`: args[i] is the shape of argument i; the last shape repeats, so
 // `texture` is one list shape with 1..4 arguments.
 struct FieldSpec {
+  FieldSpec(std::string_view name_, std::vector<ArgShape> args_, int min_args_ = 1, int max_args_ = 1)
+      : name(name_), args(std::move(args_)), min_args(min_args_), max_args(max_args_) {}
+
   std::string_view name;
   std::vector<ArgShape> args;
   int min_args = 1, max_args = 1;
+  Role role = Role::Frame;
+  // The value of each scalar when the field is absent (empty: nothing, e.g. an id).
+  std::vector<double> defaults;
+  const FlagFamily* family = nullptr;       // flag fields: the values it may take
+  const std::type_info* enum_type = nullptr;  // ... and the C++ enum it reads as
+  bool repeats = false;  // each occurrence adds (generalface `contour`), none overwrites
 
   const ArgShape& shape(int i) const {
     return args[static_cast<size_t>(i) < args.size() ? static_cast<size_t>(i) : args.size() - 1];

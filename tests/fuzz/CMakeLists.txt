@@ -7,7 +7,7 @@
 set(SLF_DIR ${PROJECT_SOURCE_DIR}/core/slf)
 set(SLF_FUZZ_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_parse.cpp
-  ${SLF_DIR}/ast.cpp ${SLF_DIR}/lexer.cpp ${SLF_DIR}/schema.cpp ${SLF_DIR}/parser.cpp
+  ${SLF_DIR}/ast.cpp ${SLF_DIR}/lexer.cpp ${SLF_DIR}/schema.cpp ${SLF_DIR}/flags.cpp ${SLF_DIR}/parser.cpp
   ${SLF_DIR}/command.cpp ${PROJECT_SOURCE_DIR}/core/util/diagnostics.cpp)
 set(SLF_SEEDS ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
 

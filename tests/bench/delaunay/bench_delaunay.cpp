@@ -27,7 +27,7 @@
 #include <string>
 #include <vector>
 
-#include "nodes/delaunay/delaunay.h"
+#include "algorithms/delaunay/delaunay.h"
 #include "../interleaved.h"
 #include "util/parallel.h"
 
@@ -68,9 +68,9 @@ static bench::PairedRatio paired_ratio(const std::function<void()>& ours, const 
       pairs);
 }
 
-static bool is_dc(nodes::DelaunayType t) {
-  return t == nodes::DelaunayType::DivideAndConquer ||
-         t == nodes::DelaunayType::DivideAndConquerAlternating;
+static bool is_dc(algo::DelaunayType t) {
+  return t == algo::DelaunayType::DivideAndConquer ||
+         t == algo::DelaunayType::DivideAndConquerAlternating;
 }
 
 // pairs > 0: also the paired ratios of the divide and conquer types (1 and 2 threads).
@@ -87,18 +87,18 @@ static void run(const char* label, const std::vector<glm::dvec2>& pts, int reps,
   const double tc = best_of(reps, cgal);
   std::printf("%-28s n=%-8zu CGAL DT2 (Epick, range)        %8.3f s  (%zu triangles)\n", label,
               pts.size(), tc, cgal_faces);
-  const nodes::DelaunayType types[] = {
-      nodes::DelaunayType::DivideAndConquer, nodes::DelaunayType::DivideAndConquerAlternating,
-      nodes::DelaunayType::Incremental, nodes::DelaunayType::IncrementalNoBound,
-      nodes::DelaunayType::ConvexHull, nodes::DelaunayType::IncrementalSlow};
+  const algo::DelaunayType types[] = {
+      algo::DelaunayType::DivideAndConquer, algo::DelaunayType::DivideAndConquerAlternating,
+      algo::DelaunayType::Incremental, algo::DelaunayType::IncrementalNoBound,
+      algo::DelaunayType::ConvexHull, algo::DelaunayType::IncrementalSlow};
   for (auto t : types) {
-    if (t == nodes::DelaunayType::IncrementalSlow && !with_slow) continue;
+    if (t == algo::DelaunayType::IncrementalSlow && !with_slow) continue;
     if (g_dc_only && !is_dc(t)) continue;
     size_t tris = 0;
-    nodes::DelaunayStats st;
+    algo::DelaunayStats st;
     auto build = [&] {
       qe::Mesh m;
-      auto r = nodes::delaunay(pts, t, geom::Accuracy::Float, true, m);
+      auto r = algo::delaunay(pts, t, geom::Accuracy::Float, true, m);
       tris = r.stats.triangles;
       st = r.stats;
     };
@@ -120,7 +120,7 @@ static void run(const char* label, const std::vector<glm::dvec2>& pts, int reps,
       if (idle < 1e30) std::snprintf(est, sizeof est, " [idle estimate %.1f ms, %.2fx]", idle * 1e3, tc / idle);
       std::printf("%-28s n=%-8zu %-32s ours %8.1f ms (1 thread) %8.1f ms (2 threads, wall) | CGAL %8.1f ms"
                   " | ratio %.2fx / %.2fx%s  (%zu triangles)\n",
-                  label, pts.size(), nodes::to_string(t), one * 1e3, two * 1e3, tc * 1e3, tc / one,
+                  label, pts.size(), algo::to_string(t), one * 1e3, two * 1e3, tc * 1e3, tc / one,
                   tc / two, est, tris);
       if (pairs > 0) {
         const bench::PairedRatio p1 = paired_ratio(build, cgal, pairs, false);
@@ -133,9 +133,9 @@ static void run(const char* label, const std::vector<glm::dvec2>& pts, int reps,
       }
       continue;
     }
-    const double to = best_of(t == nodes::DelaunayType::IncrementalSlow ? 1 : reps, build);
+    const double to = best_of(t == algo::DelaunayType::IncrementalSlow ? 1 : reps, build);
     std::printf("%-28s n=%-8zu %-32s %8.3f s  (%zu triangles)  CGAL/ours = %.2f\n", label,
-                pts.size(), nodes::to_string(t), to, tris, tc / to);
+                pts.size(), algo::to_string(t), to, tris, tc / to);
   }
 }
 
@@ -185,7 +185,7 @@ int main(int argc, char** argv) {
   // A terrain of 1e4 points moving every frame: repair by flips vs rebuild.
   auto pts = uniform(10000, 4);
   qe::Mesh m;
-  nodes::delaunay(pts, nodes::DelaunayType::DivideAndConquer, geom::Accuracy::Float, false, m);
+  algo::delaunay(pts, algo::DelaunayType::DivideAndConquer, geom::Accuracy::Float, false, m);
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> ang(0, 6.283185307179586);
   std::vector<double> phase(pts.size());
@@ -198,18 +198,18 @@ int main(int argc, char** argv) {
     // Each point circles its rest position (radius 1e-3 of the domain).
     for (size_t i = 0; i < pts.size(); ++i)
       pts[i] = base[i] + 1e-3 * glm::dvec2{std::cos(phase[i] + 0.05 * f), std::sin(phase[i] + 0.05 * f)};
-    nodes::RepairStats st;
-    if (nodes::repair_by_flips(m, pts, geom::Accuracy::Float, &st)) {
+    algo::RepairStats st;
+    if (algo::repair_by_flips(m, pts, geom::Accuracy::Float, &st)) {
       ++repaired;
       flips += st.flips;
     } else {
-      nodes::delaunay(pts, nodes::DelaunayType::DivideAndConquer, geom::Accuracy::Float, false, m);
+      algo::delaunay(pts, algo::DelaunayType::DivideAndConquer, geom::Accuracy::Float, false, m);
     }
   }
   const double per = (cpu_now() - t0) / frames;
   const double rebuild = best_of(5, [&] {
     qe::Mesh r;
-    nodes::delaunay(pts, nodes::DelaunayType::DivideAndConquer, geom::Accuracy::Float, false, r);
+    algo::delaunay(pts, algo::DelaunayType::DivideAndConquer, geom::Accuracy::Float, false, r);
   });
   std::printf("moving terrain n=10000: %.3f ms/frame (%d/%d frames repaired by flips, %.1f flips/frame; "
               "rebuild alone %.3f ms)\n",

@@ -20,12 +20,12 @@
 #include <boost/polygon/voronoi.hpp>
 
 #include "../../unit/generalface/cgal_oracles.h"
-#include "nodes/generalface/generalface.h"
+#include "algorithms/generalface/generalface.h"
 #include "quadedge/mesh.h"
 
 using glm::dvec2;
 using glm::dvec3;
-using slv::nodes::GeneralFaceInput;
+using slv::algo::GeneralFaceInput;
 
 namespace {
 
@@ -90,21 +90,21 @@ static void cdt_bench(int reps, const char* label) {
   GeneralFaceInput mono = in, ins = in;
   mono.type = -1;
   ins.type = 3;
-  slv::nodes::GeneralFaceStats sm, si;  // kept so the work cannot be optimised away
+  slv::algo::GeneralFaceStats sm, si;  // kept so the work cannot be optimised away
   const double t_mono = best_ms(reps, [&] {
     slv::qe::Mesh m;
-    sm = slv::nodes::triangulate_general_face(mono, m).stats;
+    sm = slv::algo::triangulate_general_face(mono, m).stats;
     tri_mono = sm.triangles;
   });
   // A scene node keeps its mesh and rebuilds into it (Mesh::clear keeps capacity).
   slv::qe::Mesh kept;
   const double t_mono_kept = best_ms(reps, [&] {
-    sm = slv::nodes::triangulate_general_face(mono, kept).stats;
+    sm = slv::algo::triangulate_general_face(mono, kept).stats;
     tri_mono = sm.triangles;
   });
   const double t_ins = best_ms(reps, [&] {
     slv::qe::Mesh m;
-    si = slv::nodes::triangulate_general_face(ins, m).stats;
+    si = slv::algo::triangulate_general_face(ins, m).stats;
     tri_ins = si.triangles;
   });
   const double t_cgal = best_ms(reps, [&] { tri_cgal = gft::cgal_cdt(pts, edges, false).inside; });
@@ -135,7 +135,7 @@ int main(int argc, char** argv) {
     std::vector<std::pair<size_t, size_t>> edges;
     flatten(in, pts, edges);
     size_t ours_edges = 0, boost_edges = 0, sdg_vertices = 0;
-    const double t_ours = best_ms(reps, [&] { ours_edges = slv::nodes::segment_voronoi(in, 1e-4).edge_count(); });
+    const double t_ours = best_ms(reps, [&] { ours_edges = slv::algo::segment_voronoi(in, 1e-4).edge_count(); });
     const double t_boost = best_ms(reps, [&] {
       namespace bp = boost::polygon;
       std::vector<bp::segment_data<int>> segs;
@@ -164,14 +164,14 @@ int main(int argc, char** argv) {
       const double r = 10 * (1 + 0.15 * std::sin(7 * th) + 0.03 * u(rng));
       in.outer.emplace_back(r * std::cos(th), r * std::sin(th), 0);
     }
-    const double t_vd = best_ms(reps, [&] { (void)slv::nodes::segment_voronoi(in, 1e-3); });
-    const auto vd = slv::nodes::segment_voronoi(in, 1e-3);
-    const auto ds = slv::nodes::offset_distances(10, 0.1, 5.0);
+    const double t_vd = best_ms(reps, [&] { (void)slv::algo::segment_voronoi(in, 1e-3); });
+    const auto vd = slv::algo::segment_voronoi(in, 1e-3);
+    const auto ds = slv::algo::offset_distances(10, 0.1, 5.0);
     size_t loops = 0, points = 0;
     const double t_all = best_ms(reps * 5, [&] {
       loops = points = 0;
       for (double d : ds) {
-        const auto l = slv::nodes::offset_contours(vd, d, 1e-3);
+        const auto l = slv::algo::offset_contours(vd, d, 1e-3);
         loops += l.size();
         for (auto& x : l) points += x.points.size();
       }

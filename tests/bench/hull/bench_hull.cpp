@@ -17,7 +17,7 @@ extern "C" {
 #include <functional>
 #include <random>
 
-#include "nodes/hull/hull.h"
+#include "algorithms/hull/hull.h"
 
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 
@@ -42,7 +42,7 @@ static void run(const char* label, const std::vector<glm::dvec3>& pts, int reps)
   size_t ours_v = 0, qh_v = 0, cg_v = 0;
   const double to = best_of(reps, [&] {
     slv::qe::Mesh m;
-    auto r = slv::nodes::convex_hull(pts, slv::geom::Accuracy::Float, m);
+    auto r = slv::algo::convex_hull(pts, slv::geom::Accuracy::Float, m);
     ours_v = r.stats.hull_vertices;
   });
   std::vector<coordT> flat(3 * pts.size());

@@ -15,7 +15,7 @@
 #include <malloc.h>
 
 #include "cgal_peer.h"
-#include "nodes/container/tessellate.h"
+#include "draw/tessellate.h"
 #include "quadedge/builder.h"
 #include "quadedge/checks.h"
 
@@ -118,8 +118,8 @@ int main(int argc, char** argv) {
   qe::Mesh m;
   const qe::BuildReport report = qe::build_mesh(soup, m);
   qe::PolygonSoup moved = soup;
-  scene::MeshBuffers buffers;
-  nodes::Tessellator tess;
+  draw::MeshBuffers buffers;
+  draw::Tessellator tess;
   const double t_tess_build = seconds([&] { tess.build(m, buffers); }, repeats);
   int frame = 0;
   const double t_copy = seconds([&] {

@@ -13,15 +13,15 @@
 #include <vector>
 
 #include "cgal_peer.h"
-#include "nodes/offset/offset.h"
-#include "nodes/offset/self_intersections.h"
+#include "algorithms/offset/offset.h"
+#include "algorithms/offset/self_intersections.h"
 #include "quadedge/builder.h"
 #include "quadedge/traverse.h"
 
 namespace {
 
-using slv::nodes::OffsetType;
-using slv::nodes::Offsetter;
+using slv::algo::OffsetType;
+using slv::algo::Offsetter;
 namespace qe = slv::qe;
 
 double now_ms() {
@@ -123,7 +123,7 @@ void bench_intersections(const qe::Mesh& input, double height) {
   qe::Mesh tm;
   qe::build_mesh(tris, tm);
   size_t ours = 0, peer = 0;
-  const double t_ours = median_ms(3, [&](int) { ours = slv::nodes::count_intersecting_facet_pairs(tm); });
+  const double t_ours = median_ms(3, [&](int) { ours = slv::algo::count_intersecting_facet_pairs(tm); });
   const double t_peer = median_ms(1, [&](int) {
     peer = cgal_intersecting_triangle_pairs(tris.positions, tris.facet_vertices);
   });

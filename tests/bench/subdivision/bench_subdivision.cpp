@@ -33,10 +33,10 @@
 #include <opensubdiv/far/topologyDescriptor.h>
 #include <opensubdiv/far/topologyRefinerFactory.h>
 
-#include "nodes/subdivision/control_level.h"
-#include "nodes/subdivision/limit_normals.h"
-#include "nodes/subdivision/primal_scheme.h"
-#include "nodes/subdivision/subdivision.h"
+#include "algorithms/subdivision/control_level.h"
+#include "algorithms/subdivision/limit_normals.h"
+#include "algorithms/subdivision/primal_scheme.h"
+#include "algorithms/subdivision/subdivision.h"
 #include "../interleaved.h"
 #include "quadedge/builder.h"
 #include "util/parallel.h"
@@ -122,8 +122,8 @@ slv::qe::PolygonSoup torus(int nu, int nv, bool triangles) {
   return s;
 }
 
-slv::nodes::SubdivisionOptions options(slv::nodes::Scheme scheme, int level, bool normals) {
-  slv::nodes::SubdivisionOptions o{scheme, level, slv::nodes::BoundaryInterpolation::EdgeOnly};
+slv::algo::SubdivisionOptions options(slv::algo::Scheme scheme, int level, bool normals) {
+  slv::algo::SubdivisionOptions o{scheme, level, slv::algo::BoundaryInterpolation::EdgeOnly};
   o.limit_normals = normals;
   return o;
 }
@@ -165,15 +165,15 @@ void osd_primvar(Far::TopologyRefiner& r, std::vector<Vtx>& buf, int level) {
 // Our refine loop alone, as the Subdivider runs it but without positions and without
 // the output mesh: the topology of levels 0 .. level-1 and the tables of every level
 // (the last level's rows need only its parent, so that level's topology is not built).
-double our_table_build(const slv::qe::Mesh& control, slv::nodes::Scheme scheme, int level) {
-  using namespace slv::nodes::subdiv;
-  auto s = scheme == slv::nodes::Scheme::Loop ? make_loop() : make_catmull_clark();
+double our_table_build(const slv::qe::Mesh& control, slv::algo::Scheme scheme, int level) {
+  using namespace slv::algo::subdiv;
+  auto s = scheme == slv::algo::Scheme::Loop ? make_loop() : make_catmull_clark();
   std::vector<Level> levels(level + 1);
   std::vector<StencilTable> tables(level);  // kept between runs, as the engine keeps them
   return time_ms([&] {
     ControlLevelReport rep;
-    levels[0] = control_level(control, slv::nodes::BoundaryInterpolation::EdgeOnly,
-                              scheme == slv::nodes::Scheme::Loop, rep);
+    levels[0] = control_level(control, slv::algo::BoundaryInterpolation::EdgeOnly,
+                              scheme == slv::algo::Scheme::Loop, rep);
     build_incidence(levels[0]);  // the splits give their children incidence
     for (int l = 0; l < level; ++l) {
       primal_rows(levels[l], *s, tables[l]);
@@ -182,15 +182,15 @@ double our_table_build(const slv::qe::Mesh& control, slv::nodes::Scheme scheme, 
   }, 5);
 }
 
-void run(const char* name, const slv::qe::PolygonSoup& soup, slv::nodes::Scheme scheme, int level) {
-  const bool loop = scheme == slv::nodes::Scheme::Loop;
+void run(const char* name, const slv::qe::PolygonSoup& soup, slv::algo::Scheme scheme, int level) {
+  const bool loop = scheme == slv::algo::Scheme::Loop;
   slv::qe::Mesh control;
   slv::qe::build_mesh(soup, control);
   std::printf("\n== %s: %zu control faces, level %d\n", name, soup.facet_count(), level);
 
   // ---- 1. full refinement
   const size_t heap0 = heap_bytes();
-  slv::nodes::Subdivider ours;
+  slv::algo::Subdivider ours;
   ours.set_threads(1);
   const double ours_full1 = time_ms([&] { ours.rebuild(control, options(scheme, level, false)); }, 5);
   const size_t ours_heap = heap_bytes() - heap0;
@@ -306,7 +306,7 @@ void run(const char* name, const slv::qe::PolygonSoup& soup, slv::nodes::Scheme 
   bool& two = slv::util::second_thread_allowed();
   const bool saved = two;
   two = false;
-  slv::nodes::subdiv::LimitNormals ln;
+  slv::algo::subdiv::LimitNormals ln;
   const double ours_prep = time_ms([&] { ln.prepare(ours.result(), !loop); }, 3);
   const double ours_n1 = time_ms([&] { ln.evaluate(ours.result(), normals); }, 5);
   two = true;
@@ -340,13 +340,13 @@ int main(int argc, char** argv) {
   }
   std::printf("slideview subdivision benchmark, %s memory (best of several runs; ratios > 1 mean we are faster)\n",
               cold ? "cold" : "warm");
-  run("Catmull-Clark, torus 128x128", torus(128, 128, false), slv::nodes::Scheme::CatmullClark, 3);
-  run("Loop, torus 128x128 triangulated", torus(128, 128, true), slv::nodes::Scheme::Loop, 3);
+  run("Catmull-Clark, torus 128x128", torus(128, 128, false), slv::algo::Scheme::CatmullClark, 3);
+  run("Loop, torus 128x128 triangulated", torus(128, 128, true), slv::algo::Scheme::Loop, 3);
   {
     slv::qe::Mesh cage;
     slv::qe::build_mesh(torus(50, 40, false), cage);
-    slv::nodes::Subdivider s;
-    s.rebuild(cage, options(slv::nodes::Scheme::CatmullClark, 3, true));  // as the node runs it
+    slv::algo::Subdivider s;
+    s.rebuild(cage, options(slv::algo::Scheme::CatmullClark, 3, true));  // as the node runs it
     std::vector<glm::dvec3> p = cage.position;
     for (auto& q : p) q.z += 0.01;
     s.set_threads(1);

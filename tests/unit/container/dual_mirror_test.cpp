@@ -7,12 +7,12 @@
 #include <set>
 
 #include "io/mesh_io.h"
-#include "nodes/container/dual.h"
-#include "nodes/container/mirror.h"
-#include "nodes/container/tessellate.h"
+#include "algorithms/container/dual.h"
+#include "algorithms/container/mirror.h"
+#include "draw/tessellate.h"
 #include "pieces.h"
 
-namespace slv::nodes {
+namespace slv::algo {
 namespace {
 
 qe::Mesh merged_cube() {
@@ -174,10 +174,10 @@ TEST(Mirror, SectorNormalsFollowTheReversedRings) {
   }
   // Tessellated, every triangle corner of the mirror has the negated normal of the
   // original's corner at the same place on the same facet.
-  scene::MeshBuffers a, b;
-  tessellate(m, a);
-  tessellate(mir, b);
-  auto corners = [](const scene::MeshBuffers& t, float sign) {
+  draw::MeshBuffers a, b;
+  draw::tessellate(m, a);
+  draw::tessellate(mir, b);
+  auto corners = [](const draw::MeshBuffers& t, float sign) {
     std::vector<std::array<float, 9>> out;  // facet normal (sign-corrected), position, shading normal
     for (size_t i = 0; i < t.triangles.size(); i += 3) {
       const glm::vec3 p0 = t.positions[t.triangles[i]], p1 = t.positions[t.triangles[i + 1]], p2 = t.positions[t.triangles[i + 2]];
@@ -207,4 +207,4 @@ TEST(Mirror, OpenMeshKeepsItsHole) {
 }
 
 }  // namespace
-}  // namespace slv::nodes
+}  // namespace slv::algo

@@ -6,7 +6,7 @@
 
 #include "pieces.h"
 
-namespace slv::nodes {
+namespace slv::algo {
 namespace {
 
 TEST(Merge, SixSquaresMakeACube) {
@@ -150,9 +150,9 @@ TEST(Merge, ManyPiecesWeldInLinearTime) {
 }
 
 }  // namespace
-}  // namespace slv::nodes
+}  // namespace slv::algo
 
-namespace slv::nodes {
+namespace slv::algo {
 namespace {
 
 // A closed torus cut into random pieces; each piece is stored in its own frame (the
@@ -212,4 +212,4 @@ TEST(Merge, RandomlyInstancedPiecesReassembleATorus) {
 }
 
 }  // namespace
-}  // namespace slv::nodes
+}  // namespace slv::algo

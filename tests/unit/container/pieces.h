@@ -4,11 +4,11 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "nodes/container/merge.h"
+#include "algorithms/container/merge.h"
 #include "quadedge/checks.h"
 #include "quadedge/traverse.h"
 
-namespace slv::nodes::test {
+namespace slv::algo::test {
 
 // Unit square in z = 0, counterclockwise seen from +z.
 inline qe::PolygonSoup square() {
@@ -48,4 +48,4 @@ inline double signed_volume(const qe::Mesh& m) {
   return v;
 }
 
-}  // namespace slv::nodes::test
+}  // namespace slv::algo::test

@@ -1,4 +1,4 @@
-// Tessellation into scene::MeshBuffers and its position-only update.
+// Tessellation into MeshBuffers and its position-only update.
 #include <algorithm>
 #include <cmath>
 
@@ -6,12 +6,13 @@
 
 #include <glm/geometric.hpp>
 
-#include "nodes/container/tessellate.h"
+#include "draw/tessellate.h"
 #include "quadedge/checks.h"
 #include "pieces.h"
 #include "util/parallel.h"
 
-namespace slv::nodes {
+namespace slv::draw {
+using namespace slv::algo;  // merge_pieces, the container algorithms
 namespace {
 
 qe::Mesh unit_cube(std::vector<qe::EdgeTag> tags = {}) {
@@ -31,7 +32,7 @@ qe::Mesh unit_cube(std::vector<qe::EdgeTag> tags = {}) {
 
 TEST(Tessellate, CubeTrianglesNormalsEdgesBox) {
   const qe::Mesh m = unit_cube();
-  scene::MeshBuffers b;
+  MeshBuffers b;
   Tessellator t;
   t.build(m, b);
   EXPECT_NE(b.id, 0u);
@@ -65,7 +66,7 @@ TEST(Tessellate, AngleWeightingIgnoresHowFacetsAreSplit) {
   s.add_facet({0, 3, 4});
   qe::Mesh m;
   qe::build_mesh(s, m);
-  scene::MeshBuffers b;
+  MeshBuffers b;
   tessellate(m, b);
   for (const glm::vec3& n : b.normals) EXPECT_NEAR(n.z, 1.0f, 1e-6f);
 }
@@ -79,7 +80,7 @@ TEST(Tessellate, AngleWeightsFollowTheCornerAngles) {
   s.add_facet({0, 3, 1});  // 45 degrees at 0, normal +y
   qe::Mesh m;
   qe::build_mesh(s, m);
-  scene::MeshBuffers b;
+  MeshBuffers b;
   tessellate(m, b);
   const glm::vec3 want = glm::normalize(glm::vec3(0, 0.25f, 0.5f));
   EXPECT_NEAR(glm::dot(b.normals[0], want), 1.0f, 1e-6f);
@@ -90,7 +91,7 @@ TEST(Tessellate, AngleWeightsFollowTheCornerAngles) {
 TEST(Tessellate, BatchesBySurface) {
   qe::Mesh m = unit_cube();
   m.face_surface = {2, 1, 2, 1, 0, 2};
-  scene::MeshBuffers b;
+  MeshBuffers b;
   tessellate(m, b);
   ASSERT_EQ(b.batches.size(), 3u);
   EXPECT_EQ(b.batches[0].surface, 0);
@@ -106,14 +107,14 @@ TEST(Tessellate, BatchesBySurface) {
 TEST(Tessellate, GivenNormalsAreUsed) {
   qe::Mesh m = unit_cube();
   m.normal.assign(8, glm::dvec3(0, 1, 0));
-  scene::MeshBuffers b;
+  MeshBuffers b;
   tessellate(m, b);
   for (const glm::vec3& n : b.normals) EXPECT_EQ(n, glm::vec3(0, 1, 0));
 }
 
 TEST(Tessellate, PositionUpdateKeepsIndices) {
   qe::Mesh m = unit_cube();
-  scene::MeshBuffers b;
+  MeshBuffers b;
   Tessellator t;
   t.build(m, b);
   const auto tris = b.triangles;
@@ -143,7 +144,7 @@ TEST(Tessellate, BoundaryAndEdgeSegments) {
 
 TEST(Tessellate, EmptyMesh) {
   qe::Mesh m;
-  scene::MeshBuffers b;
+  MeshBuffers b;
   tessellate(m, b);
   EXPECT_TRUE(b.triangles.empty());
   EXPECT_EQ(b.bbox_min, glm::vec3(0.0f));
@@ -167,7 +168,7 @@ TEST(Tessellate, TwoThreadNormalsMatchOneThread) {
   qe::build_mesh(s, m);
   bool& allowed = util::second_thread_allowed();
   const bool saved = allowed;
-  scene::MeshBuffers one, two;
+  MeshBuffers one, two;
   allowed = false;
   Tessellator().build(m, one);
   allowed = true;
@@ -194,7 +195,7 @@ TEST(Tessellate, SharpCubeSplitsEveryCornerIntoThree) {
       if (!(a & bit)) tags.push_back({a, a | bit, 10.0f});
   ASSERT_EQ(tags.size(), 12u);
   const qe::Mesh m = unit_cube(tags);
-  scene::MeshBuffers b;
+  MeshBuffers b;
   tessellate(m, b);
   ASSERT_EQ(b.positions.size(), 24u);
   ASSERT_EQ(b.normals.size(), 24u);
@@ -217,7 +218,7 @@ TEST(Tessellate, SharpCubeSplitsEveryCornerIntoThree) {
 // the others and a dart (one sharp edge) stay whole.
 TEST(Tessellate, CreaseLoopSplitsInTwoSectors) {
   const qe::Mesh m = unit_cube({{4, 5, 10.0f}, {5, 7, 10.0f}, {7, 6, 0.5f}, {6, 4, 2.0f}});  // semi-sharp counts
-  scene::MeshBuffers b;
+  MeshBuffers b;
   Tessellator t;
   t.build(m, b);
   ASSERT_EQ(b.positions.size(), 12u);
@@ -250,7 +251,7 @@ TEST(Tessellate, CreaseLoopSplitsInTwoSectors) {
   EXPECT_EQ(b.triangles, tris);
   for (size_t k = 8; k < 12; ++k) EXPECT_GE(b.positions[k].z, 4.0f - 1e-6f);  // copies of top vertices
 
-  scene::MeshBuffers dart;
+  MeshBuffers dart;
   tessellate(unit_cube({{4, 5, 10.0f}}), dart);
   EXPECT_EQ(dart.positions.size(), 8u);
 }
@@ -259,7 +260,7 @@ TEST(Tessellate, CreaseLoopSplitsInTwoSectors) {
 TEST(Tessellate, GivenNormalsWithCreases) {
   qe::Mesh m = unit_cube({{4, 5, 10.0f}, {5, 7, 10.0f}, {7, 6, 10.0f}, {6, 4, 10.0f}});
   m.normal.assign(8, glm::dvec3(0, 1, 0));
-  scene::MeshBuffers b;
+  MeshBuffers b;
   tessellate(m, b);
   ASSERT_EQ(b.normals.size(), 12u);
   for (size_t v = 0; v < 4; ++v) EXPECT_EQ(b.normals[v], glm::vec3(0, 1, 0));
@@ -290,7 +291,7 @@ TEST(Tessellate, GivenSectorNormals) {
   ASSERT_EQ(labels.size(), 7u);
   m.sector_normal = labels;
   EXPECT_TRUE(qe::check_mesh(m).empty());
-  scene::MeshBuffers b;
+  MeshBuffers b;
   tessellate(m, b);
   ASSERT_EQ(b.normals.size(), 12u);
   for (size_t v = 0; v < 4; ++v) EXPECT_EQ(b.normals[v], glm::vec3(0, 1, 0));  // not split
@@ -334,15 +335,15 @@ TEST(Tessellate, BoundarySharpnessDoesNotSplit) {
   s.edge_tags = {{0, 1, 10.0f}, {1, 2, 10.0f}, {2, 5, 10.0f}};
   qe::Mesh m;
   qe::build_mesh(s, m);
-  scene::MeshBuffers b;
+  MeshBuffers b;
   tessellate(m, b);
   EXPECT_EQ(b.positions.size(), 6u);
 }
 
 }  // namespace
-}  // namespace slv::nodes
+}  // namespace slv::draw
 
-namespace slv::nodes {
+namespace slv::draw {
 namespace {
 
 // Random creases on meshes with holes and high valences: the split stays consistent
@@ -375,7 +376,7 @@ TEST(Tessellate, RandomCreasesKeepTheBuffersConsistent) {
     qe::Mesh m;
     qe::build_mesh(s, m);
     if (trial % 3 == 0) m.normal.assign(m.vertex_count(), glm::dvec3(0, 0, 1));
-    scene::MeshBuffers b;
+    MeshBuffers b;
     Tessellator t;
     t.build(m, b);
     SCOPED_TRACE("trial " + std::to_string(trial));
@@ -398,4 +399,4 @@ TEST(Tessellate, RandomCreasesKeepTheBuffersConsistent) {
 }
 
 }  // namespace
-}  // namespace slv::nodes
+}  // namespace slv::draw

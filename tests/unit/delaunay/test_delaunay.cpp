@@ -15,13 +15,13 @@
 #include <random>
 #include <set>
 
-#include "nodes/delaunay/delaunay.h"
+#include "algorithms/delaunay/delaunay.h"
 #include "quadedge/checks.h"
 #include "util/parallel.h"
 
 using slv::geom::Accuracy;
-using slv::nodes::DelaunayResult;
-using slv::nodes::DelaunayType;
+using slv::algo::DelaunayResult;
+using slv::algo::DelaunayType;
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Pt = K::Point_2;
 
@@ -200,7 +200,7 @@ struct Case {
 };
 
 std::string name(const ::testing::TestParamInfo<Case>& i) {
-  return std::string(slv::nodes::to_string(i.param.type)) +
+  return std::string(slv::algo::to_string(i.param.type)) +
          (i.param.acc == Accuracy::Exact ? "_EXACT" : "_FLOAT") + (i.param.randomize ? "_random" : "");
 }
 
@@ -219,7 +219,7 @@ class DelaunayAll : public ::testing::TestWithParam<Case> {
   void run(const std::vector<glm::dvec2>& pts, bool compare_cgal = false) {
     slv::qe::Mesh m;
     const Case c = GetParam();
-    DelaunayResult r = slv::nodes::delaunay(pts, c.type, c.acc, c.randomize, m);
+    DelaunayResult r = slv::algo::delaunay(pts, c.type, c.acc, c.randomize, m);
     expect_delaunay(pts, m, r);
     if (compare_cgal) {
       EXPECT_EQ(mesh_edges(m), cgal_edges(pts));
@@ -291,15 +291,15 @@ TEST(DelaunayEdgeCases, NaiveOnDegenerateInputTerminates) {
   for (auto& q : g) p.push_back(q * 0.1 + glm::dvec2{1e-17, 0});
   for (auto t : kTypes) {
     slv::qe::Mesh m;
-    auto r = slv::nodes::delaunay(p, t, Accuracy::FloatNaive, true, m);
+    auto r = slv::algo::delaunay(p, t, Accuracy::FloatNaive, true, m);
     EXPECT_TRUE(r.ok);
-    EXPECT_TRUE(slv::qe::check_mesh(m).empty()) << slv::nodes::to_string(t);
+    EXPECT_TRUE(slv::qe::check_mesh(m).empty()) << slv::algo::to_string(t);
   }
 }
 
 TEST(DelaunayEdgeCases, NonFiniteIsAnError) {
   slv::qe::Mesh m;
-  auto r = slv::nodes::delaunay({{0, 0}, {INFINITY, 1}, {1, 0}}, DelaunayType::DivideAndConquer,
+  auto r = slv::algo::delaunay({{0, 0}, {INFINITY, 1}, {1, 0}}, DelaunayType::DivideAndConquer,
                                 Accuracy::Float, false, m);
   EXPECT_FALSE(r.ok);
   EXPECT_FALSE(r.errors.empty());
@@ -317,8 +317,8 @@ TEST(DelaunayEdgeCases, RandomDegenerateMixesAllTypes) {
     for (auto t : kTypes) {
       for (bool r : {false, true}) {
         slv::qe::Mesh m;
-        auto res = slv::nodes::delaunay(p, t, Accuracy::Float, r, m);
-        SCOPED_TRACE(std::string(slv::nodes::to_string(t)) + " trial " + std::to_string(trial));
+        auto res = slv::algo::delaunay(p, t, Accuracy::Float, r, m);
+        SCOPED_TRACE(std::string(slv::algo::to_string(t)) + " trial " + std::to_string(trial));
         expect_delaunay(p, m, res);
         EXPECT_EQ(res.stats.fallbacks, 0u);
       }
@@ -335,7 +335,7 @@ TEST(DelaunayEdgeCases, DivideAndConquerFacesEqualRebuildFaces) {
   for (const auto& pts : {random_pts(3000, 9), grid_pts, clustered(2000, 4)}) {
     for (auto t : {DelaunayType::DivideAndConquer, DelaunayType::DivideAndConquerAlternating}) {
       slv::qe::Mesh m;
-      slv::nodes::delaunay(pts, t, Accuracy::Float, false, m);
+      slv::algo::delaunay(pts, t, Accuracy::Float, false, m);
       slv::qe::Mesh r = m;
       r.rebuild_faces([&](slv::qe::QEdge e) {
         const auto e1 = r.lnext(e), e2 = r.lnext(e1);
@@ -350,7 +350,7 @@ TEST(DelaunayEdgeCases, DivideAndConquerFacesEqualRebuildFaces) {
         for (slv::qe::QEdge e : {slv::qe::primal(ed), slv::qe::sym(slv::qe::primal(ed))})
           differ += m.left(e) != r.left(e) || m.right(e) != r.right(e);
       for (size_t f = 0; f < m.face_count(); ++f) differ += m.face_edge(f) != r.face_edge(f);
-      EXPECT_EQ(differ, 0u) << slv::nodes::to_string(t);
+      EXPECT_EQ(differ, 0u) << slv::algo::to_string(t);
     }
   }
 }
@@ -412,13 +412,13 @@ TEST(DelaunayTwoThreads, SplitBuildEqualsOneThreadAndUnsplit) {
   for (const Input& in : inputs) {
     for (auto t : {DelaunayType::DivideAndConquer, DelaunayType::DivideAndConquerAlternating,
                    DelaunayType::Incremental}) {
-      SCOPED_TRACE(in.name + " " + slv::nodes::to_string(t));
+      SCOPED_TRACE(in.name + " " + slv::algo::to_string(t));
       const bool dc = t != DelaunayType::Incremental;
       slv::qe::Mesh one, two;
       slv::util::second_thread_allowed() = false;
-      const DelaunayResult r1 = slv::nodes::delaunay(in.pts, t, Accuracy::Float, false, one);
+      const DelaunayResult r1 = slv::algo::delaunay(in.pts, t, Accuracy::Float, false, one);
       slv::util::second_thread_allowed() = true;
-      const DelaunayResult r2 = slv::nodes::delaunay(in.pts, t, Accuracy::Float, false, two);
+      const DelaunayResult r2 = slv::algo::delaunay(in.pts, t, Accuracy::Float, false, two);
       ASSERT_GE(r1.stats.distinct_points, 8192u) << "too small to be split";
       EXPECT_FALSE(r1.stats.two_threads);
       EXPECT_EQ(r2.stats.two_threads, dc) << "the second thread did not build a half";
@@ -441,7 +441,7 @@ TEST(DelaunayTwoThreads, SplitBuildEqualsOneThreadAndUnsplit) {
       }
       if (in.integer) {
         slv::qe::Mesh unsplit;
-        slv::nodes::delaunay(in.pts, t, Accuracy::FloatNaive, false, unsplit);
+        slv::algo::delaunay(in.pts, t, Accuracy::FloatNaive, false, unsplit);
         EXPECT_TRUE(e2 == mesh_edges(unsplit)) << "the split build differs from the unsplit one";
       }
     }

@@ -4,9 +4,9 @@
 
 #include <set>
 
-#include "nodes/delaunay/dt_flat_mesh.h"
+#include "algorithms/delaunay/dt_flat_mesh.h"
 
-using slv::nodes::dt::FlatMesh;
+using slv::algo::dt::FlatMesh;
 using slv::qe::QEdge;
 
 namespace {

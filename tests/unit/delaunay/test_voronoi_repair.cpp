@@ -11,13 +11,13 @@
 
 #include <glm/geometric.hpp>
 
-#include "nodes/delaunay/delaunay.h"
-#include "nodes/delaunay/site_surfaces.h"
-#include "nodes/delaunay/voronoi.h"
+#include "algorithms/delaunay/delaunay.h"
+#include "algorithms/delaunay/site_surfaces.h"
+#include "algorithms/delaunay/voronoi.h"
 #include "quadedge/checks.h"
 
 using slv::geom::Accuracy;
-using slv::nodes::DelaunayType;
+using slv::algo::DelaunayType;
 
 namespace {
 
@@ -50,8 +50,8 @@ std::set<std::pair<uint32_t, uint32_t>> edge_ids(const slv::qe::Mesh& m) {
 
 void check_voronoi(const std::vector<glm::dvec2>& pts, Accuracy acc) {
   slv::qe::Mesh m;
-  slv::nodes::delaunay(pts, DelaunayType::DivideAndConquer, Accuracy::Float, false, m);
-  const auto v = slv::nodes::voronoi_from_delaunay(m, acc, 0.2);
+  slv::algo::delaunay(pts, DelaunayType::DivideAndConquer, Accuracy::Float, false, m);
+  const auto v = slv::algo::voronoi_from_delaunay(m, acc, 0.2);
   ASSERT_EQ(v.vertices.size(), m.facet_count());
   const double scale = glm::length(v.box_max - v.box_min);
   size_t closer = 0;
@@ -98,8 +98,8 @@ TEST(DelaunayVoronoi, CollinearCellsAreStrips) {
 
 TEST(DelaunayVoronoi, SinglePointAndDuplicates) {
   slv::qe::Mesh m;
-  slv::nodes::delaunay({{1, 1}, {1, 1}}, DelaunayType::DivideAndConquer, Accuracy::Float, false, m);
-  const auto v = slv::nodes::voronoi_from_delaunay(m, Accuracy::Float, 0.5);
+  slv::algo::delaunay({{1, 1}, {1, 1}}, DelaunayType::DivideAndConquer, Accuracy::Float, false, m);
+  const auto v = slv::algo::voronoi_from_delaunay(m, Accuracy::Float, 0.5);
   ASSERT_EQ(v.cells.size(), 2u);
   EXPECT_EQ(v.cells[0].size(), 4u);
   EXPECT_TRUE(v.cells[1].empty());
@@ -109,7 +109,7 @@ TEST(DelaunayVoronoi, SinglePointAndDuplicates) {
 TEST(VoronoiSiteSurfaces, HighestPlaneIsNearestSite) {
   const auto sites = rnd(40, 8, 3.0);
   const glm::dvec2 lo{-3.5, -3.5}, hi{3.5, 3.5};
-  const auto s = slv::nodes::voronoi_planes(sites, lo, hi);
+  const auto s = slv::algo::voronoi_planes(sites, lo, hi);
   ASSERT_EQ(s.triangles.size(), 6 * sites.size());
   ASSERT_EQ(s.positions.size(), 4 * sites.size());
   std::mt19937 rng(1);
@@ -131,14 +131,14 @@ TEST(VoronoiSiteSurfaces, HighestPlaneIsNearestSite) {
     if (second - bd > 1e-3) wrong += best != nearest;
   }
   EXPECT_EQ(wrong, 0u);
-  EXPECT_EQ(s.colors[0], slv::nodes::site_color(0));
-  EXPECT_NE(slv::nodes::site_color(0), slv::nodes::site_color(1));
+  EXPECT_EQ(s.colors[0], slv::algo::site_color(0));
+  EXPECT_NE(slv::algo::site_color(0), slv::algo::site_color(1));
 }
 
 TEST(VoronoiSiteSurfaces, ConesDepthIsDistance) {
   const auto sites = rnd(10, 2);
   const glm::dvec2 lo{-1, -1}, hi{1, 1};
-  const auto s = slv::nodes::voronoi_cones(sites, lo, hi, 32);
+  const auto s = slv::algo::voronoi_cones(sites, lo, hi, 32);
   ASSERT_EQ(s.positions.size(), 33 * sites.size());
   ASSERT_EQ(s.triangles.size(), 3 * 32 * sites.size());
   for (size_t i = 0; i < sites.size(); ++i) {
@@ -159,7 +159,7 @@ TEST(VoronoiSiteSurfaces, ConesDepthIsDistance) {
 TEST(DelaunayRepair, SmallMotionFlipsToTheFreshTriangulation) {
   auto pts = rnd(1000, 6);
   slv::qe::Mesh m;
-  slv::nodes::delaunay(pts, DelaunayType::DivideAndConquer, Accuracy::Float, false, m);
+  slv::algo::delaunay(pts, DelaunayType::DivideAndConquer, Accuracy::Float, false, m);
   std::mt19937 rng(2);
   std::normal_distribution<double> g(0, 1e-4);
   // Hull vertices stay put (so the boundary stays convex); the others jitter.
@@ -173,17 +173,17 @@ TEST(DelaunayRepair, SmallMotionFlipsToTheFreshTriangulation) {
   for (int frame = 0; frame < 10; ++frame) {
     for (size_t i = 0; i < pts.size(); ++i)
       if (!on_boundary[i]) pts[i] += glm::dvec2{g(rng), g(rng)};
-    slv::nodes::RepairStats st;
-    if (!slv::nodes::repair_by_flips(m, pts, Accuracy::Float, &st)) {
+    slv::algo::RepairStats st;
+    if (!slv::algo::repair_by_flips(m, pts, Accuracy::Float, &st)) {
       // A thin triangle inverted: refused, mesh untouched; the caller rebuilds.
-      slv::nodes::delaunay(pts, DelaunayType::DivideAndConquer, Accuracy::Float, false, m);
+      slv::algo::delaunay(pts, DelaunayType::DivideAndConquer, Accuracy::Float, false, m);
       continue;
     }
     ++repairs;
     total_flips += st.flips;
     EXPECT_TRUE(slv::qe::check_mesh(m).empty());
     slv::qe::Mesh fresh;
-    slv::nodes::delaunay(pts, DelaunayType::DivideAndConquer, Accuracy::Float, false, fresh);
+    slv::algo::delaunay(pts, DelaunayType::DivideAndConquer, Accuracy::Float, false, fresh);
     EXPECT_EQ(edge_ids(m), edge_ids(fresh)) << "frame " << frame;
     for (size_t i = 0; i < pts.size(); ++i) EXPECT_EQ(m.position[i].x, pts[i].x);
   }
@@ -194,17 +194,17 @@ TEST(DelaunayRepair, SmallMotionFlipsToTheFreshTriangulation) {
 TEST(DelaunayRepair, InversionIsRefused) {
   auto pts = rnd(200, 7);
   slv::qe::Mesh m;
-  slv::nodes::delaunay(pts, DelaunayType::Incremental, Accuracy::Float, true, m);
+  slv::algo::delaunay(pts, DelaunayType::Incremental, Accuracy::Float, true, m);
   const auto before = edge_ids(m);
   const auto pos_before = m.position;
   auto moved = pts;
   std::swap(moved[0], moved[1]);  // two far apart points exchange places
   std::swap(moved[2], moved[3]);
-  EXPECT_FALSE(slv::nodes::repair_by_flips(m, moved, Accuracy::Float));
+  EXPECT_FALSE(slv::algo::repair_by_flips(m, moved, Accuracy::Float));
   EXPECT_EQ(edge_ids(m), before);
   EXPECT_EQ(m.position, pos_before);
   moved.pop_back();
-  EXPECT_FALSE(slv::nodes::repair_by_flips(m, moved, Accuracy::Float)) << "size mismatch";
+  EXPECT_FALSE(slv::algo::repair_by_flips(m, moved, Accuracy::Float)) << "size mismatch";
 }
 
 TEST(DelaunayRepair, MovingHullIsClosedByEars) {
@@ -212,22 +212,22 @@ TEST(DelaunayRepair, MovingHullIsClosedByEars) {
   // be closed so the result is again the Delaunay triangulation of the convex hull.
   auto pts = rnd(500, 12);
   slv::qe::Mesh m;
-  slv::nodes::delaunay(pts, DelaunayType::DivideAndConquer, Accuracy::Float, false, m);
+  slv::algo::delaunay(pts, DelaunayType::DivideAndConquer, Accuracy::Float, false, m);
   std::mt19937 rng(3);
   std::normal_distribution<double> g(0, 1e-3);
   size_t repairs = 0, hull_changes = 0;
   for (int frame = 0; frame < 20; ++frame) {
     for (auto& p : pts) p += glm::dvec2{g(rng), g(rng)};
     const size_t before = m.facet_count();
-    slv::nodes::RepairStats st;
-    if (!slv::nodes::repair_by_flips(m, pts, Accuracy::Float, &st)) {
-      slv::nodes::delaunay(pts, DelaunayType::DivideAndConquer, Accuracy::Float, false, m);
+    slv::algo::RepairStats st;
+    if (!slv::algo::repair_by_flips(m, pts, Accuracy::Float, &st)) {
+      slv::algo::delaunay(pts, DelaunayType::DivideAndConquer, Accuracy::Float, false, m);
       continue;
     }
     ++repairs;
     ASSERT_TRUE(slv::qe::check_mesh(m).empty());
     slv::qe::Mesh fresh;
-    slv::nodes::delaunay(pts, DelaunayType::DivideAndConquer, Accuracy::Float, false, fresh);
+    slv::algo::delaunay(pts, DelaunayType::DivideAndConquer, Accuracy::Float, false, fresh);
     EXPECT_EQ(edge_ids(m), edge_ids(fresh)) << "frame " << frame;
     EXPECT_EQ(m.facet_count(), fresh.facet_count());
     hull_changes += m.facet_count() != before;

@@ -31,7 +31,7 @@ TEST(GeneralFaceCdtOracle, SameTrianglesAsCgal) {
       GeneralFaceInput in = inputs[k];
       in.type = type;
       slv::qe::Mesh m;
-      ASSERT_TRUE(slv::nodes::triangulate_general_face(in, m).ok());
+      ASSERT_TRUE(slv::algo::triangulate_general_face(in, m).ok());
       const auto got = triangle_keys(m);
       EXPECT_EQ(got.size(), expect.inside) << "input " << k << " type " << type;
       EXPECT_TRUE(got == expect.triangles) << "input " << k << " type " << type;
@@ -59,9 +59,9 @@ TEST(GeneralFaceCdtOracle, IntegerGridPolygonsWithDegeneracies) {
     if (trial % 2) in.contours.push_back(loop({{-1, -1}, {-1, 1}, {1, 1}, {1, -1}}));
     slv::qe::Mesh a, b;
     in.type = -1;
-    const auto ra = slv::nodes::triangulate_general_face(in, a);
+    const auto ra = slv::algo::triangulate_general_face(in, a);
     in.type = 3;
-    const auto rb = slv::nodes::triangulate_general_face(in, b);
+    const auto rb = slv::algo::triangulate_general_face(in, b);
     ASSERT_EQ(ra.ok(), rb.ok()) << trial;
     if (!ra.ok()) continue;  // rounding made the star self-touching: both refuse
     ++valid;

@@ -7,8 +7,8 @@
 #include "gf_test_util.h"
 
 using namespace gft;
-using slv::nodes::GeneralFaceResult;
-using slv::nodes::triangulate_general_face;
+using slv::algo::GeneralFaceResult;
+using slv::algo::triangulate_general_face;
 
 namespace {
 

@@ -12,7 +12,7 @@
 #include <glm/geometric.hpp>
 
 #include "geom/predicates.h"
-#include "nodes/generalface/generalface.h"
+#include "algorithms/generalface/generalface.h"
 #include "quadedge/checks.h"
 #include "quadedge/mesh.h"
 
@@ -20,7 +20,7 @@ namespace gft {
 
 using glm::dvec2;
 using glm::dvec3;
-using slv::nodes::GeneralFaceInput;
+using slv::algo::GeneralFaceInput;
 
 inline std::vector<dvec3> loop(std::initializer_list<std::array<double, 2>> pts) {
   std::vector<dvec3> r;
@@ -168,11 +168,11 @@ inline double contour_distance(const GeneralFaceInput& in, dvec2 p) {
   for (size_t c = 0; c <= in.contours.size(); ++c) {
     const auto& l = c == 0 ? in.outer : in.contours[c - 1];
     for (size_t i = 0; i < l.size(); ++i) {
-      slv::nodes::VoronoiSite s;
+      slv::algo::VoronoiSite s;
       s.is_segment = true;
       s.a = dvec2(l[i]);
       s.b = dvec2(l[(i + 1) % l.size()]);
-      best = std::min(best, slv::nodes::site_distance(s, p));
+      best = std::min(best, slv::algo::site_distance(s, p));
     }
   }
   return best;

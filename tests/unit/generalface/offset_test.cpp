@@ -5,9 +5,9 @@
 #include "gf_test_util.h"
 
 using namespace gft;
-using slv::nodes::offset_contours;
-using slv::nodes::OffsetContour;
-using slv::nodes::segment_voronoi;
+using slv::algo::offset_contours;
+using slv::algo::OffsetContour;
+using slv::algo::segment_voronoi;
 
 namespace {
 
@@ -17,13 +17,13 @@ bool segments_cross(dvec2 a, dvec2 b, dvec2 c, dvec2 d) {
 }
 
 // Distance to the diagram's sites: the contours as snapped to its grid.
-double site_distance(const slv::nodes::SegmentVoronoi& vd, dvec2 p) {
+double site_distance(const slv::algo::SegmentVoronoi& vd, dvec2 p) {
   double best = 1e300;
-  for (const auto& s : vd.sites) if (s.is_segment) best = std::min(best, slv::nodes::site_distance(s, p));
+  for (const auto& s : vd.sites) if (s.is_segment) best = std::min(best, slv::algo::site_distance(s, p));
   return best;
 }
 
-void check_offsets(const GeneralFaceInput& in, const slv::nodes::SegmentVoronoi& vd,
+void check_offsets(const GeneralFaceInput& in, const slv::algo::SegmentVoronoi& vd,
                    const std::vector<OffsetContour>& loops, double d, double tol) {
   for (const auto& l : loops) {
     ASSERT_GE(l.points.size(), 3u);
@@ -49,7 +49,7 @@ void check_offsets(const GeneralFaceInput& in, const slv::nodes::SegmentVoronoi&
 }
 
 // Traces and requires that every chain of pieces closed (no warning).
-std::vector<OffsetContour> trace(const slv::nodes::SegmentVoronoi& vd, double d, double tol) {
+std::vector<OffsetContour> trace(const slv::algo::SegmentVoronoi& vd, double d, double tol) {
   std::string w;
   auto loops = offset_contours(vd, d, tol, &w);
   EXPECT_TRUE(w.empty()) << "d = " << d << ": " << w;
@@ -164,9 +164,9 @@ TEST(GeneralFaceOffsets, RandomFacesManyDistances) {
 
 TEST(GeneralFaceOffsets, RetraceCountsAndNonPositiveDistances) {
   const auto vd = segment_voronoi(annulus(), 1e-3);
-  slv::nodes::OffsetStats st;
+  slv::algo::OffsetStats st;
   std::string w;
-  for (double d : slv::nodes::offset_distances(4, 0.1, 0.4)) offset_contours(vd, d, 1e-3, &w, &st);
+  for (double d : slv::algo::offset_distances(4, 0.1, 0.4)) offset_contours(vd, d, 1e-3, &w, &st);
   EXPECT_EQ(st.traces, 4u);
   EXPECT_TRUE(w.empty());
   EXPECT_TRUE(offset_contours(vd, -0.1, 1e-3, &w, &st).empty());
@@ -176,7 +176,7 @@ TEST(GeneralFaceOffsets, RetraceCountsAndNonPositiveDistances) {
 }
 
 TEST(GeneralFaceOffsets, OffsetDistancesFollowTheSeedFields) {
-  using slv::nodes::offset_distances;
+  using slv::algo::offset_distances;
   EXPECT_TRUE(offset_distances(0, 0.1, 0.5).empty());
   EXPECT_EQ(offset_distances(1, 0.1, 0.5), std::vector<double>{0.1});
   const auto d = offset_distances(5, 0.1, 0.5);
@@ -187,7 +187,7 @@ TEST(GeneralFaceOffsets, OffsetDistancesFollowTheSeedFields) {
 }
 
 TEST(GeneralFaceOffsets, CacheRetracesWithoutRebuildingTheDiagram) {
-  slv::nodes::OffsetCache cache;
+  slv::algo::OffsetCache cache;
   GeneralFaceInput in = annulus();
   cache.diagram(in, 1e-3);
   auto sets = cache.offsets(3, 0.1, 0.3, 1e-3);

@@ -6,8 +6,8 @@
 #include "gf_test_util.h"
 
 using namespace gft;
-using slv::nodes::segment_voronoi;
-using slv::nodes::SegmentVoronoi;
+using slv::algo::segment_voronoi;
+using slv::algo::SegmentVoronoi;
 
 namespace {
 
@@ -32,16 +32,16 @@ void check_diagram(const GeneralFaceInput& in, const SegmentVoronoi& vd) {
     EXPECT_EQ(pl.back(), vd.vertex_pos[vd.he_from[2 * k + 1]]);
     for (size_t i = 0; i < pl.size(); ++i) {
       const dvec2 x = pl[i];
-      const double d0 = slv::nodes::site_distance(s0, x), d1 = slv::nodes::site_distance(s1, x);
+      const double d0 = slv::algo::site_distance(s0, x), d1 = slv::algo::site_distance(s1, x);
       ASSERT_NEAR(d0, d1, 1e-9 * ext) << "edge " << k;
-      for (const auto& s : vd.sites) ASSERT_GE(slv::nodes::site_distance(s, x), d0 - 1e-9 * ext);
+      for (const auto& s : vd.sites) ASSERT_GE(slv::algo::site_distance(s, x), d0 - 1e-9 * ext);
       // Inside, or on the contour (edges meet the boundary at vertices).
       EXPECT_TRUE(inside_face(in, x) || contour_distance(in, x) < 1e-9 * ext)
           << x.x << " " << x.y << " edge " << k << " dist " << contour_distance(in, x) << " sec " << int(vd.edge_secondary[k]);
       ++checked;
       if (i + 1 < pl.size() && vd.edge_curved[k]) {
         const dvec2 m = 0.5 * (x + pl[i + 1]);
-        const double e = std::abs(slv::nodes::site_distance(s0, m) - slv::nodes::site_distance(s1, m));
+        const double e = std::abs(slv::algo::site_distance(s0, m) - slv::algo::site_distance(s1, m));
         EXPECT_LE(e, 2.0 * vd.tolerance + 1e-12 * ext);
       }
     }
@@ -63,8 +63,8 @@ void check_diagram(const GeneralFaceInput& in, const SegmentVoronoi& vd) {
     if (L < 1e-6 * ext) continue;
     dir /= L;
     const dvec2 m = on + 1e-4 * L * dvec2(-dir.y, dir.x);
-    const double mine = slv::nodes::site_distance(vd.sites[vd.he_site[h]], m);
-    const double other = slv::nodes::site_distance(vd.sites[vd.he_site[h ^ 1]], m);
+    const double mine = slv::algo::site_distance(vd.sites[vd.he_site[h]], m);
+    const double other = slv::algo::site_distance(vd.sites[vd.he_site[h ^ 1]], m);
     EXPECT_LT(mine, other) << "half-edge " << h << " curved " << int(vd.edge_curved[h / 2]) << " n " << pl.size();
   }
 }
@@ -159,7 +159,7 @@ TEST(GeneralFaceVoronoi, CollinearVerticesAndErrors) {
 
 TEST(GeneralFaceVoronoi, ConesHaveOnePiecePerSite) {
   const SegmentVoronoi vd = segment_voronoi(annulus(), 1e-3);
-  const auto g = slv::nodes::voronoi_cones(vd, 10.0, 24);
+  const auto g = slv::algo::voronoi_cones(vd, 10.0, 24);
   const size_t points = 9, segments = 9;
   EXPECT_EQ(g.triangles.size() / 3, points * 24 + segments * 4);
   EXPECT_EQ(g.positions.size(), g.colors.size());
@@ -174,7 +174,7 @@ TEST(GeneralFaceVoronoi, ConesHaveOnePiecePerSite) {
   GeneralFaceInput t = annulus();
   for (auto* l : {&t.outer, &t.contours[0]}) for (auto& p : *l) p.z = 0.5 * p.x - 0.25 * p.y + 2;
   const SegmentVoronoi tv = segment_voronoi(t, 1e-3);
-  const auto tg = slv::nodes::voronoi_cones(tv, 3.0, 16);
+  const auto tg = slv::algo::voronoi_cones(tv, 3.0, 16);
   const dvec3 n = glm::normalize(glm::cross(tv.axis_u, tv.axis_v));
   double hmin = 1e9, hmax = -1e9;
   for (auto& p : tg.positions) {

@@ -12,13 +12,13 @@
 #include <random>
 #include <set>
 
-#include "nodes/hull/hull.h"
+#include "algorithms/hull/hull.h"
 #include "quadedge/checks.h"
 
 using slv::geom::Accuracy;
-using slv::nodes::convex_hull;
-using slv::nodes::HullResult;
-using slv::nodes::HullShape;
+using slv::algo::convex_hull;
+using slv::algo::HullResult;
+using slv::algo::HullShape;
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 
 namespace {
@@ -261,7 +261,7 @@ TEST(ConvexHull, RandomDegenerateMixes) {
 }
 
 // The hull of p is a valid convex polyhedron whose vertices are exactly CGAL's.
-HullResult expect_exact_hull(const std::vector<glm::dvec3>& p, const slv::nodes::HullOptions& o) {
+HullResult expect_exact_hull(const std::vector<glm::dvec3>& p, const slv::algo::HullOptions& o) {
   slv::qe::Mesh m;
   HullResult r = convex_hull(p, Accuracy::Float, m, o);
   EXPECT_EQ(r.shape, HullShape::Polyhedron);
@@ -310,7 +310,7 @@ TEST(ConvexHull, PointsOnBoxFacesAndEdgesLeaveTheCorners) {
     for (int c = 0; c < 8; ++c) p.push_back({double(c & 1), double((c >> 1) & 1), double((c >> 2) & 1)});
     std::shuffle(p.begin(), p.end(), rng);
     slv::qe::Mesh m;
-    slv::nodes::HullOptions o;
+    slv::algo::HullOptions o;
     o.seed = 77 + trial;
     HullResult r = convex_hull(p, Accuracy::Float, m, o);
     SCOPED_TRACE("trial " + std::to_string(trial));
@@ -333,7 +333,7 @@ TEST(ConvexHull, DiscAndApexKeepsOnlyCorners) {
       if (x * x + y * y <= 36) p.push_back({double(x), double(y), 0.0});
   p.push_back({0.5, 0.25, 5.0});
   for (int order = 0; order < 4; ++order) {  // whatever the insertion order
-    slv::nodes::HullOptions o;
+    slv::algo::HullOptions o;
     o.seed = 1000 + order;
     expect_exact_hull(p, o);
   }

@@ -8,14 +8,14 @@
 // (every facet holed; a solid facet contributes two facets and no corners instead).
 #include <gtest/gtest.h>
 
-#include "nodes/offset/offset.h"
+#include "algorithms/offset/offset.h"
 #include "test_meshes.h"
 
 namespace slv::test {
 namespace {
 
-using nodes::OffsetType;
-using nodes::Offsetter;
+using algo::OffsetType;
+using algo::Offsetter;
 
 struct Counts {
   size_t v, e, f;
@@ -54,7 +54,7 @@ TEST(OffsetCounts, Quad) {
                        "angular");
   EXPECT_EQ(slab(4, 4, 1, 4, 2).v, 12u);  // the formula, spelled out once
   expect_closed_counts(run(q, OffsetType::Rounded, 0.2, 0.1).result(),
-                       slab(4, 4, 1, 4, nodes::kRoundedSegments), "rounded");
+                       slab(4, 4, 1, 4, algo::kRoundedSegments), "rounded");
   expect_closed_counts(run(q, OffsetType::Perforated, 0.2, 0.1).result(),
                        perforated(4, 4, 4, 4), "perforated");
 }
@@ -75,7 +75,7 @@ TEST(OffsetCounts, OpenGrid) {
   expect_closed_counts(run(g, OffsetType::Angular, 0.2, 0.1).result(),
                        slab(12, 17, 6, 10, 2), "angular");
   expect_closed_counts(run(g, OffsetType::Rounded, 0.2, 0.1).result(),
-                       slab(12, 17, 6, 10, nodes::kRoundedSegments), "rounded");
+                       slab(12, 17, 6, 10, algo::kRoundedSegments), "rounded");
   expect_closed_counts(run(g, OffsetType::Perforated, 0.2, 0.1).result(),
                        perforated(12, 17, 24, 10), "perforated");
 }

@@ -9,15 +9,15 @@
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
 
-#include "nodes/offset/offset.h"
+#include "algorithms/offset/offset.h"
 #include "util/parallel.h"
 #include "test_meshes.h"
 
 namespace slv::test {
 namespace {
 
-using nodes::OffsetType;
-using nodes::Offsetter;
+using algo::OffsetType;
+using algo::Offsetter;
 
 // Distance from the segment ab's line, measured in the z = 0 plane.
 double line_distance_2d(glm::dvec3 p, glm::dvec3 a, glm::dvec3 b) {
@@ -54,7 +54,7 @@ TEST(OffsetGeometry, PlanarInputOuterVerticesAtHalfHeight) {
     } else {
       EXPECT_EQ(top, 12u);
       EXPECT_EQ(bottom, 12u);
-      EXPECT_EQ(middle, boundary * (nodes::kRoundedSegments - 1));
+      EXPECT_EQ(middle, boundary * (algo::kRoundedSegments - 1));
     }
   }
 }
@@ -95,7 +95,7 @@ TEST(OffsetGeometry, RoundedRimIsHalfCircle) {
     EXPECT_NEAR(glm::length(p - mid), h / 2, 1e-12);
     ++on_circle;
   }
-  EXPECT_EQ(on_circle, size_t(nodes::kRoundedSegments + 1));  // top, 7 rim, bottom
+  EXPECT_EQ(on_circle, size_t(algo::kRoundedSegments + 1));  // top, 7 rim, bottom
 }
 
 // The perforated hole of a square facet is inset by w from every edge (mitred): the
@@ -195,7 +195,7 @@ TEST(OffsetUpdate, TypeOrTopologyChangeRebuilds) {
   o.update(grid_mesh(2, 2), 0.2, 0.1);  // a different input: update notices and rebuilds
   EXPECT_EQ(o.stats().topology_builds, 3u);
   EXPECT_EQ(o.stats().geometry_updates, 0u);
-  EXPECT_EQ(o.result().facet_count(), 2 * 4 + 8u * nodes::kRoundedSegments);
+  EXPECT_EQ(o.result().facet_count(), 2 * 4 + 8u * algo::kRoundedSegments);
 }
 
 // Surface ids of the input facets carry to every facet made from them.
@@ -249,12 +249,12 @@ TEST(OffsetInput, BadValuesAreClearErrors) {
 
 TEST(OffsetInput, SlfTypeValues) {
   OffsetType t = OffsetType::Rounded;
-  EXPECT_TRUE(nodes::offset_type_from_slf(0, t));
+  EXPECT_TRUE(algo::offset_type_from_slf(0, t));
   EXPECT_EQ(t, OffsetType::Angular);  // SLF_OFFSET_ANGULAR, the default
-  EXPECT_TRUE(nodes::offset_type_from_slf(2, t));
+  EXPECT_TRUE(algo::offset_type_from_slf(2, t));
   EXPECT_EQ(t, OffsetType::Perforated);
-  EXPECT_FALSE(nodes::offset_type_from_slf(3, t));
-  EXPECT_FALSE(nodes::offset_type_from_slf(-1, t));
+  EXPECT_FALSE(algo::offset_type_from_slf(3, t));
+  EXPECT_FALSE(algo::offset_type_from_slf(-1, t));
   EXPECT_EQ(t, OffsetType::Perforated);  // unchanged on failure
 }
 

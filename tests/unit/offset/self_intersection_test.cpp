@@ -5,16 +5,16 @@
 
 #include <gtest/gtest.h>
 
-#include "nodes/offset/offset.h"
-#include "nodes/offset/self_intersections.h"
+#include "algorithms/offset/offset.h"
+#include "algorithms/offset/self_intersections.h"
 #include "test_meshes.h"
 
 namespace slv::test {
 namespace {
 
-using nodes::OffsetType;
-using nodes::Offsetter;
-using nodes::offset_detail::triangles_intersect;
+using algo::OffsetType;
+using algo::Offsetter;
+using algo::offset_detail::triangles_intersect;
 
 bool tri(std::initializer_list<glm::dvec3> a, std::initializer_list<uint32_t> ia,
          std::initializer_list<glm::dvec3> b, std::initializer_list<uint32_t> ib) {
@@ -80,7 +80,7 @@ TEST(SelfIntersections, GridAgreesWithAllPairs) {
       brute += triangles_intersect(a, f[i].data(), b, f[j].data());
     }
   EXPECT_GT(brute, 10u);  // the test means something
-  EXPECT_EQ(nodes::count_intersecting_facet_pairs(m), brute);
+  EXPECT_EQ(algo::count_intersecting_facet_pairs(m), brute);
 }
 
 TEST(SelfIntersections, ThinOffsetsAreClean) {
@@ -99,7 +99,7 @@ TEST(SelfIntersections, NonFinitePositionsAreSkipped) {
   qe::Mesh m = grid_mesh(3, 3);
   m.position[5].x = std::numeric_limits<double>::infinity();
   m.position[6].z = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_EQ(nodes::count_intersecting_facet_pairs(m), 0u);
+  EXPECT_EQ(algo::count_intersecting_facet_pairs(m), 0u);
 }
 
 // A parabolic trough z = x^2 (curvature radius 0.5 at its bottom) offset by h/2 = 1:

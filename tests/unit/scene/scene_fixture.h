@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "scene/nodes/point.h"
 #include "scene/scene.h"
 #include "slf/parser.h"
 

@@ -2,7 +2,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "scene/mesh_node.h"
+#include "scene/nodes/mesh.h"
 #include "scene_fixture.h"
 
 using namespace slv;

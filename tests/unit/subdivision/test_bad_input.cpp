@@ -6,19 +6,19 @@
 #include <cmath>
 #include <limits>
 
-#include "nodes/subdivision/subdivision.h"
+#include "algorithms/subdivision/subdivision.h"
 #include "shapes.h"
 
 namespace slv {
 namespace {
 
-using nodes::BoundaryInterpolation;
-using nodes::Scheme;
+using algo::BoundaryInterpolation;
+using algo::Scheme;
 
 TEST(SubdivisionBadInput, EmptyMesh) {
   const qe::Mesh empty;
   for (int si = 0; si <= 6; ++si) {
-    nodes::Subdivider d;
+    algo::Subdivider d;
     d.rebuild(empty, {static_cast<Scheme>(si), 3, BoundaryInterpolation::EdgeOnly});
     EXPECT_EQ(d.result().vertex_count(), 0u);
     EXPECT_EQ(d.result().facet_count(), 0u);
@@ -31,12 +31,12 @@ TEST(SubdivisionBadInput, SingleOpenFacetEveryScheme) {
     const qe::Mesh m = test::to_mesh(soup);
     for (int si = 0; si <= 6; ++si)
       for (auto bi : {BoundaryInterpolation::None, BoundaryInterpolation::EdgeOnly, BoundaryInterpolation::EdgeAndCorner}) {
-        nodes::Subdivider d;
+        algo::Subdivider d;
         d.rebuild(m, {static_cast<Scheme>(si), 3, bi});
         for (const auto& p : d.result().position) ASSERT_TRUE(std::isfinite(p.x + p.y + p.z));
         if (bi == BoundaryInterpolation::None) {
           // Every facet touches the boundary: OpenSubdiv makes them all holes.
-          EXPECT_EQ(d.result().facet_count(), 0u) << nodes::scheme_name(static_cast<Scheme>(si));
+          EXPECT_EQ(d.result().facet_count(), 0u) << algo::scheme_name(static_cast<Scheme>(si));
         } else {
           EXPECT_GT(d.result().facet_count(), 0u);
         }
@@ -46,7 +46,7 @@ TEST(SubdivisionBadInput, SingleOpenFacetEveryScheme) {
 
 TEST(SubdivisionBadInput, LevelsOutOfRange) {
   const qe::Mesh m = test::to_mesh(test::cube());
-  nodes::Subdivider d;
+  algo::Subdivider d;
   d.rebuild(m, {Scheme::CatmullClark, -2, BoundaryInterpolation::EdgeOnly});
   ASSERT_EQ(d.warnings().size(), 1u);
   EXPECT_NE(d.warnings()[0].find("negative"), std::string::npos);
@@ -59,7 +59,7 @@ TEST(SubdivisionBadInput, LevelsOutOfRange) {
 }
 
 TEST(SubdivisionBadInput, LevelCapByLevelsAndByFacets) {
-  using nodes::cap_subdivision_levels;
+  using algo::cap_subdivision_levels;
   // Within both caps: as asked (negative is 0; the subdivider warns about it).
   EXPECT_EQ(cap_subdivision_levels(6, 3).levels, 3);
   EXPECT_FALSE(cap_subdivision_levels(6, 3).by_facets);
@@ -88,7 +88,7 @@ TEST(SubdivisionBadInput, NonFiniteAndNegativeSharpness) {
                     {0, 2, -3.0f},
                     {0, 4, std::numeric_limits<float>::infinity()}};
   soup.vertex_sharpness = {std::numeric_limits<float>::quiet_NaN(), -1.0f, 0, 0, 0, 0, 0, 0};
-  nodes::Subdivider d, ref;
+  algo::Subdivider d, ref;
   d.rebuild(test::to_mesh(soup), {Scheme::CatmullClark, 2, BoundaryInterpolation::EdgeOnly});
   for (const auto& p : d.result().position) ASSERT_TRUE(std::isfinite(p.x + p.y + p.z));
   // NaN and negative mean smooth; +inf means infinitely sharp.
@@ -116,7 +116,7 @@ TEST(SubdivisionBadInput, MoebiusStrip) {
   }
   const qe::Mesh m = test::to_mesh(s);
   for (int si = 0; si <= 6; ++si) {
-    nodes::Subdivider d;
+    algo::Subdivider d;
     d.rebuild(m, {static_cast<Scheme>(si), 2, BoundaryInterpolation::EdgeOnly});
     EXPECT_GT(d.result().facet_count(), 0u);
     for (const auto& p : d.result().position) ASSERT_TRUE(std::isfinite(p.x + p.y + p.z));

@@ -6,10 +6,10 @@
 
 #include <algorithm>
 
-#include "nodes/subdivision/control_level.h"
-#include "nodes/subdivision/level_mesh.h"
-#include "nodes/subdivision/primal_child_mesh.h"
-#include "nodes/subdivision/primal_scheme.h"
+#include "algorithms/subdivision/control_level.h"
+#include "algorithms/subdivision/level_mesh.h"
+#include "algorithms/subdivision/primal_child_mesh.h"
+#include "algorithms/subdivision/primal_scheme.h"
 #include "quadedge/checks.h"
 #include "same_mesh.h"
 #include "shapes.h"
@@ -17,13 +17,13 @@
 namespace slv {
 namespace {
 
-using namespace nodes::subdiv;
+using namespace algo::subdiv;
 
 // `direct` is reused from call to call, as the Subdivider reuses its result: stale
 // arrays of another shape, or of the same shape at the same size, must not leak through.
 void expect_same_meshes(const qe::PolygonSoup& soup, Split split, int levels, qe::Mesh& direct) {
   ControlLevelReport rep;
-  Level p = control_level(test::to_mesh(soup), nodes::BoundaryInterpolation::EdgeOnly, split == Split::Triangle, rep);
+  Level p = control_level(test::to_mesh(soup), algo::BoundaryInterpolation::EdgeOnly, split == Split::Triangle, rep);
   for (int l = 1; l < levels; ++l) {  // a few ordinary splits first: sharpness decays on the way
     Level c;
     split_primal(p, split, c);
@@ -63,7 +63,7 @@ TEST(SubdivisionChildMesh, TriangleSplitEqualsLevelMesh) {
 // same edges and faces as build_incidence's counting sort.
 void expect_incidence_as_counted(const qe::PolygonSoup& soup, Split split) {
   ControlLevelReport rep;
-  Level p = control_level(test::to_mesh(soup), nodes::BoundaryInterpolation::EdgeOnly, split == Split::Triangle, rep);
+  Level p = control_level(test::to_mesh(soup), algo::BoundaryInterpolation::EdgeOnly, split == Split::Triangle, rep);
   build_incidence(p);
   for (int l = 0; l < 3; ++l) {
     Level c;
@@ -92,7 +92,7 @@ void expect_incidence_as_counted(const qe::PolygonSoup& soup, Split split) {
 // the very lists the full split writes.
 void expect_partial_then_complete(const qe::PolygonSoup& soup, Split split) {
   ControlLevelReport rep;
-  Level p = control_level(test::to_mesh(soup), nodes::BoundaryInterpolation::EdgeOnly, split == Split::Triangle, rep);
+  Level p = control_level(test::to_mesh(soup), algo::BoundaryInterpolation::EdgeOnly, split == Split::Triangle, rep);
   build_incidence(p);
   for (int l = 0; l < 3; ++l) {
     Level full, partial;
@@ -133,7 +133,7 @@ TEST(SubdivisionChildMesh, IncidenceByPlaceEqualsCounted) {
 // it must be what the edges say, at every level.
 void expect_corner_layout(const qe::PolygonSoup& soup, Split split) {
   ControlLevelReport rep;
-  Level p = control_level(test::to_mesh(soup), nodes::BoundaryInterpolation::EdgeOnly, split == Split::Triangle, rep);
+  Level p = control_level(test::to_mesh(soup), algo::BoundaryInterpolation::EdgeOnly, split == Split::Triangle, rep);
   build_incidence(p);
   EXPECT_EQ(p.corner_layout, Level::CornerLayout::Unknown);
   for (int l = 1; l <= 3; ++l) {
@@ -165,7 +165,7 @@ TEST(SubdivisionChildMesh, CornerLayoutIsWhatTheEdgesSay) {
 // them); the caller falls back.
 TEST(SubdivisionChildMesh, RefusesHoles) {
   ControlLevelReport rep;
-  Level p = control_level(test::to_mesh(test::open_grid(3)), nodes::BoundaryInterpolation::None, false, rep);
+  Level p = control_level(test::to_mesh(test::open_grid(3)), algo::BoundaryInterpolation::None, false, rep);
   qe::Mesh m;
   EXPECT_FALSE(primal_child_mesh(p, Split::Quad, m));
 }

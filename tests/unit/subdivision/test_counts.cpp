@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "nodes/subdivision/subdivision.h"
+#include "algorithms/subdivision/subdivision.h"
 #include "shapes.h"
 
 #include <glm/glm.hpp>
@@ -12,7 +12,7 @@
 namespace slv {
 namespace {
 
-using nodes::Scheme;
+using algo::Scheme;
 
 struct Counts {
   size_t v, e, f;
@@ -50,11 +50,11 @@ TEST(SubdivisionCounts, SeedOctahedronAllSchemes) {
   for (int si = 0; si <= 6; ++si) {
     const Scheme scheme = static_cast<Scheme>(si);
     for (int levels : {0, 1, 2, 3, 5}) {
-      SCOPED_TRACE(std::string(nodes::scheme_name(scheme)) + " x" + std::to_string(levels));
+      SCOPED_TRACE(std::string(algo::scheme_name(scheme)) + " x" + std::to_string(levels));
       Counts c{6, 12, 8};
       for (int l = 0; l < levels; ++l) c = step(scheme, c, l == 0);
-      nodes::Subdivider s;
-      s.rebuild(octa, {scheme, levels, nodes::BoundaryInterpolation::EdgeOnly});
+      algo::Subdivider s;
+      s.rebuild(octa, {scheme, levels, algo::BoundaryInterpolation::EdgeOnly});
       const qe::Mesh& m = s.result();
       EXPECT_EQ(m.vertex_count(), c.v);
       EXPECT_EQ(m.edge_count(), c.e);
@@ -70,8 +70,8 @@ TEST(SubdivisionCounts, SeedOctahedronAllSchemes) {
 TEST(SubdivisionCounts, HandCheckedValues) {
   const qe::Mesh octa = test::to_mesh(test::octahedron());
   auto counts = [&](Scheme s, int l) {
-    nodes::Subdivider d;
-    d.rebuild(octa, {s, l, nodes::BoundaryInterpolation::EdgeOnly});
+    algo::Subdivider d;
+    d.rebuild(octa, {s, l, algo::BoundaryInterpolation::EdgeOnly});
     return Counts{d.result().vertex_count(), d.result().edge_count(), d.result().facet_count()};
   };
   const Counts cc1 = counts(Scheme::CatmullClark, 1);
@@ -92,14 +92,14 @@ TEST(SubdivisionCounts, HandCheckedValues) {
 TEST(SubdivisionCounts, TriangleSchemesTriangulateAndWarn) {
   const qe::Mesh cube = test::to_mesh(test::cube());
   for (Scheme s : {Scheme::Triangle, Scheme::Butterfly, Scheme::Zorin, Scheme::Loop, Scheme::Sqrt3}) {
-    nodes::Subdivider d;
-    d.rebuild(cube, {s, 1, nodes::BoundaryInterpolation::EdgeOnly});
+    algo::Subdivider d;
+    d.rebuild(cube, {s, 1, algo::BoundaryInterpolation::EdgeOnly});
     ASSERT_EQ(d.warnings().size(), 1u);
     EXPECT_NE(d.warnings()[0].find("triangulated 6 non-triangle facets for "), std::string::npos) << d.warnings()[0];
     EXPECT_EQ(d.result().facet_count(), s == Scheme::Sqrt3 ? 36u : 48u);
   }
-  nodes::Subdivider cc;
-  cc.rebuild(cube, {Scheme::CatmullClark, 1, nodes::BoundaryInterpolation::EdgeOnly});
+  algo::Subdivider cc;
+  cc.rebuild(cube, {Scheme::CatmullClark, 1, algo::BoundaryInterpolation::EdgeOnly});
   EXPECT_TRUE(cc.warnings().empty());
   EXPECT_EQ(cc.result().facet_count(), 24u);
 }
@@ -119,17 +119,17 @@ TEST(SubdivisionCounts, ResultPassesKernelChecks) {
                                               test::fan_disk(5), test::seed_tetrahedron()};
   for (const auto& soup : soups)
     for (int si = 0; si <= 6; ++si)
-      for (auto bi : {nodes::BoundaryInterpolation::None, nodes::BoundaryInterpolation::EdgeOnly,
-                      nodes::BoundaryInterpolation::EdgeAndCorner})
+      for (auto bi : {algo::BoundaryInterpolation::None, algo::BoundaryInterpolation::EdgeOnly,
+                      algo::BoundaryInterpolation::EdgeAndCorner})
         for (int l : {1, 2}) {
-          nodes::Subdivider d;
+          algo::Subdivider d;
           d.rebuild(test::to_mesh(soup), {static_cast<Scheme>(si), l, bi});
           const auto problems = qe::check_mesh(d.result());
-          ASSERT_TRUE(problems.empty()) << nodes::scheme_name(static_cast<Scheme>(si)) << " x" << l << ": "
+          ASSERT_TRUE(problems.empty()) << algo::scheme_name(static_cast<Scheme>(si)) << " x" << l << ": "
                                         << problems.front();
           const qe::Topology t = qe::topology(d.result());
           const qe::Topology t0 = qe::topology(test::to_mesh(soup));
-          if (bi != nodes::BoundaryInterpolation::None) {
+          if (bi != algo::BoundaryInterpolation::None) {
             EXPECT_EQ(t.genus, t0.genus);
             EXPECT_EQ(t.holes, t0.holes);
           }
@@ -150,8 +150,8 @@ TEST(SubdivisionCounts, HighValenceHubWithShuffledRimPairsEveryEdge) {
     s.positions[rim[i]] = {std::cos(a), std::sin(a), 0.0};
   }
   for (uint32_t i = 0; i < n; ++i) s.add_facet({0, rim[i], rim[(i + 1) % n]});
-  nodes::Subdivider d;
-  d.rebuild(test::to_mesh(s), {Scheme::Loop, 1, nodes::BoundaryInterpolation::EdgeOnly});
+  algo::Subdivider d;
+  d.rebuild(test::to_mesh(s), {Scheme::Loop, 1, algo::BoundaryInterpolation::EdgeOnly});
   EXPECT_TRUE(d.warnings().empty()) << d.warnings().front();
   const auto problems = qe::check_mesh(d.result());
   EXPECT_TRUE(problems.empty()) << (problems.empty() ? "" : problems.front());

@@ -7,7 +7,7 @@
 
 #include <glm/glm.hpp>
 
-#include "nodes/subdivision/subdivision.h"
+#include "algorithms/subdivision/subdivision.h"
 #include "quadedge/checks.h"
 #include "same_mesh.h"
 #include "shapes.h"
@@ -15,8 +15,8 @@
 namespace slv {
 namespace {
 
-using nodes::BoundaryInterpolation;
-using nodes::Scheme;
+using algo::BoundaryInterpolation;
+using algo::Scheme;
 
 std::vector<glm::dvec3> moved(const std::vector<glm::dvec3>& p, double t) {
   std::vector<glm::dvec3> q = p;
@@ -35,15 +35,15 @@ TEST(SubdivisionIncremental, UpdateEqualsRebuildAllSchemes) {
     // (The plain torus is smooth and closed: Catmull-Clark and Loop then defer the last
     // parent level's incidence lists and every table to the first update.)
     for (const auto& soup : {creased, test::open_grid(3), test::torus(8, 6)}) {
-      SCOPED_TRACE(nodes::scheme_name(s));
+      SCOPED_TRACE(algo::scheme_name(s));
       qe::Mesh control = test::to_mesh(soup);
-      nodes::Subdivider inc;
+      algo::Subdivider inc;
       inc.rebuild(control, {s, 3, BoundaryInterpolation::EdgeOnly});
       ASSERT_EQ(inc.stats().topology_builds, 1u);
       for (int round = 1; round <= 3; ++round) {
         control.position = moved(soup.positions, round);
         inc.update_positions(control.position);
-        nodes::Subdivider full;
+        algo::Subdivider full;
         full.rebuild(control, {s, 3, BoundaryInterpolation::EdgeOnly});
         ASSERT_EQ(inc.result().vertex_count(), full.result().vertex_count());
         for (size_t i = 0; i < full.result().vertex_count(); ++i)
@@ -61,10 +61,10 @@ TEST(SubdivisionIncremental, UpdateEqualsRebuildAllSchemes) {
 TEST(SubdivisionIncremental, TablesAreWrittenByTheFirstUpdate) {
   const qe::PolygonSoup torus = test::torus(8, 6);
   for (Scheme s : {Scheme::CatmullClark, Scheme::Loop, Scheme::Zorin, Scheme::DooSabin}) {
-    SCOPED_TRACE(nodes::scheme_name(s));
+    SCOPED_TRACE(algo::scheme_name(s));
     const bool direct = s == Scheme::CatmullClark || s == Scheme::Loop;
     qe::Mesh control = test::to_mesh(torus);
-    nodes::Subdivider sub;
+    algo::Subdivider sub;
     sub.rebuild(control, {s, 3, BoundaryInterpolation::EdgeOnly});
     EXPECT_EQ(sub.stats().table_builds, direct ? 0u : 1u);
     for (int round = 1; round <= 3; ++round) {
@@ -86,11 +86,11 @@ TEST(SubdivisionIncremental, TablesAreWrittenByTheFirstUpdate) {
 TEST(SubdivisionIncremental, RebuildOnTheSameTopologyEqualsAFreshOne) {
   qe::PolygonSoup soup = test::torus(8, 6);
   qe::Mesh control = test::to_mesh(soup);
-  nodes::Subdivider kept;
-  auto expect_fresh = [&](const nodes::SubdivisionOptions& o, bool reuse) {
+  algo::Subdivider kept;
+  auto expect_fresh = [&](const algo::SubdivisionOptions& o, bool reuse) {
     kept.rebuild(control, o);
     EXPECT_EQ(kept.stats().control_topology_kept, reuse);
-    nodes::Subdivider fresh;
+    algo::Subdivider fresh;
     fresh.rebuild(control, o);
     EXPECT_FALSE(fresh.stats().control_topology_kept);
     ASSERT_EQ(kept.result().vertex_count(), fresh.result().vertex_count());
@@ -117,7 +117,7 @@ TEST(SubdivisionIncremental, RebuildOnTheSameTopologyEqualsAFreshOne) {
 TEST(SubdivisionIncremental, ThreadCountDoesNotChangeResults) {
   // Big enough that the last level's sweep is split between two threads.
   const qe::Mesh control = test::to_mesh(test::torus(48, 32));
-  nodes::Subdivider one, two;
+  algo::Subdivider one, two;
   one.set_threads(1);
   two.set_threads(2);
   one.rebuild(control, {Scheme::CatmullClark, 3, BoundaryInterpolation::EdgeOnly});
@@ -132,7 +132,7 @@ TEST(SubdivisionIncremental, ThreadCountDoesNotChangeResults) {
 
 TEST(SubdivisionIncremental, WrongSizeIsReportedAndIgnored) {
   const qe::Mesh control = test::to_mesh(test::cube());
-  nodes::Subdivider s;
+  algo::Subdivider s;
   s.rebuild(control, {Scheme::CatmullClark, 2, BoundaryInterpolation::EdgeOnly});
   const auto before = s.result().position;
   s.update_positions(std::vector<glm::dvec3>(3, glm::dvec3(1.0)));
@@ -147,7 +147,7 @@ TEST(SubdivisionIncremental, WrongSizeIsReportedAndIgnored) {
 
 TEST(SubdivisionIncremental, LevelZeroIsTheControlMesh) {
   qe::Mesh control = test::to_mesh(test::cube());
-  nodes::Subdivider s;
+  algo::Subdivider s;
   s.rebuild(control, {Scheme::DooSabin, 0, BoundaryInterpolation::EdgeOnly});
   EXPECT_EQ(s.result().position, control.position);
   EXPECT_EQ(s.result().facet_count(), 6u);
@@ -166,9 +166,9 @@ TEST(SubdivisionIncremental, TwoThreadsSameMeshOnOpenCreasedInput) {
   soup.vertex_corner.assign(soup.positions.size(), 0);
   soup.vertex_corner[65 * 30 + 30] = 1;
   for (const auto& [scheme, input] : {std::pair{Scheme::CatmullClark, soup}, std::pair{Scheme::Loop, test::triangulated(soup)}}) {
-    SCOPED_TRACE(nodes::scheme_name(scheme));
+    SCOPED_TRACE(algo::scheme_name(scheme));
     const qe::Mesh control = test::to_mesh(input);
-    nodes::Subdivider one, two;
+    algo::Subdivider one, two;
     one.set_threads(1);
     two.set_threads(2);
     one.rebuild(control, {scheme, 3, BoundaryInterpolation::EdgeOnly});

@@ -10,17 +10,17 @@
 
 #include <glm/glm.hpp>
 
-#include "nodes/subdivision/control_level.h"
-#include "nodes/subdivision/primal_scheme.h"
-#include "nodes/subdivision/subdivision.h"
+#include "algorithms/subdivision/control_level.h"
+#include "algorithms/subdivision/primal_scheme.h"
+#include "algorithms/subdivision/subdivision.h"
 #include "shapes.h"
 
 namespace slv {
 namespace {
 
-using nodes::BoundaryInterpolation;
-using nodes::Scheme;
-using namespace nodes::subdiv;
+using algo::BoundaryInterpolation;
+using algo::Scheme;
+using namespace algo::subdiv;
 
 TEST(SubdivisionInterpolating, OriginalVerticesStayAtEveryLevel) {
   for (Scheme s : {Scheme::Triangle, Scheme::Butterfly, Scheme::Zorin}) {
@@ -28,10 +28,10 @@ TEST(SubdivisionInterpolating, OriginalVerticesStayAtEveryLevel) {
                              test::triangulated(test::open_grid(3))}) {
       const qe::Mesh control = test::to_mesh(soup);
       for (int l = 1; l <= 4; ++l) {
-        nodes::Subdivider d;
+        algo::Subdivider d;
         d.rebuild(control, {s, l, BoundaryInterpolation::EdgeOnly});
         for (size_t v = 0; v < control.vertex_count(); ++v)
-          ASSERT_EQ(d.result().position[v], control.position[v]) << nodes::scheme_name(s) << " level " << l;
+          ASSERT_EQ(d.result().position[v], control.position[v]) << algo::scheme_name(s) << " level " << l;
       }
     }
   }
@@ -129,10 +129,10 @@ TEST(SubdivisionInterpolating, RegularPlanarGridIsReproduced) {
   qe::PolygonSoup soup = test::regular_triangle_grid(n);
   for (auto& p : soup.positions) p.z = 0.3 * p.x - 0.2 * p.y + 1.0;
   const qe::Mesh control = test::to_mesh(soup);
-  nodes::Subdivider linear;
+  algo::Subdivider linear;
   linear.rebuild(control, {Scheme::Triangle, 3, BoundaryInterpolation::EdgeOnly});
   for (Scheme s : {Scheme::Butterfly, Scheme::Zorin}) {
-    nodes::Subdivider d;
+    algo::Subdivider d;
     d.rebuild(control, {s, 3, BoundaryInterpolation::EdgeOnly});
     ASSERT_EQ(d.result().vertex_count(), linear.result().vertex_count());
     size_t checked = 0;
@@ -143,7 +143,7 @@ TEST(SubdivisionInterpolating, RegularPlanarGridIsReproduced) {
       const double gj = q.y / (std::sqrt(3.0) / 2), gi = q.x - 0.5 * gj;  // lattice coordinates
       if (gi < 2 || gj < 2 || gi > n - 2 || gj > n - 2) continue;
       ++checked;
-      EXPECT_NEAR(glm::length(p - q), 0.0, 1e-12) << nodes::scheme_name(s) << " at " << gi << ", " << gj;
+      EXPECT_NEAR(glm::length(p - q), 0.0, 1e-12) << algo::scheme_name(s) << " at " << gi << ", " << gj;
     }
     EXPECT_GT(checked, 400u);
   }
@@ -154,7 +154,7 @@ TEST(SubdivisionInterpolating, SymmetricInputsStaySymmetric) {
   const qe::Mesh control = test::to_mesh(test::octahedron());
   for (int si = 0; si <= 6; ++si) {
     const Scheme s = static_cast<Scheme>(si);
-    nodes::Subdivider d;
+    algo::Subdivider d;
     d.rebuild(control, {s, 3, BoundaryInterpolation::EdgeOnly});
     const auto& p = d.result().position;
     std::vector<glm::dvec3> mx(p), sw(p);
@@ -162,11 +162,11 @@ TEST(SubdivisionInterpolating, SymmetricInputsStaySymmetric) {
     for (auto& q : sw) std::swap(q.x, q.y);
     std::string why;
     const double d1 = test::max_matched_distance(p, mx, 1e-3, &why);
-    ASSERT_GE(d1, 0.0) << nodes::scheme_name(s) << ": " << why;
-    EXPECT_LE(d1, 1e-12) << nodes::scheme_name(s);
+    ASSERT_GE(d1, 0.0) << algo::scheme_name(s) << ": " << why;
+    EXPECT_LE(d1, 1e-12) << algo::scheme_name(s);
     const double d2 = test::max_matched_distance(p, sw, 1e-3, &why);
-    ASSERT_GE(d2, 0.0) << nodes::scheme_name(s) << ": " << why;
-    EXPECT_LE(d2, 1e-12) << nodes::scheme_name(s);
+    ASSERT_GE(d2, 0.0) << algo::scheme_name(s) << ": " << why;
+    EXPECT_LE(d2, 1e-12) << algo::scheme_name(s);
   }
 }
 
@@ -176,7 +176,7 @@ TEST(SubdivisionInterpolating, InterpolatingGrowApproximatingShrink) {
   const qe::Mesh control = test::to_mesh(test::octahedron());
   for (int si = 0; si <= 6; ++si) {
     const Scheme s = static_cast<Scheme>(si);
-    nodes::Subdivider d;
+    algo::Subdivider d;
     d.rebuild(control, {s, 3, BoundaryInterpolation::EdgeOnly});
     double lo = 1e9, hi = -1e9;
     for (const auto& q : d.result().position) {
@@ -188,10 +188,10 @@ TEST(SubdivisionInterpolating, InterpolatingGrowApproximatingShrink) {
       EXPECT_NEAR(lo, 1.0, 1e-12);
       EXPECT_NEAR(hi, 1.0, 1e-12);
     } else if (s == Scheme::Butterfly || s == Scheme::Zorin) {
-      EXPECT_GT(hi, 1.0 + 1e-3) << nodes::scheme_name(s);
+      EXPECT_GT(hi, 1.0 + 1e-3) << algo::scheme_name(s);
     } else {
-      EXPECT_LT(hi, 1.0 + 1e-12) << nodes::scheme_name(s);  // convex hull property
-      EXPECT_LT(lo, 1.0 - 1e-3) << nodes::scheme_name(s);
+      EXPECT_LT(hi, 1.0 + 1e-12) << algo::scheme_name(s);  // convex hull property
+      EXPECT_LT(lo, 1.0 - 1e-3) << algo::scheme_name(s);
     }
   }
 }

@@ -14,8 +14,8 @@
 
 #include <glm/glm.hpp>
 
-#include "nodes/subdivision/limit_normals.h"
-#include "nodes/subdivision/subdivision.h"
+#include "algorithms/subdivision/limit_normals.h"
+#include "algorithms/subdivision/subdivision.h"
 #include "quadedge/checks.h"
 #include "osd_oracle.h"
 #include "shapes.h"
@@ -24,9 +24,9 @@
 namespace slv {
 namespace {
 
-using nodes::BoundaryInterpolation;
-using nodes::Scheme;
-using nodes::Subdivider;
+using algo::BoundaryInterpolation;
+using algo::Scheme;
+using algo::Subdivider;
 using Osd = test::OsdLimitNormals;
 
 struct Tally {
@@ -154,10 +154,10 @@ TEST(SubdivisionLimitNormals, OnlyWhereDefined) {
   for (Scheme sc : {Scheme::Triangle, Scheme::Butterfly, Scheme::Zorin, Scheme::DooSabin, Scheme::Sqrt3}) {
     Subdivider s;
     s.rebuild(tri, {sc, 2, BoundaryInterpolation::EdgeOnly});
-    EXPECT_TRUE(s.result().normal.empty()) << nodes::scheme_name(sc);
+    EXPECT_TRUE(s.result().normal.empty()) << algo::scheme_name(sc);
   }
   Subdivider off;
-  nodes::SubdivisionOptions o{Scheme::Loop, 2, BoundaryInterpolation::EdgeOnly};
+  algo::SubdivisionOptions o{Scheme::Loop, 2, BoundaryInterpolation::EdgeOnly};
   o.limit_normals = false;
   off.rebuild(tri, o);
   EXPECT_TRUE(off.result().normal.empty());
@@ -173,10 +173,10 @@ TEST(SubdivisionLimitNormals, LargeMeshesLeaveNormalsToTheRenderer) {
   const qe::Mesh cage = test::to_mesh(test::torus(40, 40));  // 1600 quads
   Subdivider s;
   s.rebuild(cage, {Scheme::CatmullClark, 3, BoundaryInterpolation::EdgeOnly});  // 102400 vertices
-  ASSERT_LE(s.result().vertex_count(), nodes::kLimitNormalMaxVertices);
+  ASSERT_LE(s.result().vertex_count(), algo::kLimitNormalMaxVertices);
   EXPECT_EQ(s.result().normal.size(), s.result().vertex_count());
   s.rebuild(cage, {Scheme::CatmullClark, 4, BoundaryInterpolation::EdgeOnly});  // 409600
-  ASSERT_GT(s.result().vertex_count(), nodes::kLimitNormalMaxVertices);
+  ASSERT_GT(s.result().vertex_count(), algo::kLimitNormalMaxVertices);
   EXPECT_TRUE(s.result().normal.empty());
   EXPECT_EQ(s.stats().limit_normals, 0u);
 }
@@ -321,7 +321,7 @@ TEST(SubdivisionLimitNormals, CreaseSidesFollowUpdates) {
   Subdivider s;
   s.rebuild(control, {Scheme::CatmullClark, 2, BoundaryInterpolation::EdgeOnly});
   EXPECT_FALSE(s.result().sector_normal.empty());
-  nodes::SubdivisionOptions off{Scheme::CatmullClark, 2, BoundaryInterpolation::EdgeOnly};
+  algo::SubdivisionOptions off{Scheme::CatmullClark, 2, BoundaryInterpolation::EdgeOnly};
   off.limit_normals = false;
   s.rebuild(control, off);
   EXPECT_TRUE(s.result().sector_normal.empty());
@@ -336,9 +336,9 @@ TEST(SubdivisionLimitNormals, TwoThreadsSameNormals) {
   const bool saved = util::second_thread_allowed();
   std::vector<glm::dvec3> one, two;
   util::second_thread_allowed() = false;
-  const auto c1 = nodes::subdiv::limit_normals(s.result(), true, one);
+  const auto c1 = algo::subdiv::limit_normals(s.result(), true, one);
   util::second_thread_allowed() = true;
-  const auto c2 = nodes::subdiv::limit_normals(s.result(), true, two);
+  const auto c2 = algo::subdiv::limit_normals(s.result(), true, two);
   util::second_thread_allowed() = saved;
   EXPECT_EQ(one, two);
   EXPECT_EQ(c1.limit, c2.limit);

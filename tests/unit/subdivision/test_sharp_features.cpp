@@ -5,14 +5,14 @@
 
 #include <glm/glm.hpp>
 
-#include "nodes/subdivision/subdivision.h"
+#include "algorithms/subdivision/subdivision.h"
 #include "shapes.h"
 
 namespace slv {
 namespace {
 
-using nodes::BoundaryInterpolation;
-using nodes::Scheme;
+using algo::BoundaryInterpolation;
+using algo::Scheme;
 
 double distance_to_segment(glm::dvec3 p, glm::dvec3 a, glm::dvec3 b) {
   const glm::dvec3 d = b - a;
@@ -40,8 +40,8 @@ TEST(SubdivisionSharp, SeedTetrahedronEveryScheme) {
   for (int si = 0; si <= 6; ++si) {
     const Scheme s = static_cast<Scheme>(si);
     for (int l = 0; l <= 4; ++l) {
-      SCOPED_TRACE(std::string(nodes::scheme_name(s)) + " x" + std::to_string(l));
-      nodes::Subdivider d;
+      SCOPED_TRACE(std::string(algo::scheme_name(s)) + " x" + std::to_string(l));
+      algo::Subdivider d;
       d.rebuild(control, {s, l, BoundaryInterpolation::EdgeOnly});
       const qe::Mesh& m = d.result();
       EXPECT_TRUE(d.warnings().empty()) << d.warnings().front();
@@ -54,7 +54,7 @@ TEST(SubdivisionSharp, SeedTetrahedronEveryScheme) {
       // end; for those two the segment property is checked with v4 pinned as well.
       if (s == Scheme::CatmullClark || s == Scheme::Loop) continue;
       const size_t min_edges = s == Scheme::Sqrt3 ? 1 : s == Scheme::DooSabin ? 2 : (size_t(1) << l);
-      expect_crease_on_segment(m, v1, v4, min_edges, nodes::scheme_name(s));
+      expect_crease_on_segment(m, v1, v4, min_edges, algo::scheme_name(s));
     }
   }
   qe::PolygonSoup pinned = soup;
@@ -62,9 +62,9 @@ TEST(SubdivisionSharp, SeedTetrahedronEveryScheme) {
   const qe::Mesh control2 = test::to_mesh(pinned);
   for (Scheme s : {Scheme::CatmullClark, Scheme::Loop})
     for (int l = 1; l <= 4; ++l) {
-      nodes::Subdivider d;
+      algo::Subdivider d;
       d.rebuild(control2, {s, l, BoundaryInterpolation::EdgeOnly});
-      expect_crease_on_segment(d.result(), v1, v4, size_t(1) << l, nodes::scheme_name(s));
+      expect_crease_on_segment(d.result(), v1, v4, size_t(1) << l, algo::scheme_name(s));
     }
 }
 
@@ -73,7 +73,7 @@ TEST(SubdivisionSharp, SeedTetrahedronEveryScheme) {
 TEST(SubdivisionSharp, SemiSharpDecays) {
   const qe::Mesh control = test::to_mesh(test::seed_tetrahedron());
   for (int l = 1; l <= 3; ++l) {
-    nodes::Subdivider d;
+    algo::Subdivider d;
     d.rebuild(control, {Scheme::CatmullClark, l, BoundaryInterpolation::EdgeOnly});
     size_t semi = 0;
     for (qe::Index e = 0; e < d.result().edge_capacity(); ++e) {
@@ -95,7 +95,7 @@ TEST(SubdivisionSharp, SharpnessPullsTowardTheEdge) {
   for (float s : {0.0f, 0.5f, 1.3f, 2.0f, 10.0f}) {
     qe::PolygonSoup soup = base;
     soup.edge_tags = {{0, 1, s}};
-    nodes::Subdivider d;
+    algo::Subdivider d;
     d.rebuild(test::to_mesh(soup), {Scheme::CatmullClark, 4, BoundaryInterpolation::EdgeOnly});
     double best = 1e9;  // closest refined point to the edge midpoint (0, -1, -1)
     for (const auto& p : d.result().position) best = std::min(best, glm::length(p - glm::dvec3(0, -1, -1)));
@@ -107,7 +107,7 @@ TEST(SubdivisionSharp, SharpnessPullsTowardTheEdge) {
 // Doo-Sabin: boundaries follow Chaikin's rule (points at 1/4 and 3/4 of boundary edges).
 TEST(SubdivisionSharp, DooSabinBoundaryIsChaikin) {
   const qe::PolygonSoup grid = test::open_grid(2);
-  nodes::Subdivider d;
+  algo::Subdivider d;
   d.rebuild(test::to_mesh(grid), {Scheme::DooSabin, 1, BoundaryInterpolation::EdgeOnly});
   const qe::Mesh& m = d.result();
   size_t boundary = 0;

@@ -8,7 +8,7 @@
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/subdivision_method_3.h>
 
-#include "nodes/subdivision/subdivision.h"
+#include "algorithms/subdivision/subdivision.h"
 #include "shapes.h"
 
 namespace slv {
@@ -16,7 +16,7 @@ namespace {
 
 using K = CGAL::Simple_cartesian<double>;
 using SurfaceMesh = CGAL::Surface_mesh<K::Point_3>;
-using nodes::Scheme;
+using algo::Scheme;
 
 SurfaceMesh to_cgal(const qe::PolygonSoup& soup) {
   SurfaceMesh m;
@@ -50,9 +50,9 @@ std::vector<glm::dvec3> cgal_refine(const qe::PolygonSoup& soup, Scheme s, int l
 }
 
 void expect_matches_cgal(const std::string& name, const qe::PolygonSoup& soup, Scheme s, int levels) {
-  SCOPED_TRACE(name + " " + nodes::scheme_name(s) + " x" + std::to_string(levels));
-  nodes::Subdivider d;
-  d.rebuild(test::to_mesh(soup), {s, levels, nodes::BoundaryInterpolation::EdgeOnly});
+  SCOPED_TRACE(name + " " + algo::scheme_name(s) + " x" + std::to_string(levels));
+  algo::Subdivider d;
+  d.rebuild(test::to_mesh(soup), {s, levels, algo::BoundaryInterpolation::EdgeOnly});
   const auto oracle = cgal_refine(soup, s, levels);
   const double diag = test::bbox_diagonal(oracle);
   std::string why;

@@ -3,7 +3,7 @@
 // bounding-box diagonal, matched one to one by nearest neighbour.
 #include <gtest/gtest.h>
 
-#include "nodes/subdivision/subdivision.h"
+#include "algorithms/subdivision/subdivision.h"
 #include "osd_oracle.h"
 #include "shapes.h"
 
@@ -12,9 +12,9 @@
 namespace slv {
 namespace {
 
-using nodes::BoundaryInterpolation;
-using nodes::Scheme;
-using nodes::Subdivider;
+using algo::BoundaryInterpolation;
+using algo::Scheme;
+using algo::Subdivider;
 
 void expect_matches_osd(const test::Shape& shape, Scheme scheme, test::OsdScheme osd, int level,
                         BoundaryInterpolation bi = BoundaryInterpolation::EdgeOnly) {

@@ -5,7 +5,7 @@
 
 #include <cstdlib>
 
-#include "scene/group_node.h"
+#include "scene/instances.h"
 #include "scene/scene.h"
 #include "slf/parser.h"
 #include "tcl/session.h"

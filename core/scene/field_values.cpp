@@ -1,0 +1,125 @@
+#include "scene/field_values.h"
+
+#include <cmath>
+
+#include "scene/fields.h"
+
+namespace slv::scene {
+
+FieldValues::FieldValues(const slf::StatementSpec& spec, const slf::Statement& st, std::string what,
+                         Diagnostics& d)
+    : spec_(&spec), what_(std::move(what)) {
+  entries_.reserve(spec.fields.size());
+  for (const slf::FieldSpec& fs : spec.fields) {
+    Entry e;
+    e.spec = &fs;
+    for (double v : fs.defaults) e.defaults.push_back(make_number_slot(v));
+    for (const slf::Field& f : st.fields) {
+      if (f.name != fs.name || fs.role == slf::Role::Transform) continue;
+      std::vector<Slot> slots = field_slots(f);
+      // An id written SLF_NULL or SLF_INHERIT is no id.
+      for (Slot& s : slots)
+        if (!s.is_script() && is_null_word(s.text) && fs.args.front().type == slf::ValueType::Id) s.text.clear();
+      if (!fs.repeats) e.occurrences.clear();
+      e.occurrences.push_back(std::move(slots));
+    }
+    if (fs.role == slf::Role::Kept && !e.occurrences.empty()) {
+      const slf::Field* f = st.field(fs.name);
+      if (d.once(st.keyword + ":unimplemented:" + std::string(fs.name)))
+        d.warning(f->loc, st.keyword + " field '" + std::string(fs.name) +
+                              "' is parsed and kept but not implemented; it has no effect");
+    }
+    entries_.push_back(std::move(e));
+  }
+}
+
+const FieldValues::Entry& FieldValues::entry(std::string_view name) const {
+  for (const Entry& e : entries_)
+    if (e.spec->name == name) return e;
+  throw std::logic_error(what_ + ": field '" + std::string(name) + "' is not declared for '" +
+                         std::string(spec_ ? spec_->keyword : "?") + "' (slf/schema.cpp)");
+}
+
+std::span<const Slot> FieldValues::slots(std::string_view name) const {
+  const Entry& e = entry(name);
+  if (!e.occurrences.empty()) return e.occurrences.back();
+  return e.defaults;
+}
+
+const Slot& FieldValues::scalar(std::string_view name) const {
+  std::span<const Slot> s = slots(name);
+  if (!s.empty()) return s.front();
+  const Entry& e = entry(name);
+  if (e.defaults.empty() && e.spec->args.front().type != slf::ValueType::Number &&
+      e.spec->args.front().type != slf::ValueType::Flag) {
+    // Ids and strings read as an empty word when absent.
+    static const Slot empty_word = [] {
+      Slot s;
+      s.source.kind = slf::Scalar::Kind::Word;
+      return s;
+    }();
+    return empty_word;
+  }
+  throw std::logic_error(what_ + ": field '" + std::string(name) + "' has no default (slf/schema.cpp)");
+}
+
+const std::vector<std::vector<Slot>>& FieldValues::occurrences(std::string_view name) const {
+  return entry(name).occurrences;
+}
+
+bool FieldValues::declares(std::string_view name) const {
+  for (const Entry& e : entries_)
+    if (e.spec->name == name) return true;
+  return false;
+}
+
+bool FieldValues::written(std::string_view name) const { return !entry(name).occurrences.empty(); }
+
+std::string FieldValues::word(std::string_view name) const {
+  for (const Slot& s : slots(name))
+    if (s.source.kind == slf::Scalar::Kind::Word || s.source.kind == slf::Scalar::Kind::String)
+      return is_null_word(s.text) ? std::string() : s.text;
+  return {};
+}
+
+std::optional<int> FieldValues::checked_flag(std::string_view name, const std::type_info& type,
+                                             Diagnostics& d) const {
+  const Entry& e = entry(name);
+  if (!e.spec->family || !e.spec->enum_type || *e.spec->enum_type != type)
+    throw std::logic_error(what_ + ": field '" + std::string(name) + "' is not declared as that enum");
+  const Slot& s = scalar(name);
+  if (e.spec->family->implements(s.number)) return static_cast<int>(s.number);
+  // Literals were reported when the statement was taken (literal_checks.h).
+  if (s.is_script()) {
+    std::optional<std::string> msg = e.spec->family->problem(s.number, what_, name, s.text);
+    if (msg) d.warning_once(s.source.loc, *msg);
+  }
+  return std::nullopt;
+}
+
+int FieldValues::flag_value(std::string_view name, const std::type_info& type, Diagnostics& d) const {
+  if (std::optional<int> v = checked_flag(name, type, d)) return *v;
+  const Entry& e = entry(name);
+  if (e.defaults.empty()) throw std::logic_error(what_ + ": flag '" + std::string(name) + "' has no default");
+  return static_cast<int>(e.defaults.front().number);
+}
+
+void FieldValues::collect(SlotTable& t) {
+  for (Entry& e : entries_)
+    if (e.spec->role != slf::Role::Transform)  // the instance's TransformOps hold those
+      for (std::vector<Slot>& occ : e.occurrences)
+      for (Slot& s : occ) t.add(&s);
+}
+
+uint64_t FieldValues::signature(slf::Role role) const {
+  uint64_t h = 0x51f15e + static_cast<uint64_t>(role);
+  for (const Entry& e : entries_) {
+    if (e.spec->role != role) continue;
+    h = mix(h, e.occurrences.size());
+    for (const std::vector<Slot>& occ : e.occurrences)
+      for (const Slot& s : occ) h = mix(h, s.version);
+  }
+  return h;
+}
+
+}  // namespace slv::scene

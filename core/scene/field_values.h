@@ -1,0 +1,88 @@
+// A node's fields as slots, made from its statement and its declaration (slf/schema.h):
+// every declared field gets its slots (the written scalars, or the declared defaults),
+// all of them reach the slot table, and the change signature of each role mixes the
+// versions of that role's slots. A node never names a default or lists its slots:
+//
+//   const Slot& subdivisions_ = fields_.scalar("subdivisions");   // declared default 0
+//   algo::Scheme s = fields_.flag<algo::Scheme>("type", diags);    // range-checked
+//
+// Asking for a field the declaration does not have, or reading a flag as an enum other
+// than the one declared, is a programming error (std::logic_error), which the test that
+// builds every declared statement kind catches.
+#pragma once
+
+#include <optional>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <typeinfo>
+#include <vector>
+
+#include "scene/slot.h"
+#include "slf/ast.h"
+#include "slf/schema.h"
+#include "util/diagnostics.h"
+
+namespace slv::scene {
+
+class FieldValues {
+ public:
+  FieldValues() = default;
+  // `what` names the owner in messages ("terrain T"). Fields with Role::Kept that the
+  // statement writes are warned about once per statement kind and field.
+  FieldValues(const slf::StatementSpec& spec, const slf::Statement& st, std::string what, Diagnostics& d);
+
+  const slf::StatementSpec* spec() const { return spec_; }
+  const std::string& what() const { return what_; }
+
+  // The slots of the field's last occurrence (all its scalars, flattened), or its
+  // defaults when the statement does not write it; empty when it has neither.
+  std::span<const Slot> slots(std::string_view name) const;
+  // The first of them; a field with neither a value nor a default is a logic_error.
+  const Slot& scalar(std::string_view name) const;
+  // Every occurrence of a repeating field (generalface `contour`), in written order.
+  const std::vector<std::vector<Slot>>& occurrences(std::string_view name) const;
+  bool written(std::string_view name) const;
+  bool declares(std::string_view name) const;
+  // An id or a string ("" for SLF_NULL and SLF_INHERIT, or when absent).
+  std::string word(std::string_view name) const;
+
+  // A flag field as its declared enum. A value outside the field's family is warned
+  // about once at the value (literals when the statement was taken, dynamic values
+  // here, with the same message), and the declared default is used.
+  template <class E>
+  E flag(std::string_view name, Diagnostics& d) const {
+    return static_cast<E>(flag_value(name, typeid(E), d));
+  }
+  // The same for a field declared without a default: nothing when it is not written
+  // or its value is out of range.
+  template <class E>
+  std::optional<E> flag_if_written(std::string_view name, Diagnostics& d) const {
+    if (!written(name)) return std::nullopt;
+    std::optional<int> v = checked_flag(name, typeid(E), d);
+    if (!v) return std::nullopt;
+    return static_cast<E>(*v);
+  }
+
+  // Hands every scripted slot to the table.
+  void collect(SlotTable& t);
+  // The versions of every slot of the fields with this role, mixed.
+  uint64_t signature(slf::Role role) const;
+
+ private:
+  struct Entry {
+    const slf::FieldSpec* spec = nullptr;
+    std::vector<std::vector<Slot>> occurrences;  // as written; empty when absent
+    std::vector<Slot> defaults;
+  };
+  const Entry& entry(std::string_view name) const;
+  int flag_value(std::string_view name, const std::type_info& type, Diagnostics& d) const;
+  std::optional<int> checked_flag(std::string_view name, const std::type_info& type, Diagnostics& d) const;
+
+  const slf::StatementSpec* spec_ = nullptr;
+  std::string what_;
+  std::vector<Entry> entries_;
+};
+
+}  // namespace slv::scene

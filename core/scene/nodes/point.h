@@ -1,0 +1,25 @@
+// `point id ( x y z ) [texture ( u v )] endpoint` (spec 3.2): a position that faces,
+// hulls, terrains and generalfaces share by id. Its coordinates are positional
+// arguments, so the node makes their slots itself (range-checked, make_coordinate_slots).
+#pragma once
+
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "scene/node.h"
+
+namespace slv::scene {
+
+class PointNode : public Node {
+ public:
+  PointNode(const slf::Statement& st, Diagnostics& d);
+  void collect_slots(SlotTable& t) override;
+  glm::dvec3 position() const { return {xyz_[0].number, xyz_[1].number, xyz_[2].number}; }
+  uint64_t version() const { return mix(mix(xyz_[0].version, xyz_[1].version), xyz_[2].version); }
+
+ private:
+  std::vector<Slot> xyz_;
+};
+
+}  // namespace slv::scene
