@@ -47,21 +47,9 @@ int cmd_create(Session& s, Tcl_Interp* interp, const Words& w) {
       return fail(interp, "wrong # args: should be \"slide create instance IID GROUP TARGET ?-xforms {...}?\"");
     auto st = build(s, interp, type, rest, &error);
     if (!st) return fail(interp, error);
-    // Normalise to the file form: target as the statement id, the instance id as `id`.
-    slf::Statement inst = *st;
-    inst.id = rest[2];
-    inst.positional.clear();
-    slf::Field idf;
-    idf.name = "id";
-    slf::Arg a;
-    slf::Scalar sc;
-    sc.kind = slf::Scalar::Kind::Word;
-    sc.text = rest[0];
-    a.elems.push_back(sc);
-    idf.args.push_back(a);
-    std::erase_if(inst.fields, [](const slf::Field& f) { return f.name == "id"; });
-    inst.fields.push_back(idf);
-    if (!s.scene().add_instance(rest[1], inst, &error))
+    // statement_from_command gives the instance its target as the positional argument
+    // and its id as the `id` field, which read_instance takes as the file form.
+    if (!s.scene().add_instance(rest[1], *st, &error))
       return fail(interp, "slide create instance " + rest[0] + ": " + error);
     Tcl_SetObjResult(interp, Tcl_NewStringObj(rest[0].c_str(), -1));
     return TCL_OK;
@@ -98,13 +86,7 @@ int cmd_set(Session& s, Tcl_Interp* interp, const Words& w) {
   std::string error;
   auto upd = build(s, interp, w[0], opts, &error);
   if (!upd) return fail(interp, "slide set " + w[0] + " " + w[1] + ": " + error);
-  slf::Statement merged = *old;
-  int seq = 1000000;
-  for (slf::Field& f : upd->fields) {
-    std::erase_if(merged.fields, [&](const slf::Field& o) { return o.name == f.name; });
-    f.seq = seq++;
-    merged.fields.push_back(f);
-  }
+  slf::Statement merged = slf::with_fields_replaced(*old, upd->fields);
   s.scene().add(merged);
   return TCL_OK;
 }

@@ -82,33 +82,43 @@ std::string FieldValues::word(std::string_view name) const {
   return {};
 }
 
-std::optional<int> FieldValues::checked_flag(std::string_view name, const std::type_info& type,
-                                             Diagnostics& d) const {
+std::optional<int> FieldValues::checked_flag(std::string_view name, const std::type_info& type) const {
   const Entry& e = entry(name);
   if (!e.spec->family || !e.spec->enum_type || *e.spec->enum_type != type)
     throw std::logic_error(what_ + ": field '" + std::string(name) + "' is not declared as that enum");
   const Slot& s = scalar(name);
   if (e.spec->family->implements(s.number)) return static_cast<int>(s.number);
-  // Literals were reported when the statement was taken (literal_checks.h).
-  if (s.is_script()) {
-    std::optional<std::string> msg = e.spec->family->problem(s.number, what_, name, s.text);
-    if (msg) d.warning_once(s.source.loc, *msg);
-  }
   return std::nullopt;
 }
 
-int FieldValues::flag_value(std::string_view name, const std::type_info& type, Diagnostics& d) const {
-  if (std::optional<int> v = checked_flag(name, type, d)) return *v;
+int FieldValues::flag_value(std::string_view name, const std::type_info& type) const {
+  if (std::optional<int> v = checked_flag(name, type)) return *v;
   const Entry& e = entry(name);
   if (e.defaults.empty()) throw std::logic_error(what_ + ": flag '" + std::string(name) + "' has no default");
   return static_cast<int>(e.defaults.front().number);
 }
 
+void FieldValues::report_flag_values(Diagnostics& d) {
+  for (ScriptedFlag& f : scripted_flags_) {
+    if (f.slot->version == f.checked_version) continue;
+    f.checked_version = f.slot->version;
+    if (!f.slot->has_number) continue;  // not valued yet, or not a number (reported by the slot)
+    if (std::optional<std::string> msg = f.spec->family->problem(f.slot->number, what_, f.spec->name, f.slot->text))
+      d.warning_once(f.slot->source.loc, *msg);
+  }
+}
+
 void FieldValues::collect(SlotTable& t) {
-  for (Entry& e : entries_)
-    if (e.spec->role != slf::Role::Transform)  // the instance's TransformOps hold those
-      for (std::vector<Slot>& occ : e.occurrences)
-      for (Slot& s : occ) t.add(&s);
+  scripted_flags_.clear();
+  for (Entry& e : entries_) {
+    if (e.spec->role == slf::Role::Transform) continue;  // the instance's TransformOps hold those
+    for (std::vector<Slot>& occ : e.occurrences)
+      for (Slot& s : occ) {
+        t.add(&s);
+        if (e.spec->family && s.is_script()) scripted_flags_.push_back({&s, e.spec});
+      }
+  }
+  if (!scripted_flags_.empty()) t.add_flag_owner(this);
 }
 
 uint64_t FieldValues::signature(slf::Role role) const {

@@ -4,7 +4,7 @@
 // versions of that role's slots. A node never names a default or lists its slots:
 //
 //   const Slot& subdivisions_ = fields_.scalar("subdivisions");   // declared default 0
-//   algo::Scheme s = fields_.flag<algo::Scheme>("type", diags);    // range-checked
+//   algo::Scheme s = fields_.flag<algo::Scheme>("type");          // range-checked
 //
 // Asking for a field the declaration does not have, or reading a flag as an enum other
 // than the one declared, is a programming error (std::logic_error), which the test that
@@ -48,25 +48,30 @@ class FieldValues {
   // An id or a string ("" for SLF_NULL and SLF_INHERIT, or when absent).
   std::string word(std::string_view name) const;
 
-  // A flag field as its declared enum. A value outside the field's family is warned
-  // about once at the value (literals when the statement was taken, dynamic values
-  // here, with the same message), and the declared default is used.
+  // A flag field as its declared enum; a value outside the field's family reads as the
+  // declared default. (Such a value is warned about once, at the value, with the same
+  // message for every flag field: literals when the statement is taken,
+  // scene/literal_checks.h; dynamic values as they change, report_flag_values.)
   template <class E>
-  E flag(std::string_view name, Diagnostics& d) const {
-    return static_cast<E>(flag_value(name, typeid(E), d));
+  E flag(std::string_view name) const {
+    return static_cast<E>(flag_value(name, typeid(E)));
   }
   // The same for a field declared without a default: nothing when it is not written
   // or its value is out of range.
   template <class E>
-  std::optional<E> flag_if_written(std::string_view name, Diagnostics& d) const {
+  std::optional<E> flag_if_written(std::string_view name) const {
     if (!written(name)) return std::nullopt;
-    std::optional<int> v = checked_flag(name, typeid(E), d);
+    std::optional<int> v = checked_flag(name, typeid(E));
     if (!v) return std::nullopt;
     return static_cast<E>(*v);
   }
 
   // Hands every scripted slot to the table.
   void collect(SlotTable& t);
+  // Warns once about each dynamic flag value outside its family, when it changes to it
+  // (Scene::refresh calls this for every node, every frame: it looks only at the
+  // scripted flag slots that collect() found).
+  void report_flag_values(Diagnostics& d);
   // The versions of every slot of the fields with this role, mixed.
   uint64_t signature(slf::Role role) const;
 
@@ -77,12 +82,18 @@ class FieldValues {
     std::vector<Slot> defaults;
   };
   const Entry& entry(std::string_view name) const;
-  int flag_value(std::string_view name, const std::type_info& type, Diagnostics& d) const;
-  std::optional<int> checked_flag(std::string_view name, const std::type_info& type, Diagnostics& d) const;
+  int flag_value(std::string_view name, const std::type_info& type) const;
+  std::optional<int> checked_flag(std::string_view name, const std::type_info& type) const;
 
+  struct ScriptedFlag {
+    const Slot* slot;
+    const slf::FieldSpec* spec;
+    uint64_t checked_version = 0;
+  };
   const slf::StatementSpec* spec_ = nullptr;
   std::string what_;
   std::vector<Entry> entries_;
+  std::vector<ScriptedFlag> scripted_flags_;
 };
 
 }  // namespace slv::scene

@@ -133,10 +133,10 @@ class Flattener {
   bool any_ = false;
 };
 
-Light light_from(const LightNode& ln, const glm::dmat4& m, Diagnostics& diags) {
+Light light_from(const LightNode& ln, const glm::dmat4& m) {
   const FieldValues& f = ln.fields();
   Light l;
-  l.type = ln.type(diags);
+  l.type = ln.type();
   l.color = vec3_of(f.slots("color"));
   l.position = glm::vec3(m * glm::dvec4(0, 0, 0, 1));
   glm::dvec3 d = glm::dvec3(m * glm::dvec4(0, 0, -1, 0));
@@ -268,7 +268,7 @@ void Scene::build_frame(Frame& frame, const FrameOptions& options) {
     Node* cam = resolve_path(r->camera, &cam_world);
     if (cam && cam->kind() == NodeKind::Camera) {
       const auto& c = static_cast<const CameraNode&>(*cam);
-      v.perspective = c.projection(diags_) != slf::Projection::Parallel;
+      v.perspective = c.projection() != slf::Projection::Parallel;
       std::span<const Slot> frustum = c.frustum();
       v.left = static_cast<float>(frustum[0].number);
       v.bottom = static_cast<float>(frustum[1].number);
@@ -286,7 +286,7 @@ void Scene::build_frame(Frame& frame, const FrameOptions& options) {
       glm::dmat4 lw(1.0);
       Node* ln = resolve_path(lp, &lw);
       if (ln && ln->kind() == NodeKind::Light)
-        v.lights.push_back(light_from(static_cast<const LightNode&>(*ln), lw, diags_));
+        v.lights.push_back(light_from(static_cast<const LightNode&>(*ln), lw));
       else if (diags_.once("render-light:" + lp.text))
         diags_.error(lp.loc, "render " + r->viewport_id + ": '" + lp.text + "' is not a light");
     }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "scene/field_values.h"
 #include "slf/flags.h"
 
 namespace slv::scene {
@@ -87,6 +88,11 @@ void SlotTable::compile(ScriptEngine& engine, Diagnostics& diags) {
     s->handle = engine.compile(s->source.text);
     if (s->source.kind == slf::Scalar::Kind::Macro) eval_one(*s, engine, diags);
   }
+  report_flag_values(diags);
+}
+
+void SlotTable::report_flag_values(Diagnostics& diags) {
+  for (FieldValues* f : flag_owners_) f->report_flag_values(diags);
 }
 
 bool SlotTable::eval_one(Slot& s, ScriptEngine& engine, Diagnostics& diags) {
@@ -131,6 +137,7 @@ size_t SlotTable::evaluate(ScriptEngine& engine, Diagnostics& diags) {
   for (Slot* s : slots_)
     if (s->source.kind == slf::Scalar::Kind::Dynamic && s->handle >= 0)
       changed += eval_one(*s, engine, diags) ? 1 : 0;
+  if (changed) report_flag_values(diags);
   return changed;
 }
 

@@ -63,10 +63,17 @@ std::vector<Slot> make_coordinate_slots(const std::vector<slf::Scalar>& elems, c
 bool parse_number(const std::string& text, double* out);
 
 // Every scripted slot of the scene, evaluated together once per frame.
+class FieldValues;
+
 class SlotTable {
  public:
-  void clear() { slots_.clear(); }
+  void clear() {
+    slots_.clear();
+    flag_owners_.clear();
+  }
   void add(Slot* s) { if (s->is_script()) slots_.push_back(s); }
+  // Fields whose dynamic flag values are range-checked after each evaluation.
+  void add_flag_owner(FieldValues* f) { flag_owners_.push_back(f); }
   size_t size() const { return slots_.size(); }
 
   // Registers scripts with the engine (first time) and evaluates macros once.
@@ -77,7 +84,9 @@ class SlotTable {
 
  private:
   bool eval_one(Slot& s, ScriptEngine& engine, Diagnostics& diags);
+  void report_flag_values(Diagnostics& diags);
   std::vector<Slot*> slots_;
+  std::vector<FieldValues*> flag_owners_;
 };
 
 }  // namespace slv::scene

@@ -69,6 +69,10 @@ struct Statement {
   std::vector<const Field*> fields_named(std::string_view name) const;
 };
 
+// `base` with each field of `update` replacing the fields of that name, the updated
+// ones written last (so they apply after the others, as `slide set` means).
+Statement with_fields_replaced(const Statement& base, const std::vector<Field>& update);
+
 // tclinit / tclupdate blocks, in file order.
 struct TclBlock {
   enum class Kind { Init, Update };

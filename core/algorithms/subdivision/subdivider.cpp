@@ -125,15 +125,20 @@ void Subdivider::rebuild(const qe::Mesh& control, const SubdivisionOptions& opti
   const auto t0 = Clock::now();
   warnings_.clear();
   SubdivisionOptions options = options_in;
+  // The one level cap: at most kMaxSubdivisionLevels, and none past the facet budget.
+  const size_t facets = control.facet_count();
+  const LevelCap cap = cap_subdivision_levels(facets, std::max(0, options.levels));
   if (options.levels < 0) {
     warnings_.push_back("subdivisions " + std::to_string(options.levels) + " is negative; using 0");
-    options.levels = 0;
+  } else if (cap.levels < options.levels) {
+    warnings_.push_back(std::to_string(options.levels) + " subdivisions " +
+                        (cap.by_facets ? "of " + std::to_string(facets) + " facets would exceed " +
+                                             std::to_string(kMaxSubdivisionFacets / 1'000'000) + "M facets"
+                                       : "are more than the " + std::to_string(cap.levels) + " slideview makes") +
+                        "; using " + std::to_string(cap.levels) +
+                        (cap.by_facets ? "" : " (each level makes about 4 times the facets: more are too many)"));
   }
-  if (options.levels > kMaxSubdivisionLevels) {
-    warnings_.push_back("subdivisions " + std::to_string(options.levels) + " is too many; using " +
-                        std::to_string(kMaxSubdivisionLevels));
-    options.levels = kMaxSubdivisionLevels;
-  }
+  options.levels = cap.levels;
   // The engine is reused: its tables and buffers keep their capacity, so rebuilding the
   // same node (a sharpness slider, a topology edit) does not fault in fresh memory.
   if (!engine_) engine_ = std::make_unique<SubdivisionEngine>();

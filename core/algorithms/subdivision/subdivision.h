@@ -58,11 +58,11 @@ inline constexpr size_t kLimitNormalMaxVertices = 200'000;
 // The most levels Subdivider::rebuild makes (more are capped there, with a warning):
 // even one facet grows to 4^8 = 65536 quads.
 inline constexpr int kMaxSubdivisionLevels = 8;
-// A scene's subdivision node also stops before the refined mesh would pass this many
-// facets (refinement multiplies them by about 4 per level), to stay within memory.
+// Subdivider::rebuild also stops before the refined mesh would pass this many facets
+// (refinement multiplies them by about 4 per level), to stay within memory.
 inline constexpr size_t kMaxSubdivisionFacets = 8'000'000;
 
-// The levels a node makes when `requested` are asked of `facets` control facets: at
+// The levels Subdivider::rebuild makes when `requested` are asked of `facets` control facets: at
 // most kMaxSubdivisionLevels, and none past kMaxSubdivisionFacets. by_facets: the
 // facet budget is what stopped it (for the warning's wording).
 struct LevelCap {

@@ -12,7 +12,7 @@ namespace slv::scene {
 class CameraNode : public Node {
  public:
   CameraNode(const slf::Statement& st, Diagnostics& d) : Node(NodeKind::Camera, st, d) {}
-  slf::Projection projection(Diagnostics& d) const { return fields_.flag<slf::Projection>("projection", d); }
+  slf::Projection projection() const { return fields_.flag<slf::Projection>("projection"); }
   std::span<const Slot> frustum() const { return fields_.slots("frustum"); }  // xmin ymin zmin xmax ymax zmax
 };
 

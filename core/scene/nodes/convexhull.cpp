@@ -19,7 +19,7 @@ void ConvexHullNode::add_inputs(RefreshContext&, InputSignatures& in) {
 
 void ConvexHullNode::evaluate_topology(RefreshContext& ctx) {
   algo::HullResult r =
-      algo::convex_hull(points_.positions(), fields_.flag<geom::Accuracy>("accuracy", ctx.diags()), mesh_);
+      algo::convex_hull(points_.positions(), fields_.flag<geom::Accuracy>("accuracy"), mesh_);
   report_messages(ctx.diags(), *this, r.warnings, r.errors);
   set_extra(stats_, "hull_recomputes", static_cast<double>(++recomputes_));
 }

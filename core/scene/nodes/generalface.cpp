@@ -52,15 +52,15 @@ void GeneralFaceNode::add_inputs(RefreshContext&, InputSignatures& in) {
   }
 }
 
-void GeneralFaceNode::read_input(RefreshContext& ctx) {
+void GeneralFaceNode::read_input() {
   input_.outer = outer_.positions();
   input_.contours.clear();
   for (const PointList& c : contours_) input_.contours.push_back(c.positions());
   // No `type`: the seed's y-monotone sweep; a given type picks a terrain Delaunay
   // algorithm as the starting triangulation.
-  std::optional<algo::DelaunayType> type = fields_.flag_if_written<algo::DelaunayType>("type", ctx.diags());
+  std::optional<algo::DelaunayType> type = fields_.flag_if_written<algo::DelaunayType>("type");
   input_.type = type ? static_cast<int>(*type) : algo::kGeneralFaceYMonotone;
-  input_.accuracy = fields_.flag<geom::Accuracy>("accuracy", ctx.diags());
+  input_.accuracy = fields_.flag<geom::Accuracy>("accuracy");
   input_.randomize = fields_.scalar("random").as_bool();
   lo_ = glm::dvec3(1e300);
   hi_ = glm::dvec3(-1e300);
@@ -74,7 +74,7 @@ void GeneralFaceNode::read_input(RefreshContext& ctx) {
 // Moved points re-triangulate (the default evaluate_geometry): a constrained
 // triangulation has no flip repair here.
 void GeneralFaceNode::evaluate_topology(RefreshContext& ctx) {
-  read_input(ctx);
+  read_input();
   algo::GeneralFaceResult r = algo::triangulate_general_face(input_, mesh_);
   report_messages(ctx.diags(), *this, r.warnings, r.errors);
   set_extra(stats_, "monotone_pieces", static_cast<double>(r.stats.monotone_pieces));
@@ -96,7 +96,7 @@ void GeneralFaceNode::evaluate_view(RefreshContext& ctx) {
   } else {
     clear_overlay(out_.overlays, OverlayKind::Sites);
   }
-  const bool want_voronoi = fields_.flag<slf::VoronoiType>("voronoi", ctx.diags()) != slf::VoronoiType::Off;
+  const bool want_voronoi = fields_.flag<slf::VoronoiType>("voronoi") != slf::VoronoiType::Off;
   const bool want_offsets = fields_.scalar("drawoffset").as_bool() && fields_.scalar("offsets").as_int() > 0;
   clear_overlay(out_.overlays, OverlayKind::Voronoi);
   clear_overlay(out_.overlays, OverlayKind::Offsets);
@@ -135,7 +135,7 @@ void GeneralFaceNode::draw_offsets(RefreshContext& ctx, const algo::SegmentVoron
 }
 
 void GeneralFaceNode::draw_voronoi(RefreshContext& ctx, const algo::SegmentVoronoi& vd, glm::dvec3 lo, glm::dvec3 hi) {
-  const auto v = static_cast<int>(fields_.flag<slf::VoronoiType>("voronoi", ctx.diags()));
+  const auto v = static_cast<int>(fields_.flag<slf::VoronoiType>("voronoi"));
   if (v == 4 || v == 5) {
     if (v == 5 && ctx.diags().once(id() + ":planes"))
       ctx.diags().warning(fields_.scalar("voronoi").source.loc, "generalface " + id() +

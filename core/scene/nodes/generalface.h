@@ -30,7 +30,7 @@ class GeneralFaceNode : public GeometryNode {
   void evaluate_view(RefreshContext& ctx) override;
 
  private:
-  void read_input(RefreshContext& ctx);
+  void read_input();
   void draw_offsets(RefreshContext& ctx, const algo::SegmentVoronoi& vd);
   void draw_voronoi(RefreshContext& ctx, const algo::SegmentVoronoi& vd, glm::dvec3 lo, glm::dvec3 hi);
 

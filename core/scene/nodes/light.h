@@ -10,7 +10,7 @@ namespace slv::scene {
 class LightNode : public Node {
  public:
   LightNode(const slf::Statement& st, Diagnostics& d) : Node(NodeKind::Light, st, d) {}
-  slf::LightType type(Diagnostics& d) const { return fields_.flag<slf::LightType>("type", d); }
+  slf::LightType type() const { return fields_.flag<slf::LightType>("type"); }
   const FieldValues& fields() const { return fields_; }
 };
 

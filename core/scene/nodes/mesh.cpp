@@ -128,11 +128,11 @@ void MeshNode::build(Diagnostics& d) {
     d.note(loc(), what + ": " + std::to_string(report_.boundary_edges) + " boundary edges (an open surface)");
 }
 
-void MeshNode::apply_tags(Diagnostics& d) {
+void MeshNode::apply_tags() {
   mesh_.vertex_corner.assign(mesh_.vertex_count(), 0);
   for (uint32_t i = 0; i < vertices.size() && i < mesh_.vertex_count(); ++i) {
     auto it = vertex_properties.find(vertices[i].property);
-    if (it != vertex_properties.end() && it->second.flag<slf::VertexType>("type", d) == slf::VertexType::Corner)
+    if (it != vertex_properties.end() && it->second.flag<slf::VertexType>("type") == slf::VertexType::Corner)
       mesh_.vertex_corner[i] = 1;
   }
   // Copies of split bow-tie vertices inherit their source's tag.
@@ -152,7 +152,7 @@ void MeshNode::apply_tags(Diagnostics& d) {
 void MeshNode::evaluate_topology(RefreshContext& ctx) {
   if (!built_) build(ctx.diags());
   else evaluate_geometry(ctx);  // vertices may have moved in the same frame
-  apply_tags(ctx.diags());
+  apply_tags();
 }
 
 bool MeshNode::evaluate_geometry(RefreshContext&) {

@@ -52,7 +52,7 @@ class MeshNode : public GeometryNode {
 
  private:
   void build(Diagnostics& d);
-  void apply_tags(Diagnostics& d);
+  void apply_tags();
 
   qe::Mesh mesh_;
   qe::BuildReport report_;

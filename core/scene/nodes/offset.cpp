@@ -9,7 +9,7 @@ double finite(double v) { return std::isfinite(v) ? v : 0.0; }
 }  // namespace
 
 void OffsetNode::rebuild_result(RefreshContext& ctx) {
-  off_.rebuild(control(), fields_.flag<algo::OffsetType>("type", ctx.diags()), finite(fields_.scalar("height").number),
+  off_.rebuild(control(), fields_.flag<algo::OffsetType>("type"), finite(fields_.scalar("height").number),
                finite(fields_.scalar("width").number));
   report(ctx);
 }

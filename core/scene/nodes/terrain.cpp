@@ -20,8 +20,8 @@ TerrainNode::TerrainNode(const slf::Statement& st, Diagnostics& d) : GeometryNod
 
 void TerrainNode::resolve(Scene& s, Diagnostics& d) { points_.resolve(s, "terrain " + id(), loc(), d); }
 
-geom::Accuracy TerrainNode::accuracy(RefreshContext& ctx) const {
-  return fields_.flag<geom::Accuracy>("accuracy", ctx.diags());
+geom::Accuracy TerrainNode::accuracy() const {
+  return fields_.flag<geom::Accuracy>("accuracy");
 }
 
 void TerrainNode::add_inputs(RefreshContext&, InputSignatures& in) {
@@ -43,8 +43,8 @@ void TerrainNode::lift() {
 }
 
 void TerrainNode::triangulate(RefreshContext& ctx) {
-  const auto type = fields_.flag<algo::DelaunayType>("type", ctx.diags());
-  algo::DelaunayResult r = algo::delaunay(xy_, type, accuracy(ctx), fields_.scalar("random").as_bool(), mesh_);
+  const auto type = fields_.flag<algo::DelaunayType>("type");
+  algo::DelaunayResult r = algo::delaunay(xy_, type, accuracy(), fields_.scalar("random").as_bool(), mesh_);
   report_messages(ctx.diags(), *this, r.warnings, r.errors);
   if (r.inconsistent && ctx.diags().once(id() + ":inconsistent"))
     ctx.diags().warning(fields_.scalar("accuracy").source.loc,
@@ -64,7 +64,7 @@ bool TerrainNode::evaluate_geometry(RefreshContext& ctx) {
   bool topology = false;
   if (xy_ != last_xy_) {  // only heights moved: the triangulation stands
     algo::RepairStats rs;
-    if (algo::repair_by_flips(mesh_, xy_, accuracy(ctx), &rs)) {
+    if (algo::repair_by_flips(mesh_, xy_, accuracy(), &rs)) {
       set_extra(stats_, "delaunay_flip_repairs", static_cast<double>(++repairs_));
       set_extra(stats_, "delaunay_repair_flips", static_cast<double>(rs.flips));
       topology = rs.topology_changed();
@@ -78,14 +78,14 @@ bool TerrainNode::evaluate_geometry(RefreshContext& ctx) {
   return topology;
 }
 
-void TerrainNode::evaluate_view(RefreshContext& ctx) {
+void TerrainNode::evaluate_view(RefreshContext&) {
   if (pts_.empty()) read_points();
   out_.draw_surface = fields_.scalar("drawdelaunay").as_bool();
-  build_voronoi(ctx, xy_, pts_);
+  build_voronoi(xy_, pts_);
   if (fields_.scalar("drawvertices").as_bool()) {
     // Without the terrain surface the sites belong with the diagram in the plane.
     std::vector<glm::dvec3> where = pts_;
-    if (!out_.draw_surface && fields_.flag<slf::VoronoiType>("voronoi", ctx.diags()) != slf::VoronoiType::Off)
+    if (!out_.draw_surface && fields_.flag<slf::VoronoiType>("voronoi") != slf::VoronoiType::Off)
       for (glm::dvec3& p : where) p.z = voronoi_plane_z_;
     set_overlay(out_.overlays, sites_overlay(where));
   } else {
@@ -95,8 +95,8 @@ void TerrainNode::evaluate_view(RefreshContext& ctx) {
 
 // Voronoi of the sites, drawn in the XY plane just under the terrain: as the dual of
 // a triangulation (lines), or as per-site cones/planes resolved by the depth buffer.
-void TerrainNode::build_voronoi(RefreshContext& ctx, const std::vector<glm::dvec2>& xy, const std::vector<glm::dvec3>& pts) {
-  const auto v = static_cast<int>(fields_.flag<slf::VoronoiType>("voronoi", ctx.diags()));
+void TerrainNode::build_voronoi(const std::vector<glm::dvec2>& xy, const std::vector<glm::dvec3>& pts) {
+  const auto v = static_cast<int>(fields_.flag<slf::VoronoiType>("voronoi"));
   clear_overlay(out_.overlays, OverlayKind::Voronoi);
   out_.surfaces.clear();
   if (v <= 0 || xy.empty()) return;
@@ -116,12 +116,12 @@ void TerrainNode::build_voronoi(RefreshContext& ctx, const std::vector<glm::dvec
     qe::Mesh other;
     if (v != 1) {  // the dual of the triangulation that algorithm builds
       auto type = v == 2 ? algo::DelaunayType::DivideAndConquer : algo::DelaunayType::DivideAndConquerAlternating;
-      algo::delaunay(xy, type, accuracy(ctx), fields_.scalar("random").as_bool(), other);
+      algo::delaunay(xy, type, accuracy(), fields_.scalar("random").as_bool(), other);
       dt = &other;
     }
     qe::Mesh flat = *dt;
     for (size_t i = 0; i < flat.vertex_count() && i < xy.size(); ++i) flat.position[i] = glm::dvec3(xy[i], 0.0);
-    algo::VoronoiDiagram vd = algo::voronoi_from_delaunay(flat, accuracy(ctx));
+    algo::VoronoiDiagram vd = algo::voronoi_from_delaunay(flat, accuracy());
     Overlay o;
     o.kind = OverlayKind::Voronoi;
     o.lines.color = glm::vec4(0.2f, 0.85f, 1.0f, 1.0f);

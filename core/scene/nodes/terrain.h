@@ -30,11 +30,11 @@ class TerrainNode : public GeometryNode {
   void evaluate_view(RefreshContext& ctx) override;
 
  private:
-  geom::Accuracy accuracy(RefreshContext& ctx) const;
+  geom::Accuracy accuracy() const;
   void read_points();
   void triangulate(RefreshContext& ctx);
   void lift();
-  void build_voronoi(RefreshContext& ctx, const std::vector<glm::dvec2>& xy, const std::vector<glm::dvec3>& pts);
+  void build_voronoi(const std::vector<glm::dvec2>& xy, const std::vector<glm::dvec3>& pts);
 
   PointList points_;
   std::vector<glm::dvec3> pts_;
