@@ -17,7 +17,7 @@ class TclEngine : public scene::ScriptEngine {
  public:
   // Evaluations may run `seconds` (tcl/time_limit.h): within a pass, all of them until
   // one runs out of time (the rest then get `seconds` again), else each on its own.
-  // (A limit per script would double a dynamic value's cost: +135 ns on 140.)
+  // (A limit per script would double a dynamic value's cost.)
   TclEngine(Tcl_Interp* interp, double seconds) : interp_(interp), seconds_(seconds) {}
   ~TclEngine() override;
   int compile(const std::string& script) override;

@@ -12,7 +12,7 @@
 namespace slv::tcl {
 
 // Seconds each kind of evaluation may run (SessionOptions::limits). Generous: every
-// corpus scene loads, tclinit included, in at most 0.33 s (`--check`, 17 Dec). Tests
+// corpus scene loads, tclinit included, in a small fraction of them (`--check`). Tests
 // make them short.
 struct TclLimits {
   double tclinit = 60.0;

@@ -34,8 +34,8 @@ inline int sign_of(double v) { return (v > 0) - (v < 0); }
 // |det| > bound, and the bound not lost to underflow: the filter's one question, asked
 // as one branch. (Spelled det > bound || -det > bound it compiled to a branch on the
 // sign of det first, which is a coin toss in the Delaunay merges: a mispredicted
-// branch in every predicate, measured at 12% of the plain divide and conquer.) NaN
-// compares false, so inf/NaN inputs take the exact path.
+// branch in every predicate.) NaN compares false, so inf/NaN inputs take the exact
+// path.
 inline bool certain(double det, double bound) { return (std::fabs(det) > bound) & (bound > kTiny); }
 }  // namespace detail
 

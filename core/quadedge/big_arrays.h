@@ -1,8 +1,8 @@
 // Large scratch and mesh arrays: reserve with transparent huge pages where the
 // system offers them (Linux THP in "madvise" mode, Debian's default). A million-facet
 // build touches a few hundred MB of fresh memory; with 4 KB pages the page faults
-// alone cost more than the build itself on a virtual machine (measured: 0.33 s of
-// 0.62 s), with 2 MB pages they are negligible. Purely a hint: semantics unchanged.
+// alone cost more than the build itself on a virtual machine (docs/bench/kernel.md),
+// with 2 MB pages they are negligible. Purely a hint: semantics unchanged.
 #pragma once
 
 #include <cstdint>

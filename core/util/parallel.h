@@ -1,7 +1,7 @@
 // Splitting a loop between two threads: the machine this viewer targets has few cores,
 // and the per-frame loops (normals, offsets) are memory-bound, so two halves is all
-// that pays. Below `min_items` a thread costs more than it saves (about 50 us to start),
-// and the loop runs on the caller's thread alone.
+// that pays. Below `min_items` a thread costs more than it saves (starting one is not
+// free), and the loop runs on the caller's thread alone.
 #pragma once
 
 #include <cstddef>

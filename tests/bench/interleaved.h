@@ -1,7 +1,7 @@
 // Interleaved timing of our code and a peer's, shared by the benchmarks.
 //
-// The speed of this virtual machine drifts (single runs of the same code vary by up to
-// 2x within seconds), which moves a best-of-N time measured before the peer's block and
+// The speed of this virtual machine drifts (single runs of the same code vary widely
+// within seconds), which moves a best-of-N time measured before the peer's block and
 // so the ratio of the two. Here the two sides run alternately, one run each per pair:
 // the ratio of the two sides' best times over these interleaved runs (both had the
 // same chances of a fast moment), and the median and range of the pairs' own ratios.

@@ -25,8 +25,8 @@ void FlatMesh::allocate(size_t edges) {
   // huge pages where the allocator maps it freshly (as quadedge/big_arrays.h does).
   // When the allocator keeps freed memory (the viewer's setting) a rebuild reuses
   // 4 KB heap pages instead; mapping the records here to have huge pages always was
-  // tried and measured no faster there (1e6 points: the saved TLB misses about pay
-  // for the fresh pages' faults), so they come from the allocator like the rest.
+  // tried and measured no faster there (the saved TLB misses about pay for the fresh
+  // pages' faults), so they come from the allocator like the rest.
   const size_t bytes = edges * 2 * sizeof(Rec);
   rec_ = static_cast<Rec*>(::operator new(bytes));
   cap_ = edges;

@@ -25,7 +25,7 @@ using qe::big_resize;
 // From this many points on, work that splits in two independent parts is given to two
 // threads (when util::second_thread_allowed()): divide and conquer's two top-level
 // halves, the output's vertices beside the sort, the output's edges beside its faces.
-// Below it a thread's start (~50 us) is a noticeable part of the build (measured:
+// Below it a thread's start is a noticeable part of the build (measured:
 // docs/bench/hull-delaunay.md).
 constexpr size_t kTwoThreadPoints = size_t(1) << 13;
 

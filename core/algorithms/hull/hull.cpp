@@ -125,8 +125,8 @@ HullResult convex_hull(const std::vector<glm::dvec3>& pts, Accuracy acc, qe::Mes
         "a simple cycle); the hull stopped early and may miss points: use SLF_FLOAT");
 
   auto add_vertices = [&](const std::vector<uint32_t>& used) {
-    // The distinct ids in increasing order, by marking (a sort of the 6M corner ids of
-    // a million-vertex hull took 8% of its time).
+    // The distinct ids in increasing order, by marking (sorting all the corner ids of
+    // a large hull took a noticeable share of its time).
     std::vector<uint8_t> mark(pts.size(), 0);
     for (uint32_t i : used) mark[i] = 1;
     std::vector<uint32_t> ids;

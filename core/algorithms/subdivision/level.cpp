@@ -61,8 +61,8 @@ size_t build_edges(Level& L) {
   // Sorted by (key, corner): bucket by the smaller vertex (a stable counting sort,
   // halves arrive in corner order), then order each bucket, usually a vertex's few
   // half-edges, by the larger one: a stable insertion sort, or a comparison sort for a
-  // big bucket (a hub vertex of a fan: insertion sort is quadratic there, measured 1 s
-  // for a 40000-triangle fan), as the quad-edge builder does.
+  // big bucket (a hub vertex of a fan: insertion sort is quadratic there), as the
+  // quad-edge builder does.
   {
     const uint32_t nv = L.vertex_count;
     std::vector<uint32_t> start(size_t(nv) + 1, 0);

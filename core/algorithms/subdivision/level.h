@@ -17,8 +17,8 @@ namespace slv::algo::subdiv {
 // touches a few hundred MB of fresh memory, and with 4 KB pages the page faults cost
 // more than the refinement itself on a virtual machine. big_resize does not clear what
 // it keeps: when a rebuild of the same node finds an array at its size already, nothing
-// is reset (kept entries are stale, so the callers overwrite every one; a memset of the
-// ~110 MB of a million-face mesh costs about as much as writing it).
+// is reset (kept entries are stale, so the callers overwrite every one; clearing a big
+// mesh's arrays first would cost about as much as writing them).
 using qe::big_resize;
 template <class T>
 void big_assign(std::vector<T>& v, size_t n, const T& x) {

@@ -3,8 +3,8 @@
 // Level first. Every child vertex, edge and face has a fixed index computed from the
 // parent (the numbering of refine_primal's split), and so does every quarter-edge of
 // every child face, so origins, Onext links and left faces follow in one pass over the
-// parent corners: no pairing, no splicing, no hashing. At a million faces this skips
-// writing and re-reading the child's face, edge and sharpness arrays (about 70 MB).
+// parent corners: no pairing, no splicing, no hashing. This skips writing and
+// re-reading the child's face, edge and sharpness arrays.
 #pragma once
 
 #include "algorithms/subdivision/level.h"

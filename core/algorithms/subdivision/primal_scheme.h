@@ -48,7 +48,7 @@ class PrimalScheme {
   // above (what an update wants: one pass, no order within a level); evaluated as the
   // masks are stated instead, Catmull-Clark computes the face points first and makes
   // the edge and vertex points from them, which skips reading the faces' corners
-  // again for every edge and vertex (13.4 -> 4.9 ms for a million child vertices).
+  // again for every edge and vertex.
   // Child vertices the direct form does not cover (sharp, boundary, blended rules)
   // are appended to `others`, for the refiner to evaluate through their rows; a scheme
   // without a direct form (direct_form() false, which the refiner asks to plan a

@@ -379,11 +379,10 @@ uint32_t primal_child_vertices(const Level& p, Split split) {
 
 namespace {
 // Per row of each kind (regular case): terms, to size a table up front, and time, to
-// balance two parts. The times are measured (writing + sweeping a row of the
-// million-face level, ns: Catmull-Clark vertex 23, face 6, edge 10; Loop vertex 26,
-// edge 15): balancing by terms (9, 4, 6 for quads) gave the first part too many rows,
-// as a vertex row's ring gathers cost more per term, and the two-thread rebuild waited
-// for it (14.5 vs 10.9 ms of CPU on the last level).
+// balance two parts. The times are measured, in ns per row (writing + sweeping a row
+// of the million-face level; docs/bench/subdivision.md): balancing by terms gave the
+// first part too many rows, as a vertex row's ring gathers cost more per term, and the
+// two-thread rebuild waited for it.
 struct RowCosts {
   double vertex, face, edge;
 };

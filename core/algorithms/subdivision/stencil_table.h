@@ -3,9 +3,9 @@
 // reads its k-th weight at pool[wstart[r] + k]. Most rows of a level repeat a few weight
 // sequences (every regular quad's face point is 1/4 x 4, every valence-4 vertex the same
 // 9 weights), so a row usually points at a pattern already in the pool instead of
-// storing 8 bytes per term: less than half the memory (35 MB instead of 82 MB for the
-// last level of a million-quad refinement) to write on a rebuild and to read on
-// every position update. A position update runs the tables level by level (sweep).
+// storing 8 bytes per term: less than half the memory to write on a rebuild and to
+// read on every position update. A position update runs the tables level by level
+// (sweep).
 // Rows are independent, so the rows of a big level are split between two threads;
 // every row is summed in the same order whatever the split, so results do not depend
 // on the thread count.

@@ -48,11 +48,11 @@ struct SubdivisionOptions {
   bool limit_normals = true;
 };
 
-// "Where cheap": the ring table limit normals need costs about 50-65 ns per vertex once
-// per rebuild and 25-35 ns per vertex and update on one thread
-// (docs/bench/subdivision.md), so up to this size they add a few milliseconds; beyond
-// it the refined facets are small enough that averaged facet normals shade the same
-// to the eye, and rebuilds (a sharpness slider) stay lean.
+// "Where cheap": the ring table limit normals need is built once per rebuild and read
+// on every update (costs per vertex: docs/bench/subdivision.md), so up to this size
+// they add a few milliseconds; beyond it the refined facets are small enough that
+// averaged facet normals shade the same to the eye, and rebuilds (a sharpness slider)
+// stay lean.
 inline constexpr size_t kLimitNormalMaxVertices = 200'000;
 
 // The most levels Subdivider::rebuild makes (more are capped there, with a warning):

@@ -59,8 +59,8 @@ static bool g_dc_only = false;
 // Interleaved runs of ours and CGAL (interleaved.h); `wall`: both sides in wall time
 // (for our two-thread runs; CGAL runs one thread either way). Each of our runs there
 // follows a CGAL run, which leaves the heap in a state that slows what follows
-// (docs/benchmarks.md): these ratios are lower bounds for a process that does not
-// also run CGAL.
+// (docs/bench/hull-delaunay.md): these ratios are lower bounds for a process that does
+// not also run CGAL.
 static bench::PairedRatio paired_ratio(const std::function<void()>& ours, const std::function<void()>& cgal,
                                        int pairs, bool wall) {
   return bench::interleaved_ratio(

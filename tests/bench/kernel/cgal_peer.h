@@ -1,5 +1,5 @@
-// The CGAL side of the kernel benchmark, behind a CGAL-free header (CGAL costs
-// 8-20 s per translation unit, so it lives in cgal_peer.cpp only).
+// The CGAL side of the kernel benchmark, behind a CGAL-free header (CGAL's headers
+// are slow to compile, so they live in cgal_peer.cpp only).
 #pragma once
 
 #include <cstddef>

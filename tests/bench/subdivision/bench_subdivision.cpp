@@ -46,10 +46,10 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
-// The machine is shared by many processes (load ~10 on 2 cores), so wall time mostly
-// measures waiting. Single-threaded figures are process CPU time (user + system, which
-// includes page faults), best of `repeats`; two-thread figures are wall time and are
-// only meaningful on an idle machine.
+// The machine is shared by many processes, so wall time mostly measures waiting.
+// Single-threaded figures are process CPU time (user + system, which includes page
+// faults), best of `repeats`; two-thread figures are wall time and are only meaningful
+// on an idle machine.
 bool g_wall = false;
 double now_ms() {
   if (g_wall) return std::chrono::duration<double, std::milli>(Clock::now().time_since_epoch()).count();
