@@ -3,7 +3,7 @@
 namespace slv::scene {
 
 ContainerNode::ContainerNode(NodeKind kind, const slf::Statement& st, Diagnostics& d) : GeometryNode(kind, st, d) {
-  instances.read_children(st, d);
+  instances.read_children(st, what(), d);
 }
 
 void ContainerNode::collect_slots(SlotTable& t) {

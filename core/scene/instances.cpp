@@ -38,7 +38,7 @@ static TransformOp op_from_lookat(const slf::StatementSpec& spec, const slf::Sta
   return op;
 }
 
-Instance read_instance(const slf::Statement& st, Diagnostics& d) {
+Instance read_instance(const slf::Statement& st, const std::string& owner, Diagnostics& d) {
   static const slf::StatementSpec& spec = *slf::find_statement("instance");
   Instance in;
   in.loc = st.loc;
@@ -46,7 +46,7 @@ Instance read_instance(const slf::Statement& st, Diagnostics& d) {
     in.target_id = st.positional[0].elems.front().text;
   else
     in.target_id = st.id;
-  in.fields = FieldValues(spec, st, "instance " + in.target_id, d);
+  in.fields = FieldValues(spec, st, owner + ", instance " + in.target_id, d);
   in.id = in.fields.word("id");
   if (in.id.empty()) in.id = in.target_id;
   // Transforms (fields) and lookat blocks (children) in written order.
@@ -62,9 +62,9 @@ Instance read_instance(const slf::Statement& st, Diagnostics& d) {
   return in;
 }
 
-void InstanceList::read_children(const slf::Statement& st, Diagnostics& d) {
+void InstanceList::read_children(const slf::Statement& st, const std::string& owner, Diagnostics& d) {
   for (const slf::Statement& c : st.children)
-    if (c.keyword == "instance") items.push_back(read_instance(c, d));
+    if (c.keyword == "instance") items.push_back(read_instance(c, owner, d));
 }
 
 void InstanceList::collect_slots(SlotTable& t) {

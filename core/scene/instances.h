@@ -32,13 +32,14 @@ struct Instance {
   uint64_t transform_version() const;
 };
 
-// Reads an `instance` statement (file form) into an Instance.
-Instance read_instance(const slf::Statement& st, Diagnostics& d);
+// Reads an `instance` statement (file form) into an Instance; `owner` names the group
+// it is in, for messages ("group g").
+Instance read_instance(const slf::Statement& st, const std::string& owner, Diagnostics& d);
 
 class InstanceList {
  public:
   std::vector<Instance> items;
-  void read_children(const slf::Statement& st, Diagnostics& d);
+  void read_children(const slf::Statement& st, const std::string& owner, Diagnostics& d);
   void collect_slots(SlotTable& t);
   void resolve(Scene& s, const std::string& owner, Diagnostics& d);
   const Instance* find(const std::string& instance_id) const;

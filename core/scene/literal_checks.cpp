@@ -51,7 +51,11 @@ size_t check_arg(const std::string& where, const slf::ArgShape& shape, const slf
 size_t check(const slf::Statement& st, const slf::StatementSpec& spec, const std::string& outer,
              Diagnostics& diags) {
   if (!spec.implemented) return 0;  // kept, not read: nothing is read as 0
-  const std::string where = outer + (outer.empty() ? "" : ", ") + st.keyword + (st.id.empty() ? "" : " " + st.id);
+  // An instance in a file has no id of its own: it is named by the node it instances.
+  std::string name = st.id;
+  if (name.empty() && st.keyword == "instance" && !st.positional.empty() && !st.positional[0].elems.empty())
+    name = st.positional[0].elems[0].text;
+  const std::string where = outer + (outer.empty() ? "" : ", ") + st.keyword + (name.empty() ? "" : " " + name);
   size_t n = 0;
   for (size_t i = 0; i < st.positional.size() && !spec.positional.empty(); ++i) {
     const slf::ArgShape& shape = spec.positional[std::min(i, spec.positional.size() - 1)];

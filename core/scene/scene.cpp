@@ -153,7 +153,8 @@ bool Scene::add_instance(const std::string& group_id, const slf::Statement& inst
     return false;
   }
   auto* list = const_cast<InstanceList*>(g->instance_list());
-  Instance in = read_instance(instance, diags_);
+  check_literals(instance, diags_);
+  Instance in = read_instance(instance, g->keyword() + " " + g->id(), diags_);
   // The same instance id again replaces the old one (scripts rebuild instances).
   std::erase_if(list->items, [&](const Instance& old) { return old.id == in.id; });
   list->items.push_back(std::move(in));

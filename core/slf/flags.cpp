@@ -131,6 +131,10 @@ const FlagFamily delaunay_type{"Delaunay type",
                                 {"SLF_TERRAIN_DELAUNAY_", 4}},
                                0,
                                5};
+// A generalface's type: a terrain Delaunay type to start from, or -1 (no SLF name),
+// the seed's y-monotone sweep, its default.
+const FlagFamily generalface_type{"generalface type", delaunay_type.names, -1, 5, {},
+                                  "-1 (the seed's y-monotone sweep) or an SLF_TERRAIN_DELAUNAY_* type"};
 const FlagFamily voronoi_type{"Voronoi type",
                               {{"SLF_VORONOI_OFF", 0},
                                {"SLF_VORONOI_DELAUNAY", 1},
@@ -150,7 +154,7 @@ std::span<const FlagFamily* const> all_families() {
   static const FlagFamily* const kAll[] = {
       &on_off,           &solid,        &shading,   &lod,         &projection,   &light_type,
       &texture_map,      &vertex_type,  &subdivision_type,        &error_metric, &boundary_interpolation,
-      &offset_type,      &delaunay_type, &voronoi_type,           &accuracy,     &mesh_type,
+      &offset_type,      &delaunay_type, &generalface_type,      &voronoi_type, &accuracy,     &mesh_type,
       &fog_type};
   return kAll;
 }

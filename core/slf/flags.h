@@ -60,7 +60,7 @@ struct FlagFamily {
 namespace flags {
 extern const FlagFamily on_off, solid, shading, lod, projection, light_type, texture_map, vertex_type,
     subdivision_type, error_metric, boundary_interpolation, offset_type, delaunay_type, voronoi_type,
-    accuracy, mesh_type, fog_type;
+    generalface_type, accuracy, mesh_type, fog_type;
 }  // namespace flags
 
 // Every family, in the order of spec 11.1.

@@ -3,6 +3,7 @@
 #include "slf/schema.h"
 
 #include "algorithms/delaunay/delaunay.h"
+#include "algorithms/generalface/generalface.h"
 #include "algorithms/offset/offset.h"
 #include "algorithms/subdivision/subdivision.h"
 #include "geom/predicates.h"
@@ -276,10 +277,10 @@ Table::Table() {
     StatementSpec& vprop = add(
         part("vertexproperty", "mesh", true, {}, {flag("type", vertex_type, VertexType::Smooth, R::Topology)}),
         false);
-    StatementSpec& vertex = add(part("vertex", "mesh", true, {list(3, "( x y z )")},
-                                     {triple("normal", "( nx ny nz )", {}, R::Geometry), texture(1),
-                                      idf("vertexproperty")}),
-                                false);
+    FieldSpec normal = triple("normal", "( nx ny nz )", {}, R::Geometry);
+    normal.optional = true;
+    StatementSpec& vertex =
+        add(part("vertex", "mesh", true, {list(3, "( x y z )")}, {normal, texture(1), idf("vertexproperty")}), false);
     StatementSpec& facet = add(part("facet", "mesh", true, {id_list("( vertex ... )")}, {}), false);
     StatementSpec& eprop =
         add(part("edgeproperty", "mesh", true, {}, {num("sharpness", 0.0, R::Topology)}), false);
@@ -311,8 +312,10 @@ Table::Table() {
     contour.repeats = true;
     // No default type: without one, the seed's y-monotone sweep; a given type picks a
     // terrain Delaunay algorithm as the starting triangulation.
-    FieldSpec type = flag("type", delaunay_type, algo::DelaunayType::DivideAndConquerAlternating, R::Topology);
-    type.defaults.clear();
+    // -1 (the default): the seed's y-monotone sweep; a terrain Delaunay type starts
+    // from that triangulation and inserts the contours.
+    FieldSpec type = flag("type", generalface_type, static_cast<algo::DelaunayType>(algo::kGeneralFaceYMonotone),
+                          R::Topology);
     add(make("generalface", Category::Geometry, true, {id_list("( point ... )")},
              Fields{contour, type, flag("voronoi", voronoi_type, VoronoiType::Off, R::View), accuracy(R::Topology),
                     on_off("random", false, R::Topology), num("offsets", 0, R::View), num("offsetmin", 0, R::View),

@@ -67,6 +67,9 @@ struct FieldSpec {
   const FlagFamily* family = nullptr;       // flag fields: the values it may take
   const std::type_info* enum_type = nullptr;  // ... and the C++ enum it reads as
   bool repeats = false;  // each occurrence adds (generalface `contour`), none overwrites
+  // No default on purpose: the node asks whether it is written (a vertex without
+  // `normal` gets one made).
+  bool optional = false;
 
   const ArgShape& shape(int i) const {
     return args[static_cast<size_t>(i) < args.size() ? static_cast<size_t>(i) : args.size() - 1];

@@ -56,10 +56,9 @@ void GeneralFaceNode::read_input() {
   input_.outer = outer_.positions();
   input_.contours.clear();
   for (const PointList& c : contours_) input_.contours.push_back(c.positions());
-  // No `type`: the seed's y-monotone sweep; a given type picks a terrain Delaunay
-  // algorithm as the starting triangulation.
-  std::optional<algo::DelaunayType> type = fields_.flag_if_written<algo::DelaunayType>("type");
-  input_.type = type ? static_cast<int>(*type) : algo::kGeneralFaceYMonotone;
+  // -1 (the default): the seed's y-monotone sweep; a terrain Delaunay type picks the
+  // starting triangulation.
+  input_.type = static_cast<int>(fields_.flag<algo::DelaunayType>("type"));
   input_.accuracy = fields_.flag<geom::Accuracy>("accuracy");
   input_.randomize = fields_.scalar("random").as_bool();
   lo_ = glm::dvec3(1e300);

@@ -3,7 +3,7 @@
 namespace slv::scene {
 
 GroupNode::GroupNode(const slf::Statement& st, Diagnostics& d) : GeometryNode(NodeKind::Group, st, d) {
-  instances.read_children(st, d);
+  instances.read_children(st, keyword() + " " + id(), d);
 }
 
 void GroupNode::collect_slots(SlotTable& t) {

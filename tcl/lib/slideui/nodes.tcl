@@ -57,17 +57,23 @@ namespace eval ::slideui {
         {lod     flag SLF_FULL    lodNames}
         {shading flag SLF_INHERIT shadingNames}
     }
+    # The terrain's default type is the alternating divide and conquer (spec 11.1); a
+    # generalface panel starts from the plain one (its node's own default, without a
+    # type, is the seed's y-monotone sweep).
     set terrainCommon {
-        {type     flag SLF_TERRAIN_DELAUNAY_DIVIDE_AND_CONQUER delaunayNames}
         {voronoi  flag SLF_VORONOI_OFF voronoiNames}
         {accuracy flag SLF_FLOAT accuracyNames}
         {random   onoff SLF_OFF}
     }
-    set fields(Terrain) [concat $common $terrainCommon {
+    set fields(Terrain) [concat $common {
+        {type     flag SLF_TERRAIN_DELAUNAY_DIVIDE_AND_CONQUER_ALTERNATING delaunayNames}
+    } $terrainCommon {
         {drawdelaunay onoff SLF_ON}
         {drawvertices onoff SLF_OFF}
     }]
-    set fields(GeneralFace) [concat $common $terrainCommon {
+    set fields(GeneralFace) [concat $common {
+        {type     flag SLF_TERRAIN_DELAUNAY_DIVIDE_AND_CONQUER delaunayNames}
+    } $terrainCommon {
         {offsets      int   0   0 20}
         {offsetmin    float 0.0 -2.0 2.0 0.01}
         {offsetmax    float 0.0 -2.0 2.0 0.01}
