@@ -1,7 +1,16 @@
-// Raw access to qe::Mesh's arrays for the bulk builders of this kernel (builder.cpp,
-// the dual in nodes/container, the Delaunay scratch writer nodes/delaunay/
-// dt_flat_mesh). They write onext/org for every quarter-edge at once and must leave
-// the invariants of checks.h holding; nothing else should use this.
+// Raw access to qe::Mesh's arrays for the bulk writers of whole meshes: they write
+// onext/org for every quarter-edge at once (far faster than one MakeEdge/Splice per
+// edge) and must leave the invariants of checks.h holding (debug builds check them
+// after every node evaluation). Nothing else may use this. The users, all of them
+// (tests/unit/quadedge/mesh_access_users.sh fails when the tree disagrees):
+//   core/quadedge/builder.cpp                     facet lists -> mesh (build_mesh)
+//   core/algorithms/container/dual.cpp            the dual: edge records rotated in bulk
+//   core/algorithms/container/mirror.cpp          the mirror: every ring reversed in bulk
+//   core/algorithms/delaunay/dt_common.cpp        the triangulations' output buffers
+//   core/algorithms/delaunay/dt_flat_mesh.h       the Delaunay scratch mesh written out
+//   core/algorithms/delaunay/dt_flat_mesh.cpp     (the same)
+//   core/algorithms/subdivision/level_mesh.cpp    a refined level's mesh
+//   core/algorithms/subdivision/primal_child_mesh.cpp  a primal scheme's child mesh
 #pragma once
 
 #include <vector>
