@@ -11,6 +11,13 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(CGAL CONFIG REQUIRED)
 find_package(Boost REQUIRED)
 
+# glad generates the OpenGL loader at build time (app/gl).
+find_program(SLV_GLAD_EXECUTABLE NAMES glad)
+if(NOT SLV_GLAD_EXECUTABLE)
+  message(FATAL_ERROR "glad, the OpenGL loader generator, was not found: install the "
+                      "Debian package python3-glad (scripts/setup --deps).")
+endif()
+
 # Tcl/Tk as imported targets so users write slv::tcl / slv::tk.
 add_library(slv_tcl_lib INTERFACE)
 target_include_directories(slv_tcl_lib INTERFACE ${TCL_INCLUDE_PATH})
