@@ -6,6 +6,7 @@
 #include <cstdlib>
 
 #include "slf/lexer.h"
+#include "slf/scalar_token.h"
 #include "slf/schema.h"
 
 namespace slv::slf {
@@ -167,6 +168,11 @@ class Builder {
   }
 
   bool xforms(const std::string& value);
+  // A value lexed from a command's words is located at the command.
+  Scalar located(Scalar s) const {
+    s.loc = loc_;
+    return s;
+  }
   bool one_xform(std::string_view text, const std::string& what);
 
   std::string_view keyword_;
@@ -205,19 +211,12 @@ bool Builder::one_xform(std::string_view text, const std::string& what) {
       if (toks[i].kind == TokenKind::LParen) {
         arg.is_list = true;
         for (++i; i < toks.size() && toks[i].kind != TokenKind::RParen; ++i) {
-          Scalar s;
           const Token& t = toks[i];
-          s.loc = loc_;
-          s.text = t.text;
-          if (t.kind == TokenKind::Number) s.kind = Scalar::Kind::Number, s.number = t.number;
-          else if (t.kind == TokenKind::Word) s.kind = Scalar::Kind::Word;
-          else if (t.kind == TokenKind::Dynamic) s.kind = Scalar::Kind::Dynamic;
-          else if (t.kind == TokenKind::Macro) s.kind = Scalar::Kind::Macro;
-          else {
+          if (!is_scalar_token(t) || t.kind == TokenKind::String) {
             error(what + ": unexpected " + describe(t) + " in '" + std::string(text) + "'");
             return false;
           }
-          arg.elems.push_back(std::move(s));
+          arg.elems.push_back(located(scalar_of(t)));
         }
         if (i >= toks.size()) {
           error(what + ": missing ')' in '" + std::string(text) + "'");
@@ -231,15 +230,7 @@ bool Builder::one_xform(std::string_view text, const std::string& what) {
         }
       } else if (shape.scalar_ok && toks[i].kind != TokenKind::RParen &&
                  toks[i].kind != TokenKind::String) {
-        Scalar s;
-        s.loc = loc_;
-        s.text = toks[i].text;
-        s.kind = toks[i].kind == TokenKind::Number    ? Scalar::Kind::Number
-                 : toks[i].kind == TokenKind::Dynamic ? Scalar::Kind::Dynamic
-                 : toks[i].kind == TokenKind::Macro   ? Scalar::Kind::Macro
-                                                      : Scalar::Kind::Word;
-        s.number = toks[i].number;
-        arg.elems.push_back(std::move(s));
+        arg.elems.push_back(located(scalar_of(toks[i])));
         ++i;
       } else if (a >= spec.min_args) {
         break;

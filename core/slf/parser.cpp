@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "slf/lexer.h"
+#include "slf/scalar_token.h"
 #include "slf/schema.h"
 
 namespace slv::slf {
@@ -124,11 +125,7 @@ class Parser {
     const Statement* st;
   };
 
-  static bool is_scalar(const Token& t) {
-    return t.kind == TokenKind::Number || t.kind == TokenKind::Word ||
-           t.kind == TokenKind::String || t.kind == TokenKind::Dynamic ||
-           t.kind == TokenKind::Macro;
-  }
+  static bool is_scalar(const Token& t) { return is_scalar_token(t); }
 
   static std::string name_of(const Frame& f) {
     std::string s(f.spec->keyword);
@@ -152,20 +149,7 @@ class Parser {
     return s->field(w) || s->child(w);
   }
 
-  Scalar to_scalar(Token&& t) {
-    Scalar s;
-    s.loc = t.loc;
-    switch (t.kind) {
-      case TokenKind::Number: s.kind = Scalar::Kind::Number; s.number = t.number; break;
-      case TokenKind::Word: s.kind = Scalar::Kind::Word; break;
-      case TokenKind::String: s.kind = Scalar::Kind::String; break;
-      case TokenKind::Dynamic: s.kind = Scalar::Kind::Dynamic; break;
-      case TokenKind::Macro: s.kind = Scalar::Kind::Macro; break;
-      default: break;
-    }
-    s.text = std::move(t.text);
-    return s;
-  }
+  static Scalar to_scalar(Token&& t) { return scalar_of(std::move(t)); }
 
   // A literal of the wrong kind for its slot (dynamic values and macros fit anywhere).
   bool type_ok(ValueType type, const Token& t, const std::string& what, const std::string& shape) {
