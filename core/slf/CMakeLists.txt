@@ -5,6 +5,7 @@ add_library(slv_slf STATIC
   lexer.cpp
   schema.cpp
   flags.cpp
+  reference.cpp
   parser.cpp
   command.cpp
 )

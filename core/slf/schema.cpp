@@ -55,19 +55,31 @@ bool StatementSpec::is_end(std::string_view word) const {
 namespace {
 
 // ---- argument shapes -------------------------------------------------------------
-ArgShape scalar(ValueType t = ValueType::Any) { return {false, 1, 1, false, t, {}}; }
-ArgShape list(int n, std::string_view hint, ValueType t = ValueType::Number) {
-  return {true, n, n, false, t, hint};
+ArgShape scalar(ValueType t = ValueType::Any) {
+  ArgShape a;
+  a.type = t;
+  return a;
 }
 ArgShape list_range(int lo, int hi, std::string_view hint, ValueType t = ValueType::Number) {
-  return {true, lo, hi, false, t, hint};
+  ArgShape a;
+  a.list = true;
+  a.min = lo;
+  a.max = hi;
+  a.type = t;
+  a.hint = hint;
+  return a;
+}
+ArgShape list(int n, std::string_view hint, ValueType t = ValueType::Number) { return list_range(n, n, hint, t); }
+ArgShape id_list(std::string_view hint = "( id ... )") { return list_range(1, -1, hint, ValueType::Id); }
+// A positional id, with the name the reference writes for it (docs/language.md).
+ArgShape named_id(std::string_view name) {
+  ArgShape a = scalar(ValueType::Id);
+  a.doc_name = name;
+  return a;
 }
 ArgShape keyword_ok(ArgShape a) {
   a.keyword_ok = true;
   return a;
-}
-ArgShape id_list(std::string_view hint = "( id ... )") {
-  return {true, 1, -1, false, ValueType::Id, hint};
 }
 
 // ---- fields ----------------------------------------------------------------------
@@ -231,7 +243,7 @@ Table::Table() {
                {triple("eye", "( x y z )", {0, 0, 0}), triple("target", "( x y z )", {0, 0, -1}),
                 triple("up", "( x y z )", {0, 1, 0})}),
           false);
-  StatementSpec inst = part("instance", "group", false, {scalar(Id)},
+  StatementSpec inst = part("instance", "group", false, {named_id("TARGET")},
                             Fields{idf("id"), surface_ref(), shading(), lod(), solid()} + transforms());
   inst.children = {&lookat};
   const StatementSpec* instance = &add(std::move(inst));  // listed: `slide create instance`
@@ -262,12 +274,12 @@ Table::Table() {
   add(make("window", Category::Display, true, {},
            {triple("background", "( r g b )", {0, 0, 0}), pair("origin", "( x y )", {0.25, 0.25}),
             pair("size", "( w h )", {0.5, 0.5}), on_off("resize", true, R::Frame), on_off("ratio", true, R::Frame)}));
-  add(make("viewport", Category::Display, true, {scalar(Id)},
+  add(make("viewport", Category::Display, true, {named_id("WINDOW")},
            {pair("origin", "( x y )", {0, 0}), pair("size", "( w h )", {1, 1})}));
   {
     FieldSpec light = idf("light");
     light.repeats = true;
-    add(make("render", Category::Display, false, {scalar(Id), scalar(Id), scalar(Id)}, {light, idf("tcltag")}));
+    add(make("render", Category::Display, false, {named_id("VIEWPORT"), named_id("CAMERA_PATH"), named_id("ROOT_PATH")}, {light, idf("tcltag")}));
   }
   add(container("arealight", Fields{triple("color", "( r g b )", {1, 1, 1}), num("samples", 1)} + group_attrs(),
                 Category::Light));
@@ -380,10 +392,10 @@ Table::Table() {
                  rib()));
   {
     StatementSpec& transform = add(part("transform", "crosssection", false, {}, transforms()), false);
-    StatementSpec& path = add(part("path", "sweep", false, {scalar(Id)},
+    StatementSpec& path = add(part("path", "sweep", false, {named_id("CURVE")},
                                    {f("closed"), f("minimizetorsion"), n("symmetry"), n("azimuth"), n("twist")}),
                               false);
-    StatementSpec cs = part("crosssection", "sweep", false, {scalar(Id)},
+    StatementSpec cs = part("crosssection", "sweep", false, {named_id("CROSSSECTION_ID")},
                             {idf("surface"), f("orientation"), f("begincap"), f("endcap")});
     cs.children = {&transform};
     StatementSpec& sweep_cs = add(std::move(cs), false);

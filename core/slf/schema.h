@@ -35,6 +35,7 @@ struct ArgShape {
   std::string_view hint;   // how it is written, for messages: "( x y z )"
   bool keyword_ok = false; // a word here is a value even if it is a keyword
                            // (crosssection's `type polyline pl1`)
+  std::string_view doc_name;  // a positional id's name in the reference: WINDOW, TARGET
 
   std::string describe() const;  // the hint, or a generic rendering
   bool count_ok(int n) const { return n >= min && (max < 0 || n <= max); }
