@@ -62,7 +62,9 @@ std::vector<std::string> check_mesh(const Mesh& m, size_t max_messages) {
         seen_onext[q] = 1;
         if (m.org(q) != o) fail(qs(q) + ": origin differs around its Onext orbit");
         q = m.onext(q);
-      } while (q != e && ++guard <= nq && q < nq);
+        // (A walk into a freed record stops: the main loop reports the edge that leads
+        // there, and the accessors' debug assertions would stop at it.)
+      } while (q != e && ++guard <= nq && q < nq && m.edge_alive(edge_of(q)));
       ++(is_primal(e) ? vertex_orbits[o] : face_orbits[o]);
     }
     if (is_primal(e) && !seen_lnext[e]) {
@@ -73,7 +75,7 @@ std::vector<std::string> check_mesh(const Mesh& m, size_t max_messages) {
         seen_lnext[q] = 1;
         if (m.left(q) != f) fail(qs(q) + ": left face differs around its Lnext orbit");
         q = m.lnext(q);
-      } while (q != e && ++guard <= nq && q < nq);
+      } while (q != e && ++guard <= nq && q < nq && m.edge_alive(edge_of(q)));
     }
   }
   if (live != m.edge_count()) fail("edge_count() disagrees with the live records");

@@ -2,12 +2,16 @@
 #include "quadedge/mesh.h"
 
 #include <algorithm>
+#include <cassert>
 #include <utility>
 
 namespace slv::qe {
 
 
 Index Mesh::add_vertex(const glm::dvec3& p) {
+  // vertex_edge_ is one per vertex; a caller that grew `position` directly must have
+  // sized the vertex arrays (MeshAccess::size_vertices) before adding more this way.
+  assert(vertex_edge_.size() == position.size() && "vertex arrays out of step with position");
   const Index v = static_cast<Index>(position.size());
   position.push_back(p);
   vertex_edge_.push_back(kNone);
@@ -19,6 +23,8 @@ Index Mesh::add_vertex(const glm::dvec3& p) {
 }
 
 Index Mesh::add_face(bool hole) {
+  assert(face_edge_.size() == face_hole.size() && face_surface.size() == face_hole.size() &&
+         "face arrays out of step with face_hole");
   const Index f = static_cast<Index>(face_hole.size());
   face_hole.push_back(hole ? 1 : 0);
   face_surface.push_back(-1);
@@ -74,10 +80,14 @@ bool Mesh::is_boundary_edge(Index edge) const {
 // MakeEdge: e[0].next = e[0], e[1].next = e[3], e[2].next = e[2], e[3].next = e[1]:
 // an edge that is not a loop, on a sphere with one face.
 QEdge Mesh::make_edge() {
+  // edge_sharpness is one per record: indexed below when a record is reused, and the
+  // push_back of a new record keeps it so only if it held before.
+  assert(edge_sharpness.size() == edge_capacity() && "edge_sharpness is not one per edge record");
   Index ed;
   if (!free_edges_.empty()) {
     ed = free_edges_.back();
     free_edges_.pop_back();
+    assert(ed < edge_capacity() && !edge_alive(ed) && "free list names a live or missing record");
   } else {
     ed = static_cast<Index>(onext_.size() / 4);
     edge_sharpness.push_back(0.0f);
@@ -98,6 +108,11 @@ QEdge Mesh::make_edge() {
 // Splice exchanges a.Onext with b.Onext and alpha.Onext with beta.Onext, where
 // alpha = a.Onext.Rot and beta = b.Onext.Rot (Guibas-Stolfi section 6.2).
 void Mesh::splice(QEdge a, QEdge b) {
+  assert(live_quarter(a) && live_quarter(b) && "splice of a quarter-edge out of range or freed");
+  // Both primal (joining/splitting vertex rings) or both dual (face rings): mixing the
+  // kinds would put a face's quarter-edge into a vertex's Onext ring.
+  assert(is_primal(a) == is_primal(b) && "splice of a primal with a dual quarter-edge");
+  assert(live_quarter(onext_[a]) && live_quarter(onext_[b]) && "splice: Onext leaves the live records");
   const QEdge alpha = rot(onext_[a]);
   const QEdge beta = rot(onext_[b]);
   std::swap(onext_[a], onext_[b]);
@@ -105,6 +120,12 @@ void Mesh::splice(QEdge a, QEdge b) {
 }
 
 QEdge Mesh::connect(QEdge a, QEdge b) {
+  assert(live_quarter(a) && live_quarter(b) && "connect of a quarter-edge out of range or freed");
+  assert(is_primal(a) && is_primal(b) && "connect joins vertices: both arguments primal");
+  // The new edge splits left(a), so b must be on that face too (Guibas-Stolfi: the
+  // result is a subdivision only then). Walking the face is not cheap; its labels,
+  // when the caller keeps them, are: they must agree.
+  assert(left(a) == left(b) && "connect of two quarter-edges on different faces");
   const QEdge e = make_edge();
   splice(e, lnext(a));
   splice(sym(e), b);
@@ -129,6 +150,10 @@ static QEdge other_in_orbit(const Mesh& m, QEdge e) {
 }
 
 void Mesh::set_org(QEdge e, Index v) {
+  assert(live_quarter(e) && "set_org of a quarter-edge out of range or freed");
+  // vertex_edge_ holds primal quarter-edges; the origin of a dual one is a face.
+  assert(is_primal(e) && "set_org/set_dest of a dual quarter-edge (a face: use set_left)");
+  assert((v == kNone || v < vertex_edge_.size()) && "set_org to a vertex that does not exist");
   const Index old = org_[e];
   org_[e] = v;
   if (old != kNone && old != v && old < vertex_edge_.size() && vertex_edge_[old] == e) {
@@ -141,6 +166,10 @@ void Mesh::set_org(QEdge e, Index v) {
 }
 
 void Mesh::set_left(QEdge e, Index f) {
+  assert(live_quarter(e) && "set_left of a quarter-edge out of range or freed");
+  // face_edge_ holds primal quarter-edges (an edge with the face on its left).
+  assert(is_primal(e) && "set_left/set_right of a dual quarter-edge");
+  assert((f == kNone || f < face_edge_.size()) && "set_left to a face that does not exist");
   const QEdge d = invrot(e);
   const Index old = org_[d];
   org_[d] = f;
@@ -155,13 +184,16 @@ void Mesh::set_left(QEdge e, Index f) {
 
 void Mesh::delete_edge(QEdge e) {
   const Index ed = edge_of(e);
-  if (ed >= edge_capacity() || !edge_alive(ed)) return;
+  if (ed >= edge_capacity() || !edge_alive(ed)) return;  // documented: harmless
+  assert(edge_sharpness.size() == edge_capacity() && "edge_sharpness is not one per edge record");
   const QEdge base = primal(ed);
   // Vertex and face representatives that point at this record move to a neighbour.
   for (QEdge q : {base, sym(base)}) {
     const Index v = org_[q];
+    assert((v == kNone || v < vertex_edge_.size()) && "delete_edge: origin is not a vertex");
     if (v != kNone && vertex_edge_[v] == q) vertex_edge_[v] = other_in_orbit(*this, q);
     const Index f = org_[invrot(q)];
+    assert((f == kNone || f < face_edge_.size()) && "delete_edge: left face is not a face");
     if (f != kNone && face_edge_[f] == q) {
       QEdge repl = kNone;
       for (QEdge p = lnext(q); p != q; p = lnext(p))
@@ -181,12 +213,22 @@ void Mesh::delete_edge(QEdge e) {
 }
 
 void Mesh::swap(QEdge e) {
+  assert(live_quarter(e) && is_primal(e) && "swap of a freed, missing or dual quarter-edge");
+  // The diagonal of a quadrilateral: a triangle on each side, and two different ones
+  // (an edge with the same face on both sides has no quadrilateral to turn in).
+  assert(lnext(lnext(lnext(e))) == e && lnext(lnext(lnext(sym(e)))) == sym(e) &&
+         "swap of an edge that is not between two triangles");
+  assert(lnext(e) != sym(e) && lnext(lnext(e)) != sym(e) &&
+         "swap of an edge with the same triangle on both sides");
   const QEdge a = oprev(e);
   const QEdge b = oprev(sym(e));
   const Index fl = left(e), fr = right(e);
+  assert((fl == kNone || fl < face_edge_.size()) && (fr == kNone || fr < face_edge_.size()) &&
+         "swap: a side of e is not a face");
   // The old endpoints stop being represented by e.
   for (QEdge q : {e, sym(e)}) {
     const Index v = org_[q];
+    assert((v == kNone || v < vertex_edge_.size()) && "swap: origin is not a vertex");
     if (v != kNone && vertex_edge_[v] == q) vertex_edge_[v] = other_in_orbit(*this, q);
   }
   splice(e, a);
@@ -211,6 +253,7 @@ void Mesh::swap(QEdge e) {
 void Mesh::compact_edges() {
   const size_t n = edge_capacity();
   if (live_edges_ == n) return;
+  assert(edge_sharpness.size() == n && "edge_sharpness is not one per edge record");
   std::vector<Index> remap(n, kNone);
   Index next = 0;
   for (Index ed = 0; ed < n; ++ed)

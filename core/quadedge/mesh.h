@@ -14,8 +14,13 @@
 // Attributes live in separate arrays beside the topology (structure of arrays).
 //
 // This header is the contract every mesh node builds on: keep it stable; add, don't change.
+//
+// Debug builds (no NDEBUG) assert the preconditions of the accessors and operators
+// below: quarter-edges in range and on live records, elements in range, operator
+// arguments of the kinds the operator needs. Release builds compile them out.
 #pragma once
 
+#include <cassert>
 #include <cstdint>
 #include <utility>
 #include <vector>
@@ -38,7 +43,10 @@ inline constexpr QEdge primal(Index edge) { return edge << 2; }
 class Mesh {
  public:
   // ---- traversal (all O(1)) --------------------------------------------------------
-  QEdge onext(QEdge e) const { return onext_[e]; }
+  QEdge onext(QEdge e) const {
+    assert(live_quarter(e) && "onext of a quarter-edge out of range or on a freed record");
+    return onext_[e];
+  }
   QEdge oprev(QEdge e) const { return rot(onext(rot(e))); }
   QEdge lnext(QEdge e) const { return rot(onext(invrot(e))); }
   QEdge lprev(QEdge e) const { return sym(onext(e)); }
@@ -48,10 +56,23 @@ class Mesh {
   QEdge dprev(QEdge e) const { return invrot(onext(invrot(e))); }
 
   // Origin vertex of a primal quarter-edge; for a dual one, its origin face.
-  Index org(QEdge e) const { return org_[e]; }
-  Index dest(QEdge e) const { return org_[sym(e)]; }
-  Index left(QEdge e) const { return org_[invrot(e)]; }   // face on the left
-  Index right(QEdge e) const { return org_[rot(e)]; }     // face on the right
+  // (e, Sym, Rot and InvRot share one record, so one liveness check covers all four.)
+  Index org(QEdge e) const {
+    assert(live_quarter(e) && "org of a quarter-edge out of range or on a freed record");
+    return org_[e];
+  }
+  Index dest(QEdge e) const {
+    assert(live_quarter(e) && "dest of a quarter-edge out of range or on a freed record");
+    return org_[sym(e)];
+  }
+  Index left(QEdge e) const {  // face on the left
+    assert(live_quarter(e) && "left of a quarter-edge out of range or on a freed record");
+    return org_[invrot(e)];
+  }
+  Index right(QEdge e) const {  // face on the right
+    assert(live_quarter(e) && "right of a quarter-edge out of range or on a freed record");
+    return org_[rot(e)];
+  }
   void set_org(QEdge e, Index v);                          // also updates vertex_edge
   void set_dest(QEdge e, Index v) { set_org(sym(e), v); }
   void set_left(QEdge e, Index f);                         // also updates face_edge
@@ -75,11 +96,23 @@ class Mesh {
   size_t facet_count() const;                                // faces that are not holes
   size_t edge_count() const;                                 // live edges
   size_t edge_capacity() const { return onext_.size() / 4; } // including freed records
-  bool edge_alive(Index edge) const { return onext_[4 * size_t(edge)] != kNone; }
+  bool edge_alive(Index edge) const {
+    assert(4 * size_t(edge) < onext_.size() && "edge_alive of an edge record out of range");
+    return onext_[4 * size_t(edge)] != kNone;
+  }
 
-  QEdge vertex_edge(Index v) const { return vertex_edge_[v]; }  // an edge leaving v, or kNone
-  QEdge face_edge(Index f) const { return face_edge_[f]; }      // an edge with left(e) == f
-  bool is_hole(Index f) const { return face_hole[f] != 0; }
+  QEdge vertex_edge(Index v) const {  // an edge leaving v, or kNone
+    assert(v < vertex_edge_.size() && "vertex_edge of a vertex out of range");
+    return vertex_edge_[v];
+  }
+  QEdge face_edge(Index f) const {  // an edge with left(e) == f
+    assert(f < face_edge_.size() && "face_edge of a face out of range");
+    return face_edge_[f];
+  }
+  bool is_hole(Index f) const {
+    assert(f < face_hole.size() && "is_hole of a face out of range (or kNone: an unlabelled face)");
+    return face_hole[f] != 0;
+  }
   bool is_boundary_edge(Index edge) const;  // one of its two faces is a hole
   // Sharp (edge_sharpness > 0) and not on a boundary: the edges that split the facets
   // around their ends into sectors (sector_normal, the renderer's crease split).
@@ -123,6 +156,9 @@ class Mesh {
   // Bulk builders (builder.cpp, dual.cpp) write onext/org directly and then restore
   // the invariants themselves; nothing else should.
   friend struct MeshAccess;
+  // For the debug assertions: e names a quarter-edge of an allocated record that is not
+  // freed (edge_alive's test, without its range assertion).
+  bool live_quarter(QEdge e) const { return e < onext_.size() && onext_[e & ~3u] != kNone; }
   size_t live_edges_ = 0;
   std::vector<QEdge> onext_;       // per quarter-edge; kNone on a freed record
   std::vector<Index> org_;         // per quarter-edge: vertex (primal) or face (dual)

@@ -4,6 +4,7 @@
 // the invariants of checks.h holding; nothing else should use this.
 #pragma once
 
+#include <cassert>
 #include <vector>
 
 #include "quadedge/big_arrays.h"
@@ -38,6 +39,8 @@ struct MeshAccess {
     const size_t q = m.onext_.size();
     for (QEdge p = 0; p < q; p += 2) {
       if (m.onext_[p] == kNone) continue;  // a freed record
+      // The primal rings must be written first, within the records and of primal kind.
+      assert(m.onext_[p] < q && is_primal(m.onext_[p]) && "derive_dual_onext: a primal Onext is not written");
       m.onext_[rot(m.onext_[p])] = invrot(p);
     }
   }

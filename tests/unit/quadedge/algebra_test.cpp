@@ -5,6 +5,7 @@
 
 #include "quadedge/builder.h"
 #include "quadedge/checks.h"
+#include "quadedge/mesh_access.h"
 #include "quadedge/traverse.h"
 #include "shapes.h"
 
@@ -210,6 +211,59 @@ TEST(Algebra, SetOrgKeepsVertexEdgeValid) {
   EXPECT_EQ(m.vertex_edge(v8), kNone);
   EXPECT_TRUE(check_mesh(m).empty());
 }
+
+// check_mesh reports a ring that runs into a freed record rather than reading it (in
+// debug builds the accessors would assert there).
+TEST(Algebra, CheckMeshReportsAnOnextIntoAFreedRecord) {
+  Mesh m;
+  const QEdge a = m.make_edge(), c = m.make_edge(), dead = m.make_edge();
+  const Index v0 = m.add_vertex({0, 0, 0}), v1 = m.add_vertex({1, 0, 0}), v2 = m.add_vertex({0, 1, 0});
+  m.splice(a, c);  // one origin ring a -> c -> a
+  m.set_org(a, v0);
+  m.set_dest(a, v1);
+  m.set_org(c, v0);
+  m.set_dest(c, v2);
+  m.delete_edge(dead);
+  MeshAccess::onext(m)[c] = dead;  // corrupt: the walk from a goes a -> c -> freed record
+  const std::vector<std::string> errs = check_mesh(m, 100);
+  EXPECT_TRUE(std::any_of(errs.begin(), errs.end(), [&](const std::string& s) {
+    return s == "quarter-edge " + std::to_string(c) + " (edge 1.0): Onext leaves the live edges or changes kind";
+  })) << (errs.empty() ? std::string("no message") : errs[0]);
+}
+
+#ifndef NDEBUG
+// The debug assertions of the accessors and operators (mesh.h, mesh.cpp).
+TEST(AlgebraDeathTest, AccessorsAssertRangeAndLiveness) {
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
+  Mesh m;
+  const QEdge a = m.make_edge(), b = m.make_edge();
+  m.delete_edge(b);
+  EXPECT_DEATH(m.onext(b), "freed record");
+  EXPECT_DEATH(m.org(sym(b)), "freed record");
+  EXPECT_DEATH(m.left(primal(7)), "out of range");
+  EXPECT_DEATH(m.vertex_edge(0), "vertex out of range");
+  EXPECT_DEATH(m.is_hole(kNone), "face out of range");
+  EXPECT_DEATH(m.edge_alive(9), "out of range");
+  EXPECT_EQ(m.onext(a), a);
+}
+
+TEST(AlgebraDeathTest, OperatorsAssertTheirPreconditions) {
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
+  Mesh m;
+  const QEdge a = m.make_edge(), b = m.make_edge();
+  EXPECT_DEATH(m.splice(a, rot(b)), "primal with a dual");
+  EXPECT_DEATH(m.connect(rot(a), b), "both arguments primal");
+  EXPECT_DEATH(m.swap(a), "not between two triangles");  // a lone edge
+  EXPECT_DEATH(m.set_org(a, 0), "vertex that does not exist");
+  EXPECT_DEATH(m.set_org(rot(a), 0), "dual quarter-edge");
+  const Index f0 = m.add_face(), f1 = m.add_face();
+  m.set_left(a, f0);
+  m.set_left(b, f1);
+  EXPECT_DEATH(m.connect(a, b), "different faces");
+  m.edge_sharpness.clear();
+  EXPECT_DEATH(m.make_edge(), "edge_sharpness");
+}
+#endif
 
 }  // namespace
 }  // namespace slv::qe
