@@ -13,6 +13,7 @@
 //   core/algorithms/subdivision/primal_child_mesh.cpp  a primal scheme's child mesh
 #pragma once
 
+#include <cassert>
 #include <vector>
 
 #include "quadedge/big_arrays.h"
@@ -47,6 +48,8 @@ struct MeshAccess {
     const size_t q = m.onext_.size();
     for (QEdge p = 0; p < q; p += 2) {
       if (m.onext_[p] == kNone) continue;  // a freed record
+      // The primal rings must be written first, within the records and of primal kind.
+      assert(m.onext_[p] < q && is_primal(m.onext_[p]) && "derive_dual_onext: a primal Onext is not written");
       m.onext_[rot(m.onext_[p])] = invrot(p);
     }
   }
