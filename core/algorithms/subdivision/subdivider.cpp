@@ -45,12 +45,6 @@ struct SubdivisionEngine {
   }
 };
 
-bool scheme_from_flag(int flag, Scheme& out) {
-  if (flag < 0 || flag > 6) return false;
-  out = static_cast<Scheme>(flag);
-  return true;
-}
-
 const char* scheme_name(Scheme s) {
   switch (s) {
     case Scheme::Triangle: return "TRIANGLE";

@@ -29,6 +29,7 @@
 namespace slv::algo {
 
 // Values are the SLF_SUBDIVISION_* flag values (spec section 11.1).
+// The values are those of SLF_SUBDIVISION_* (slf/flags.cpp declares the names).
 enum class Scheme { Triangle = 0, Butterfly = 1, Zorin = 2, Loop = 3, DooSabin = 4, CatmullClark = 5, Sqrt3 = 6 };
 
 // OpenSubdiv's VtxBoundaryInterpolation. EdgeOnly: boundary edges are infinitely sharp
@@ -71,8 +72,6 @@ struct LevelCap {
 };
 LevelCap cap_subdivision_levels(size_t facets, int requested);
 
-// Maps an SLF flag value to a scheme; false for values slideview does not implement.
-bool scheme_from_flag(int flag, Scheme& out);
 const char* scheme_name(Scheme s);
 
 struct SubdivisionEngine;  // refined topology and tables (subdivider.cpp)
