@@ -15,6 +15,7 @@
 #include "scene/nodes/object.h"
 #include "scene/nodes/offset.h"
 #include "scene/nodes/point.h"
+#include "scene/nodes/primitives.h"
 #include "scene/nodes/render.h"
 #include "scene/nodes/subdivision.h"
 #include "scene/nodes/surface.h"
@@ -50,6 +51,10 @@ constexpr Entry kFactories[] = {
     {"terrain", make<TerrainNode>},       {"generalface", make<GeneralFaceNode>},
     {"subdivision", make<SubdivisionNode>}, {"offset", make<OffsetNode>},
     {"dual", make<DualNode>},             {"mirror", make<MirrorNode>},
+    // The parametric primitives (spec 3.6).
+    {"sphere", make<SphereNode>},         {"cylinder", make<CylinderNode>},
+    {"cone", make<ConeNode>},             {"disk", make<DiskNode>},
+    {"ring", make<RingNode>},             {"torus", make<TorusNode>},
 };
 
 // Checks the table against the declarations once: every entry must be a declared,

@@ -354,6 +354,37 @@ Table::Table() {
   add(container("dual", Fields{drawcontrols(), mergeepsilon()} + common_geometry()));
   add(container("mirror", Fields{drawcontrols(), mergeepsilon()} + common_geometry()));
 
+  // ---- the parametric primitives (spec 3.6; algorithms/primitives/primitives.h) ----
+  // Surfaces of revolution about z; angles in degrees. Lengths and ranges move the
+  // vertices only (unless a range becomes a full turn or reaches a pole: then the node
+  // rebuilds); slice counts and caps are topology.
+  {
+    auto geo = [](std::string_view name, double def) { return num(name, def, R::Geometry); };
+    auto slices = [](std::string_view name, double def) { return num(name, def, R::Topology); };
+    const Fields theta = {geo("thetamin", 0), geo("thetamax", 360)};
+    const Fields caps = {on_off("begincap", false, R::Topology), on_off("endcap", false, R::Topology)};
+    add(make("sphere", Category::Geometry, true, {},
+             Fields{geo("radius", 1)} + theta + Fields{geo("phimin", -90), geo("phimax", 90)} +
+                 Fields{slices("thetaslices", 16), slices("phislices", 8)} + common_geometry()));
+    add(make("cylinder", Category::Geometry, true, {},
+             Fields{geo("radius", 1), geo("zmin", 0), geo("zmax", 1)} + theta +
+                 Fields{slices("thetaslices", 16), slices("phislices", 1)} + caps + common_geometry()));
+    // zmax SLF_INFINITY: up to the apex.
+    add(make("cone", Category::Geometry, true, {},
+             Fields{geo("radius", 1), geo("height", 1), geo("zmin", 0), geo("zmax", 1e30)} + theta +
+                 Fields{slices("thetaslices", 16), slices("phislices", 1)} + caps + common_geometry()));
+    add(make("disk", Category::Geometry, true, {},
+             Fields{geo("radius", 1), geo("height", 0)} + theta +
+                 Fields{slices("thetaslices", 16), slices("phislices", 1)} + common_geometry()));
+    add(make("ring", Category::Geometry, true, {},
+             Fields{geo("innerradius", 0.5), geo("outerradius", 1), geo("height", 0)} + theta +
+                 Fields{slices("thetaslices", 16), slices("phislices", 1)} + common_geometry()));
+    add(make("torus", Category::Geometry, true, {},
+             Fields{geo("majorradius", 1), geo("minorradius", 0.25)} + theta +
+                 Fields{geo("phimin", 0), geo("phimax", 360), slices("thetaslices", 16), slices("phislices", 8)} +
+                 common_geometry()));
+  }
+
   // ---- parsed and kept; built by later issues (spec 3.6, 3.18, 3.19) ----
   // Their fields have no defaults or roles yet: no node reads them.
   auto later = [&](StatementSpec s) {
@@ -362,14 +393,13 @@ Table::Table() {
   };
   auto n = [](std::string_view name) { return FieldSpec{name, {scalar(ValueType::Number)}, 1, 1}; };
   auto f = [](std::string_view name) { return FieldSpec{name, {scalar(ValueType::Flag)}, 1, 1}; };
-  // Primitives share one field set: the ones seen in real files (3.6) plus the
-  // obvious counterparts (a ring's radii, theta/phi ranges).
+  // The cyclide's fields are not settled by the sources (spec 3.6, 9): it keeps the
+  // primitives' old shared field set, parsed and kept.
   const Fields prim = {n("radius"),      n("height"),      n("zmin"),        n("zmax"),
                        n("thetamin"),    n("thetamax"),    n("phimin"),      n("phimax"),
                        n("thetaslices"), n("phislices"),   f("begincap"),    f("endcap"),
                        n("majorradius"), n("minorradius"), n("innerradius"), n("outerradius")};
-  for (std::string_view kw : {"sphere", "cylinder", "cone", "disk", "ring", "torus", "cyclide"})
-    later(make(kw, Category::Geometry, true, {}, prim + common_geometry()));
+  later(make("cyclide", Category::Geometry, true, {}, prim + common_geometry()));
   {
     StatementSpec cp = make("controlpoint", Category::Attribute, true, {},
                             Fields{idf("point"), triple("scale", "( sx sy sz )", {}),

@@ -1,5 +1,5 @@
 // Statements that are declared and parsed but that no node implements yet (slf/
-// schema.cpp marks them `implemented = false`: primitives, curves, sweeps, CSG, fog):
+// schema.cpp marks them `implemented = false`: the cyclide, curves, sweeps, CSG, fog):
 // one warning per kind, nothing drawn, and instancing them is not an error.
 #pragma once
 

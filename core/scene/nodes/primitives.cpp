@@ -1,0 +1,100 @@
+#include "scene/nodes/primitives.h"
+
+#include "scene/mesh_output.h"
+
+namespace slv::scene {
+
+void PrimitiveNode::build(RefreshContext& ctx, const algo::Revolution& r) {
+  algo::PrimitiveResult res = algo::build_revolution(r, mesh_);
+  built_ = res.topology;
+  report_messages(ctx.diags(), *this, res.warnings, {});
+}
+
+void PrimitiveNode::evaluate_topology(RefreshContext& ctx) { build(ctx, revolution()); }
+
+bool PrimitiveNode::evaluate_geometry(RefreshContext& ctx) {
+  const algo::Revolution r = revolution();
+  report_messages(ctx.diags(), *this, r.warnings, {});
+  if (algo::update_revolution(r, built_, mesh_)) return false;
+  build(ctx, r);  // a range became a full turn or reached a pole
+  return true;
+}
+
+algo::Revolution SphereNode::revolution() const {
+  algo::SphereSpec s;
+  s.radius = number("radius");
+  s.thetamin = number("thetamin");
+  s.thetamax = number("thetamax");
+  s.phimin = number("phimin");
+  s.phimax = number("phimax");
+  s.thetaslices = count("thetaslices");
+  s.phislices = count("phislices");
+  return algo::sphere_revolution(s);
+}
+
+algo::Revolution CylinderNode::revolution() const {
+  algo::CylinderSpec s;
+  s.radius = number("radius");
+  s.zmin = number("zmin");
+  s.zmax = number("zmax");
+  s.thetamin = number("thetamin");
+  s.thetamax = number("thetamax");
+  s.thetaslices = count("thetaslices");
+  s.phislices = count("phislices");
+  s.begincap = on("begincap");
+  s.endcap = on("endcap");
+  return algo::cylinder_revolution(s);
+}
+
+algo::Revolution ConeNode::revolution() const {
+  algo::ConeSpec s;
+  s.radius = number("radius");
+  s.height = number("height");
+  s.zmin = number("zmin");
+  s.zmax = number("zmax");
+  s.thetamin = number("thetamin");
+  s.thetamax = number("thetamax");
+  s.thetaslices = count("thetaslices");
+  s.phislices = count("phislices");
+  s.begincap = on("begincap");
+  s.endcap = on("endcap");
+  return algo::cone_revolution(s);
+}
+
+algo::Revolution DiskNode::revolution() const {
+  algo::DiskSpec s;
+  s.radius = number("radius");
+  s.height = number("height");
+  s.thetamin = number("thetamin");
+  s.thetamax = number("thetamax");
+  s.thetaslices = count("thetaslices");
+  s.phislices = count("phislices");
+  return algo::disk_revolution(s);
+}
+
+algo::Revolution RingNode::revolution() const {
+  algo::RingSpec s;
+  s.innerradius = number("innerradius");
+  s.outerradius = number("outerradius");
+  s.height = number("height");
+  s.thetamin = number("thetamin");
+  s.thetamax = number("thetamax");
+  s.thetaslices = count("thetaslices");
+  s.phislices = count("phislices");
+  return algo::ring_revolution(s);
+}
+
+algo::Revolution TorusNode::revolution() const {
+  algo::TorusSpec s;
+  s.majorradius = number("majorradius");
+  s.minorradius = number("minorradius");
+  s.thetamin = number("thetamin");
+  s.thetamax = number("thetamax");
+  s.phimin = number("phimin");
+  s.phimax = number("phimax");
+  s.thetaslices = count("thetaslices");
+  s.phislices = count("phislices");
+  return algo::torus_revolution(s);
+}
+
+}  // namespace slv::scene
