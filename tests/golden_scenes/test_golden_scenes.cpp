@@ -60,6 +60,8 @@ const Case kCases[] = {
     {"offset_rounded", "offset-octahedron.slf", "--set oOffset(type)=1 --set oOffset(height)=0.3"},
     {"offset_perforated", "offset-octahedron.slf", "--set oOffset(type)=2 --set oOffset(height)=0.15 --set oOffset(width)=0.12"},
     {"offset_ribbon", "offset-ribbon.slf", ""},
+    // One of each parametric primitive (closed ones closed: no red).
+    {"primitives", "primitives.slf", ""},
 };
 
 void PrintTo(const Case& c, std::ostream* os) { *os << c.name << " (" << c.scene << " " << c.args << ")"; }
