@@ -128,7 +128,16 @@ class WindowDisplay : public Display {
   void frame_all(const scene::WindowFrame& wf, ViewerWindow& vw) {
     glm::vec3 lo(1e30f), hi(-1e30f);
     for (const scene::View& v : wf.views)
-      for (const scene::DrawItem& it : v.items)
+      for (const scene::DrawItem& it : v.items) {
+        if (it.lines) {  // a curve
+          for (const glm::vec3& p : it.lines->points) {
+            glm::vec3 w = glm::vec3(it.model * glm::vec4(p, 1.0f));
+            lo = glm::min(lo, w);
+            hi = glm::max(hi, w);
+          }
+          continue;
+        }
+        if (!it.mesh) continue;
         for (int i = 0; i < 8; ++i) {
           glm::vec3 c((i & 1) ? it.mesh->bbox_max.x : it.mesh->bbox_min.x,
                       (i & 2) ? it.mesh->bbox_max.y : it.mesh->bbox_min.y,
@@ -137,6 +146,7 @@ class WindowDisplay : public Display {
           lo = glm::min(lo, w);
           hi = glm::max(hi, w);
         }
+      }
     if (lo.x > hi.x) lo = hi = glm::vec3(0.0f);
     vw.camera.set_center(0.5f * (lo + hi), 0.5f * glm::length(hi - lo));
     vw.framed = true;

@@ -173,9 +173,28 @@ void Renderer::draw_normals(const scene::DrawItem& item, const ViewState& vs,
   draw_lines(pts, vs.view_proj * item.model, color, 1.0f, 0.0f, vs);
 }
 
+void Renderer::draw_curve(const scene::DrawItem& item, const ViewState& vs) {
+  const scene::LineSet& l = *item.lines;
+  if (l.points.size() < 2) return;
+  const glm::vec4 color(item.material.color, 1.0f);
+  if (item.lod == Lod::Bound) {
+    glm::vec3 lo(l.points[0]), hi(l.points[0]);
+    for (const glm::vec3& p : l.points) lo = glm::min(lo, p), hi = glm::max(hi, p);
+    draw_lines(box_edges(lo, hi), vs.view_proj * item.model, color, 1.0f, 0.0f, vs);
+  } else {
+    draw_lines(l.points, vs.view_proj * item.model, color, l.width_px, 0.0f, vs);
+  }
+  ++stats_.items;
+}
+
 void Renderer::draw_item(const scene::DrawItem& item, const scene::Frame& frame,
                          const ViewState& vs) {
-  if (!item.mesh || item.lod == Lod::Off) return;
+  if (item.lod == Lod::Off) return;
+  if (item.lines) {  // a curve: unlit lines in its surface colour
+    draw_curve(item, vs);
+    return;
+  }
+  if (!item.mesh) return;
   const scene::MeshBuffers& m = *item.mesh;
   const glm::vec4 line_color(item.material.color, 1.0f);
   if (item.lod == Lod::Bound) {

@@ -79,6 +79,7 @@ class Renderer {
   void set_lights(const scene::View& v);
   void set_material(const scene::Material& m);
   void draw_item(const scene::DrawItem& item, const scene::Frame& frame, const ViewState& vs);
+  void draw_curve(const scene::DrawItem& item, const ViewState& vs);
   void draw_lines(const std::vector<glm::vec3>& pts, const glm::mat4& mvp, const glm::vec4& color,
                   float width_px, float depth_bias, const ViewState& vs);
   void draw_points(const std::vector<glm::vec3>& pts, const glm::mat4& mvp, const glm::vec4& color,

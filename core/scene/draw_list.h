@@ -42,6 +42,9 @@ struct Material {
 
 struct DrawItem {
   const MeshBuffers* mesh = nullptr;
+  // A curve instead of a mesh (mesh is then nullptr): its segments, drawn unlit in
+  // material.color with the thick-line path (SLIDE drew lines in the surface colour).
+  const LineSet* lines = nullptr;
   glm::mat4 model{1.0f};
   Material material;
   Shading shading = Shading::Flat;

@@ -81,19 +81,32 @@ class Flattener {
       view.items.push_back(item);
       grow_bbox(es.buffers, m);
     }
+    const Material material = attr.surface >= 0 && static_cast<size_t>(attr.surface) < frame_.materials.size()
+                                  ? frame_.materials[static_cast<size_t>(attr.surface)]
+                                  : Material{};
     if (out.draw_surface && !out.buffers.positions.empty()) {
       DrawItem item;
       item.mesh = &out.buffers;
       item.model = glm::mat4(m);
-      item.material = attr.surface >= 0 && static_cast<size_t>(attr.surface) < frame_.materials.size()
-                          ? frame_.materials[static_cast<size_t>(attr.surface)]
-                          : Material{};
+      item.material = material;
       item.shading = attr.shading == Shading::Inherit ? Shading::Flat : attr.shading;
       item.lod = attr.lod;
       item.solid = g.common.solid.as_int() == 0;  // SLF_SOLID
       item.node_id = g.id();
       view.items.push_back(item);
       grow_bbox(out.buffers, m);
+    }
+    if (!out.lines.points.empty()) {  // a curve: lines in the inherited surface colour
+      DrawItem item;
+      item.lines = &out.lines;
+      item.model = glm::mat4(m);
+      item.material = material;
+      item.unlit = true;
+      item.solid = false;
+      item.lod = attr.lod;
+      item.node_id = g.id();
+      view.items.push_back(item);
+      for (const glm::vec3& p : out.lines.points) grow_point(m, glm::dvec3(p));
     }
     for (const Overlay& o : out.overlays) {
       for (const glm::vec3& p : o.lines.points) grow_point(m, glm::dvec3(p));

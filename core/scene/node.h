@@ -40,6 +40,7 @@ class InstanceList;
 enum class NodeKind {
   Surface, Point, Face, Object, Group, Camera, Light, Window, Viewport, Render,
   Mesh, ConvexHull, Terrain, GeneralFace, Subdivision, Offset, Dual, Mirror,
+  ControlPoint, Polyline, BSplineCurve, BezierCurve,
   Unsupported,  // parsed statements whose node kind is not implemented yet
 };
 
@@ -99,6 +100,10 @@ struct GeometryOutput {
   bool draw_surface = true;     // false: the mesh exists (for containers) but is not drawn
   std::vector<ExtraSurface> surfaces;
   std::vector<Overlay> overlays;  // control mesh, boundary, Voronoi, ... (node frame)
+  // Curves (polyline, bsplinecurve, beziercurve): segments (2 points each) drawn unlit
+  // in the colour of the item's inherited surface, lines.width_px wide (lines.color is
+  // not used). Curves have no facets: a container instancing one gets nothing from it.
+  LineSet lines;
   uint64_t topology_version = 0;  // bumps when facets' connectivity changed
   uint64_t geometry_version = 0;  // bumps when positions changed
 };

@@ -3,7 +3,10 @@
 #include <stdexcept>
 #include <string>
 
+#include "scene/nodes/beziercurve.h"
+#include "scene/nodes/bsplinecurve.h"
 #include "scene/nodes/camera.h"
+#include "scene/nodes/controlpoint.h"
 #include "scene/nodes/convexhull.h"
 #include "scene/nodes/dual.h"
 #include "scene/nodes/face.h"
@@ -15,6 +18,7 @@
 #include "scene/nodes/object.h"
 #include "scene/nodes/offset.h"
 #include "scene/nodes/point.h"
+#include "scene/nodes/polyline.h"
 #include "scene/nodes/render.h"
 #include "scene/nodes/subdivision.h"
 #include "scene/nodes/surface.h"
@@ -50,6 +54,9 @@ constexpr Entry kFactories[] = {
     {"terrain", make<TerrainNode>},       {"generalface", make<GeneralFaceNode>},
     {"subdivision", make<SubdivisionNode>}, {"offset", make<OffsetNode>},
     {"dual", make<DualNode>},             {"mirror", make<MirrorNode>},
+    // Curves (spec 3.18).
+    {"controlpoint", make<ControlPointNode>}, {"polyline", make<PolylineNode>},
+    {"bsplinecurve", make<BSplineCurveNode>}, {"beziercurve", make<BezierCurveNode>},
 };
 
 // Checks the table against the declarations once: every entry must be a declared,

@@ -354,6 +354,41 @@ Table::Table() {
   add(container("dual", Fields{drawcontrols(), mergeepsilon()} + common_geometry()));
   add(container("mirror", Fields{drawcontrols(), mergeepsilon()} + common_geometry()));
 
+  // ---- curves (spec 3.18; docs/nodes-curves.md) ----
+  {
+    // Data for the sweep: a point with the cross-section's scale, rotation and shape
+    // there. Curves take its position.
+    StatementSpec cp = make("controlpoint", Category::Attribute, true, {},
+                            Fields{idf("point", R::Topology), triple("scale", "( sx sy sz )", {1, 1, 1}, R::Geometry),
+                                   triple("rotate", "( rx ry rz )", {0, 0, 0}, R::Geometry),
+                                   idf("crosssection", R::Topology)} +
+                                rib());
+    cp.end_keywords = {"endcontrolpoint", "endpoint"};  // the spec's table says endpoint
+    add(std::move(cp));
+  }
+  // Point lists name points or controlpoints. Slices: segments over the whole curve
+  // (<= 1000; docs/nodes-curves.md).
+  add(make("bsplinecurve", Category::Geometry, true, {},
+           Fields{num("order", 4, R::Topology),
+                  [] {
+                    FieldSpec k{"knotlist", {list_range(0, -1, "( k0 k1 ... )")}, 1, 1};
+                    k.role = R::Topology;  // the knot count decides which knots are used
+                    k.optional = true;     // absent: uniform knots (algorithms/curves)
+                    return k;
+                  }(),
+                  kept(num("knots", 0)), ids("controlpointlist", "( point ... )", R::Topology),
+                  on_off("closed", false, R::Topology), num("slices", 5, R::Topology), drawcontrols()} +
+               common_geometry()));
+  add(make("beziercurve", Category::Geometry, true, {},
+           Fields{ids("controlpointlist", "( point ... )", R::Topology), num("slices", 5, R::Topology),
+                  drawcontrols(), kept(on_off("closed", false, R::Kept))} +
+               common_geometry()));
+  add(make("polyline", Category::Geometry, true, {},
+           Fields{ids("pointlist", "( point ... )", R::Topology), on_off("drawpoints", false, R::View),
+                  on_off("closed", false, R::Topology), kept(num("slices", 0)),
+                  kept(on_off("drawcontrols", false, R::Kept))} +
+               common_geometry()));
+
   // ---- parsed and kept; built by later issues (spec 3.6, 3.18, 3.19) ----
   // Their fields have no defaults or roles yet: no node reads them.
   auto later = [&](StatementSpec s) {
@@ -370,22 +405,6 @@ Table::Table() {
                        n("majorradius"), n("minorradius"), n("innerradius"), n("outerradius")};
   for (std::string_view kw : {"sphere", "cylinder", "cone", "disk", "ring", "torus", "cyclide"})
     later(make(kw, Category::Geometry, true, {}, prim + common_geometry()));
-  {
-    StatementSpec cp = make("controlpoint", Category::Attribute, true, {},
-                            Fields{idf("point"), triple("scale", "( sx sy sz )", {}),
-                                   triple("rotate", "( rx ry rz )", {}), idf("crosssection")} +
-                                rib());
-    cp.end_keywords = {"endcontrolpoint", "endpoint"};  // the spec's table says endpoint
-    later(std::move(cp));
-  }
-  const Fields curve = {f("drawcontrols"), n("slices"), f("closed")};
-  later(make("bsplinecurve", Category::Geometry, true, {},
-             Fields{n("order"), FieldSpec{"knotlist", {list_range(0, -1, "( k0 k1 ... )")}, 1, 1}, n("knots"),
-                    ids("controlpointlist")} +
-                 curve + common_geometry()));
-  later(make("beziercurve", Category::Geometry, true, {}, Fields{ids("controlpointlist")} + curve + common_geometry()));
-  later(make("polyline", Category::Geometry, true, {},
-             Fields{ids("pointlist"), f("drawpoints")} + curve + common_geometry()));
   later(make("crosssection", Category::Attribute, true, {},
              Fields{FieldSpec{"type", {keyword_ok(scalar(ValueType::Flag)), scalar(Id)}, 1, 2}, idf("surface"),
                     n("radius"), n("slices"), n("outerradius"), n("innerradius")} +

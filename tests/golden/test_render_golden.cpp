@@ -334,6 +334,46 @@ TEST_F(RendererGolden, ThickOnTopLinesAndPoints) {
   EXPECT_FALSE(near(pixel(img2, p.x, p.y), {1, 1, 0}, 60));
 }
 
+// A curve item (DrawItem::lines): unlit lines in its material colour, as wide as the
+// line set says, depth-tested against surfaces; lod OFF draws nothing.
+TEST_F(RendererGolden, CurveItemsAreUnlitLinesInTheirMaterialColour) {
+  scene::MeshBuffers cube = make_cube(9);
+  View v = look_at_view({0, 0, 3}, {0, 0, 0}, 0.4f, true);
+  v.lights = {ambient(0.1f)};  // dim: a lit line would come out dark
+  v.items = {item(cube, glm::mat4(1.0f), {0.6f, 0.6f, 0.6f})};
+  scene::LineSet curve;
+  curve.points = {{0.0f, -1.2f, 0.8f}, {0.0f, 1.2f, 0.8f}, {0.6f, -1.2f, -1.0f}, {0.6f, 1.2f, -1.0f}};
+  curve.width_px = 2.0f;
+  curve.color = {0, 0, 0, 1};  // not used: the material's colour is
+  DrawItem line;
+  line.lines = &curve;
+  line.material.color = {0.8f, 0.2f, 0.4f};
+  line.unlit = true;
+  v.items.push_back(line);
+  Image img = render(window_with({v}));
+  const glm::vec3 c(0.8f, 0.2f, 0.4f);
+  // In front of the cube: the exact colour, about 2 px wide.
+  glm::ivec2 a = project(v, {0.0f, 0.3f, 0.8f}, 0, 0, W, H);
+  int run = 0;
+  for (int x = a.x - 6; x <= a.x + 6; ++x) run += near(pixel(img, x, a.y), c, 40);
+  EXPECT_GE(run, 2);
+  EXPECT_LE(run, 4);
+  bool exact = false;
+  for (int x = a.x - 2; x <= a.x + 2; ++x) exact |= near(pixel(img, x, a.y), c, 4);
+  EXPECT_TRUE(exact) << str(pixel(img, a.x, a.y));
+  // Behind the cube: hidden; beside it: drawn.
+  glm::ivec2 hidden = project(v, {0.6f, 0.0f, -1.0f}, 0, 0, W, H);
+  glm::ivec2 seen = project(v, {0.6f, 1.1f, -1.0f}, 0, 0, W, H);
+  EXPECT_FALSE(near(pixel(img, hidden.x, hidden.y), c, 60)) << str(pixel(img, hidden.x, hidden.y));
+  bool beside = false;
+  for (int x = seen.x - 2; x <= seen.x + 2; ++x) beside |= near(pixel(img, x, seen.y), c, 20);
+  EXPECT_TRUE(beside);
+  EXPECT_EQ(renderer_->stats().items, 2u);
+  v.items[1].lod = scene::Lod::Off;
+  Image off = render(window_with({v}));
+  for (int x = a.x - 6; x <= a.x + 6; ++x) EXPECT_FALSE(near(pixel(off, x, a.y), c, 40));
+}
+
 TEST_F(RendererGolden, TwoViewportsParallelAndPerspective) {
   scene::MeshBuffers cube = make_cube(8);
   // Upper-left quarter: parallel; lower-right quarter: perspective.

@@ -20,6 +20,7 @@ struct Case {
   const char* args;
   bool expect_red = false;     // boundary highlight
   bool expect_yellow = false;  // control mesh
+  bool axes = false;           // red, green and blue axis lines (no boundary check then)
 };
 
 const Case kCases[] = {
@@ -60,6 +61,7 @@ const Case kCases[] = {
     {"offset_rounded", "offset-octahedron.slf", "--set oOffset(type)=1 --set oOffset(height)=0.3"},
     {"offset_perforated", "offset-octahedron.slf", "--set oOffset(type)=2 --set oOffset(height)=0.15 --set oOffset(width)=0.12"},
     {"offset_ribbon", "offset-ribbon.slf", ""},
+    {"curves_axes", "curves-axes.slf", "", false, true, true},
 };
 
 void PrintTo(const Case& c, std::ostream* os) { *os << c.name << " (" << c.scene << " " << c.args << ")"; }
@@ -102,8 +104,18 @@ TEST_P(GoldenScene, MatchesGolden) {
   EXPECT_GT(drawn, 500) << c.name << ": almost nothing drawn";
   int red = count_pixels(img, [](const uint8_t* p) { return p[0] > 200 && p[1] < 70 && p[2] < 70; });
   int yellow = count_pixels(img, [](const uint8_t* p) { return p[0] > 200 && p[1] > 180 && p[2] < 90; });
-  if (c.expect_red) EXPECT_GT(red, 150) << c.name << ": the boundary highlight is missing";
-  else EXPECT_LT(red, 20) << c.name << ": red boundary pixels where the mesh is closed";
+  if (c.axes) {
+    // Curves in their surface colours: pure red, green and blue lines.
+    int green = count_pixels(img, [](const uint8_t* p) { return p[1] > 200 && p[0] < 70 && p[2] < 70; });
+    int blue = count_pixels(img, [](const uint8_t* p) { return p[2] > 200 && p[0] < 70 && p[1] < 70; });
+    EXPECT_GT(red, 50) << c.name << ": the red x axis is missing";
+    EXPECT_GT(green, 50) << c.name << ": the green y axis is missing";
+    EXPECT_GT(blue, 50) << c.name << ": the blue z axis is missing";
+  } else if (c.expect_red) {
+    EXPECT_GT(red, 150) << c.name << ": the boundary highlight is missing";
+  } else {
+    EXPECT_LT(red, 20) << c.name << ": red boundary pixels where the mesh is closed";
+  }
   if (c.expect_yellow) EXPECT_GT(yellow, 100) << c.name << ": the control mesh is missing";
   slv::golden::GoldenCheck g =
       slv::golden::check_golden(img, std::string(SLV_GOLDEN_DIR) + "/" + c.name + ".png", SLV_GOLDEN_OUT);
