@@ -3,7 +3,10 @@
 #include <stdexcept>
 #include <string>
 
+#include "scene/nodes/beziercurve.h"
+#include "scene/nodes/bsplinecurve.h"
 #include "scene/nodes/camera.h"
+#include "scene/nodes/controlpoint.h"
 #include "scene/nodes/convexhull.h"
 #include "scene/nodes/dual.h"
 #include "scene/nodes/face.h"
@@ -16,6 +19,7 @@
 #include "scene/nodes/offset.h"
 #include "scene/nodes/point.h"
 #include "scene/nodes/primitives.h"
+#include "scene/nodes/polyline.h"
 #include "scene/nodes/render.h"
 #include "scene/nodes/subdivision.h"
 #include "scene/nodes/surface.h"
@@ -55,6 +59,9 @@ constexpr Entry kFactories[] = {
     {"sphere", make<SphereNode>},         {"cylinder", make<CylinderNode>},
     {"cone", make<ConeNode>},             {"disk", make<DiskNode>},
     {"ring", make<RingNode>},             {"torus", make<TorusNode>},
+    // Curves (spec 3.18).
+    {"controlpoint", make<ControlPointNode>}, {"polyline", make<PolylineNode>},
+    {"bsplinecurve", make<BSplineCurveNode>}, {"beziercurve", make<BezierCurveNode>},
 };
 
 // Checks the table against the declarations once: every entry must be a declared,
