@@ -8,4 +8,4 @@ add_library(slv_scene STATIC
   ${SLV_NODE_SOURCES})
 target_include_directories(slv_scene PUBLIC ${PROJECT_SOURCE_DIR}/core)
 target_link_libraries(slv_scene PUBLIC slv_util slv_slf slv_quadedge slv_io slv_draw slv_container slv_subdivision
-                      slv_offset slv_hull slv_delaunay slv_generalface glm::glm)
+                      slv_offset slv_hull slv_delaunay slv_generalface slv_sweep glm::glm)

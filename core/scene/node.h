@@ -40,6 +40,7 @@ class InstanceList;
 enum class NodeKind {
   Surface, Point, Face, Object, Group, Camera, Light, Window, Viewport, Render,
   Mesh, ConvexHull, Terrain, GeneralFace, Subdivision, Offset, Dual, Mirror,
+  CrossSection, Sweep,
   Unsupported,  // parsed statements whose node kind is not implemented yet
 };
 

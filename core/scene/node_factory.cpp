@@ -5,6 +5,7 @@
 
 #include "scene/nodes/camera.h"
 #include "scene/nodes/convexhull.h"
+#include "scene/nodes/crosssection.h"
 #include "scene/nodes/dual.h"
 #include "scene/nodes/face.h"
 #include "scene/nodes/generalface.h"
@@ -18,6 +19,7 @@
 #include "scene/nodes/render.h"
 #include "scene/nodes/subdivision.h"
 #include "scene/nodes/surface.h"
+#include "scene/nodes/sweep.h"
 #include "scene/nodes/terrain.h"
 #include "scene/nodes/unsupported.h"
 #include "scene/nodes/viewport.h"
@@ -50,6 +52,8 @@ constexpr Entry kFactories[] = {
     {"terrain", make<TerrainNode>},       {"generalface", make<GeneralFaceNode>},
     {"subdivision", make<SubdivisionNode>}, {"offset", make<OffsetNode>},
     {"dual", make<DualNode>},             {"mirror", make<MirrorNode>},
+    // Sweeps (spec 3.18).
+    {"crosssection", make<CrossSectionNode>}, {"sweep", make<SweepNode>},
 };
 
 // Checks the table against the declarations once: every entry must be a declared,

@@ -6,6 +6,7 @@
 #include "algorithms/generalface/generalface.h"
 #include "algorithms/offset/offset.h"
 #include "algorithms/subdivision/subdivision.h"
+#include "algorithms/sweep/sweep.h"
 #include "geom/predicates.h"
 
 #include <algorithm>
@@ -386,24 +387,39 @@ Table::Table() {
   later(make("beziercurve", Category::Geometry, true, {}, Fields{ids("controlpointlist")} + curve + common_geometry()));
   later(make("polyline", Category::Geometry, true, {},
              Fields{ids("pointlist"), f("drawpoints")} + curve + common_geometry()));
-  later(make("crosssection", Category::Attribute, true, {},
-             Fields{FieldSpec{"type", {keyword_ok(scalar(ValueType::Flag)), scalar(Id)}, 1, 2}, idf("surface"),
-                    n("radius"), n("slices"), n("outerradius"), n("innerradius")} +
-                 rib()));
+  // The sweep and its cross-section (spec 3.18; docs/nodes-sweep.md). The type is a
+  // bare word (circle, star, polyline ID), not an SLF_ flag; absent, a circle.
   {
-    StatementSpec& transform = add(part("transform", "crosssection", false, {}, transforms()), false);
-    StatementSpec& path = add(part("path", "sweep", false, {named_id("CURVE")},
-                                   {f("closed"), f("minimizetorsion"), n("symmetry"), n("azimuth"), n("twist")}),
-                              false);
+    FieldSpec type{"type", {keyword_ok(scalar(ValueType::Flag)), scalar(Id)}, 1, 2};
+    type.role = R::Topology;
+    type.optional = true;  // absent: circle
+    add(make("crosssection", Category::Attribute, true, {},
+             Fields{type, idf("surface"), num("radius", 1, R::Geometry), num("slices", 8, R::Topology),
+                    num("outerradius", 1, R::Geometry), num("innerradius", 0.5, R::Geometry)} +
+                 rib()));
+  }
+  {
+    // The transform shapes the cross-section in its own plane (z dropped): geometry.
+    Fields shape = transforms();
+    StatementSpec& transform = add(part("transform", "crosssection", false, {}, shape), false);
+    StatementSpec& path =
+        add(part("path", "sweep", false, {named_id("CURVE")},
+                 {on_off("closed", false, R::Topology), on_off("minimizetorsion", true, R::Geometry),
+                  num("symmetry", 1, R::Topology), num("azimuth", 0, R::Geometry), num("twist", 0, R::Geometry)}),
+            false);
     StatementSpec cs = part("crosssection", "sweep", false, {named_id("CROSSSECTION_ID")},
-                            {idf("surface"), f("orientation"), f("begincap"), f("endcap")});
+                            {idf("surface", R::Topology), on_off("orientation", false, R::Topology),
+                             on_off("begincap", false, R::Topology), on_off("endcap", false, R::Topology)});
     cs.children = {&transform};
     StatementSpec& sweep_cs = add(std::move(cs), false);
     StatementSpec sw = make("sweep", Category::Geometry, true, {},
-                            Fields{f("drawpath"), f("drawsweep"), f("drawcontrols"), f("meshtype"), n("slices")} +
+                            Fields{on_off("drawpath", false, R::View), on_off("drawsweep", true, R::View),
+                                   drawcontrols(),
+                                   flag("meshtype", mesh_type, algo::SweepMeshType::Quadrilaterals, R::Topology),
+                                   num("slices", 0, R::Topology)} +
                                 common_geometry());
     sw.children = {&path, &sweep_cs};
-    later(std::move(sw));
+    add(std::move(sw));
   }
   later(make("fog", Category::Display, true, {},
              {f("type"), triple("color", "( r g b )", {}), n("start"), n("end"), n("density")}));

@@ -1,5 +1,5 @@
 slv_add_gtest(NAME test_scene
-              SOURCES test_transform.cpp test_scene_build.cpp test_dirty.cpp test_mesh_family.cpp test_declarations.cpp
+              SOURCES test_transform.cpp test_scene_build.cpp test_dirty.cpp test_mesh_family.cpp test_declarations.cpp test_sweep_node.cpp
               LIBS slv_scene slv_slf
               LABELS unit)
 # docs/architecture.md's code examples are the tree's code, line for line.
