@@ -61,6 +61,7 @@ const Case kCases[] = {
     {"offset_rounded", "offset-octahedron.slf", "--set oOffset(type)=1 --set oOffset(height)=0.3"},
     {"offset_perforated", "offset-octahedron.slf", "--set oOffset(type)=2 --set oOffset(height)=0.15 --set oOffset(width)=0.12"},
     {"offset_ribbon", "offset-ribbon.slf", ""},
+    {"sweep_tube", "sweep-tube.slf", ""},  // a capped tube along a polyline, a twisted star loop
     {"curves_axes", "curves-axes.slf", "", false, true, true},
 };
 

@@ -1,18 +1,10 @@
 #include "scene/nodes/crosssection.h"
 
 #include "scene/fields.h"
+#include "scene/nodes/curve.h"
 #include "scene/scene.h"
 
 namespace slv::scene {
-
-bool polyline_point_ids(const Scene& s, const std::string& id, std::vector<std::string>* ids) {
-  const Node* n = s.find("polyline", id);
-  if (!n) return false;
-  ids->clear();
-  if (const slf::Statement* st = s.statement_of(n))
-    if (const slf::Field* f = st->field("pointlist"); f && !f->args.empty()) *ids = list_words(f->args[0]);
-  return true;
-}
 
 CrossSectionNode::CrossSectionNode(const slf::Statement& st, Diagnostics& d)
     : Node(NodeKind::CrossSection, st, d) {
@@ -23,32 +15,23 @@ CrossSectionNode::CrossSectionNode(const slf::Statement& st, Diagnostics& d)
   }
   if (type_word_ == "circle") type_ = Type::Circle;
   else if (type_word_ == "star") type_ = Type::Star;
-  else if (type_word_ == "polyline") type_ = Type::Polyline;
+  else if (type_word_ == "polyline" || type_word_ == "bsplinecurve" || type_word_ == "beziercurve") type_ = Type::Curve;
   else type_ = Type::Unknown;
   const SourceLoc where = t.empty() ? loc() : t[0].source.loc;
   if (type_ == Type::Unknown) {
-    if (type_word_ == "bsplinecurve" || type_word_ == "beziercurve")
-      d.warning(where, "crosssection " + id() + ": a " + type_word_ +
-                           " profile is not supported yet (curves are not implemented); it is a circle");
-    else
-      d.error(where, "crosssection " + id() + ": unknown type '" + type_word_ +
-                         "' (circle, star or polyline ID); it is a circle");
-  } else if (type_ == Type::Polyline && profile_id_.empty()) {
-    d.error(where, "crosssection " + id() + ": type polyline needs the polyline's id; it is a circle");
+    d.error(where, "crosssection " + id() + ": unknown type '" + type_word_ +
+                       "' (circle, star, or polyline/bsplinecurve/beziercurve ID); it is a circle");
+  } else if (type_ == Type::Curve && profile_id_.empty()) {
+    d.error(where, "crosssection " + id() + ": type " + type_word_ + " needs the curve's id; it is a circle");
     type_ = Type::Unknown;
   }
 }
 
 void CrossSectionNode::resolve(Scene& s, Diagnostics& d) {
-  profile_ = {};
-  profile_found_ = false;
-  if (type_ != Type::Polyline) return;
-  profile_found_ = polyline_point_ids(s, profile_id_, &profile_.ids);
-  if (!profile_found_) {
-    d.error(loc(), "crosssection " + id() + ": unknown polyline '" + profile_id_ + "'");
-    return;
-  }
-  profile_.resolve(s, "crosssection " + id() + ", polyline " + profile_id_, loc(), d);
+  profile_ = nullptr;
+  if (type_ != Type::Curve) return;
+  profile_ = dynamic_cast<CurveNode*>(s.find(type_word_, profile_id_));
+  if (!profile_) d.error(loc(), "crosssection " + id() + ": unknown " + type_word_ + " '" + profile_id_ + "'");
 }
 
 algo::CrossSection CrossSectionNode::section() const {
@@ -56,10 +39,9 @@ algo::CrossSection CrossSectionNode::section() const {
     case Type::Star:
       return algo::star_cross_section(fields_.scalar("innerradius").number, fields_.scalar("outerradius").number,
                                       fields_.scalar("slices").as_int());
-    case Type::Polyline: {
-      std::vector<glm::dvec3> p = profile_.positions();
-      return algo::polyline_cross_section(std::span<const glm::dvec3>(p));
-    }
+    case Type::Curve:
+      if (profile_) return algo::polyline_cross_section(std::span<const glm::dvec3>(profile_->samples()));
+      break;
     case Type::Circle:
     case Type::Unknown: break;
   }
@@ -68,11 +50,13 @@ algo::CrossSection CrossSectionNode::section() const {
 
 uint64_t CrossSectionNode::topology_signature() const {
   uint64_t h = mix(fields_.signature(slf::Role::Topology), static_cast<uint64_t>(type_));
-  return mix(h, profile_.identity_sig());
+  h = mix(h, reinterpret_cast<uintptr_t>(profile_));
+  return profile_ ? mix(h, profile_->output().topology_version) : h;
 }
 
 uint64_t CrossSectionNode::geometry_signature() const {
-  return mix(fields_.signature(slf::Role::Geometry), profile_.position_sig());
+  const uint64_t h = fields_.signature(slf::Role::Geometry);
+  return profile_ ? mix(h, profile_->output().geometry_version) : h;
 }
 
 }  // namespace slv::scene

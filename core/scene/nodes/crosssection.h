@@ -5,8 +5,9 @@
 //  - circle: `slices` points on a circle of `radius` (defaults 8 and 1);
 //  - star: `slices` outer points at `outerradius` (1) alternating with inner ones at
 //    `innerradius` (0.5), default 8 spokes;
-//  - polyline P: the x and y of P's points (z dropped); closed when its last point
-//    repeats its first, otherwise open (the sweep makes a ribbon).
+//  - polyline P (or bsplinecurve P, beziercurve P): the x and y of the curve's samples
+//    (z dropped); closed when its last sample repeats its first (a closed curve, or a
+//    polyline back to its start), otherwise open (the sweep makes a ribbon).
 // Roles: the type and slices are topology, the radii and the profile's positions
 // geometry.
 #pragma once
@@ -16,18 +17,14 @@
 
 #include "algorithms/sweep/sweep.h"
 #include "scene/node.h"
-#include "scene/point_list.h"
 
 namespace slv::scene {
 
-// The point ids of a `polyline` statement's pointlist (the polyline node is not
-// implemented yet: its statement is read through the scene). False when `id` names
-// no polyline.
-bool polyline_point_ids(const Scene& s, const std::string& id, std::vector<std::string>* ids);
+class CurveNode;
 
 class CrossSectionNode : public Node {
  public:
-  enum class Type { Circle, Star, Polyline, Unknown };
+  enum class Type { Circle, Star, Curve, Unknown };
 
   CrossSectionNode(const slf::Statement& st, Diagnostics& d);
   void resolve(Scene& s, Diagnostics& d) override;
@@ -36,6 +33,9 @@ class CrossSectionNode : public Node {
   const std::string& type_word() const { return type_word_; }
   const std::string& profile_id() const { return profile_id_; }
   std::string surface() const { return fields_.word("surface"); }
+  // The profile curve (type polyline/bsplinecurve/beziercurve), which a sweep
+  // refreshes before reading section().
+  CurveNode* profile_curve() const { return profile_; }
   // The section at the current values (warnings: parameters adjusted, an unusable
   // profile).
   algo::CrossSection section() const;
@@ -46,8 +46,7 @@ class CrossSectionNode : public Node {
  private:
   Type type_ = Type::Circle;
   std::string type_word_ = "circle", profile_id_;
-  PointList profile_;
-  bool profile_found_ = false;
+  CurveNode* profile_ = nullptr;
 };
 
 }  // namespace slv::scene

@@ -1,10 +1,13 @@
 #include "scene/nodes/sweep.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "scene/fields.h"
 #include "scene/mesh_output.h"
+#include "scene/nodes/controlpoint.h"
 #include "scene/nodes/crosssection.h"
+#include "scene/nodes/curve.h"
 #include "scene/scene.h"
 
 namespace slv::scene {
@@ -66,23 +69,14 @@ void SweepNode::collect_slots(SlotTable& t) {
 
 void SweepNode::resolve(Scene& s, Diagnostics& d) {
   const std::string what = "sweep " + id();
-  path_points_ = {};
-  path_closed_by_repeat_ = false;
+  path_curve_ = nullptr;
   section_ = nullptr;
   if (path_id_.empty()) {
     d.error(loc(), what + ": no path (path CURVE ... endpath)");
-  } else if (polyline_point_ids(s, path_id_, &path_points_.ids)) {
-    if (path_points_.ids.size() > 2 && path_points_.ids.front() == path_points_.ids.back()) {
-      path_points_.ids.pop_back();  // a polyline that returns to its start is a loop
-      path_closed_by_repeat_ = true;
-    }
-    path_points_.resolve(s, what + ", path " + path_id_, loc(), d);
-  } else if (Node* n = s.find_node(path_id_); n && (n->keyword() == "bsplinecurve" || n->keyword() == "beziercurve")) {
-    if (d.once("sweep-curve-path:" + id()))
-      d.warning(loc(), what + ": the path " + path_id_ + " is a " + n->keyword() +
-                           ", which is not supported yet (curves are not implemented); the sweep draws nothing");
   } else {
-    d.error(loc(), what + ": the path '" + path_id_ + "' is no polyline");
+    path_curve_ = dynamic_cast<CurveNode*>(s.find_geometry(path_id_));
+    if (!path_curve_)
+      d.error(loc(), what + ": the path '" + path_id_ + "' is no polyline, bsplinecurve or beziercurve");
   }
   if (section_id_.empty()) {
     if (!has_section_block_) d.error(loc(), what + ": no crosssection (crosssection ID ... endcrosssection)");
@@ -93,16 +87,22 @@ void SweepNode::resolve(Scene& s, Diagnostics& d) {
   }
 }
 
-void SweepNode::add_inputs(RefreshContext&, InputSignatures& in) {
+void SweepNode::add_inputs(RefreshContext& ctx, InputSignatures& in) {
   in.topology = mix(in.topology, path_fields_.signature(slf::Role::Topology));
   in.topology = mix(in.topology, section_fields_.signature(slf::Role::Topology));
-  in.topology = mix(in.topology, path_points_.identity_sig());
+  in.topology = mix(in.topology, reinterpret_cast<uintptr_t>(path_curve_));
   in.topology = mix(in.topology, reinterpret_cast<uintptr_t>(section_));
   in.geometry = mix(in.geometry, path_fields_.signature(slf::Role::Geometry));
-  in.geometry = mix(in.geometry, path_points_.position_sig());
   for (const TransformOp& op : section_ops_)
     for (const Slot& s : op.v) in.geometry = mix(in.geometry, s.version);
+  if (path_curve_ && ctx.refresh(*path_curve_)) {
+    in.topology = mix(in.topology, path_curve_->output().topology_version);
+    in.geometry = mix(in.geometry, path_curve_->output().geometry_version);
+    for (const ControlPointNode* c : path_curve_->control_nodes())
+      if (c) in.geometry = mix(in.geometry, c->attribute_version());
+  }
   if (section_) {
+    if (CurveNode* p = section_->profile_curve()) ctx.refresh(*p);
     in.topology = mix(in.topology, section_->topology_signature());
     in.geometry = mix(in.geometry, section_->geometry_signature());
   }
@@ -122,19 +122,78 @@ algo::SweepOptions SweepNode::options() const {
 }
 
 bool SweepNode::read_input(RefreshContext&) {
-  controls_ = path_points_.positions();
   path_.clear();
-  const int slices = fields_.scalar("slices").as_int();
-  const bool closed = path_closed_by_repeat_ || path_fields_.scalar("closed").as_bool();
-  if (slices >= 2 && controls_.size() >= 2) {
-    const size_t segments = closed ? controls_.size() : controls_.size() - 1;
-    for (size_t i = 0; i < segments; ++i) {
-      const glm::dvec3 a = controls_[i], b = controls_[(i + 1) % controls_.size()];
-      for (int k = 0; k < slices; ++k) path_.push_back(a + (b - a) * (double(k) / slices));
+  scale_.clear();
+  rotation_.clear();
+  controls_.clear();
+  if (!path_curve_) return false;
+  controls_ = path_curve_->controls();
+  std::vector<glm::dvec3> samples = path_curve_->samples();
+  std::vector<double> params = path_curve_->sample_parameters();
+  if (params.size() != samples.size()) params.clear();
+  bool closed = path_curve_->closed() || path_fields_.scalar("closed").as_bool();
+  // A closed curve repeats its first sample at the end (so does a polyline written back
+  // to its start): the sweep wants each once.
+  if (samples.size() > 2 && samples.front() == samples.back()) {
+    samples.pop_back();
+    if (!params.empty()) params.pop_back();
+    closed = true;
+  }
+  path_closed_ = closed;
+
+  // Controlpoints: (sx, sy) and rz at control k, spread evenly over the curve's
+  // parameter range, interpolated linearly per sample.
+  const std::vector<const ControlPointNode*> cps = path_curve_->control_nodes();
+  bool any_control = false;
+  for (const ControlPointNode* c : cps) any_control |= c != nullptr;
+  std::vector<glm::dvec2> sample_scale;
+  std::vector<double> sample_rot;
+  if (any_control && !samples.empty()) {
+    std::vector<glm::dvec2> ks;
+    std::vector<double> kr;
+    for (const ControlPointNode* c : cps) {
+      ks.push_back(c ? glm::dvec2(c->scale()) : glm::dvec2(1.0));
+      kr.push_back(c ? c->rotate().z : 0.0);
     }
-    if (!closed) path_.push_back(controls_.back());
+    const double t0 = params.empty() ? 0.0 : params.front();
+    const double t1 = params.empty() ? double(samples.size() - 1) : path_curve_->sample_parameters().back();
+    for (size_t i = 0; i < samples.size(); ++i) {
+      const double t = params.empty() ? double(i) : params[i];
+      double u = t1 > t0 ? (t - t0) / (t1 - t0) : 0.0;
+      u = std::clamp(u, 0.0, 1.0) * double(ks.size() - 1);
+      const size_t k = std::min(size_t(u), ks.size() - 1), k1 = std::min(k + 1, ks.size() - 1);
+      const double w = u - double(k);
+      sample_scale.push_back(ks[k] * (1 - w) + ks[k1] * w);
+      sample_rot.push_back(kr[k] * (1 - w) + kr[k1] * w);
+    }
+  }
+
+  const int slices = fields_.scalar("slices").as_int();
+  const size_t n = samples.size();
+  if (slices >= 2 && n >= 2) {
+    const size_t segments = closed ? n : n - 1;
+    for (size_t i = 0; i < segments; ++i) {
+      const size_t j = (i + 1) % n;
+      for (int k = 0; k < slices; ++k) {
+        const double w = double(k) / slices;
+        path_.push_back(samples[i] + (samples[j] - samples[i]) * w);
+        if (!sample_scale.empty()) {
+          scale_.push_back(sample_scale[i] * (1 - w) + sample_scale[j] * w);
+          rotation_.push_back(sample_rot[i] * (1 - w) + sample_rot[j] * w);
+        }
+      }
+    }
+    if (!closed) {
+      path_.push_back(samples.back());
+      if (!sample_scale.empty()) {
+        scale_.push_back(sample_scale.back());
+        rotation_.push_back(sample_rot.back());
+      }
+    }
   } else {
-    path_ = controls_;
+    path_ = std::move(samples);
+    scale_ = std::move(sample_scale);
+    rotation_ = std::move(sample_rot);
   }
   cs_ = section_ ? section_->section() : algo::CrossSection{};
   if (!section_ops_.empty()) {
@@ -171,6 +230,8 @@ void SweepNode::evaluate_topology(RefreshContext& ctx) {
   algo::SweepInput in;
   in.closed_path = read_input(ctx);
   in.path = path_;
+  in.scale = scale_;
+  in.rotation = rotation_;
   in.set_section(cs_);
   if (path_.empty() || cs_.points.empty()) {  // unresolved: nothing to sweep (reported at resolve)
     sweeper_ = algo::Sweeper();
@@ -184,6 +245,8 @@ bool SweepNode::evaluate_geometry(RefreshContext& ctx) {
   algo::SweepInput in;
   in.closed_path = read_input(ctx);
   in.path = path_;
+  in.scale = scale_;
+  in.rotation = rotation_;
   in.set_section(cs_);
   if (path_.empty() || cs_.points.empty()) {
     evaluate_topology(ctx);
@@ -201,7 +264,7 @@ void SweepNode::evaluate_view(RefreshContext&) {
     o.kind = OverlayKind::Other;
     o.lines.color = glm::vec4(0.95f, 0.9f, 0.3f, 1.0f);
     o.lines.width_px = 2.0f;
-    const bool closed = path_closed_by_repeat_ || path_fields_.scalar("closed").as_bool();
+    const bool closed = path_closed_;
     const size_t n = path_.size(), segments = closed ? n : n - 1;
     for (size_t i = 0; i < segments; ++i) {
       o.lines.points.emplace_back(path_[i]);

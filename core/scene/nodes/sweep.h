@@ -6,9 +6,12 @@
 // a tube (closed section) or a ribbon (open section), as a quad-edge mesh
 // (algorithms/sweep), so containers take it like any mesh.
 //
-// The path is a `polyline` (its pointlist; a last point that repeats the first closes
-// it). `slices n` (n >= 2) splits every path segment into n. The section's transform
-// acts in the section's plane before it is swept (z dropped).
+// The path is a curve node (polyline, bsplinecurve, beziercurve): its samples, once
+// each (a closed curve, or a polyline whose last point repeats its first, is a closed
+// path). `slices n` (n >= 2) splits every sample segment into n. Controlpoints in the
+// curve's list scale (sx, sy) and rotate (rz, degrees about the path) the section;
+// between them both are interpolated linearly along the curve's parameter. The
+// section's transform acts in the section's plane before it is swept (z dropped).
 //
 // Roles: azimuth, twist, minimizetorsion, the radii, the transform and moving points
 // are geometry (Sweeper::update: positions only); slices, meshtype, caps, closed,
@@ -25,12 +28,12 @@
 #include "algorithms/sweep/sweep.h"
 #include "quadedge/mesh.h"
 #include "scene/node.h"
-#include "scene/point_list.h"
 #include "scene/transform.h"
 
 namespace slv::scene {
 
 class CrossSectionNode;
+class CurveNode;
 
 class SweepNode : public GeometryNode {
  public:
@@ -56,11 +59,13 @@ class SweepNode : public GeometryNode {
   FieldValues path_fields_, section_fields_;  // the path and crosssection blocks
   bool has_section_block_ = false;
   std::vector<TransformOp> section_ops_;      // the block's transform, in written order
-  PointList path_points_;
-  bool path_closed_by_repeat_ = false;
+  CurveNode* path_curve_ = nullptr;
+  bool path_closed_ = false;
   const CrossSectionNode* section_ = nullptr;
 
   std::vector<glm::dvec3> controls_, path_;
+  std::vector<glm::dvec2> scale_;
+  std::vector<double> rotation_;
   algo::CrossSection cs_;
   algo::Sweeper sweeper_;
   qe::Mesh mesh_;

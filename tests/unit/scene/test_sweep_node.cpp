@@ -192,3 +192,34 @@ TEST(SweepNode, UnknownNamesAreErrors) {
   EXPECT_EQ(fx.diags.error_count(), 2u) << fx.diags.format_all();
   EXPECT_EQ(stats(fx, "sw").vertices, 0u);
 }
+
+TEST(SweepNode, BSplinePathWithControlpointScales) {
+  SceneFixture fx;
+  fx.load(R"(
+point p0 (0 0 0) endpoint point p1 (1 0 0) endpoint point p2 (2 1 0) endpoint point p3 (3 1 0) endpoint
+controlpoint c0 point p0 scale (1 1 1) endcontrolpoint
+controlpoint c3 point p3 scale ({ s } { s } 1) endcontrolpoint
+bsplinecurve bs order 3 controlpointlist ( c0 p1 p2 c3 ) slices 10 endbsplinecurve
+crosssection cs type circle radius 0.1 slices 8 endcrosssection
+sweep sw path bs endpath crosssection cs endcrosssection endsweep
+)");
+  FakeEngine eng;
+  eng.vars["s"] = "1";
+  fx.frame(&eng);
+  const auto& s = stats(fx, "sw");
+  EXPECT_EQ(s.vertices, 11u * 8u);  // the curve's 11 samples
+  auto* sw = static_cast<scene::SweepNode*>(fx.scene->find_geometry("sw"));
+  auto ring_radius = [&](size_t ring) {
+    glm::dvec3 c(0.0);
+    for (size_t j = 0; j < 8; ++j) c += sw->mesh()->position[ring * 8 + j] / 8.0;
+    return glm::length(sw->mesh()->position[ring * 8] - c);
+  };
+  EXPECT_NEAR(ring_radius(10), 0.1, 1e-9);
+  eng.vars["s"] = "3";  // the last controlpoint's scale: a geometry update
+  fx.frame(&eng);
+  EXPECT_NEAR(ring_radius(10), 0.3, 1e-9);
+  EXPECT_NEAR(ring_radius(0), 0.1, 1e-9);
+  EXPECT_EQ(s.topology_builds, 1u);
+  EXPECT_EQ(s.geometry_updates, 1u);
+  EXPECT_EQ(fx.diags.error_count(), 0u) << fx.diags.format_all();
+}
