@@ -261,7 +261,8 @@ intersection i instance sp endinstance endintersection
   EXPECT_EQ(sw->children[1].children.size(), 1u);
   EXPECT_EQ(sw->children[1].children[0].keyword, "transform");
   EXPECT_EQ(sw->children[1].field("endcap")->args[0].elems[0].number, 1.0);
-  EXPECT_FALSE(find_statement("sweep")->implemented);
+  EXPECT_TRUE(find_statement("sweep")->implemented);
+  EXPECT_FALSE(find_statement("fog")->implemented);  // still parsed and kept only
   EXPECT_TRUE(find_statement("subdivision")->implemented);
 }
 
