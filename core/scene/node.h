@@ -42,6 +42,7 @@ enum class NodeKind {
   Mesh, ConvexHull, Terrain, GeneralFace, Subdivision, Offset, Dual, Mirror,
   Primitive,    // sphere, cylinder, cone, disk, ring, torus (nodes/primitives.h)
   ControlPoint, Polyline, BSplineCurve, BezierCurve,
+  CrossSection, Sweep,
   Unsupported,  // parsed statements whose node kind is not implemented yet
 };
 

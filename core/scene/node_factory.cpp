@@ -8,6 +8,7 @@
 #include "scene/nodes/camera.h"
 #include "scene/nodes/controlpoint.h"
 #include "scene/nodes/convexhull.h"
+#include "scene/nodes/crosssection.h"
 #include "scene/nodes/dual.h"
 #include "scene/nodes/face.h"
 #include "scene/nodes/generalface.h"
@@ -23,6 +24,7 @@
 #include "scene/nodes/render.h"
 #include "scene/nodes/subdivision.h"
 #include "scene/nodes/surface.h"
+#include "scene/nodes/sweep.h"
 #include "scene/nodes/terrain.h"
 #include "scene/nodes/unsupported.h"
 #include "scene/nodes/viewport.h"
@@ -62,6 +64,8 @@ constexpr Entry kFactories[] = {
     // Curves (spec 3.18).
     {"controlpoint", make<ControlPointNode>}, {"polyline", make<PolylineNode>},
     {"bsplinecurve", make<BSplineCurveNode>}, {"beziercurve", make<BezierCurveNode>},
+    // Sweeps (spec 3.18).
+    {"crosssection", make<CrossSectionNode>}, {"sweep", make<SweepNode>},
 };
 
 // Checks the table against the declarations once: every entry must be a declared,

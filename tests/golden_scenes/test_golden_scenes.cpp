@@ -63,6 +63,7 @@ const Case kCases[] = {
     {"offset_ribbon", "offset-ribbon.slf", ""},
     // One of each parametric primitive (closed ones closed: no red).
     {"primitives", "primitives.slf", ""},
+    {"sweep_tube", "sweep-tube.slf", ""},  // a capped tube along a polyline, a twisted star loop
     {"curves_axes", "curves-axes.slf", "", false, true, true},
 };
 

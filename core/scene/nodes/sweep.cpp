@@ -1,0 +1,281 @@
+#include "scene/nodes/sweep.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "scene/fields.h"
+#include "scene/mesh_output.h"
+#include "scene/nodes/controlpoint.h"
+#include "scene/nodes/crosssection.h"
+#include "scene/nodes/curve.h"
+#include "scene/scene.h"
+
+namespace slv::scene {
+
+namespace {
+const slf::Statement* child_of(const slf::Statement& st, std::string_view kw) {
+  const slf::Statement* out = nullptr;
+  for (const slf::Statement& c : st.children)
+    if (c.keyword == kw) out = &c;  // the last one written wins
+  return out;
+}
+
+std::string first_word(const slf::Statement& st) {
+  if (st.positional.empty() || st.positional[0].elems.empty()) return {};
+  return st.positional[0].elems.front().text;
+}
+
+FieldValues block_fields(const slf::Statement* block, std::string_view kw, const std::string& what, Diagnostics& d) {
+  static const slf::StatementSpec& sweep = *slf::find_statement("sweep");
+  slf::Statement empty;
+  empty.keyword = std::string(kw);
+  return FieldValues(*sweep.child(kw), block ? *block : empty, what, d);
+}
+
+TransformOp op_from_field(const slf::Field& f) {
+  TransformOp op;
+  if (f.name == "translate") op.kind = TransformOp::Kind::Translate;
+  else if (f.name == "scale") op.kind = TransformOp::Kind::Scale;
+  else op.kind = TransformOp::Kind::Rotate;
+  op.v = field_slots(f);
+  const size_t want = op.kind == TransformOp::Kind::Rotate ? 4 : 3;
+  while (op.v.size() < want) op.v.push_back(make_number_slot(op.kind == TransformOp::Kind::Scale ? 1.0 : 0.0));
+  return op;
+}
+}  // namespace
+
+SweepNode::SweepNode(const slf::Statement& st, Diagnostics& d) : GeometryNode(NodeKind::Sweep, st, d) {
+  const std::string what = "sweep " + st.id;
+  const slf::Statement* path = child_of(st, "path");
+  const slf::Statement* cs = child_of(st, "crosssection");
+  if (path) path_id_ = first_word(*path);
+  if (cs) section_id_ = first_word(*cs);
+  has_section_block_ = cs != nullptr;
+  path_fields_ = block_fields(path, "path", what + ", path", d);
+  section_fields_ = block_fields(cs, "crosssection", what + ", crosssection", d);
+  if (cs)
+    if (const slf::Statement* tr = child_of(*cs, "transform"))
+      for (const slf::Field& f : tr->fields)
+        if (f.name == "translate" || f.name == "scale" || f.name == "rotate") section_ops_.push_back(op_from_field(f));
+}
+
+void SweepNode::collect_slots(SlotTable& t) {
+  fields_.collect(t);
+  path_fields_.collect(t);
+  section_fields_.collect(t);
+  for (TransformOp& op : section_ops_)
+    for (Slot& s : op.v) t.add(&s);
+}
+
+void SweepNode::resolve(Scene& s, Diagnostics& d) {
+  const std::string what = "sweep " + id();
+  path_curve_ = nullptr;
+  section_ = nullptr;
+  if (path_id_.empty()) {
+    d.error(loc(), what + ": no path (path CURVE ... endpath)");
+  } else {
+    path_curve_ = dynamic_cast<CurveNode*>(s.find_geometry(path_id_));
+    if (!path_curve_)
+      d.error(loc(), what + ": the path '" + path_id_ + "' is no polyline, bsplinecurve or beziercurve");
+  }
+  if (section_id_.empty()) {
+    if (!has_section_block_) d.error(loc(), what + ": no crosssection (crosssection ID ... endcrosssection)");
+    else d.error(loc(), what + ": the crosssection block names no crosssection");
+  } else {
+    section_ = static_cast<const CrossSectionNode*>(s.find("crosssection", section_id_));
+    if (!section_) d.error(loc(), what + ": unknown crosssection '" + section_id_ + "'");
+  }
+}
+
+void SweepNode::add_inputs(RefreshContext& ctx, InputSignatures& in) {
+  in.topology = mix(in.topology, path_fields_.signature(slf::Role::Topology));
+  in.topology = mix(in.topology, section_fields_.signature(slf::Role::Topology));
+  in.topology = mix(in.topology, reinterpret_cast<uintptr_t>(path_curve_));
+  in.topology = mix(in.topology, reinterpret_cast<uintptr_t>(section_));
+  in.geometry = mix(in.geometry, path_fields_.signature(slf::Role::Geometry));
+  for (const TransformOp& op : section_ops_)
+    for (const Slot& s : op.v) in.geometry = mix(in.geometry, s.version);
+  if (path_curve_ && ctx.refresh(*path_curve_)) {
+    in.topology = mix(in.topology, path_curve_->output().topology_version);
+    in.geometry = mix(in.geometry, path_curve_->output().geometry_version);
+    for (const ControlPointNode* c : path_curve_->control_nodes())
+      if (c) in.geometry = mix(in.geometry, c->attribute_version());
+  }
+  if (section_) {
+    if (CurveNode* p = section_->profile_curve()) ctx.refresh(*p);
+    in.topology = mix(in.topology, section_->topology_signature());
+    in.geometry = mix(in.geometry, section_->geometry_signature());
+  }
+}
+
+algo::SweepOptions SweepNode::options() const {
+  algo::SweepOptions o;
+  o.minimize_torsion = path_fields_.scalar("minimizetorsion").as_bool();
+  o.azimuth = path_fields_.scalar("azimuth").number;
+  o.twist = path_fields_.scalar("twist").number;
+  o.symmetry = std::max(1, path_fields_.scalar("symmetry").as_int());
+  o.begin_cap = section_fields_.scalar("begincap").as_bool();
+  o.end_cap = section_fields_.scalar("endcap").as_bool();
+  o.mesh_type = fields_.flag<algo::SweepMeshType>("meshtype");
+  o.reverse = section_fields_.scalar("orientation").as_bool();
+  return o;
+}
+
+bool SweepNode::read_input(RefreshContext&) {
+  path_.clear();
+  scale_.clear();
+  rotation_.clear();
+  controls_.clear();
+  if (!path_curve_) return false;
+  controls_ = path_curve_->controls();
+  std::vector<glm::dvec3> samples = path_curve_->samples();
+  std::vector<double> params = path_curve_->sample_parameters();
+  if (params.size() != samples.size()) params.clear();
+  bool closed = path_curve_->closed() || path_fields_.scalar("closed").as_bool();
+  // A closed curve repeats its first sample at the end (so does a polyline written back
+  // to its start): the sweep wants each once.
+  if (samples.size() > 2 && samples.front() == samples.back()) {
+    samples.pop_back();
+    if (!params.empty()) params.pop_back();
+    closed = true;
+  }
+  path_closed_ = closed;
+
+  // Controlpoints: (sx, sy) and rz at control k, spread evenly over the curve's
+  // parameter range, interpolated linearly per sample.
+  const std::vector<const ControlPointNode*> cps = path_curve_->control_nodes();
+  bool any_control = false;
+  for (const ControlPointNode* c : cps) any_control |= c != nullptr;
+  std::vector<glm::dvec2> sample_scale;
+  std::vector<double> sample_rot;
+  if (any_control && !samples.empty()) {
+    std::vector<glm::dvec2> ks;
+    std::vector<double> kr;
+    for (const ControlPointNode* c : cps) {
+      ks.push_back(c ? glm::dvec2(c->scale()) : glm::dvec2(1.0));
+      kr.push_back(c ? c->rotate().z : 0.0);
+    }
+    const double t0 = params.empty() ? 0.0 : params.front();
+    const double t1 = params.empty() ? double(samples.size() - 1) : path_curve_->sample_parameters().back();
+    for (size_t i = 0; i < samples.size(); ++i) {
+      const double t = params.empty() ? double(i) : params[i];
+      double u = t1 > t0 ? (t - t0) / (t1 - t0) : 0.0;
+      u = std::clamp(u, 0.0, 1.0) * double(ks.size() - 1);
+      const size_t k = std::min(size_t(u), ks.size() - 1), k1 = std::min(k + 1, ks.size() - 1);
+      const double w = u - double(k);
+      sample_scale.push_back(ks[k] * (1 - w) + ks[k1] * w);
+      sample_rot.push_back(kr[k] * (1 - w) + kr[k1] * w);
+    }
+  }
+
+  const int slices = fields_.scalar("slices").as_int();
+  const size_t n = samples.size();
+  if (slices >= 2 && n >= 2) {
+    const size_t segments = closed ? n : n - 1;
+    for (size_t i = 0; i < segments; ++i) {
+      const size_t j = (i + 1) % n;
+      for (int k = 0; k < slices; ++k) {
+        const double w = double(k) / slices;
+        path_.push_back(samples[i] + (samples[j] - samples[i]) * w);
+        if (!sample_scale.empty()) {
+          scale_.push_back(sample_scale[i] * (1 - w) + sample_scale[j] * w);
+          rotation_.push_back(sample_rot[i] * (1 - w) + sample_rot[j] * w);
+        }
+      }
+    }
+    if (!closed) {
+      path_.push_back(samples.back());
+      if (!sample_scale.empty()) {
+        scale_.push_back(sample_scale.back());
+        rotation_.push_back(sample_rot.back());
+      }
+    }
+  } else {
+    path_ = std::move(samples);
+    scale_ = std::move(sample_scale);
+    rotation_ = std::move(sample_rot);
+  }
+  cs_ = section_ ? section_->section() : algo::CrossSection{};
+  if (!section_ops_.empty()) {
+    const glm::dmat4 m = compose(section_ops_);
+    for (glm::dvec2& p : cs_.points) p = glm::dvec2(m * glm::dvec4(p, 0.0, 1.0));
+  }
+  return closed;
+}
+
+void SweepNode::take_result(RefreshContext& ctx, const algo::SweepResult& r, bool topology) {
+  report_messages(ctx.diags(), *this, cs_.warnings, {});
+  report_messages(ctx.diags(), *this, r.warnings, r.errors);
+  const qe::Mesh& m = sweeper_.mesh();
+  if (!topology) {
+    mesh_.position = m.position;
+    return;
+  }
+  mesh_ = m;
+  // The block's surface, else the crosssection's own; unwritten, the sweep's inherited one.
+  std::string surface = section_fields_.word("surface");
+  if (surface.empty() && section_) surface = section_->surface();
+  face_surface_ = -1;
+  if (!surface.empty()) {
+    face_surface_ = ctx.scene().surface_index(surface);
+    if (face_surface_ < 0 && ctx.diags().once("sweep-surface:" + id() + ":" + surface))
+      ctx.diags().error(loc(), "sweep " + id() + ": unknown surface '" + surface + "'");
+  }
+  if (face_surface_ >= 0) mesh_.face_surface.assign(mesh_.face_surface.size(), face_surface_);
+  set_extra(stats_, "sweep_samples", double(path_.size()));
+  set_extra(stats_, "sweep_closing_error", r.closing_error);
+}
+
+void SweepNode::evaluate_topology(RefreshContext& ctx) {
+  algo::SweepInput in;
+  in.closed_path = read_input(ctx);
+  in.path = path_;
+  in.scale = scale_;
+  in.rotation = rotation_;
+  in.set_section(cs_);
+  if (path_.empty() || cs_.points.empty()) {  // unresolved: nothing to sweep (reported at resolve)
+    sweeper_ = algo::Sweeper();
+    mesh_ = qe::Mesh();
+    return;
+  }
+  take_result(ctx, sweeper_.rebuild(in, options()), true);
+}
+
+bool SweepNode::evaluate_geometry(RefreshContext& ctx) {
+  algo::SweepInput in;
+  in.closed_path = read_input(ctx);
+  in.path = path_;
+  in.scale = scale_;
+  in.rotation = rotation_;
+  in.set_section(cs_);
+  if (path_.empty() || cs_.points.empty()) {
+    evaluate_topology(ctx);
+    return true;
+  }
+  const algo::SweepResult r = sweeper_.update(in, options());
+  take_result(ctx, r, r.topology_changed);
+  return r.topology_changed;
+}
+
+void SweepNode::evaluate_view(RefreshContext&) {
+  out_.draw_surface = fields_.scalar("drawsweep").as_bool();
+  if (fields_.scalar("drawpath").as_bool() && path_.size() >= 2) {
+    Overlay o;
+    o.kind = OverlayKind::Other;
+    o.lines.color = glm::vec4(0.95f, 0.9f, 0.3f, 1.0f);
+    o.lines.width_px = 2.0f;
+    const bool closed = path_closed_;
+    const size_t n = path_.size(), segments = closed ? n : n - 1;
+    for (size_t i = 0; i < segments; ++i) {
+      o.lines.points.emplace_back(path_[i]);
+      o.lines.points.emplace_back(path_[(i + 1) % n]);
+    }
+    set_overlay(out_.overlays, std::move(o));
+  } else {
+    clear_overlay(out_.overlays, OverlayKind::Other);
+  }
+  if (fields_.scalar("drawcontrols").as_bool()) set_overlay(out_.overlays, sites_overlay(controls_));
+  else clear_overlay(out_.overlays, OverlayKind::Sites);
+}
+
+}  // namespace slv::scene
