@@ -187,6 +187,14 @@ FieldSpec drawcontrols() { return on_off("drawcontrols", false, R::View); }
 // (0: the merge's own default, algorithms/container/merge.h).
 FieldSpec mergeepsilon() { return num("mergeepsilon", 0.0, R::Topology); }
 
+// Textures are not drawn yet (issue #16): a surface's bitmap is kept, and warns once
+// that the surface's colour is drawn instead.
+FieldSpec bitmap() {
+  FieldSpec f{"bitmap", {scalar(ValueType::String), scalar(ValueType::Flag)}, 1, 2};
+  f.role = R::Kept;
+  return f;
+}
+
 FieldSpec frustum() {
   FieldSpec f{"frustum", {list(3, "( xmin ymin zmin )"), list(3, "( xmax ymax zmax )")}, 2, 2};
   f.defaults = {-0.5, -0.5, -100.0, 0.5, 0.5, -0.01};
@@ -260,7 +268,7 @@ Table::Table() {
            Fields{triple("color", "( r g b )", {0.5, 0.5, 0.5}),
                   triple("reflectivity", "( ka kd ks )", {1.0, 1.0, 1.0}), num("exponent", 1.0),
                   num("metallic", 0.0),
-                  FieldSpec{"bitmap", {scalar(ValueType::String), scalar(ValueType::Flag)}, 1, 2}} +
+                  bitmap()} +
                rib()));
   add(make("point", Category::Attribute, true, {list(3, "( x y z )")}, {texture(1)}));
   add(make("face", Category::Attribute, true, {id_list("( point ... )")}, {surface_ref(), shading(), lod()}));
