@@ -13,6 +13,8 @@ if [ ! -d "$corpus" ]; then
   exit 1
 fi
 tmp=$(mktemp -d)
+# Scenes that may render blank (tests/corpus/draws_nothing.txt, with the reasons).
+allowed_blank=$(sed -n 's/^\([^# ][^ ]*\).*/\1/p' "$(dirname "$0")/draws_nothing.txt")
 trap 'rm -rf "$tmp"' EXIT
 fail=0 n=0
 printf 'scene\tcheck\terrors\twarnings\trender\n' > "$report"
@@ -36,6 +38,14 @@ while IFS= read -r f; do
   if [ "$r" -eq 0 ] && [ ! -s "$tmp/shot.png" ]; then
     echo "FAIL: $rel: exit 0 but no screenshot"
     fail=1
+  fi
+  # A render of one colour drew nothing: a scene that drew geometry must go on drawing.
+  if [ -s "$tmp/shot.png" ] && command -v identify > /dev/null; then
+    colours=$(identify -format %k "$tmp/shot.png" 2> /dev/null || echo 0)
+    if [ "$colours" -le 1 ] && ! grep -qxF "$rel" <<< "$allowed_blank"; then
+      echo "FAIL: $rel: the headless render is blank (one colour): it draws nothing"
+      fail=1
+    fi
   fi
   rm -f "$tmp/shot.png"
 done < <(find "$corpus" -name '*.slf' | sort)
