@@ -46,12 +46,17 @@ std::span<const Slot> FieldValues::slots(std::string_view name) const {
   return e.defaults;
 }
 
-const Slot& FieldValues::scalar(std::string_view name) const {
-  std::span<const Slot> s = slots(name);
-  if (!s.empty()) return s.front();
-  const Entry& e = entry(name);
-  if (e.defaults.empty() && e.spec->args.front().type != slf::ValueType::Number &&
-      e.spec->args.front().type != slf::ValueType::Flag) {
+const Slot& FieldValues::scalar(std::string_view name) const { return scalar(index_of(name)); }
+
+size_t FieldValues::index_of(std::string_view name) const {
+  return static_cast<size_t>(&entry(name) - entries_.data());
+}
+
+const Slot& FieldValues::scalar(size_t index) const {
+  const Entry& e = entries_.at(index);
+  if (!e.occurrences.empty() && !e.occurrences.back().empty()) return e.occurrences.back().front();
+  if (!e.defaults.empty()) return e.defaults.front();
+  if (e.spec->args.front().type != slf::ValueType::Number && e.spec->args.front().type != slf::ValueType::Flag) {
     // Ids and strings read as an empty word when absent.
     static const Slot empty_word = [] {
       Slot s;
@@ -60,7 +65,7 @@ const Slot& FieldValues::scalar(std::string_view name) const {
     }();
     return empty_word;
   }
-  throw std::logic_error(what_ + ": field '" + std::string(name) + "' has no default (slf/schema.cpp)");
+  throw std::logic_error(what_ + ": field '" + std::string(e.spec->name) + "' has no default (slf/schema.cpp)");
 }
 
 const std::vector<std::vector<Slot>>& FieldValues::occurrences(std::string_view name) const {

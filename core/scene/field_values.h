@@ -41,6 +41,10 @@ class FieldValues {
   std::span<const Slot> slots(std::string_view name) const;
   // The first of them; a field with neither a value nor a default is a logic_error.
   const Slot& scalar(std::string_view name) const;
+  // The same by the field's place in the declaration (index_of, looked up once), for
+  // what is read every frame (an instance's attributes in the frame builder).
+  size_t index_of(std::string_view name) const;
+  const Slot& scalar(size_t index) const;
   // Every occurrence of a repeating field (generalface `contour`), in written order.
   const std::vector<std::vector<Slot>>& occurrences(std::string_view name) const;
   bool written(std::string_view name) const;

@@ -47,6 +47,9 @@ Instance read_instance(const slf::Statement& st, const std::string& owner, Diagn
   else
     in.target_id = st.id;
   in.fields = FieldValues(spec, st, owner + ", instance " + in.target_id, d);
+  in.attr_index[0] = in.fields.index_of("surface");
+  in.attr_index[1] = in.fields.index_of("shading");
+  in.attr_index[2] = in.fields.index_of("lod");
   in.id = in.fields.word("id");
   if (in.id.empty()) in.id = in.target_id;
   // Transforms (fields) and lookat blocks (children) in written order.

@@ -24,9 +24,11 @@ struct Instance {
   FieldValues fields;      // surface, shading, lod, solid (the instance declaration)
   std::vector<TransformOp> ops;
 
-  const Slot& surface() const { return fields.scalar("surface"); }
-  const Slot& shading() const { return fields.scalar("shading"); }
-  const Slot& lod() const { return fields.scalar("lod"); }
+  // Read every frame (frame builder, container gathering): by index, not by name.
+  const Slot& surface() const { return fields.scalar(attr_index[0]); }
+  const Slot& shading() const { return fields.scalar(attr_index[1]); }
+  const Slot& lod() const { return fields.scalar(attr_index[2]); }
+  size_t attr_index[3] = {0, 0, 0};  // of surface, shading, lod in `fields`
 
   glm::dmat4 matrix() const { return compose(ops); }
   uint64_t transform_version() const;

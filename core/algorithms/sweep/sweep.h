@@ -265,6 +265,9 @@ class Sweeper {
   SweepResult update(const SweepInput& in, const SweepOptions& o);
 
   const qe::Mesh& mesh() const { return mesh_; }
+  // Attributes a caller adds (facet surfaces) stay until the next rebuild: update()
+  // writes positions only.
+  qe::Mesh& mesh() { return mesh_; }
   const SweepTopology& topology() const { return topo_; }
   const SweepFrames& frames() const { return frames_; }  // of the last evaluation
   const qe::BuildReport& build_report() const { return report_; }

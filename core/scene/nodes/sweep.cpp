@@ -206,12 +206,8 @@ bool SweepNode::read_input(RefreshContext&) {
 void SweepNode::take_result(RefreshContext& ctx, const algo::SweepResult& r, bool topology) {
   report_messages(ctx.diags(), *this, cs_.warnings, {});
   report_messages(ctx.diags(), *this, r.warnings, r.errors);
-  const qe::Mesh& m = sweeper_.mesh();
-  if (!topology) {
-    mesh_.position = m.position;
-    return;
-  }
-  mesh_ = m;
+  if (!topology) return;  // the sweeper rewrote the positions of its mesh in place
+  qe::Mesh& mesh = sweeper_.mesh();
   // The block's surface, else the crosssection's own; unwritten, the sweep's inherited one.
   std::string surface = section_fields_.word("surface");
   if (surface.empty() && section_) surface = section_->surface();
@@ -221,33 +217,32 @@ void SweepNode::take_result(RefreshContext& ctx, const algo::SweepResult& r, boo
     if (face_surface_ < 0 && ctx.diags().once("sweep-surface:" + id() + ":" + surface))
       ctx.diags().error(loc(), "sweep " + id() + ": unknown surface '" + surface + "'");
   }
-  if (face_surface_ >= 0) mesh_.face_surface.assign(mesh_.face_surface.size(), face_surface_);
+  if (face_surface_ >= 0) mesh.face_surface.assign(mesh.face_surface.size(), face_surface_);
   set_extra(stats_, "sweep_samples", double(path_.size()));
   set_extra(stats_, "sweep_closing_error", r.closing_error);
 }
 
-void SweepNode::evaluate_topology(RefreshContext& ctx) {
+algo::SweepInput SweepNode::input(RefreshContext& ctx) {
   algo::SweepInput in;
   in.closed_path = read_input(ctx);
   in.path = path_;
   in.scale = scale_;
   in.rotation = rotation_;
   in.set_section(cs_);
+  return in;
+}
+
+void SweepNode::evaluate_topology(RefreshContext& ctx) {
+  const algo::SweepInput in = input(ctx);
   if (path_.empty() || cs_.points.empty()) {  // unresolved: nothing to sweep (reported at resolve)
     sweeper_ = algo::Sweeper();
-    mesh_ = qe::Mesh();
     return;
   }
   take_result(ctx, sweeper_.rebuild(in, options()), true);
 }
 
 bool SweepNode::evaluate_geometry(RefreshContext& ctx) {
-  algo::SweepInput in;
-  in.closed_path = read_input(ctx);
-  in.path = path_;
-  in.scale = scale_;
-  in.rotation = rotation_;
-  in.set_section(cs_);
+  const algo::SweepInput in = input(ctx);
   if (path_.empty() || cs_.points.empty()) {
     evaluate_topology(ctx);
     return true;

@@ -40,7 +40,7 @@ class SweepNode : public GeometryNode {
   SweepNode(const slf::Statement& st, Diagnostics& d);
   void collect_slots(SlotTable& t) override;
   void resolve(Scene& s, Diagnostics& d) override;
-  const qe::Mesh* mesh() const override { return &mesh_; }
+  const qe::Mesh* mesh() const override { return &sweeper_.mesh(); }
   const algo::Sweeper& sweeper() const { return sweeper_; }
 
  protected:
@@ -52,6 +52,8 @@ class SweepNode : public GeometryNode {
  private:
   // Reads the path, the section and the options into the members below.
   bool read_input(RefreshContext& ctx);
+  // The sampled path, its scales and rotations, and the section, as the sweeper takes them.
+  algo::SweepInput input(RefreshContext& ctx);
   algo::SweepOptions options() const;
   void take_result(RefreshContext& ctx, const algo::SweepResult& r, bool topology);
 
@@ -68,7 +70,6 @@ class SweepNode : public GeometryNode {
   std::vector<double> rotation_;
   algo::CrossSection cs_;
   algo::Sweeper sweeper_;
-  qe::Mesh mesh_;
   int32_t face_surface_ = -1;
 };
 
