@@ -8,6 +8,7 @@ find_package(TCL REQUIRED)        # FindTCL gives variables, no target
 find_package(glfw3 CONFIG REQUIRED)
 find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)  # stb_image (libstb-dev): texture bitmaps
 find_package(CGAL CONFIG REQUIRED)
 find_package(Boost REQUIRED)
 

@@ -5,6 +5,8 @@
 // directional:  kd * max(n.l, 0) * colour * material  +  specular
 // point / spot: the same, times min(1, (deaddistance / d)^falloff); spots further
 //               times cos(off-axis angle)^angularfalloff, and zero outside `angle`.
+// A texture (surface.frag.glsl) replaces the material colour by the texel: it is
+// what ambient and diffuse light reflect, and what tints a metallic highlight.
 // specular:     ks * max(r.v, 0)^exponent * mix(light colour, light colour * material
 //               colour, metallic): plastic highlights are the light's colour, metallic
 //               ones are tinted by the surface.
@@ -37,14 +39,15 @@ float slv_attenuation(int i, vec3 to_light, float dist) {
   return att;
 }
 
-// Lit colour at world point p with unit normal n (already facing the viewer's side).
-vec3 slv_shade(vec3 p, vec3 n) {
+// Lit colour at world point p with unit normal n (already facing the viewer's side),
+// for a surface whose colour there is `base` (u_mat_color, or a texel).
+vec3 slv_shade_base(vec3 p, vec3 n, vec3 base) {
   vec3 v = normalize(u_eye - p);
   vec3 sum = vec3(0.0);
   for (int i = 0; i < u_num_lights && i < SLV_MAX_LIGHTS; ++i) {
     vec3 lc = u_light_color[i];
     if (u_light_type[i] == SLV_AMBIENT) {
-      sum += u_mat_k.x * lc * u_mat_color;
+      sum += u_mat_k.x * lc * base;
       continue;
     }
     vec3 l;
@@ -59,10 +62,12 @@ vec3 slv_shade(vec3 p, vec3 n) {
     }
     float ndl = dot(n, l);
     if (ndl <= 0.0 || att <= 0.0) continue;
-    sum += att * u_mat_k.y * ndl * lc * u_mat_color;
+    sum += att * u_mat_k.y * ndl * lc * base;
     vec3 r = reflect(-l, n);
     float s = pow(max(dot(r, v), 0.0), max(u_mat_k.w, 1e-3));
-    sum += att * u_mat_k.z * s * mix(lc, lc * u_mat_color, u_mat_metallic);
+    sum += att * u_mat_k.z * s * mix(lc, lc * base, u_mat_metallic);
   }
   return sum;
 }
+
+vec3 slv_shade(vec3 p, vec3 n) { return slv_shade_base(p, n, u_mat_color); }

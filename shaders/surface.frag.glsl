@@ -3,17 +3,30 @@ in vec3 v_normal;
 in vec3 v_front;
 in vec3 v_back;
 in vec4 v_color;
+in vec2 v_texcoord;
 
-uniform int u_mode;  // 0 flat, 1 gouraud, 2 phong, 3 unlit
+uniform int u_mode;      // 0 flat, 1 gouraud, 2 phong, 3 unlit
+uniform int u_tex_mode;  // 0 none, 1 SLF_TEXMAP, 2 SLF_ENVMAP
+uniform sampler2D u_tex;
+uniform mat3 u_view_rot; // world to eye rotation (the sphere map is in eye space)
 
 out vec4 o_color;
+
+// SLF_ENVMAP as fixed-function OpenGL's GL_SPHERE_MAP: the reflected view direction
+// in eye space picks the texel, so the image looks mirrored in the surface (its top
+// seen above: v = 1 is the image's top row, as for maps).
+vec2 slv_sphere_map(vec3 p, vec3 n) {
+  vec3 r = u_view_rot * reflect(normalize(p - u_eye), n);
+  float m = 2.0 * sqrt(r.x * r.x + r.y * r.y + (r.z + 1.0) * (r.z + 1.0));
+  return m > 0.0 ? r.xy / m + 0.5 : vec2(0.5);
+}
 
 void main() {
   if (u_mode == 3) {
     o_color = v_color;
     return;
   }
-  if (u_mode == 1) {
+  if (u_mode == 1 && u_tex_mode == 0) {
     o_color = vec4(gl_FrontFacing ? v_front : v_back, 1.0);
     return;
   }
@@ -28,5 +41,8 @@ void main() {
     n = len > 0.0 ? v_normal / len : vec3(0.0, 0.0, 1.0);
     if (!gl_FrontFacing) n = -n;
   }
-  o_color = vec4(slv_shade(v_world, n), 1.0);
+  vec3 base = u_mat_color;
+  if (u_tex_mode == 1) base = texture(u_tex, v_texcoord).rgb;
+  else if (u_tex_mode == 2) base = texture(u_tex, slv_sphere_map(v_world, n)).rgb;
+  o_color = vec4(slv_shade_base(v_world, n, base), 1.0);
 }

@@ -39,8 +39,8 @@ MeshCache::~MeshCache() { clear(); }
 
 void MeshCache::release(GpuMesh& g) {
   if (!glDeleteBuffers) return;  // GL already gone
-  GLuint bufs[] = {g.vbo_pos, g.vbo_nrm, g.vbo_col, g.ebo_tri, g.ebo_edge};
-  glDeleteBuffers(5, bufs);
+  GLuint bufs[] = {g.vbo_pos, g.vbo_nrm, g.vbo_col, g.vbo_uv, g.ebo_tri, g.ebo_edge};
+  glDeleteBuffers(6, bufs);
   GLuint vaos[] = {g.vao_tri, g.vao_edge};
   glDeleteVertexArrays(2, vaos);
   g = GpuMesh{};
@@ -61,10 +61,10 @@ const GpuMesh& MeshCache::get(const scene::MeshBuffers& m, uint64_t frame) {
   if (fresh) {
     glGenVertexArrays(1, &g.vao_tri);
     glGenVertexArrays(1, &g.vao_edge);
-    GLuint bufs[5];
-    glGenBuffers(5, bufs);
-    g.vbo_pos = bufs[0]; g.vbo_nrm = bufs[1]; g.vbo_col = bufs[2];
-    g.ebo_tri = bufs[3]; g.ebo_edge = bufs[4];
+    GLuint bufs[6];
+    glGenBuffers(6, bufs);
+    g.vbo_pos = bufs[0]; g.vbo_nrm = bufs[1]; g.vbo_col = bufs[2]; g.vbo_uv = bufs[3];
+    g.ebo_tri = bufs[4]; g.ebo_edge = bufs[5];
     glBindVertexArray(g.vao_tri);
     glBindBuffer(GL_ARRAY_BUFFER, g.vbo_pos);
     glEnableVertexAttribArray(0);
@@ -106,6 +106,17 @@ const GpuMesh& MeshCache::get(const scene::MeshBuffers& m, uint64_t frame) {
     ++stats_.vertex_uploads;
   }
   if (topology_changed) {
+    const bool uv = m.texcoords.size() == n && n > 0;
+    glBindVertexArray(g.vao_tri);
+    if (uv) {
+      upload(GL_ARRAY_BUFFER, g.vbo_uv, m.texcoords, g.has_texcoords ? g.vertex_count : 0);
+      glEnableVertexAttribArray(3);
+      glVertexAttribPointer(3, 2, GL_FLOAT, GL_FALSE, 0, nullptr);
+    } else {
+      glDisableVertexAttribArray(3);
+    }
+    glBindVertexArray(0);
+    g.has_texcoords = uv;
     std::vector<uint32_t> tri = checked_indices(m.triangles, 3, n, true);
     std::vector<uint32_t> edge = checked_indices(m.edges, 2, n, false);
     // Element buffers are bound through their VAO.

@@ -1,6 +1,6 @@
 // GPU copies of scene::MeshBuffers, keyed by MeshBuffers::id. Indices are uploaded
 // again only when topology_version changes, vertex data only when geometry_version
-// changes; entries not used for `max_idle_frames` frames are freed. This is what
+// changes (texture coordinates with the indices: they change only with the topology); entries not used for `max_idle_frames` frames are freed. This is what
 // makes a slider drag that only moves vertices cost one glBufferSubData per buffer.
 #pragma once
 
@@ -16,10 +16,10 @@ namespace slv::render {
 struct GpuMesh {
   GLuint vao_tri = 0;   // positions, normals, colours + triangle indices
   GLuint vao_edge = 0;  // positions + edge indices
-  GLuint vbo_pos = 0, vbo_nrm = 0, vbo_col = 0, ebo_tri = 0, ebo_edge = 0;
+  GLuint vbo_pos = 0, vbo_nrm = 0, vbo_col = 0, vbo_uv = 0, ebo_tri = 0, ebo_edge = 0;
   uint64_t topology_version = 0, geometry_version = 0;
   size_t vertex_count = 0, triangle_index_count = 0, edge_index_count = 0;
-  bool has_normals = false, has_colors = false;
+  bool has_normals = false, has_colors = false, has_texcoords = false;
   uint64_t last_used = 0;
 };
 

@@ -5,13 +5,11 @@
 #include <string>
 #include <vector>
 
+#include "io/image.h"
+
 namespace slv::render {
 
-struct Image {
-  int width = 0, height = 0;
-  std::vector<uint8_t> rgba;  // width * height * 4, rows top-down
-  bool empty() const { return width <= 0 || height <= 0; }
-};
+using Image = io::Image;  // RGBA8, rows top-down
 
 // false and a reason in *error (cannot open, libpng error, size mismatch).
 bool write_png(const std::string& path, const Image& img, std::string* error);

@@ -73,6 +73,7 @@ bool Renderer::init(std::string* error) {
 
 void Renderer::release() {
   cache_.clear();
+  textures_.clear();
   msaa_.release();
   batch_.release();
   ready_ = false;
@@ -107,10 +108,20 @@ void Renderer::set_lights(const scene::View& v) {
   glUniform4fv(surface_.loc("u_light_param"), n, glm::value_ptr(param[0]));
 }
 
-void Renderer::set_material(const scene::Material& m) {
+void Renderer::set_material(const scene::Material& m, bool has_texcoords) {
   glUniform3fv(surface_.loc("u_mat_color"), 1, glm::value_ptr(m.color));
   glUniform4f(surface_.loc("u_mat_k"), m.ka, m.kd, m.ks, m.exponent);
   glUniform1f(surface_.loc("u_mat_metallic"), std::clamp(m.metallic, 0.0f, 1.0f));
+  int tex_mode = 0;
+  if (m.texture && (m.texture_mode == scene::TextureMode::Environment ||
+                    (m.texture_mode == scene::TextureMode::Map && has_texcoords))) {
+    if (const GLuint id = textures_.get(m.texture, frame_)) {
+      glActiveTexture(GL_TEXTURE0);
+      glBindTexture(GL_TEXTURE_2D, id);
+      tex_mode = m.texture_mode == scene::TextureMode::Map ? 1 : 2;
+    }
+  }
+  glUniform1i(surface_.loc("u_tex_mode"), tex_mode);
 }
 
 void Renderer::draw_lines(const std::vector<glm::vec3>& pts, const glm::mat4& mvp,
@@ -222,6 +233,7 @@ void Renderer::draw_item(const scene::DrawItem& item, const scene::Frame& frame,
   if (!g.has_colors) glVertexAttrib4f(2, item.material.color.r, item.material.color.g,
                                       item.material.color.b, 1.0f);
   if (!g.has_normals) glVertexAttrib3f(1, 0.0f, 0.0f, 1.0f);
+  if (!g.has_texcoords) glVertexAttrib2f(3, 0.0f, 0.0f);
   // A mirroring transform turns counter-clockwise front faces clockwise.
   glFrontFace(glm::determinant(glm::mat3(item.model)) < 0.0f ? GL_CW : GL_CCW);
   if (item.solid && !item.unlit) {
@@ -233,7 +245,7 @@ void Renderer::draw_item(const scene::DrawItem& item, const scene::Frame& frame,
   glBindVertexArray(g.vao_tri);
   const size_t total_tris = g.triangle_index_count / 3;
   if (m.batches.empty()) {
-    set_material(item.material);
+    set_material(item.material, g.has_texcoords);
     glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(g.triangle_index_count), GL_UNSIGNED_INT,
                    nullptr);
     stats_.triangles += total_tris;
@@ -242,7 +254,7 @@ void Renderer::draw_item(const scene::DrawItem& item, const scene::Frame& frame,
       if (b.first_triangle >= total_tris) continue;
       size_t count = std::min<size_t>(b.triangle_count, total_tris - b.first_triangle);
       const bool own = b.surface >= 0 && static_cast<size_t>(b.surface) < frame.materials.size();
-      set_material(own ? frame.materials[static_cast<size_t>(b.surface)] : item.material);
+      set_material(own ? frame.materials[static_cast<size_t>(b.surface)] : item.material, g.has_texcoords);
       glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(count * 3), GL_UNSIGNED_INT,
                      reinterpret_cast<const void*>(static_cast<uintptr_t>(b.first_triangle) * 3 *
                                                    sizeof(uint32_t)));
@@ -319,6 +331,9 @@ void Renderer::draw(const scene::WindowFrame& window, const scene::Frame& frame,
     surface_.use();
     set_lights(v);
     glUniform3fv(surface_.loc("u_eye"), 1, glm::value_ptr(v.eye));
+    const glm::mat3 view_rot(v.view);
+    glUniformMatrix3fv(surface_.loc("u_view_rot"), 1, GL_FALSE, glm::value_ptr(view_rot));
+    glUniform1i(surface_.loc("u_tex"), 0);
     for (const scene::DrawItem& it : v.items) draw_item(it, frame, vs);
 
     glEnable(GL_BLEND);  // overlay colours may be translucent
@@ -340,6 +355,7 @@ void Renderer::draw(const scene::WindowFrame& window, const scene::Frame& frame,
   if (msaa) msaa_.resolve_to(static_cast<GLuint>(dst));
   glUseProgram(0);
   cache_.collect(frame_, max_idle_frames_);
+  textures_.collect(frame_, max_idle_frames_);
 }
 
 }  // namespace slv::render

@@ -22,6 +22,7 @@
 #include "render/line_batch.h"
 #include "render/mesh_cache.h"
 #include "render/msaa_target.h"
+#include "render/texture_cache.h"
 #include "scene/draw_list.h"
 
 namespace slv::render {
@@ -69,6 +70,7 @@ class Renderer {
 
   const RenderStats& stats() const { return stats_; }
   const MeshCache& cache() const { return cache_; }
+  const TextureCache& textures() const { return textures_; }
   // GPU copies of meshes not drawn for this many frames are freed (default 120).
   void set_max_idle_frames(uint64_t n) { max_idle_frames_ = n; }
   // Frees every GL object; call with the context still current before destroying it.
@@ -77,7 +79,9 @@ class Renderer {
  private:
   struct ViewState;
   void set_lights(const scene::View& v);
-  void set_material(const scene::Material& m);
+  // The material's uniforms, and its texture bound when the mesh can show it (a map
+  // needs texture coordinates; an environment map needs none).
+  void set_material(const scene::Material& m, bool has_texcoords);
   void draw_item(const scene::DrawItem& item, const scene::Frame& frame, const ViewState& vs);
   void draw_curve(const scene::DrawItem& item, const ViewState& vs);
   void draw_lines(const std::vector<glm::vec3>& pts, const glm::mat4& mvp, const glm::vec4& color,
@@ -92,6 +96,7 @@ class Renderer {
   GlProgram surface_, line_, point_;
   LineBatch batch_;
   MeshCache cache_;
+  TextureCache textures_;
   MsaaTarget msaa_;
   RenderStats stats_;
   uint64_t frame_ = 0, max_idle_frames_ = 120;

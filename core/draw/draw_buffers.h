@@ -8,6 +8,7 @@
 #include <vector>
 
 #include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
@@ -21,6 +22,9 @@ struct MeshBuffers {
   std::vector<glm::vec3> positions;
   std::vector<glm::vec3> normals;     // per vertex (smooth); same size as positions
   std::vector<glm::vec4> colors;      // optional per-vertex colours (unlit overlays)
+  // Optional texture coordinates (u, v), per vertex. They change only with the
+  // topology (a rebuild), so the renderer uploads them with the indices.
+  std::vector<glm::vec2> texcoords;
   std::vector<uint32_t> triangles;    // 3 indices per triangle (facets fan-triangulated)
   std::vector<uint32_t> edges;        // 2 indices per polygon edge (for WIRE and LOD EDGES)
   // Consecutive triangle ranges with their own surface (faces with a `surface` field).

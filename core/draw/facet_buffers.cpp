@@ -86,6 +86,9 @@ void build_buffers(const FacetSet& f, MeshBuffers& out) {
     }
   }
   if (out.batches.size() == 1 && out.batches[0].surface < 0) out.batches.clear();
+  out.texcoords.clear();  // per vertex (an object's points); corner overrides are a mesh's
+  if (f.texcoords.size() == f.positions.size())
+    for (const glm::dvec3& t : f.texcoords) out.texcoords.emplace_back(t);
   ++out.topology_version;
   ++out.geometry_version;
 }

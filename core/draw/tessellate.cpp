@@ -4,6 +4,7 @@
 #include <atomic>
 #include <cmath>
 #include <limits>
+#include <tuple>
 
 #include <glm/geometric.hpp>
 
@@ -102,6 +103,12 @@ void Tessellator::build(const qe::Mesh& mesh, MeshBuffers& out) {
                      [&](qe::Index a, qe::Index b) { return mesh.face_surface[a] < mesh.face_surface[b]; });
   out.triangles.clear();
   out.batches.clear();
+  seam_source_.clear();
+  seam_uv_.clear();
+  seam_copies_.clear();
+  const bool uv = mesh.texcoord.size() == mesh.vertex_count() && mesh.vertex_count() > 0;
+  const bool seams = uv && !mesh.corner_texcoord.empty();
+  std::vector<uint32_t> corner_out;  // the current facet's drawn vertices (seams only)
   for (qe::Index f : faces) {
     loop_start_.push_back(uint32_t(loop_vertex_.size()));
     bool touches_split = false;
@@ -117,14 +124,22 @@ void Tessellator::build(const qe::Mesh& mesh, MeshBuffers& out) {
     }
     if (touches_split) split_facets_.push_back(uint32_t(loop_start_.size() - 1));
     const uint32_t b = loop_start_.back(), n = uint32_t(loop_vertex_.size()) - b;
+    const uint32_t* drawn = loop_vertex_.data() + b;
+    if (seams) {
+      corner_out.clear();
+      uint32_t i = 0;
+      for (qe::QEdge e : qe::lnext_orbit(mesh, mesh.face_edge(f)))
+        corner_out.push_back(seam_vertex(mesh, e, loop_vertex_[b + i++]));
+      drawn = corner_out.data();
+    }
     if (any_surface && (out.batches.empty() || out.batches.back().surface != mesh.face_surface[f])) {
       const uint32_t first = uint32_t(out.triangles.size() / 3);
       out.batches.push_back({first, 0, mesh.face_surface[f]});
     }
     for (uint32_t i = 1; i + 1 < n; ++i) {
-      out.triangles.push_back(loop_vertex_[b]);
-      out.triangles.push_back(loop_vertex_[b + i]);
-      out.triangles.push_back(loop_vertex_[b + i + 1]);
+      out.triangles.push_back(drawn[0]);
+      out.triangles.push_back(drawn[i]);
+      out.triangles.push_back(drawn[i + 1]);
     }
     if (any_surface) out.batches.back().triangle_count = uint32_t(out.triangles.size() / 3) - out.batches.back().first_triangle;
   }
@@ -138,18 +153,57 @@ void Tessellator::build(const qe::Mesh& mesh, MeshBuffers& out) {
   vertices_ = mesh.vertex_count();
   out.colors.clear();
   compute_geometry(mesh, out);
+  out.texcoords.clear();
+  if (uv) {
+    const size_t nv = vertices_;
+    out.texcoords.resize(out.positions.size());
+    for (size_t v = 0; v < nv; ++v) out.texcoords[v] = glm::vec2(mesh.texcoord[v]);
+    for (size_t k = 0; k < dup_source_.size(); ++k) out.texcoords[nv + k] = out.texcoords[dup_source_[k]];
+    const size_t seam0 = nv + dup_source_.size();
+    for (size_t k = 0; k < seam_uv_.size(); ++k) out.texcoords[seam0 + k] = seam_uv_[k];
+  }
   ++out.topology_version;
   ++out.geometry_version;
 }
 
+// Seam corners are rare (a column of a sphere, its poles): a map finds a corner's copy.
+uint32_t Tessellator::seam_vertex(const qe::Mesh& mesh, qe::QEdge e, uint32_t output) {
+  const auto it = std::lower_bound(mesh.corner_texcoord.begin(), mesh.corner_texcoord.end(),
+                                   std::pair{e, glm::dvec3(0.0)},
+                                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  if (it == mesh.corner_texcoord.end() || it->first != e) return output;
+  const glm::vec2 uv(it->second);
+  const uint32_t copy = uint32_t(mesh.vertex_count() + dup_source_.size() + seam_source_.size());
+  const auto [at, fresh] = seam_copies_.try_emplace(std::tuple{output, uv.x, uv.y}, copy);
+  if (fresh) {
+    seam_source_.push_back(output);
+    seam_uv_.push_back(uv);
+  }
+  return at->second;
+}
+
 bool Tessellator::update_positions(const qe::Mesh& mesh, MeshBuffers& out) {
-  if (mesh.vertex_count() != vertices_ || out.positions.size() != vertices_ + dup_source_.size()) return false;
+  if (mesh.vertex_count() != vertices_ ||
+      out.positions.size() != vertices_ + dup_source_.size() + seam_source_.size())
+    return false;
   compute_geometry(mesh, out);
   ++out.geometry_version;
   return true;
 }
 
 void Tessellator::compute_geometry(const qe::Mesh& mesh, MeshBuffers& out) {
+  compute_vertices(mesh, out);
+  if (seam_source_.empty()) return;
+  const size_t seam0 = out.positions.size();
+  out.positions.resize(seam0 + seam_source_.size());
+  out.normals.resize(out.positions.size());
+  for (size_t k = 0; k < seam_source_.size(); ++k) {
+    out.positions[seam0 + k] = out.positions[seam_source_[k]];
+    out.normals[seam0 + k] = out.normals[seam_source_[k]];
+  }
+}
+
+void Tessellator::compute_vertices(const qe::Mesh& mesh, MeshBuffers& out) {
   const size_t nv = mesh.vertex_count(), nout = nv + dup_source_.size();
   out.positions.resize(nout);
   glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());

@@ -18,6 +18,12 @@
 // is not split: the surface is smooth around the end of a crease. Given normals (a
 // subdivision result's limit normals) are kept everywhere else.
 //
+// Texture coordinates (when the mesh has them) are per vertex, except at the corners
+// qe::Mesh::corner_texcoord lists (the seams of a closed (u, v) domain): each distinct
+// (vertex, value) there gets a copy of the vertex, appended after the split copies,
+// that only the triangles use. Normals are computed without the seam copies and then
+// copied to them, so a texture seam never shows in the shading.
+//
 // A Tessellator remembers the facet loops in flat arrays, so when only positions
 // change (a dynamic vertex coordinate, a subdivision sweep) update_positions rewrites
 // positions, normals and the bounding box in one linear pass (the normal sums split
@@ -26,6 +32,8 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -49,6 +57,9 @@ class Tessellator {
   // Facets from which compute_geometry splits the normal sums between two threads.
   static constexpr size_t kParallelFacets = 50000;
   void compute_geometry(const qe::Mesh& mesh, MeshBuffers& out);
+  void compute_vertices(const qe::Mesh& mesh, MeshBuffers& out);
+  // The output vertex drawing corner e of its facet (seams: a copy; else `output`).
+  uint32_t seam_vertex(const qe::Mesh& mesh, qe::QEdge e, uint32_t output);
   void accumulate_normals(const std::vector<glm::vec3>& pos, size_t f0, size_t f1,
                           std::vector<glm::vec3>& sum) const;
   void accumulate_facets(const std::vector<glm::vec3>& pos, const uint32_t* facets, size_t n,
@@ -68,6 +79,11 @@ class Tessellator {
   std::vector<uint32_t> split_facets_;
   std::vector<glm::vec3> split_sum_;   // scratch for their sector normals
   std::vector<glm::vec3> second_sum_;  // the second thread's normal sums (kept between frames)
+  // Texture seam copies (output index vertices_ + dup_source_.size() + k): the output
+  // vertex each copies, and its texture coordinate.
+  std::vector<uint32_t> seam_source_;
+  std::vector<glm::vec2> seam_uv_;
+  std::map<std::tuple<uint32_t, float, float>, uint32_t> seam_copies_;  // (output, u, v) -> copy
 };
 
 // One-shot convenience: Tessellator().build(mesh, out).

@@ -1,4 +1,5 @@
-# slv_io: mesh import/export (OBJ with OpenSubdiv tags, PLY, OFF, STL).
-add_library(slv_io STATIC mesh_io.cpp obj.cpp off.cpp ply.cpp stl.cpp)
+# slv_io: mesh import/export (OBJ with OpenSubdiv tags, PLY, OFF, STL) and images
+# (texture bitmaps through Debian's stb_image, libstb-dev).
+add_library(slv_io STATIC mesh_io.cpp obj.cpp off.cpp ply.cpp stl.cpp image.cpp)
 target_include_directories(slv_io PUBLIC ${PROJECT_SOURCE_DIR}/core)
-target_link_libraries(slv_io PUBLIC slv_quadedge)
+target_link_libraries(slv_io PUBLIC slv_quadedge PRIVATE PkgConfig::STB)

@@ -96,6 +96,9 @@ BuildReport build_mesh(const PolygonSoup& soup, Mesh& out, const BuildOptions& o
   std::vector<uint32_t> fsource;     // kept facet -> soup facet
   std::vector<uint32_t> hv;          // origin vertex (soup index)
   std::vector<uint32_t> hface;       // kept facet
+  // Soup corner (facet_vertices index) of each half-edge's origin, only for seams.
+  const bool corners = !soup.corner_texcoords.empty() && soup.texcoords.size() == nv;
+  std::vector<uint32_t> hcorner;
   fstart.reserve(nf + 1);
   fsource.reserve(nf);
   reserve_big(hv, soup.facet_vertices.size());
@@ -120,6 +123,8 @@ BuildReport build_mesh(const PolygonSoup& soup, Mesh& out, const BuildOptions& o
       fsource.push_back(f);
       hv.insert(hv.end(), soup.facet_vertices.begin() + b, soup.facet_vertices.begin() + e);
       hface.insert(hface.end(), e - b, kf);
+      if (corners)
+        for (uint32_t i = b; i < e; ++i) hcorner.push_back(i);
     }
   }
   const uint32_t nk = static_cast<uint32_t>(fsource.size());
@@ -222,6 +227,7 @@ BuildReport build_mesh(const PolygonSoup& soup, Mesh& out, const BuildOptions& o
         const uint32_t first = hv[b];
         for (uint32_t h = b; h + 1 < e; ++h) hv[h] = hv[h + 1];
         hv[e - 1] = first;
+        if (corners) std::rotate(hcorner.begin() + b, hcorner.begin() + b + 1, hcorner.begin() + e);
       }
   }
 
@@ -336,6 +342,19 @@ BuildReport build_mesh(const PolygonSoup& soup, Mesh& out, const BuildOptions& o
   copy_attr(out.texcoord, soup.texcoords);
   copy_attr(out.vertex_corner, soup.vertex_corner);
   copy_attr(out.vertex_sharpness, soup.vertex_sharpness);
+  if (corners) {
+    // A seam corner's value goes to the quarter-edge of its half-edge (its origin is
+    // the corner's vertex, its left the corner's facet, whatever was flipped or split).
+    std::vector<std::pair<uint32_t, glm::dvec3>> by_corner = soup.corner_texcoords;
+    std::sort(by_corner.begin(), by_corner.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (uint32_t h = 0; h < nh; ++h) {
+      const auto it = std::lower_bound(by_corner.begin(), by_corner.end(), hcorner[h],
+                                       [](const auto& c, uint32_t i) { return c.first < i; });
+      if (it != by_corner.end() && it->first == hcorner[h] && it->second != out.texcoord[org[q[h]]])
+        out.corner_texcoord.emplace_back(q[h], it->second);
+    }
+    sort_corner_texcoords(out.corner_texcoord);
+  }
 
   // ---- 7. faces: facets first (face index = kept facet index), then holes ----------
   auto& fedge = MeshAccess::face_edge(out);
@@ -398,6 +417,7 @@ PolygonSoup mesh_to_soup(const Mesh& mesh) {
   s.positions = mesh.position;
   s.normals = mesh.normal;
   s.texcoords = mesh.texcoord;
+  const bool corners = !mesh.corner_texcoord.empty() && mesh.texcoord.size() == mesh.vertex_count();
   s.vertex_corner = mesh.vertex_corner;
   s.vertex_sharpness = mesh.vertex_sharpness;
   s.facet_start.push_back(0);
@@ -407,6 +427,10 @@ PolygonSoup mesh_to_soup(const Mesh& mesh) {
     const QEdge start = mesh.face_edge(f);
     QEdge e = start;
     do {
+      if (corners) {
+        const glm::dvec3 t = mesh.texcoord_at(e);
+        if (t != mesh.texcoord[mesh.org(e)]) s.corner_texcoords.emplace_back(uint32_t(s.facet_vertices.size()), t);
+      }
       s.facet_vertices.push_back(mesh.org(e));
       e = mesh.lnext(e);
     } while (e != start);

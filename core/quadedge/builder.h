@@ -23,6 +23,7 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -44,6 +45,10 @@ struct PolygonSoup {
   // Optional attributes, carried into the mesh (empty = not given).
   std::vector<glm::dvec3> normals;       // per vertex
   std::vector<glm::dvec3> texcoords;     // per vertex
+  // With texcoords: (index into facet_vertices, value) of the corners whose texture
+  // coordinate is not their vertex's (the seams of a closed (u, v) domain); they
+  // become Mesh::corner_texcoord. Any order.
+  std::vector<std::pair<uint32_t, glm::dvec3>> corner_texcoords;
   std::vector<uint8_t> vertex_corner;    // per vertex (1 = SLF_VERTEX_CORNER)
   std::vector<float> vertex_sharpness;   // per vertex
   std::vector<EdgeTag> edge_tags;        // sharp edges

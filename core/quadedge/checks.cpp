@@ -30,6 +30,13 @@ std::vector<std::string> check_mesh(const Mesh& m, size_t max_messages) {
     if (!is_primal(e) || edge_of(e) >= m.edge_capacity() || !m.edge_alive(edge_of(e)))
       fail("sector_normal names " + qs(e) + ", not a live primal quarter-edge");
   }
+  if (!m.corner_texcoord.empty() && m.texcoord.empty()) fail("corner_texcoord given without texcoord");
+  for (size_t i = 0; i < m.corner_texcoord.size(); ++i) {
+    const QEdge e = m.corner_texcoord[i].first;
+    if (i > 0 && !(m.corner_texcoord[i - 1].first < e)) fail("corner_texcoord is not sorted by quarter-edge");
+    if (!is_primal(e) || edge_of(e) >= m.edge_capacity() || !m.edge_alive(edge_of(e)))
+      fail("corner_texcoord names " + qs(e) + ", not a live primal quarter-edge");
+  }
   if (m.face_surface.size() != nf) fail("face_surface is not one per face");
   if (!errs.empty()) return errs;
 

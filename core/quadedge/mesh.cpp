@@ -50,6 +50,7 @@ void Mesh::clear() {
   normal.clear();
   sector_normal.clear();
   texcoord.clear();
+  corner_texcoord.clear();
   vertex_corner.clear();
   vertex_sharpness.clear();
   edge_sharpness.clear();
@@ -275,6 +276,7 @@ void Mesh::compact_edges() {
   for (QEdge& q : vertex_edge_) q = map_q(q);
   for (QEdge& q : face_edge_) q = map_q(q);
   for (auto& s : sector_normal) s.first = map_q(s.first);  // (the renumbering keeps their order)
+  for (auto& c : corner_texcoord) c.first = map_q(c.first);
 }
 
 namespace {
@@ -287,6 +289,14 @@ const glm::dvec3* Mesh::sector_normal_at(QEdge e) const {
   const auto it = std::lower_bound(sector_normal.begin(), sector_normal.end(), std::pair{e, glm::dvec3(0.0)},
                                    by_quarter_edge);
   return it != sector_normal.end() && it->first == e ? &it->second : nullptr;
+}
+
+glm::dvec3 Mesh::texcoord_at(QEdge e) const {
+  const auto it = std::lower_bound(corner_texcoord.begin(), corner_texcoord.end(), std::pair{e, glm::dvec3(0.0)},
+                                   by_quarter_edge);
+  if (it != corner_texcoord.end() && it->first == e) return it->second;
+  const Index v = org(e);
+  return v < texcoord.size() ? texcoord[v] : glm::dvec3(0.0);
 }
 
 void sort_sector_normals(std::vector<std::pair<QEdge, glm::dvec3>>& sectors) {

@@ -121,6 +121,9 @@ class Mesh {
   }
   // The normal sector_normal gives the sector that begins at quarter-edge e, or null.
   const glm::dvec3* sector_normal_at(QEdge e) const;
+  // The texture coordinate of the corner of quarter-edge e (out of its vertex, the
+  // corner's facet on its left): corner_texcoord's entry for e, else the vertex's.
+  glm::dvec3 texcoord_at(QEdge e) const;
 
   // ---- additions (owner: kernel) -----------------------------------------------------
   // Drops freed edge records and renumbers the live ones densely (order kept), so
@@ -146,6 +149,12 @@ class Mesh {
   // facets' averaged normal. Empty when not given.
   std::vector<std::pair<QEdge, glm::dvec3>> sector_normal;  // (sort_sector_normals)
   std::vector<glm::dvec3> texcoord;        // per vertex; empty when not given
+  // With `texcoord`: the corners whose texture coordinate is not their vertex's, where
+  // a closed surface's (u, v) domain has a seam (a sphere's u = 0 = 1 meridian, its
+  // poles) and the vertex would need two values. Keyed by the quarter-edge out of the
+  // vertex with the corner's facet on its left, sorted by it (sort_corner_texcoords).
+  // The renderer gives such a corner its own copy of the vertex (draw/tessellate.h).
+  std::vector<std::pair<QEdge, glm::dvec3>> corner_texcoord;
   std::vector<uint8_t> vertex_corner;      // per vertex: 1 = SLF_VERTEX_CORNER
   std::vector<float> vertex_sharpness;     // per vertex (0 = smooth, >= 10 infinite)
   std::vector<float> edge_sharpness;       // per edge record (0 = smooth, >= 10 infinite)
@@ -169,6 +178,8 @@ class Mesh {
 
 // Puts sector normals in Mesh::sector_normal's order (by quarter-edge).
 void sort_sector_normals(std::vector<std::pair<QEdge, glm::dvec3>>& sectors);
+// Puts corner texture coordinates in Mesh::corner_texcoord's order (by quarter-edge).
+inline void sort_corner_texcoords(std::vector<std::pair<QEdge, glm::dvec3>>& corners) { sort_sector_normals(corners); }
 
 }  // namespace slv::qe
 

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,7 @@
 #include <glm/vec4.hpp>
 
 #include "draw/draw_buffers.h"
+#include "io/image.h"
 #include "slf/flags.h"
 
 namespace slv::scene {
@@ -33,11 +35,23 @@ using slf::LightType;
 using slf::Lod;
 using slf::Shading;
 
+// How a surface's bitmap is applied (spec 3.1, 11.1: SLF_TEXMAP 1, SLF_ENVMAP 2).
+enum class TextureMode {
+  None,
+  Map,          // SLF_TEXMAP: the texel is the surface's colour at the vertices' (u, v)
+  Environment,  // SLF_ENVMAP: a sphere map looked up by the reflected view direction
+};
+
 struct Material {
   glm::vec3 color{0.5f, 0.5f, 0.5f};
   float ka = 1.0f, kd = 1.0f, ks = 1.0f;  // reflectivity
   float exponent = 1.0f;
   float metallic = 0.0f;
+  // The bitmap's pixels (shared by every surface on the same file; the renderer keys
+  // its GPU copy by the pointer) and mode; none when the surface has no bitmap or it
+  // could not be read.
+  std::shared_ptr<const io::Image> texture;
+  TextureMode texture_mode = TextureMode::None;
 };
 
 struct DrawItem {

@@ -22,6 +22,8 @@ FieldValues::FieldValues(const slf::StatementSpec& spec, const slf::Statement& s
         if (!s.is_script() && is_null_word(s.text) && fs.args.front().type == slf::ValueType::Id) s.text.clear();
       if (!fs.repeats) e.occurrences.clear();
       e.occurrences.push_back(std::move(slots));
+      e.arg_sizes.clear();
+      for (const slf::Arg& a : f.args) e.arg_sizes.push_back(static_cast<uint32_t>(a.elems.size()));
     }
     if (fs.role == slf::Role::Kept && !e.occurrences.empty()) {
       const slf::Field* f = st.field(fs.name);
@@ -66,6 +68,20 @@ const Slot& FieldValues::scalar(size_t index) const {
     return empty_word;
   }
   throw std::logic_error(what_ + ": field '" + std::string(e.spec->name) + "' has no default (slf/schema.cpp)");
+}
+
+std::vector<std::span<const Slot>> FieldValues::arguments(std::string_view name) const {
+  const Entry& e = entry(name);
+  std::vector<std::span<const Slot>> out;
+  if (e.occurrences.empty()) return out;
+  std::span<const Slot> all = e.occurrences.back();
+  size_t at = 0;
+  for (uint32_t n : e.arg_sizes) {
+    if (at + n > all.size()) break;
+    out.push_back(all.subspan(at, n));
+    at += n;
+  }
+  return out;
 }
 
 const std::vector<std::vector<Slot>>& FieldValues::occurrences(std::string_view name) const {

@@ -45,6 +45,9 @@ class FieldValues {
   // what is read every frame (an instance's attributes in the frame builder).
   size_t index_of(std::string_view name) const;
   const Slot& scalar(size_t index) const;
+  // The slots of the field's last occurrence, one span per written argument (a list
+  // or a scalar): `texture (0 0) (1 1 0)` gives spans of 2 and 3. Empty when absent.
+  std::vector<std::span<const Slot>> arguments(std::string_view name) const;
   // Every occurrence of a repeating field (generalface `contour`), in written order.
   const std::vector<std::vector<Slot>>& occurrences(std::string_view name) const;
   bool written(std::string_view name) const;
@@ -83,6 +86,7 @@ class FieldValues {
   struct Entry {
     const slf::FieldSpec* spec = nullptr;
     std::vector<std::vector<Slot>> occurrences;  // as written; empty when absent
+    std::vector<uint32_t> arg_sizes;             // the last occurrence's, per argument
     std::vector<Slot> defaults;
   };
   const Entry& entry(std::string_view name) const;

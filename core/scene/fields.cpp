@@ -9,6 +9,12 @@ std::vector<Slot> field_slots(const slf::Field& f) {
   return out;
 }
 
+glm::dvec3 texture_coordinate(std::span<const Slot> s) {
+  glm::dvec3 t(0.0);
+  for (size_t i = 0; i < s.size() && i < 3; ++i) t[static_cast<glm::length_t>(i)] = s[i].number;
+  return t;
+}
+
 bool is_null_word(const std::string& w) {
   return w.empty() || w == "SLF_INHERIT" || w == "SLF_NULL" || w == "$SLF_INHERIT" || w == "$SLF_NULL";
 }

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "quadedge/checks.h"
+#include "scene/fields.h"
 #include "scene/mesh_output.h"
 #include "scene/node.h"
 #include "scene/scene.h"
@@ -109,6 +110,23 @@ void RefreshContext::report_cycle(const Node& node) {
     diags_.error(node.loc(), node.keyword() + " " + node.id() +
                                  ": instances itself (a cycle in the scene graph); "
                                  "the cycle is cut here");
+}
+
+geom::TextureDomain GeometryNode::texture_domain(Diagnostics& d) const {
+  const std::vector<std::span<const Slot>> corners = fields_.arguments("texture");
+  std::vector<glm::dvec3> c;
+  for (std::span<const Slot> k : corners) c.push_back(texture_coordinate(k));
+  switch (c.size()) {
+    case 0: return {};
+    case 2: return geom::TextureDomain::rectangle(c[0], c[1]);
+    case 3: return {c[0], c[1], c[2], c[0] + c[2] - c[1]};
+    case 4: return {c[0], c[1], c[2], c[3]};
+    default:
+      if (d.once(id() + ":texture-corners"))
+        d.warning(loc(), keyword() + " " + id() + ": texture gives " + std::to_string(c.size()) +
+                             " coordinate; expected 2 (A C) or 4 (A B C D); using the unit square");
+      return {};
+  }
 }
 
 }  // namespace slv::scene

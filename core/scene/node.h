@@ -26,6 +26,7 @@
 
 #include "quadedge/builder.h"
 #include "quadedge/mesh.h"
+#include "geom/texture_domain.h"
 #include "scene/draw_list.h"
 #include "scene/field_values.h"
 #include "scene/slot.h"
@@ -176,6 +177,11 @@ class GeometryNode : public Node {
   virtual const InstanceList* instance_list() const { return nullptr; }
   // Containers draw their own output, not their instances; groups draw through.
   virtual bool draws_instances() const { return false; }
+  // The common `texture` field as the corners of texture space that a parametric
+  // node's (u, v) square maps to (geom/texture_domain.h): 2 coordinates give a
+  // rectangle, 3 a parallelogram (D = A + C - B), 4 a bilinear patch; 1 is warned
+  // about once and reads as the unit square, as does the field's absence.
+  geom::TextureDomain texture_domain(Diagnostics& d) const;
 
  protected:
   // Inputs besides the declared fields, mixed into `in` by role: the points a node

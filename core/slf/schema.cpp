@@ -153,9 +153,12 @@ FieldSpec rotate_axis_angle() {
 }
 
 // `texture (u v [w]) ...`: 1 to 4 corner coordinates (spec 3.4); points and vertices
-// take one.
+// take one. Texture coordinates are built with the topology (a change rebuilds).
 FieldSpec texture(int max_lists) {
-  return {"texture", {list_range(2, 3, "( u v [w] )")}, 1, max_lists};
+  FieldSpec f{"texture", {list_range(2, 3, "( u v [w] )")}, 1, max_lists};
+  f.role = R::Topology;
+  f.optional = true;
+  return f;
 }
 
 using Fields = std::vector<FieldSpec>;
@@ -187,11 +190,11 @@ FieldSpec drawcontrols() { return on_off("drawcontrols", false, R::View); }
 // (0: the merge's own default, algorithms/container/merge.h).
 FieldSpec mergeepsilon() { return num("mergeepsilon", 0.0, R::Topology); }
 
-// Textures are not drawn yet (issue #16): a surface's bitmap is kept, and warns once
-// that the surface's colour is drawn instead.
+// `bitmap "file" [SLF_TEXMAP | SLF_ENVMAP]`: the surface's image (scene/texture_images.h)
+// and how it is applied; read when the surface is made.
 FieldSpec bitmap() {
   FieldSpec f{"bitmap", {scalar(ValueType::String), scalar(ValueType::Flag)}, 1, 2};
-  f.role = R::Kept;
+  f.role = R::Frame;
   return f;
 }
 

@@ -44,6 +44,7 @@ class Diagnostics {
  public:
   explicit Diagnostics(const SourceFiles* files = nullptr) : files_(files) {}
   void set_files(const SourceFiles* files) { files_ = files; }
+  const SourceFiles* files() const { return files_; }
 
   void error(SourceLoc loc, std::string message);
   void warning(SourceLoc loc, std::string message);

@@ -65,6 +65,9 @@ const Case kCases[] = {
     {"primitives", "primitives.slf", ""},
     {"sweep_tube", "sweep-tube.slf", ""},  // a capped tube along a polyline, a twisted star loop
     {"curves_axes", "curves-axes.slf", "", false, true, true},
+    // Maps on an object's points, a mesh's vertices, a sphere's and a tiled cylinder's
+    // domains, and an environment map.
+    {"textured", "textured.slf", ""},
 };
 
 void PrintTo(const Case& c, std::ostream* os) { *os << c.name << " (" << c.scene << " " << c.args << ")"; }

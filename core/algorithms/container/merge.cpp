@@ -110,7 +110,7 @@ MergeResult merge_pieces(const std::vector<MergePiece>& pieces, double mergeepsi
   // Transformed positions of every input vertex, and the bounding box.
   std::vector<glm::dvec3> world;
   glm::dvec3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
-  bool all_normals = !pieces.empty();
+  bool all_normals = !pieces.empty(), all_texcoords = !pieces.empty();
   for (const MergePiece& p : pieces) {
     r.piece_vertex_start.push_back(uint32_t(world.size()));
     if (!p.soup) continue;
@@ -123,6 +123,7 @@ MergeResult merge_pieces(const std::vector<MergePiece>& pieces, double mergeepsi
       }
     }
     all_normals &= p.soup->normals.size() == p.soup->positions.size() && !p.soup->positions.empty();
+    all_texcoords &= p.soup->texcoords.size() == p.soup->positions.size() && !p.soup->positions.empty();
   }
   r.piece_vertex_start.push_back(uint32_t(world.size()));
   r.input_vertices = world.size();
@@ -149,8 +150,16 @@ MergeResult merge_pieces(const std::vector<MergePiece>& pieces, double mergeepsi
     s.vertex_sharpness.assign(nv, 0.0f);
   }
   if (all_normals) s.normals.assign(nv, glm::dvec3(0.0));
+  // Texture coordinates: a welded vertex takes the first value it is given; a corner
+  // that brings another (two pieces' seams meeting, a piece's own seam) keeps its own.
+  std::vector<uint8_t> has_texcoord;
+  if (all_texcoords) {
+    s.texcoords.assign(nv, glm::dvec3(0.0));
+    has_texcoord.assign(nv, 0);
+  }
   s.facet_start.push_back(0);
   std::vector<uint32_t> loop;
+  std::vector<glm::dvec3> loop_uv;
   for (uint32_t pi = 0; pi < pieces.size(); ++pi) {
     const MergePiece& p = pieces[pi];
     if (!p.soup) continue;
@@ -161,6 +170,18 @@ MergeResult merge_pieces(const std::vector<MergePiece>& pieces, double mergeepsi
     const bool mirrored = glm::determinant(glm::dmat3(p.transform)) < 0;
     // Normals transform by the inverse transpose; welded vertices average them.
     const glm::dmat3 normal_matrix = glm::transpose(glm::inverse(glm::dmat3(p.transform)));
+    std::vector<std::pair<uint32_t, glm::dvec3>> seams;  // the piece's corner overrides, by corner
+    if (all_texcoords) {
+      seams = ps.corner_texcoords;
+      std::sort(seams.begin(), seams.end(), [](const auto& a, const auto& c) { return a.first < c.first; });
+    }
+    auto corner_uv = [&](uint32_t i) {
+      const auto it = std::lower_bound(seams.begin(), seams.end(), i,
+                                       [](const auto& c, uint32_t k) { return c.first < k; });
+      if (it != seams.end() && it->first == i) return it->second;
+      const uint32_t v = ps.facet_vertices[i];
+      return v < pv ? ps.texcoords[v] : glm::dvec3(0.0);
+    };
     for (size_t f = 0; f < ps.facet_count(); ++f) {
       const uint32_t b = ps.facet_start[f], e = ps.facet_start[f + 1];
       loop.clear();
@@ -168,6 +189,22 @@ MergeResult merge_pieces(const std::vector<MergePiece>& pieces, double mergeepsi
         for (uint32_t i = b; i < e; ++i) loop.push_back(merged(ps.facet_vertices[i]));
       // Invalid references stay invalid (kNone) so the builder reports the facet.
       if (mirrored) std::reverse(loop.begin(), loop.end());
+      if (all_texcoords) {
+        loop_uv.clear();
+        for (uint32_t i = b; i < b + loop.size(); ++i) loop_uv.push_back(corner_uv(i));
+        if (mirrored) std::reverse(loop_uv.begin(), loop_uv.end());
+        const uint32_t first = uint32_t(s.facet_vertices.size());
+        for (size_t k = 0; k < loop.size(); ++k) {
+          const uint32_t m = loop[k];
+          if (m >= nv) continue;
+          if (!has_texcoord[m]) {
+            has_texcoord[m] = 1;
+            s.texcoords[m] = loop_uv[k];
+          } else if (s.texcoords[m] != loop_uv[k]) {
+            s.corner_texcoords.emplace_back(first + uint32_t(k), loop_uv[k]);
+          }
+        }
+      }
       s.add_facet(loop.data(), loop.size());
       r.facet_piece.push_back(pi);
       r.facet_local.push_back(uint32_t(f));

@@ -30,6 +30,10 @@ void mirror_mesh(const qe::Mesh& in, qe::Mesh& out) {
     n = -n;
   }
   qe::sort_sector_normals(out.sector_normal);
+  // The corner of facet f at vertex v was on the left of e (f lies between e and
+  // onext(e)); reversed, f lies on the left of what was onext(e).
+  for (auto& c : out.corner_texcoord) c.first = in.onext(c.first);
+  qe::sort_corner_texcoords(out.corner_texcoord);
 }
 
 }  // namespace slv::algo

@@ -222,16 +222,51 @@ qe::PolygonSoup revolution_soup(const Revolution& r) {
   const size_t bands = t.closed ? n : n - 1;
   soup.facet_start.reserve(bands * static_cast<size_t>(t.slices) + 1);
   soup.facet_vertices.reserve(4 * bands * static_cast<size_t>(t.slices));
+  // The (u, v) domain: u = column / slices round the axis, v = profile point / bands.
+  // A pole's vertex sits at u = 1/2; each of its corners takes the middle of its slice,
+  // and the full turn's last column (u = 1) and a closed tube's last band (v = 1) are
+  // seam corners of the vertices at u = 0 and v = 0 (qe::PolygonSoup::corner_texcoords).
+  soup.texcoords.resize(soup.positions.size());
+  const double du = 1.0 / t.slices, dv = bands > 0 ? 1.0 / static_cast<double>(bands) : 0.0;
+  for (size_t j = 0; j < n; ++j) {
+    if (num.is_pole(j)) {
+      soup.texcoords[num.base[j]] = r.texture.map(0.5, static_cast<double>(j) * dv);
+      continue;
+    }
+    for (uint32_t i = 0; i < num.columns; ++i)
+      soup.texcoords[num.base[j] + i] = r.texture.map(i * du, static_cast<double>(j) * dv);
+  }
+  auto corner = [&](uint32_t vertex, double u, double v) {
+    const glm::dvec3 uv = r.texture.map(u, v);
+    if (soup.texcoords[vertex] != uv)
+      soup.corner_texcoords.emplace_back(static_cast<uint32_t>(soup.facet_vertices.size()), uv);
+    soup.facet_vertices.push_back(vertex);
+  };
+  soup.facet_start.push_back(0);
   for (size_t j = 0; j < bands; ++j) {
     const size_t k = (j + 1) % n;
     const bool pole_j = num.is_pole(j), pole_k = num.is_pole(k);
     if (pole_j && pole_k) continue;  // two poles with no ring between: no surface
+    const double vj = static_cast<double>(j) * dv, vk = static_cast<double>(j + 1) * dv;
     for (int i = 0; i < t.slices; ++i) {
       // Counter-clockwise in (theta, profile): the outside on the left.
       const uint32_t a = num.at(j, i), b = num.at(j, i + 1), c = num.at(k, i + 1), d = num.at(k, i);
-      if (pole_j) soup.add_facet({a, c, d});
-      else if (pole_k) soup.add_facet({a, b, c});
-      else soup.add_facet({a, b, c, d});
+      const double u0 = i * du, u1 = (i + 1) * du, um = (i + 0.5) * du;
+      if (pole_j) {  // a fan round the first pole
+        corner(a, um, vj);
+        corner(c, u1, vk);
+        corner(d, u0, vk);
+      } else if (pole_k) {  // round the last
+        corner(a, u0, vj);
+        corner(b, u1, vj);
+        corner(c, um, vk);
+      } else {
+        corner(a, u0, vj);
+        corner(b, u1, vj);
+        corner(c, u1, vk);
+        corner(d, u0, vk);
+      }
+      soup.facet_start.push_back(static_cast<uint32_t>(soup.facet_vertices.size()));
     }
   }
   auto rim = [&](size_t j) {

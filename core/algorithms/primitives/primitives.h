@@ -58,6 +58,7 @@
 
 #include <glm/vec2.hpp>
 
+#include "geom/texture_domain.h"
 #include "quadedge/builder.h"
 #include "quadedge/mesh.h"
 
@@ -129,6 +130,7 @@ struct Revolution {
   std::vector<glm::dvec2> profile;  // (r, z), in the order that makes the outside the left
   RevolutionTopology topology;      // profile_points == profile.size()
   double theta0 = 0.0, theta1 = 0.0;  // radians, theta0 <= theta1
+  geom::TextureDomain texture;        // where the (u, v) domain goes (revolution_soup)
   std::vector<std::string> warnings;  // clamps, negative radii
 };
 
@@ -142,7 +144,10 @@ Revolution torus_revolution(const TorusSpec& s);
 
 // The polygon soup of a revolution: vertices ring by ring along the profile (a pole
 // is one vertex, any other point one per column), facets band by band, each band
-// slice by slice; the cap rims as sharp edge tags.
+// slice by slice; the cap rims as sharp edge tags. Texture coordinates: u runs round
+// the axis (0 at thetamin, 1 at thetamax), v along the profile (0 at its first point:
+// the sphere's south pole, a cylinder's or cone's zmin, a disk's or ring's rim, the
+// torus's outer equator going up), through r.texture.
 qe::PolygonSoup revolution_soup(const Revolution& r);
 
 // The vertex positions of revolution_soup(r), in its order.

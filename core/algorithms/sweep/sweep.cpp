@@ -348,7 +348,7 @@ size_t SweepLayout::facet_count() const {
   return (mesh_type == SweepMeshType::Triangles ? 2 * quads : quads) + size_t(caps()) * section_points;
 }
 
-SweepTopology::SweepTopology(const SweepLayout& L) : layout_(L) {
+SweepTopology::SweepTopology(const SweepLayout& L, const geom::TextureDomain& texture) : layout_(L) {
   const uint32_t ns = L.samples, nc = L.section_points;
   soup_.positions.assign(L.vertex_count(), dvec3(0));
   const size_t corners = L.facet_count() * 3 + (L.mesh_type == SweepMeshType::Quadrilaterals
@@ -356,34 +356,62 @@ SweepTopology::SweepTopology(const SweepLayout& L) : layout_(L) {
                                                     : 0);
   soup_.facet_vertices.reserve(corners);
   soup_.facet_start.reserve(L.facet_count() + 1);
-  const bool tri = L.mesh_type == SweepMeshType::Triangles;
-  auto emit3 = [&](uint32_t a, uint32_t b, uint32_t c) {
-    if (L.flip) soup_.add_facet({a, c, b});
-    else soup_.add_facet({a, b, c});
+  soup_.facet_start.push_back(0);
+  // The (u, v) domain: u = section point / section edges (round the section), v = ring /
+  // strips (along the path). Where a closed section or a closed path comes round, the
+  // corners at u = 1 or v = 1 are seam corners of vertices at 0 (and the closing shift
+  // of a closed path joins ring 0 at another section point: those corners keep the u
+  // of the point they continue). A cap's centre is at u = 1/2, its corners in the
+  // middle of their edge's u range.
+  const double du = 1.0 / L.section_edges(), dv = 1.0 / L.strips();
+  soup_.texcoords.resize(L.vertex_count());
+  for (uint32_t i = 0; i < ns; ++i)
+    for (uint32_t j = 0; j < nc; ++j) soup_.texcoords[size_t(i) * nc + j] = texture.map(j * du, i * dv);
+  if (L.begin_cap) soup_.texcoords[L.begin_cap_vertex()] = texture.map(0.5, 0);
+  if (L.end_cap) soup_.texcoords[L.end_cap_vertex()] = texture.map(0.5, (ns - 1) * dv);
+  struct Corner {
+    uint32_t vertex;
+    double u, v;
   };
+  auto emit = [&](std::initializer_list<Corner> cs) {
+    const size_t n = cs.size();
+    const Corner* c = cs.begin();
+    for (size_t k = 0; k < n; ++k) {
+      const Corner& x = c[L.flip && k > 0 ? n - k : k];  // reversed: a, then the rest backwards
+      const dvec3 uv = texture.map(x.u, x.v);
+      if (soup_.texcoords[x.vertex] != uv)
+        soup_.corner_texcoords.emplace_back(uint32_t(soup_.facet_vertices.size()), uv);
+      soup_.facet_vertices.push_back(x.vertex);
+    }
+    soup_.facet_start.push_back(uint32_t(soup_.facet_vertices.size()));
+  };
+  const bool tri = L.mesh_type == SweepMeshType::Triangles;
   for (uint32_t i = 0; i < L.strips(); ++i) {
     const uint32_t next = (i + 1) % ns, shift = (i + 1 == ns) ? L.closing_shift : 0;
     const uint32_t r0 = i * nc, r1 = next * nc;
+    const double v0 = i * dv, v1 = (i + 1) * dv;
     for (uint32_t j = 0; j < L.section_edges(); ++j) {
       const uint32_t j1 = (j + 1) % nc;
       const uint32_t a = r0 + j, b = r0 + j1, c = r1 + (j1 + shift) % nc, d = r1 + (j + shift) % nc;
+      const double u0 = j * du, u1 = (j + 1) * du;
       if (tri) {
-        emit3(a, b, c);
-        emit3(a, c, d);
-      } else if (L.flip) {
-        soup_.add_facet({a, d, c, b});
+        emit({{a, u0, v0}, {b, u1, v0}, {c, u1, v1}});
+        emit({{a, u0, v0}, {c, u1, v1}, {d, u0, v1}});
       } else {
-        soup_.add_facet({a, b, c, d});
+        emit({{a, u0, v0}, {b, u1, v0}, {c, u1, v1}, {d, u0, v1}});
       }
     }
   }
   // Caps: the begin cap faces back along the path (the ring runs counter-clockwise
   // about the tangent), the end cap forward.
   if (L.begin_cap)
-    for (uint32_t j = 0; j < nc; ++j) emit3(L.begin_cap_vertex(), (j + 1) % nc, j);
+    for (uint32_t j = 0; j < nc; ++j)
+      emit({{L.begin_cap_vertex(), (j + 0.5) * du, 0}, {(j + 1) % nc, (j + 1) * du, 0}, {j, j * du, 0}});
   if (L.end_cap) {
     const uint32_t r = (ns - 1) * nc;
-    for (uint32_t j = 0; j < nc; ++j) emit3(L.end_cap_vertex(), r + j, r + (j + 1) % nc);
+    const double v = (ns - 1) * dv;
+    for (uint32_t j = 0; j < nc; ++j)
+      emit({{L.end_cap_vertex(), (j + 0.5) * du, v}, {r + j, j * du, v}, {r + (j + 1) % nc, (j + 1) * du, v}});
   }
 }
 
@@ -471,7 +499,7 @@ SweepResult Sweeper::evaluate(const SweepInput& in, const SweepOptions& o, bool 
   if (force_topology || topo_.empty() || !(p.layout == topo_.layout()) || !report_.vertex_source.empty()) {
     scratch_.resize(p.layout.vertex_count());
     write_positions(in, frames_, p, pl, r, scratch_.data());
-    topo_ = SweepTopology(p.layout);
+    topo_ = SweepTopology(p.layout, o.texture);
     report_ = topo_.build(scratch_, mesh_);
     if (!report_.ok()) r.warnings.push_back("mesh builder: " + report_.summary());
     r.topology_changed = true;

@@ -93,6 +93,7 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
+#include "geom/texture_domain.h"
 #include "quadedge/builder.h"
 #include "quadedge/mesh.h"
 
@@ -182,6 +183,7 @@ struct SweepOptions {
   bool begin_cap = false, end_cap = false;  // open path and closed section only
   SweepMeshType mesh_type = SweepMeshType::Quadrilaterals;
   bool reverse = false;  // reverse every facet
+  geom::TextureDomain texture;  // where the (u, v) domain goes (SweepTopology); a rebuild
 };
 
 struct SweepResult {
@@ -226,7 +228,10 @@ struct SweepLayout {
 class SweepTopology {
  public:
   SweepTopology() = default;
-  explicit SweepTopology(const SweepLayout& layout);
+  // Texture coordinates: u round the section (0 at its first point, 1 back at it or at
+  // its last), v along the path (0 at the first sample, 1 at the last or back at the
+  // first), through `texture`.
+  explicit SweepTopology(const SweepLayout& layout, const geom::TextureDomain& texture = {});
 
   const SweepLayout& layout() const { return layout_; }
   bool empty() const { return layout_.samples == 0; }

@@ -86,6 +86,7 @@ void MeshNode::add_inputs(RefreshContext&, InputSignatures& in) {
   for (const Vertex& v : vertices) {
     for (const Slot& s : v.xyz) in.geometry = mix(in.geometry, s.version);
     in.geometry = mix(in.geometry, v.fields.signature(slf::Role::Geometry));
+    in.topology = mix(in.topology, v.fields.signature(slf::Role::Topology));  // its texture
   }
   for (const auto& [k, f] : vertex_properties) in.topology = mix(in.topology, f.signature(slf::Role::Topology));
   for (const auto& [k, f] : edge_properties) in.topology = mix(in.topology, f.signature(slf::Role::Topology));
@@ -101,6 +102,9 @@ void MeshNode::build(Diagnostics& d) {
       std::span<const Slot> n = v.fields.slots("normal");
       soup.normals.emplace_back(n[0].number, n[1].number, n[2].number);
     }
+  // Texture coordinates come from the vertices (spec 6.5), when any vertex has one.
+  if (std::any_of(vertices.begin(), vertices.end(), [](const Vertex& v) { return v.fields.written("texture"); }))
+    for (const Vertex& v : vertices) soup.texcoords.push_back(texture_coordinate(v.fields.slots("texture")));
   report_ = qe::build_mesh(soup, mesh_);
   built_ = true;
   std::string what = "mesh " + id();

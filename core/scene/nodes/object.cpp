@@ -1,5 +1,6 @@
 #include "scene/nodes/object.h"
 
+#include <algorithm>
 #include <unordered_map>
 
 #include "draw/facet_buffers.h"
@@ -36,7 +37,8 @@ void ObjectNode::add_inputs(RefreshContext& ctx, InputSignatures& in) {
   // Topology: which faces, over which points (changes only on resolve).
   for (const FaceNode* f : faces) {
     in.topology = mix(in.topology, reinterpret_cast<uintptr_t>(f));
-    for (const PointNode* p : f->points) in.topology = mix(in.topology, reinterpret_cast<uintptr_t>(p));
+    for (const PointNode* p : f->points)
+      if (p) in.topology = mix(mix(in.topology, reinterpret_cast<uintptr_t>(p)), p->texture_version());
   }
   for (const PointNode* p : vertex_points_) in.geometry = mix(in.geometry, p->version());
 }
@@ -63,6 +65,10 @@ void ObjectNode::evaluate_topology(RefreshContext& ctx) {
   }
   fs.positions.resize(vertex_points_.size());
   for (size_t i = 0; i < vertex_points_.size(); ++i) fs.positions[i] = vertex_points_[i]->position();
+  // Texture coordinates come from the points (spec 3.2), when any point has one.
+  fs.texcoords.clear();
+  if (std::any_of(vertex_points_.begin(), vertex_points_.end(), [](const PointNode* p) { return p->has_texture(); }))
+    for (const PointNode* p : vertex_points_) fs.texcoords.push_back(p->texture());
 }
 
 bool ObjectNode::evaluate_geometry(RefreshContext&) {

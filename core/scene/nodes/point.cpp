@@ -1,5 +1,7 @@
 #include "scene/nodes/point.h"
 
+#include "scene/fields.h"
+
 namespace slv::scene {
 
 PointNode::PointNode(const slf::Statement& st, Diagnostics& d) : Node(NodeKind::Point, st, d) {
@@ -9,6 +11,8 @@ PointNode::PointNode(const slf::Statement& st, Diagnostics& d) : Node(NodeKind::
   while (xyz_.size() < 3) xyz_.push_back(make_number_slot(0.0));
   xyz_.resize(3);
 }
+
+glm::dvec3 PointNode::texture() const { return texture_coordinate(fields_.slots("texture")); }
 
 void PointNode::collect_slots(SlotTable& t) {
   Node::collect_slots(t);

@@ -17,6 +17,10 @@ class PointNode : public Node {
   void collect_slots(SlotTable& t) override;
   glm::dvec3 position() const { return {xyz_[0].number, xyz_[1].number, xyz_[2].number}; }
   uint64_t version() const { return mix(mix(xyz_[0].version, xyz_[1].version), xyz_[2].version); }
+  // `texture (u v [w])`: the coordinate an object gives this point's vertex (spec 3.2).
+  bool has_texture() const { return fields_.written("texture"); }
+  glm::dvec3 texture() const;
+  uint64_t texture_version() const { return fields_.signature(slf::Role::Topology); }
 
  private:
   std::vector<Slot> xyz_;

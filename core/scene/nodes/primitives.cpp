@@ -10,10 +10,15 @@ void PrimitiveNode::build(RefreshContext& ctx, const algo::Revolution& r) {
   report_messages(ctx.diags(), *this, res.warnings, {});
 }
 
-void PrimitiveNode::evaluate_topology(RefreshContext& ctx) { build(ctx, revolution()); }
+void PrimitiveNode::evaluate_topology(RefreshContext& ctx) {
+  algo::Revolution r = revolution();
+  r.texture = texture_domain(ctx.diags());
+  build(ctx, r);
+}
 
 bool PrimitiveNode::evaluate_geometry(RefreshContext& ctx) {
-  const algo::Revolution r = revolution();
+  algo::Revolution r = revolution();
+  r.texture = texture_domain(ctx.diags());
   report_messages(ctx.diags(), *this, r.warnings, {});
   if (algo::update_revolution(r, built_, mesh_)) return false;
   build(ctx, r);  // a range became a full turn or reached a pole

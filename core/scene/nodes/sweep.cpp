@@ -110,6 +110,7 @@ void SweepNode::add_inputs(RefreshContext& ctx, InputSignatures& in) {
 
 algo::SweepOptions SweepNode::options() const {
   algo::SweepOptions o;
+  o.texture = texture_;
   o.minimize_torsion = path_fields_.scalar("minimizetorsion").as_bool();
   o.azimuth = path_fields_.scalar("azimuth").number;
   o.twist = path_fields_.scalar("twist").number;
@@ -238,6 +239,7 @@ void SweepNode::evaluate_topology(RefreshContext& ctx) {
     sweeper_ = algo::Sweeper();
     return;
   }
+  texture_ = texture_domain(ctx.diags());  // (the `texture` field is a topology input)
   take_result(ctx, sweeper_.rebuild(in, options()), true);
 }
 

@@ -70,6 +70,7 @@ class SweepNode : public GeometryNode {
   std::vector<double> rotation_;
   algo::CrossSection cs_;
   algo::Sweeper sweeper_;
+  geom::TextureDomain texture_;  // the `texture` field, read at each rebuild
   int32_t face_surface_ = -1;
 };
 
