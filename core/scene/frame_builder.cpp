@@ -47,7 +47,7 @@ glm::vec3 vec3_of(std::span<const Slot> v, size_t i = 0) {
 
 class Flattener {
  public:
-  Flattener(const Scene& s, Frame& f) : scene_(s), frame_(f) {}
+  Flattener(const Scene& s, Frame& f, Diagnostics& d) : scene_(s), frame_(f), diags_(d) {}
 
   void emit(Node* node, const glm::dmat4& m, Attr attr, View& view, int depth) {
     if (!node || !node->is_geometry() || depth > kMaxInstanceDepth) return;  // reported by refresh
@@ -95,6 +95,12 @@ class Flattener {
       item.node_id = g.id();
       view.items.push_back(item);
       grow_bbox(out.buffers, m);
+      // A map needs coordinates: hulls, terrains, generalfaces and the containers'
+      // results make none (docs/nodes-textures.md).
+      if (material.texture_mode == TextureMode::Map && out.buffers.texcoords.empty() &&
+          diags_.once("texture-without-coordinates:" + g.id()))
+        diags_.warning(g.loc(), g.keyword() + " " + g.id() +
+                                    " has no texture coordinates; its texture map is not drawn (the surface's colour is)");
     }
     if (!out.lines.points.empty()) {  // a curve: lines in the inherited surface colour
       DrawItem item;
@@ -141,6 +147,7 @@ class Flattener {
  private:
   const Scene& scene_;
   Frame& frame_;
+  Diagnostics& diags_;
   std::vector<const GeometryNode*> path_;  // the groups being drawn into, outermost first
   glm::dvec3 lo_{1e300}, hi_{-1e300};
   bool any_ = false;
@@ -208,7 +215,7 @@ void Scene::build_frame(Frame& frame, const FrameOptions& options) {
   frame.materials.clear();
   for (const SurfaceNode* s : surfaces_by_index_)
     frame.materials.push_back(s ? s->material() : Material{});
-  Flattener flat(*this, frame);
+  Flattener flat(*this, frame, diags_);
 
   std::vector<const RenderNode*> active;
   for (const RenderNode* r : renders_)
