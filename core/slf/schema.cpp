@@ -420,7 +420,7 @@ Table::Table() {
                common_geometry()));
   add(make("beziercurve", Category::Geometry, true, {},
            Fields{ids("controlpointlist", "( point ... )", R::Topology), num("slices", 5, R::Topology),
-                  drawcontrols(), kept(on_off("closed", false, R::Kept))} +
+                  drawcontrols(), on_off("closed", false, R::Topology)} +
                common_geometry()));
   add(make("polyline", Category::Geometry, true, {},
            Fields{ids("pointlist", "( point ... )", R::Topology), on_off("drawpoints", false, R::View),

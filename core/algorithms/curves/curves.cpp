@@ -71,6 +71,11 @@ std::vector<glm::dvec3> sample_bezier(const std::vector<glm::dvec3>& controls, i
   return out;
 }
 
+std::vector<glm::dvec3> close_bezier_controls(std::vector<glm::dvec3> controls) {
+  if (controls.size() >= 2 && controls.back() != controls.front()) controls.push_back(controls.front());
+  return controls;
+}
+
 // ---- B-splines --------------------------------------------------------------------------
 
 std::vector<double> uniform_knots(int count, int order) {

@@ -36,6 +36,12 @@ glm::dvec3 de_casteljau(std::span<const glm::dvec3> controls, double t);
 std::vector<glm::dvec3> bezier_derivative(std::span<const glm::dvec3> controls);
 // slices + 1 points at t = i / slices (slices < 1 reads as 1); empty for no controls.
 std::vector<glm::dvec3> sample_bezier(const std::vector<glm::dvec3>& controls, int slices);
+// The control polygon of a closed Bezier curve (beziercurve closed): the first control
+// appended after the last, so the curve (one degree more) returns to P0; unchanged when
+// the last already equals the first. The loop is C^0 at P0, and C^1 exactly when P0 is
+// the midpoint of P1 and the last control (the end tangents are (n+1)(P1 - P0) and
+// (n+1)(P0 - Pn)).
+std::vector<glm::dvec3> close_bezier_controls(std::vector<glm::dvec3> controls);
 
 // ---- B-splines ------------------------------------------------------------------------
 // 0, 1, ..., count + order - 1 (uniform, unclamped).

@@ -12,7 +12,9 @@ void BezierCurveNode::sample(RefreshContext& ctx) {
     return;
   }
   const int n = slices(ctx, 1000);
-  samples_ = algo::sample_bezier(controls_, n);
+  if (closed() && controls_.size() == 2)
+    warn(ctx, "closed with 2 control points: the curve runs out and back along one line");
+  samples_ = algo::sample_bezier(closed() ? algo::close_bezier_controls(controls_) : controls_, n);
   for (int i = 0; i <= n; ++i) params_.push_back(static_cast<double>(i) / n);
 }
 

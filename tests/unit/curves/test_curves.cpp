@@ -8,6 +8,8 @@
 #include <cmath>
 #include <random>
 
+#include <glm/geometric.hpp>
+
 #include "algorithms/curves/curves.h"
 
 using namespace slv::algo;
@@ -256,4 +258,57 @@ TEST(Bezier, InterpolatesItsEndsAndSamplesTheWholeCurve) {
   EXPECT_EQ(pts.back(), c.back());
   EXPECT_EQ(sample_bezier(c, 0).size(), 2u);  // slices < 1 reads as 1
   EXPECT_TRUE(sample_bezier({}, 5).empty());
+}
+
+// A closed Bezier curve (beziercurve closed) is the Bezier curve of the controls with
+// the first appended: a cubic loop p(t), p(0) = p(1), is reproduced from its first
+// three Bezier controls (blossoms p(0,0,0), p(0,0,1), p(0,1,1); the fourth, p(1,1,1),
+// is p(0,0,0) again).
+TEST(Bezier, ClosedCurveReproducesACubicLoop) {
+  // x = 9t - 18t^2 + 9t^3, y = 9t^2 - 9t^3, z = 2t - 2t^2 + 0 t^3: all vanish at 0 and 1.
+  const double a[3][4] = {{0, 9, -18, 9}, {0, 0, 9, -9}, {0, 2, -2, 0}};
+  auto p = [&](double t) {
+    dvec3 v(0.0);
+    for (int c = 0; c < 3; ++c) v[c] = a[c][0] + t * (a[c][1] + t * (a[c][2] + t * a[c][3]));
+    return v;
+  };
+  auto dp = [&](double t) {
+    dvec3 v(0.0);
+    for (int c = 0; c < 3; ++c) v[c] = a[c][1] + t * (2 * a[c][2] + t * 3 * a[c][3]);
+    return v;
+  };
+  // Bezier control i of a cubic: sum over m of a_m C(i, m) / C(3, m).
+  const double C[4][4] = {{1, 0, 0, 0}, {1, 1, 0, 0}, {1, 2, 1, 0}, {1, 3, 3, 1}};
+  std::vector<dvec3> open;
+  for (int i = 0; i < 3; ++i) {
+    dvec3 b(0.0);
+    for (int c = 0; c < 3; ++c)
+      for (int m = 0; m <= 3; ++m) b[c] += a[c][m] * C[i][m] / C[3][m];
+    open.push_back(b);
+  }
+  const std::vector<dvec3> closed = close_bezier_controls(open);
+  ASSERT_EQ(closed.size(), 4u);
+  EXPECT_EQ(closed.back(), closed.front());
+  const std::vector<dvec3> pts = sample_bezier(closed, 20);
+  ASSERT_EQ(pts.size(), 21u);
+  EXPECT_EQ(pts.back(), pts.front());  // exactly closed
+  for (int i = 0; i <= 20; ++i) {
+    const double t = i / 20.0;
+    expect_near(pts[static_cast<size_t>(i)], p(t), 1e-12, "t=" + std::to_string(t));
+    expect_near(de_casteljau(bezier_derivative(closed), t), dp(t), 1e-12, "derivative t=" + std::to_string(t));
+  }
+  // Already closed: unchanged. Too short to close: unchanged.
+  EXPECT_EQ(close_bezier_controls(closed), closed);
+  EXPECT_EQ(close_bezier_controls({dvec3(1, 2, 3)}).size(), 1u);
+}
+
+TEST(Bezier, ClosedCurveIsSmoothWhereItClosesExactlyWhenP0IsTheMidpoint) {
+  // End tangents (n+1)(P1 - P0) and (n+1)(P0 - Pn): equal iff P0 = (P1 + Pn) / 2.
+  const std::vector<dvec3> smooth = close_bezier_controls({{0, 0, 0}, {1, 1, 0}, {2, -1, 1}, {-1, -1, 0}});
+  const std::vector<dvec3> d = bezier_derivative(smooth);
+  expect_near(de_casteljau(d, 0), de_casteljau(d, 1), 1e-12, "smooth");
+  expect_near(de_casteljau(d, 0), dvec3(4, 4, 0), 1e-12, "(n+1)(P1 - P0)");
+  const std::vector<dvec3> corner = close_bezier_controls({{0, 0, 0}, {1, 1, 0}, {2, -1, 1}, {-1, -2, 0}});
+  const std::vector<dvec3> dc = bezier_derivative(corner);
+  EXPECT_GT(glm::length(de_casteljau(dc, 0) - de_casteljau(dc, 1)), 1.0);
 }

@@ -298,3 +298,40 @@ TEST(Curves, SlicesOutsideTheirRangeAreClampedWithAWarning) {
   EXPECT_EQ(fx.located(Severity::Warning, "slices 5000 is outside 1..1000").size(), 1u) << fx.diags.format_all();
   EXPECT_EQ(fx.located(Severity::Warning, "slices 0 is outside 1..1000").size(), 1u) << fx.diags.format_all();
 }
+
+TEST(Curves, ClosedBezierReturnsToItsFirstPointAndSweepsToATorus) {
+  SceneFixture fx;
+  fx.load(std::string(kPoints) +
+          "beziercurve z controlpointlist (p0 p1 p3 p4) closed { cl } slices 24 drawcontrols 1 endbeziercurve\n"
+          "crosssection cs type circle radius 0.1 slices 6 endcrosssection\n"
+          "sweep sw path z endpath crosssection cs endcrosssection endsweep\n");
+  FakeEngine eng;
+  eng.vars["x2"] = "2";
+  eng.vars["cl"] = "1";
+  fx.frame(&eng);
+  EXPECT_EQ(fx.diags.error_count() + fx.diags.warning_count(), 0u) << fx.diags.format_all();
+  const auto& z = node(fx, "z").output().lines.points;
+  EXPECT_EQ(segments(node(fx, "z")), 24u);
+  EXPECT_EQ(z.front(), glm::vec3(0, 0, 0));
+  EXPECT_EQ(z.back(), glm::vec3(0, 0, 0));  // back at p0
+  // The quartic of p0 p1 p3 p4 p0 at t = 1/2: (P0 + 4 P1 + 6 P3 + 4 P4 + P0) / 16.
+  const glm::vec3 mid = z[2 * 12];
+  EXPECT_NEAR(mid.x, (4 * 1 + 6 * 3 + 4 * 4) / 16.0, 1e-6);
+  EXPECT_NEAR(mid.y, (4 * 2 + 6 * 0 + 4 * 1) / 16.0, 1e-6);
+  // The control polygon closes too (4 segments: 3 edges and the closing one).
+  size_t polygon = 0;
+  for (const auto& o : node(fx, "z").output().overlays)
+    if (o.kind == draw::OverlayKind::ControlMesh) polygon = o.lines.points.size() / 2;
+  EXPECT_EQ(polygon, 4u);
+  // A sweep along it is a closed tube: 24 rings, a torus.
+  const auto& s = fx.scene->find_geometry("sw")->stats();
+  EXPECT_EQ(s.vertices, 24u * 6u);
+  EXPECT_EQ(s.boundary_edges, 0u);
+  EXPECT_EQ(long(s.vertices) - long(s.edges) + long(s.facets), 0);
+  // Opening it is a topology change: the cubic from p0 to p4, 25 samples, a tube with two rims.
+  eng.vars["cl"] = "0";
+  fx.frame(&eng);
+  EXPECT_EQ(node(fx, "z").output().lines.points.back(), glm::vec3(4, 1, 0));
+  EXPECT_EQ(s.vertices, 25u * 6u);
+  EXPECT_EQ(s.boundary_edges, 12u);
+}
