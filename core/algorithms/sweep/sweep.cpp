@@ -5,10 +5,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <numbers>
 
 #include <glm/geometric.hpp>
 
+#include "algorithms/sweep/ring.h"
 #include "util/parallel.h"
 
 
@@ -18,8 +18,9 @@ namespace {
 
 using glm::dvec2;
 using glm::dvec3;
-
-constexpr double kDeg = std::numbers::pi / 180;
+using ring::kDeg;
+using ring::scale_at;
+using ring::rotation_at;
 
 bool finite(double v) { return std::isfinite(v); }
 bool finite(const dvec2& v) { return finite(v.x) && finite(v.y); }
@@ -37,8 +38,10 @@ struct Prepared {
   SweepLayout layout;    // closing_shift and flip are set later
   int symmetry = 1;      // effective (divides the section's point count)
   double area = 0;       // of the (closed) section, signed; 0 for an open one
-  dvec2 centroid{0};     // area centroid (vertex mean when the area is zero)
-  double section_size = 0;
+  double section_size = 0;  // the largest of the section's and the keys' extents
+  // Caps: the area centroid (vertex mean when the area is zero) of the section the
+  // first and the last ring carry.
+  dvec2 begin_centroid{0}, end_centroid{0};
 };
 
 bool prepare(const SweepInput& in, const SweepOptions& o, Prepared& p, SweepResult& r) {
@@ -54,7 +57,24 @@ bool prepare(const SweepInput& in, const SweepOptions& o, Prepared& p, SweepResu
   per_sample(in.tangents.size(), "tangents");
   per_sample(in.scale.size(), "scale");
   per_sample(in.rotation.size(), "rotation");
+  per_sample(in.tilt.size(), "tilt");
+  const size_t keys = nc > 0 ? in.section_keys.size() / nc : 0;
+  if (nc > 0 && in.section_keys.size() % nc != 0)
+    r.errors.push_back("key sections: " + std::to_string(in.section_keys.size()) + " points are not whole sections of " +
+                       std::to_string(nc));
+  if (keys > 0 && in.section_at.size() != ns)
+    r.errors.push_back("key sections: " + std::to_string(in.section_at.size()) + " section_at values for " +
+                       std::to_string(ns) + " samples (give one per sample)");
+  if (keys == 0 && !in.section_at.empty()) r.errors.push_back("section_at is given without key sections");
   if (!all_finite(in.path)) r.errors.push_back("a path sample is not finite");
+  if (!all_finite(in.tilt)) r.errors.push_back("a tilt is not finite");
+  if (!all_finite(in.section_keys)) r.errors.push_back("a key section point is not finite");
+  if (keys > 0)
+    for (double u : in.section_at)
+      if (!(u >= 0 && u <= double(keys))) {
+        r.errors.push_back("a section_at value is outside [0, " + std::to_string(keys) + "]");
+        break;
+      }
   if (!all_finite(in.tangents)) r.errors.push_back("a tangent is not finite");
   if (!all_finite(in.scale)) r.errors.push_back("a scale is not finite");
   if (!all_finite(in.rotation)) r.errors.push_back("a rotation is not finite");
@@ -87,15 +107,16 @@ bool prepare(const SweepInput& in, const SweepOptions& o, Prepared& p, SweepResu
     r.warnings.push_back(L.closed_path ? "caps do not apply to a closed path (ignored)"
                                        : "caps do not apply to an open cross-section (ignored)");
 
-  // The section: size, repeated points, area and centroid.
-  dvec2 lo = in.section[0], hi = in.section[0], mean{0};
-  for (const dvec2& q : in.section) {
-    lo = glm::min(lo, q);
-    hi = glm::max(hi, q);
-    mean += q;
-  }
-  mean /= double(nc);
-  p.section_size = std::max(hi.x - lo.x, hi.y - lo.y);
+  // The section: size, repeated points, area; the keys' extents and winding.
+  auto extent = [](std::span<const dvec2> pts) {
+    dvec2 lo = pts[0], hi = pts[0];
+    for (const dvec2& q : pts) {
+      lo = glm::min(lo, q);
+      hi = glm::max(hi, q);
+    }
+    return std::max(hi.x - lo.x, hi.y - lo.y);
+  };
+  p.section_size = extent(in.section);
   if (!(p.section_size > 0)) {
     r.warnings.push_back("the cross-section has zero size: every facet has zero area");
   } else {
@@ -107,35 +128,52 @@ bool prepare(const SweepInput& in, const SweepOptions& o, Prepared& p, SweepResu
       r.warnings.push_back("the cross-section has " + std::to_string(repeated) +
                            " zero-length edges (repeated points): their strips have zero area");
   }
-  p.centroid = mean;
+  for (size_t k = 0; k < keys; ++k)
+    p.section_size = std::max(p.section_size, extent(in.section_keys.subspan(k * nc, nc)));
+  const double eps_area = 0.5e-12 * p.section_size * p.section_size;
+  auto shape_of = [&](const ring::Section& sec) {
+    return ring::shape(nc, [&](size_t j) { return sec.point(j); }, eps_area);
+  };
+  const ring::Section first = ring::section_of(in, 0), last = ring::section_of(in, ns - 1);
   if (L.closed_section) {
-    double a2 = 0;
-    dvec2 c{0};
-    for (size_t j = 0; j < nc; ++j) {
-      const dvec2 u = in.section[j] - mean, v = in.section[(j + 1) % nc] - mean;
-      const double w = u.x * v.y - u.y * v.x;
-      a2 += w;
-      c += w * (u + v);
+    p.area = ring::shape(nc, [&](size_t j) { return in.section[j]; }, eps_area).area;
+    if (p.area == 0 && p.section_size > 0)
+      r.warnings.push_back("the closed cross-section has zero area (its points are collinear)");
+    size_t reversed = 0;
+    for (size_t k = 0; k < keys && p.area != 0; ++k) {
+      const dvec2* key = in.section_keys.data() + k * nc;
+      if (ring::shape(nc, [&](size_t j) { return key[j]; }, eps_area).area * p.area < 0) ++reversed;
     }
-    p.area = a2 / 2;
-    if (std::abs(a2) > 1e-12 * p.section_size * p.section_size) {
-      p.centroid = mean + c / (3 * a2);
-    } else {
-      p.area = 0;
-      if (p.section_size > 0)
-        r.warnings.push_back("the closed cross-section has zero area (its points are collinear)");
-    }
-    if ((L.begin_cap || L.end_cap) && p.area != 0) {
-      size_t folded = 0;
-      for (size_t j = 0; j < nc; ++j) {
-        const dvec2 u = in.section[j] - p.centroid, v = in.section[(j + 1) % nc] - p.centroid;
-        if ((u.x * v.y - u.y * v.x) * p.area <= 0) ++folded;
-      }
-      if (folded > 0)
-        r.warnings.push_back("the cap fans fold at " + std::to_string(folded) +
-                             " triangles: the cross-section is not star-shaped about its centroid");
-    }
+    if (reversed > 0)
+      r.warnings.push_back(std::to_string(reversed) +
+                           " key cross-sections wind the other way from the sweep's: the tube turns inside out "
+                           "where they apply");
   }
+  p.begin_centroid = shape_of(first).centroid;
+  p.end_centroid = shape_of(last).centroid;
+  // A cap fans from its centroid: it folds where the section is not star-shaped about it.
+  auto folds = [&](bool cap, const ring::Section& sec, const dvec2& centroid) {
+    const double area = shape_of(sec).area;
+    size_t folded = 0;
+    if (!cap || area == 0) return folded;
+    for (size_t j = 0; j < nc; ++j) {
+      const dvec2 u = sec.point(j) - centroid, v = sec.point((j + 1) % nc) - centroid;
+      if ((u.x * v.y - u.y * v.x) * area <= 0) ++folded;
+    }
+    return folded;
+  };
+  const size_t folded = folds(L.begin_cap, first, p.begin_centroid) + folds(L.end_cap, last, p.end_centroid);
+  if (folded > 0)
+    r.warnings.push_back("the cap fans fold at " + std::to_string(folded) +
+                         " triangles: the cross-section is not star-shaped about its centroid");
+
+  // Tilt: at 90 degrees or more the section's plane turns past the tangent.
+  size_t tilted = 0;
+  for (const dvec2& t : in.tilt)
+    if (std::cos(t.x * kDeg) * std::cos(t.y * kDeg) <= 1e-12) ++tilted;
+  if (tilted > 0)
+    r.warnings.push_back("the controlpoints' rotate tilts the cross-section by 90 degrees or more at " +
+                         std::to_string(tilted) + " samples: the tube folds over itself there");
 
   // Scale: zeros and mirrors.
   if (!in.scale.empty()) {
@@ -165,9 +203,6 @@ bool prepare(const SweepInput& in, const SweepOptions& o, Prepared& p, SweepResu
   }
   return true;
 }
-
-dvec2 scale_at(const SweepInput& in, size_t i) { return in.scale.empty() ? dvec2(1) : in.scale[i]; }
-double rotation_at(const SweepInput& in, size_t i) { return in.rotation.empty() ? 0.0 : in.rotation[i]; }
 
 // The closing correction, the twist applied, the closing shift and the orientation.
 struct Plan {
@@ -216,65 +251,10 @@ double fraction_at(const SweepFrames& f, const SweepLayout& L, size_t i) {
   return double(i) / segs;
 }
 
-// sin and cos of x, |x| < 2^40, to within a couple of units in the last place: x less
-// the nearest multiple k of pi/2 (Cody-Waite: pi/2 in a 33-bit and a 53-bit part, as
-// fdlibm's __ieee754_rem_pio2 does for medium arguments), then Taylor polynomials on
-// [-pi/4, pi/4] to the x^17 and x^18 terms (remainders below 1e-18). glibc's sincos
-// took a quarter of the twist update's time (10^5 calls); this is a few FMAs.
-inline void fast_sincos(double x, double& s, double& c) {
-  if (!(std::abs(x) < 1e12)) {
-    s = std::sin(x);
-    c = std::cos(x);
-    return;
-  }
-  constexpr double kTwoOverPi = 6.36619772367581382433e-01;
-  constexpr double kPio2Hi = 1.57079632673412561417e+00;  // first 33 bits of pi/2
-  constexpr double kPio2Lo = 6.07710050650619224932e-11;  // pi/2 - kPio2Hi
-  constexpr double kRound = 6755399441055744.0;            // 1.5 * 2^52: round to integer
-  const double k = (x * kTwoOverPi + kRound) - kRound;
-  const double r = (x - k * kPio2Hi) - k * kPio2Lo;
-  const double r2 = r * r;
-  const double sp =
-      r + r * r2 *
-              (-1.0 / 6 +
-               r2 * (1.0 / 120 +
-                     r2 * (-1.0 / 5040 +
-                           r2 * (1.0 / 362880 +
-                                 r2 * (-1.0 / 39916800 +
-                                       r2 * (1.0 / 6227020800.0 +
-                                             r2 * (-1.0 / 1307674368000.0 + r2 * (1.0 / 355687428096000.0))))))));
-  const double cp =
-      1 + r2 * (-0.5 +
-                r2 * (1.0 / 24 +
-                      r2 * (-1.0 / 720 +
-                            r2 * (1.0 / 40320 +
-                                  r2 * (-1.0 / 3628800 +
-                                        r2 * (1.0 / 479001600.0 +
-                                              r2 * (-1.0 / 87178291200.0 +
-                                                    r2 * (1.0 / 20922789888000.0 +
-                                                          r2 * (-1.0 / 6402373705728000.0)))))))));
-  switch (static_cast<long long>(k) & 3) {
-    case 0: s = sp, c = cp; break;
-    case 1: s = cp, c = -sp; break;
-    case 2: s = -sp, c = -cp; break;
-    default: s = -cp, c = sp; break;
-  }
-}
-
-// Ring axes of sample i: a section point (x, y) goes to p + x * a + y * b.
-inline void ring_axes(const SweepInput& in, const SweepFrame& fr, double theta, size_t i, dvec3& a, dvec3& b) {
-  const dvec2 s = scale_at(in, i);
-  double c, sn;
-  fast_sincos(theta, sn, c);
-  a = s.x * (c * fr.n + sn * fr.b);
-  b = s.y * (c * fr.b - sn * fr.n);
-}
-
 void write_positions(const SweepInput& in, const SweepFrames& f, const Prepared& p, const Plan& pl,
                      SweepResult& r, dvec3* out) {
   const SweepLayout& L = p.layout;
   const size_t ns = L.samples, nc = L.section_points;
-  const dvec2* sec = in.section.data();
   auto theta_at = [&](size_t i) { return pl.base + rotation_at(in, i) * kDeg + pl.total * fraction_at(f, L, i); };
   // (Non-temporal stores were tried here and were about 40 % slower on the project's
   // VM: docs/bench/sweep.md.)
@@ -282,20 +262,28 @@ void write_positions(const SweepInput& in, const SweepFrames& f, const Prepared&
   util::parallel_halves(ns, min_rings, [&](size_t lo, size_t hi) {
     for (size_t i = lo; i < hi; ++i) {
       dvec3 a, b;
-      ring_axes(in, f.frames[i], theta_at(i), i, a, b);
+      ring::axes(in, f.frames[i], theta_at(i), i, a, b);
       const dvec3 c = in.path[i];
       dvec3* dst = out + i * nc;
-      for (size_t j = 0; j < nc; ++j) dst[j] = c + sec[j].x * a + sec[j].y * b;
+      const ring::Section sec = ring::section_of(in, i);
+      if (sec.w == 0) {
+        for (size_t j = 0; j < nc; ++j) dst[j] = c + sec.a[j].x * a + sec.a[j].y * b;
+      } else {
+        for (size_t j = 0; j < nc; ++j) {
+          const dvec2 q = sec.point(j);
+          dst[j] = c + q.x * a + q.y * b;
+        }
+      }
     }
   });
   if (L.begin_cap || L.end_cap) {
-    auto centre = [&](size_t i) {
+    auto centre = [&](size_t i, const dvec2& centroid) {
       dvec3 a, b;
-      ring_axes(in, f.frames[i], theta_at(i), i, a, b);
-      return in.path[i] + p.centroid.x * a + p.centroid.y * b;
+      ring::axes(in, f.frames[i], theta_at(i), i, a, b);
+      return in.path[i] + centroid.x * a + centroid.y * b;
     };
-    if (L.begin_cap) out[L.begin_cap_vertex()] = centre(0);
-    if (L.end_cap) out[L.end_cap_vertex()] = centre(ns - 1);
+    if (L.begin_cap) out[L.begin_cap_vertex()] = centre(0, p.begin_centroid);
+    if (L.end_cap) out[L.end_cap_vertex()] = centre(ns - 1, p.end_centroid);
   }
   if (L.closed_path) {
     // The first ring carried round the loop: frame 0 turned by phi, angle + total.
@@ -305,10 +293,12 @@ void write_positions(const SweepInput& in, const SweepFrames& f, const Prepared&
     fl.n = std::cos(phi) * f0.n + std::sin(phi) * f0.b;
     fl.b = std::cos(phi) * f0.b - std::sin(phi) * f0.n;
     dvec3 a, b;
-    ring_axes(in, fl, pl.base + rotation_at(in, 0) * kDeg + pl.total, 0, a, b);
+    ring::axes(in, fl, pl.base + rotation_at(in, 0) * kDeg + pl.total, 0, a, b);
+    const ring::Section sec = ring::section_of(in, 0);
     double err = 0;
     for (size_t j = 0; j < nc; ++j) {
-      const dvec3 v = in.path[0] + sec[j].x * a + sec[j].y * b;
+      const dvec2 q = sec.point(j);
+      const dvec3 v = in.path[0] + q.x * a + q.y * b;
       err = std::max(err, glm::length(v - out[(j + L.closing_shift) % nc]));
     }
     r.closing_error = err;

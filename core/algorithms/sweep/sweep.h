@@ -37,6 +37,19 @@
 // leaves a seam; a warning says so). SweepResult reports phi, the correction and the
 // closing error (how far the ring carried round the loop is from the first ring).
 //
+// Controlpoints (the node reads them off the path's controls and interpolates them per
+// sample). `rotation` is the controlpoint's rz, added to theta above; `tilt` its rx
+// and ry: the scaled point (sx x, sy y, 0), in the frame's axes (x along n, y along b,
+// z along t), is tilted about x by rx, then about y by ry, then turned about t:
+//     Rz(theta) Ry(ry) Rx(rx) (sx x, sy y, 0)
+// (a tilt of 90 degrees or more folds the tube back over itself: warned). Key
+// sections morph the section: ring i carries key floor(u_i) blended towards key
+// floor(u_i) + 1 (mod K, so a closed path blends its last key back into its first) by
+// the fraction of u_i = section_at[i]. Every key has the section's point count, so the
+// layout is the section's; its orientation (and closedness) decides the facets' sense,
+// and a closed key wound the other way is warned about (the tube turns inside out
+// where it applies). Caps sit at the area centroid of the section their ring carries.
+//
 // Orientation. Facets of a closed section whose polygon is counter-clockwise face
 // outward; a clockwise section (or a mirroring scale, sx*sy < 0 at the first sample) is
 // detected and the facets are reversed, so tubes face outward either way. An open
@@ -66,8 +79,10 @@
 // `warnings` (the mesh is still built, consistently oriented, possibly with zero-area
 // facets):
 //   errors    fewer than 2 path samples or 2 section points; a tangents / scale /
-//             rotation array that is neither empty nor one per sample; a non-finite
-//             coordinate, tangent, scale, rotation, azimuth or twist.
+//             rotation / tilt array that is neither empty nor one per sample; key
+//             sections that are not whole sections, or without one section_at per
+//             sample, or a section_at outside [0, K]; a non-finite coordinate, tangent,
+//             scale, rotation, tilt, key point, section_at, azimuth or twist.
 //   warnings  repeated path samples (zero-length segments: their rings coincide, the
 //             frame is carried over unchanged); a path of zero length (every sample
 //             the same point: frames along world axes); a path that reverses (a cusp);
@@ -80,7 +95,8 @@
 //             path or open section); a cap fan that folds (section not star-shaped
 //             about its centroid); symmetry that does not divide the section's point
 //             count (ignored) or that the section does not have (a seam: closing error);
-//             a closed path's twist rounded to a multiple of 360/N.
+//             a closed path's twist rounded to a multiple of 360/N; a tilt of 90
+//             degrees or more at some samples; a key section wound the other way.
 // Degenerate frames never produce NaN: every normalisation has a fallback.
 #pragma once
 
@@ -165,8 +181,13 @@ struct SweepInput {
   bool closed_path = false;
   std::span<const glm::dvec2> scale;     // empty (1, 1) or one per sample
   std::span<const double> rotation;      // degrees; empty (0) or one per sample
+  std::span<const glm::dvec2> tilt;      // degrees (rx, ry); empty (0) or one per sample
   std::span<const glm::dvec2> section;   // >= 2 points
   bool closed_section = false;
+  // Key sections (see "Controlpoints"): K sections of section.size() points each, back
+  // to back, and per sample u in [0, K]; empty: `section` at every ring.
+  std::span<const glm::dvec2> section_keys;
+  std::span<const double> section_at;
 
   void set_section(const CrossSection& cs) {
     section = cs.points;

@@ -1,5 +1,6 @@
 #include "scene/nodes/controlpoint.h"
 
+#include "scene/nodes/crosssection.h"
 #include "scene/nodes/point.h"
 #include "scene/scene.h"
 
@@ -18,6 +19,12 @@ void ControlPointNode::resolve(Scene& s, Diagnostics& d) {
   point_ = p.empty() ? nullptr : s.find_point(p);
   if (p.empty()) d.error_once(loc(), "controlpoint " + id() + ": has no point");
   else if (!point_) d.error_once(loc(), "controlpoint " + id() + ": unknown point '" + p + "'");
+  const std::string c = crosssection_id();
+  section_ = c.empty() ? nullptr : static_cast<const CrossSectionNode*>(s.find("crosssection", c));
+  if (!c.empty() && !section_) {
+    std::span<const Slot> f = fields_.slots("crosssection");
+    d.error_once(f.empty() ? loc() : f[0].source.loc, "controlpoint " + id() + ": unknown crosssection '" + c + "'");
+  }
 }
 
 glm::dvec3 ControlPointNode::position() const { return point_ ? point_->position() : glm::dvec3(0.0); }

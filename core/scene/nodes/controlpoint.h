@@ -1,8 +1,10 @@
 // `controlpoint id point P [scale (sx sy sz)] [rotate (rx ry rz)] [crosssection C]
 // endcontrolpoint` (spec 3.18): a point of a curve's control list that also carries
-// what a sweep does to its cross-section there. A data node: not drawn, not
-// instanceable; a curve takes its point's position. scale, rotate and crosssection are
-// only stored (for the sweep).
+// what a sweep does to its cross-section there (docs/nodes-sweep.md, "Controlpoints"):
+// scale (sx, sy; sz has no effect on a planar section), rotate (degrees about the
+// section's x, y and z) and its own crosssection, which the sweep blends towards its
+// neighbours'. A data node: not drawn, not instanceable; a curve takes its point's
+// position. An unknown crosssection is an error here, at its field.
 #pragma once
 
 #include <string>
@@ -13,6 +15,7 @@
 
 namespace slv::scene {
 
+class CrossSectionNode;
 class PointNode;
 
 class ControlPointNode : public Node {
@@ -28,9 +31,12 @@ class ControlPointNode : public Node {
   glm::dvec3 scale() const;
   glm::dvec3 rotate() const;  // degrees about x, y, z
   std::string crosssection_id() const { return fields_.word("crosssection"); }
+  // The crosssection it names; nullptr when it names none or an unknown one.
+  const CrossSectionNode* crosssection() const { return section_; }
 
  private:
   const PointNode* point_ = nullptr;
+  const CrossSectionNode* section_ = nullptr;
 };
 
 }  // namespace slv::scene

@@ -98,8 +98,16 @@ void SweepNode::add_inputs(RefreshContext& ctx, InputSignatures& in) {
   if (path_curve_ && ctx.refresh(*path_curve_)) {
     in.topology = mix(in.topology, path_curve_->output().topology_version);
     in.geometry = mix(in.geometry, path_curve_->output().geometry_version);
-    for (const ControlPointNode* c : path_curve_->control_nodes())
-      if (c) in.geometry = mix(in.geometry, c->attribute_version());
+    // A controlpoint's scale, rotate and crosssection move vertices only: a key that
+    // cannot blend falls back to the sweep's section, so the layout stays the sweep's.
+    for (const ControlPointNode* c : path_curve_->control_nodes()) {
+      if (!c) continue;
+      in.geometry = mix(in.geometry, c->attribute_version());
+      if (const CrossSectionNode* k = c->crosssection()) {
+        if (CurveNode* p = k->profile_curve()) ctx.refresh(*p);
+        in.geometry = mix(mix(in.geometry, k->topology_signature()), k->geometry_signature());
+      }
+    }
   }
   if (section_) {
     if (CurveNode* p = section_->profile_curve()) ctx.refresh(*p);
@@ -121,90 +129,84 @@ algo::SweepOptions SweepNode::options() const {
   return o;
 }
 
+namespace {
+// Splits every segment of per-sample values in n (linear), as the path's samples are.
+template <class T>
+void split_segments(std::vector<T>& v, int n, bool closed) {
+  if (v.size() < 2) return;
+  std::vector<T> out;
+  const size_t m = v.size(), segments = closed ? m : m - 1;
+  out.reserve(segments * size_t(n) + 1);
+  for (size_t i = 0; i < segments; ++i) {
+    const size_t j = (i + 1) % m;
+    for (int k = 0; k < n; ++k) {
+      const double w = double(k) / n;
+      out.push_back(v[i] * (1 - w) + v[j] * w);
+    }
+  }
+  if (!closed) out.push_back(v.back());
+  v = std::move(out);
+}
+}  // namespace
+
 bool SweepNode::read_input(RefreshContext&) {
   path_.clear();
-  scale_.clear();
-  rotation_.clear();
   controls_.clear();
+  ctl_ = SweepControls{};
   if (!path_curve_) return false;
   controls_ = path_curve_->controls();
   std::vector<glm::dvec3> samples = path_curve_->samples();
   std::vector<double> params = path_curve_->sample_parameters();
   if (params.size() != samples.size()) params.clear();
+  const double t0 = params.empty() ? 0.0 : params.front();
+  const double t1 = params.empty() ? double(samples.size()) - 1 : params.back();
   bool closed = path_curve_->closed() || path_fields_.scalar("closed").as_bool();
+
+  cs_ = section_ ? section_->section() : algo::CrossSection{};
+  const glm::dmat4 shape = section_ops_.empty() ? glm::dmat4(1.0) : compose(section_ops_);
+  if (!section_ops_.empty())
+    for (glm::dvec2& p : cs_.points) p = glm::dvec2(shape * glm::dvec4(p, 0.0, 1.0));
+
+  // A closed curve's controls wrap round (its last blends back into its first).
+  ctl_ = sweep_controls(path_curve_->control_nodes(), samples.size(), params, t0, t1, path_curve_->closed(), cs_,
+                        shape);
+  // Where the key blend stands at the end of the closing segment: the repeated sample's
+  // value, else past the last key into the first (u = K).
+  double u_close = double(ctl_.keys.size() / std::max<size_t>(cs_.points.size(), 1));
   // A closed curve repeats its first sample at the end (so does a polyline written back
   // to its start): the sweep wants each once.
   if (samples.size() > 2 && samples.front() == samples.back()) {
     samples.pop_back();
-    if (!params.empty()) params.pop_back();
+    for (auto* v : {&ctl_.scale, &ctl_.tilt})
+      if (!v->empty()) v->pop_back();
+    if (!ctl_.rotation.empty()) ctl_.rotation.pop_back();
+    if (!ctl_.section_at.empty()) {
+      u_close = ctl_.section_at.back();
+      ctl_.section_at.pop_back();
+    }
     closed = true;
   }
   path_closed_ = closed;
 
-  // Controlpoints: (sx, sy) and rz at control k, spread evenly over the curve's
-  // parameter range, interpolated linearly per sample.
-  const std::vector<const ControlPointNode*> cps = path_curve_->control_nodes();
-  bool any_control = false;
-  for (const ControlPointNode* c : cps) any_control |= c != nullptr;
-  std::vector<glm::dvec2> sample_scale;
-  std::vector<double> sample_rot;
-  if (any_control && !samples.empty()) {
-    std::vector<glm::dvec2> ks;
-    std::vector<double> kr;
-    for (const ControlPointNode* c : cps) {
-      ks.push_back(c ? glm::dvec2(c->scale()) : glm::dvec2(1.0));
-      kr.push_back(c ? c->rotate().z : 0.0);
-    }
-    const double t0 = params.empty() ? 0.0 : params.front();
-    const double t1 = params.empty() ? double(samples.size() - 1) : path_curve_->sample_parameters().back();
-    for (size_t i = 0; i < samples.size(); ++i) {
-      const double t = params.empty() ? double(i) : params[i];
-      double u = t1 > t0 ? (t - t0) / (t1 - t0) : 0.0;
-      u = std::clamp(u, 0.0, 1.0) * double(ks.size() - 1);
-      const size_t k = std::min(size_t(u), ks.size() - 1), k1 = std::min(k + 1, ks.size() - 1);
-      const double w = u - double(k);
-      sample_scale.push_back(ks[k] * (1 - w) + ks[k1] * w);
-      sample_rot.push_back(kr[k] * (1 - w) + kr[k1] * w);
-    }
-  }
-
   const int slices = fields_.scalar("slices").as_int();
-  const size_t n = samples.size();
-  if (slices >= 2 && n >= 2) {
-    const size_t segments = closed ? n : n - 1;
-    for (size_t i = 0; i < segments; ++i) {
-      const size_t j = (i + 1) % n;
-      for (int k = 0; k < slices; ++k) {
-        const double w = double(k) / slices;
-        path_.push_back(samples[i] + (samples[j] - samples[i]) * w);
-        if (!sample_scale.empty()) {
-          scale_.push_back(sample_scale[i] * (1 - w) + sample_scale[j] * w);
-          rotation_.push_back(sample_rot[i] * (1 - w) + sample_rot[j] * w);
-        }
-      }
-    }
-    if (!closed) {
-      path_.push_back(samples.back());
-      if (!sample_scale.empty()) {
-        scale_.push_back(sample_scale.back());
-        rotation_.push_back(sample_rot.back());
-      }
-    }
-  } else {
-    path_ = std::move(samples);
-    scale_ = std::move(sample_scale);
-    rotation_ = std::move(sample_rot);
-  }
-  cs_ = section_ ? section_->section() : algo::CrossSection{};
-  if (!section_ops_.empty()) {
-    const glm::dmat4 m = compose(section_ops_);
-    for (glm::dvec2& p : cs_.points) p = glm::dvec2(m * glm::dvec4(p, 0.0, 1.0));
+  path_ = std::move(samples);
+  if (slices >= 2 && path_.size() >= 2) {
+    split_segments(path_, slices, closed);
+    split_segments(ctl_.scale, slices, closed);
+    split_segments(ctl_.rotation, slices, closed);
+    split_segments(ctl_.tilt, slices, closed);
+    // u is a position among the keys, not a value: across the closing segment it runs
+    // on to u_close (not back down to the first sample's 0).
+    if (closed && !ctl_.section_at.empty()) ctl_.section_at.push_back(u_close);
+    split_segments(ctl_.section_at, slices, false);
+    if (closed && !ctl_.section_at.empty()) ctl_.section_at.pop_back();
   }
   return closed;
 }
 
 void SweepNode::take_result(RefreshContext& ctx, const algo::SweepResult& r, bool topology) {
   report_messages(ctx.diags(), *this, cs_.warnings, {});
+  report_messages(ctx.diags(), *this, ctl_.warnings, {});
   report_messages(ctx.diags(), *this, r.warnings, r.errors);
   if (!topology) return;  // the sweeper rewrote the positions of its mesh in place
   qe::Mesh& mesh = sweeper_.mesh();
@@ -226,9 +228,12 @@ algo::SweepInput SweepNode::input(RefreshContext& ctx) {
   algo::SweepInput in;
   in.closed_path = read_input(ctx);
   in.path = path_;
-  in.scale = scale_;
-  in.rotation = rotation_;
+  in.scale = ctl_.scale;
+  in.rotation = ctl_.rotation;
+  in.tilt = ctl_.tilt;
   in.set_section(cs_);
+  in.section_keys = ctl_.keys;
+  in.section_at = ctl_.section_at;
   return in;
 }
 

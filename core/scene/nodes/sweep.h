@@ -9,9 +9,10 @@
 // The path is a curve node (polyline, bsplinecurve, beziercurve): its samples, once
 // each (a closed curve, or a polyline whose last point repeats its first, is a closed
 // path). `slices n` (n >= 2) splits every sample segment into n. Controlpoints in the
-// curve's list scale (sx, sy) and rotate (rz, degrees about the path) the section;
-// between them both are interpolated linearly along the curve's parameter. The
-// section's transform acts in the section's plane before it is swept (z dropped).
+// curve's list scale (sx, sy), rotate (rx, ry, rz) and replace (their crosssection)
+// the section, interpolated between them (sweep_controls.h). The section's transform
+// acts in the section's plane before it is swept (z dropped), on the controlpoints'
+// sections too.
 //
 // Roles: azimuth, twist, minimizetorsion, the radii, the transform and moving points
 // are geometry (Sweeper::update: positions only); slices, meshtype, caps, closed,
@@ -28,6 +29,7 @@
 #include "algorithms/sweep/sweep.h"
 #include "quadedge/mesh.h"
 #include "scene/node.h"
+#include "scene/nodes/sweep_controls.h"
 #include "scene/transform.h"
 
 namespace slv::scene {
@@ -66,8 +68,7 @@ class SweepNode : public GeometryNode {
   const CrossSectionNode* section_ = nullptr;
 
   std::vector<glm::dvec3> controls_, path_;
-  std::vector<glm::dvec2> scale_;
-  std::vector<double> rotation_;
+  SweepControls ctl_;  // per sample of path_
   algo::CrossSection cs_;
   algo::Sweeper sweeper_;
   int32_t face_surface_ = -1;
