@@ -64,6 +64,7 @@ const Case kCases[] = {
     // One of each parametric primitive (closed ones closed: no red).
     {"primitives", "primitives.slf", ""},
     {"sweep_tube", "sweep-tube.slf", ""},  // a capped tube along a polyline, a twisted star loop
+    {"sweep_bspline", "sweep-bspline.slf", ""},  // a capped tube along a B-spline, swelling with its controls' scale
     {"curves_axes", "curves-axes.slf", "", false, true, true},
 };
 
