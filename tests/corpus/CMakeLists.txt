@@ -6,3 +6,10 @@ if(TARGET slideview AND EXISTS "${SLV_SHARED_DIR}/slide_corpus")
                    ${CMAKE_CURRENT_BINARY_DIR}/corpus-report.tsv ${SLV_SHARED_DIR}/slide_corpus)
   set_tests_properties(corpus_scenes PROPERTIES LABELS corpus TIMEOUT 1500)
 endif()
+# readSTLuptile.slf renders blank (draws_nothing.txt: its camera looks away from the
+# tile); the reason holds only while its STL object loads whole: 624 facets, closed.
+if(TARGET slideview AND EXISTS "${SLV_SHARED_DIR}/slide_corpus/UI_SLIDE/reference_slf/CS284/readSTLuptile.slf")
+  add_test(NAME corpus_stl_tile_loads
+           COMMAND sh -c "env -u DISPLAY '$<TARGET_FILE:slideview>' --check --stats - '${SLV_SHARED_DIR}/slide_corpus/UI_SLIDE/reference_slf/CS284/readSTLuptile.slf' | grep -q '\"obrep\": {\"type\": \"object\", \"vertices\": 314, \"edges\": 936, \"facets\": 624, \"boundary_edges\": 0'")
+  set_tests_properties(corpus_stl_tile_loads PROPERTIES LABELS corpus TIMEOUT 60)
+endif()
