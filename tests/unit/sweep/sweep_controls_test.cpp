@@ -37,6 +37,15 @@ void expect_near(const dvec3& a, const dvec3& b, double tol, const std::string& 
   EXPECT_NEAR(a.z, b.z, tol) << what;
 }
 
+algo::SweepResult sweep_tilted(std::span<const dvec3> path, const algo::CrossSection& cs,
+                               std::span<const dvec2> tilt, qe::Mesh& m) {
+  algo::SweepInput in;
+  in.path = path;
+  in.set_section(cs);
+  in.tilt = tilt;
+  return algo::sweep(in, {}, m);
+}
+
 TEST(SweepControls, TiltIsRzRyRxInTheFrame) {
   const test::Path h = test::helix(40, 1.0);
   const algo::CrossSection cs = algo::circle_cross_section(0.3, 7);
@@ -84,12 +93,8 @@ TEST(SweepControls, TiltOfNinetyDegreesOrMoreIsWarned) {
   std::vector<dvec2> tilt(5, dvec2(0));
   tilt[2] = {90, 0};
   tilt[3] = {0, 120};
-  algo::SweepInput in;
-  in.path = arc.p;
-  in.set_section(cs);
-  in.tilt = tilt;
   qe::Mesh m;
-  const algo::SweepResult r = algo::sweep(in, {}, m);
+  const algo::SweepResult r = sweep_tilted(arc.p, cs, tilt, m);
   ASSERT_TRUE(r.ok);
   EXPECT_TRUE(test::has_message(r.warnings, "by 90 degrees or more at 2 samples")) << r.warnings.size();
   EXPECT_EQ(m.vertex_count(), 40u);
@@ -254,12 +259,8 @@ TEST(SweepControls, BadKeysAreErrors) {
     EXPECT_EQ(m.vertex_count(), 0u);
   }
   std::vector<dvec2> tilt(3, dvec2(0));  // not one per sample
-  algo::SweepInput in;
-  in.path = arc.p;
-  in.set_section(cs);
-  in.tilt = tilt;
   qe::Mesh m;
-  const algo::SweepResult r = algo::sweep(in, {}, m);
+  const algo::SweepResult r = sweep_tilted(arc.p, cs, tilt, m);
   EXPECT_FALSE(r.ok);
   EXPECT_TRUE(test::has_message(r.errors, "tilt: 3 values for 4 samples"));
 }
