@@ -96,9 +96,7 @@ BuildReport build_mesh(const PolygonSoup& soup, Mesh& out, const BuildOptions& o
   std::vector<uint32_t> fsource;     // kept facet -> soup facet
   std::vector<uint32_t> hv;          // origin vertex (soup index)
   std::vector<uint32_t> hface;       // kept facet
-  // Soup corner (facet_vertices index) of each half-edge's origin, only for seams.
-  const bool corners = !soup.corner_texcoords.empty() && soup.texcoords.size() == nv;
-  std::vector<uint32_t> hcorner;
+  const bool corners = !soup.corner_texcoords.empty() && soup.texcoords.size() == nv && nf > 0;
   fstart.reserve(nf + 1);
   fsource.reserve(nf);
   reserve_big(hv, soup.facet_vertices.size());
@@ -123,8 +121,6 @@ BuildReport build_mesh(const PolygonSoup& soup, Mesh& out, const BuildOptions& o
       fsource.push_back(f);
       hv.insert(hv.end(), soup.facet_vertices.begin() + b, soup.facet_vertices.begin() + e);
       hface.insert(hface.end(), e - b, kf);
-      if (corners)
-        for (uint32_t i = b; i < e; ++i) hcorner.push_back(i);
     }
   }
   const uint32_t nk = static_cast<uint32_t>(fsource.size());
@@ -227,7 +223,6 @@ BuildReport build_mesh(const PolygonSoup& soup, Mesh& out, const BuildOptions& o
         const uint32_t first = hv[b];
         for (uint32_t h = b; h + 1 < e; ++h) hv[h] = hv[h + 1];
         hv[e - 1] = first;
-        if (corners) std::rotate(hcorner.begin() + b, hcorner.begin() + b + 1, hcorner.begin() + e);
       }
   }
 
@@ -343,17 +338,28 @@ BuildReport build_mesh(const PolygonSoup& soup, Mesh& out, const BuildOptions& o
   copy_attr(out.vertex_corner, soup.vertex_corner);
   copy_attr(out.vertex_sharpness, soup.vertex_sharpness);
   if (corners) {
-    // A seam corner's value goes to the quarter-edge of its half-edge (its origin is
-    // the corner's vertex, its left the corner's facet, whatever was flipped or split).
-    std::vector<std::pair<uint32_t, glm::dvec3>> by_corner = soup.corner_texcoords;
-    std::sort(by_corner.begin(), by_corner.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-    for (uint32_t h = 0; h < nh; ++h) {
-      const auto it = std::lower_bound(by_corner.begin(), by_corner.end(), hcorner[h],
-                                       [](const auto& c, uint32_t i) { return c.first < i; });
-      if (it != by_corner.end() && it->first == hcorner[h] && it->second != out.texcoord[org[q[h]]])
-        out.corner_texcoord.emplace_back(q[h], it->second);
+    // A seam corner's value goes to the quarter-edge of the half-edge that leaves its
+    // vertex in its facet (the corner's vertex is the origin, its facet on the left,
+    // whatever was flipped or split). Only the seam corners are looked up: the soup
+    // facet by binary search, the kept facet likewise (fsource is increasing), and the
+    // vertex among its few half-edges (a kept facet repeats no vertex).
+    const size_t fv_size = soup.facet_vertices.size();
+    for (const auto& [c, uv] : soup.corner_texcoords) {
+      if (c >= fv_size) continue;
+      const uint32_t f = static_cast<uint32_t>(
+          std::upper_bound(soup.facet_start.begin(), soup.facet_start.end() - 1, c) - soup.facet_start.begin() - 1);
+      const auto kept = std::lower_bound(fsource.begin(), fsource.end(), f);
+      if (kept == fsource.end() || *kept != f) continue;  // a dropped facet
+      const uint32_t kf = static_cast<uint32_t>(kept - fsource.begin()), v = soup.facet_vertices[c];
+      for (uint32_t h = fstart[kf]; h < fstart[kf + 1]; ++h)
+        if (hv[h] == v) {
+          if (uv != out.texcoord[org[q[h]]]) out.corner_texcoord.emplace_back(q[h], uv);
+          break;
+        }
     }
-    sort_corner_texcoords(out.corner_texcoord);
+    sort_corner_texcoords(out.corner_texcoord);  // (a corner listed twice keeps its first value)
+    auto& ct = out.corner_texcoord;
+    ct.erase(std::unique(ct.begin(), ct.end(), [](const auto& a, const auto& b) { return a.first == b.first; }), ct.end());
   }
 
   // ---- 7. faces: facets first (face index = kept facet index), then holes ----------

@@ -303,4 +303,8 @@ void sort_sector_normals(std::vector<std::pair<QEdge, glm::dvec3>>& sectors) {
   std::sort(sectors.begin(), sectors.end(), by_quarter_edge);
 }
 
+void sort_corner_texcoords(std::vector<std::pair<QEdge, glm::dvec3>>& corners) {
+  std::stable_sort(corners.begin(), corners.end(), by_quarter_edge);
+}
+
 }  // namespace slv::qe

@@ -178,8 +178,9 @@ class Mesh {
 
 // Puts sector normals in Mesh::sector_normal's order (by quarter-edge).
 void sort_sector_normals(std::vector<std::pair<QEdge, glm::dvec3>>& sectors);
-// Puts corner texture coordinates in Mesh::corner_texcoord's order (by quarter-edge).
-inline void sort_corner_texcoords(std::vector<std::pair<QEdge, glm::dvec3>>& corners) { sort_sector_normals(corners); }
+// Puts corner texture coordinates in Mesh::corner_texcoord's order (by quarter-edge;
+// stable, so of a corner listed twice the first stays first).
+void sort_corner_texcoords(std::vector<std::pair<QEdge, glm::dvec3>>& corners);
 
 }  // namespace slv::qe
 

@@ -376,6 +376,12 @@ SweepTopology::SweepTopology(const SweepLayout& L, const geom::TextureDomain& te
     soup_.facet_start.push_back(uint32_t(soup_.facet_vertices.size()));
   };
   const bool tri = L.mesh_type == SweepMeshType::Triangles;
+  // Only the quads where the section or the path comes round have seam corners; the
+  // others go in without looking at their coordinates (3.2M of them at 10^5 samples).
+  auto plain3 = [&](uint32_t a, uint32_t b, uint32_t c) {
+    if (L.flip) soup_.add_facet({a, c, b});
+    else soup_.add_facet({a, b, c});
+  };
   for (uint32_t i = 0; i < L.strips(); ++i) {
     const uint32_t next = (i + 1) % ns, shift = (i + 1 == ns) ? L.closing_shift : 0;
     const uint32_t r0 = i * nc, r1 = next * nc;
@@ -383,6 +389,17 @@ SweepTopology::SweepTopology(const SweepLayout& L, const geom::TextureDomain& te
     for (uint32_t j = 0; j < L.section_edges(); ++j) {
       const uint32_t j1 = (j + 1) % nc;
       const uint32_t a = r0 + j, b = r0 + j1, c = r1 + (j1 + shift) % nc, d = r1 + (j + shift) % nc;
+      if (j1 != 0 && next != 0) {
+        if (tri) {
+          plain3(a, b, c);
+          plain3(a, c, d);
+        } else if (L.flip) {
+          soup_.add_facet({a, d, c, b});
+        } else {
+          soup_.add_facet({a, b, c, d});
+        }
+        continue;
+      }
       const double u0 = j * du, u1 = (j + 1) * du;
       if (tri) {
         emit({{a, u0, v0}, {b, u1, v0}, {c, u1, v1}});
