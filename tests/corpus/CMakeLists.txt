@@ -13,3 +13,11 @@ if(TARGET slideview AND EXISTS "${SLV_SHARED_DIR}/slide_corpus/UI_SLIDE/referenc
            COMMAND sh -c "env -u DISPLAY '$<TARGET_FILE:slideview>' --check --stats - '${SLV_SHARED_DIR}/slide_corpus/UI_SLIDE/reference_slf/CS284/readSTLuptile.slf' | grep -q '\"obrep\": {\"type\": \"object\", \"vertices\": 314, \"edges\": 936, \"facets\": 624, \"boundary_edges\": 0'")
   set_tests_properties(corpus_stl_tile_loads PROPERTIES LABELS corpus TIMEOUT 60)
 endif()
+# G2_3666quads.slf builds its surface from copies rotated by 120 and 180 degrees of
+# points typed with 1.732 for sqrt 3: the default weld (spec 11.3) closes every seam
+# (with 1e-6 of the diagonal, the old default, 72 boundary edges stayed).
+if(TARGET slideview AND EXISTS "${SLV_SHARED_DIR}/slide_corpus/UI_SLIDE/reference_slf/CS284/G2_3666quads.slf")
+  add_test(NAME corpus_g2_rotated_copies_weld
+           COMMAND sh -c "env -u DISPLAY '$<TARGET_FILE:slideview>' --check --stats - '${SLV_SHARED_DIR}/slide_corpus/UI_SLIDE/reference_slf/CS284/G2_3666quads.slf' | grep -q '\"oSubdivSurf\": {\"type\": \"subdivision\", \"vertices\": 46, \"edges\": 96, \"facets\": 48, \"boundary_edges\": 0, \"genus\": 2'")
+  set_tests_properties(corpus_g2_rotated_copies_weld PROPERTIES LABELS corpus TIMEOUT 60)
+endif()

@@ -105,22 +105,37 @@ std::string MergeResult::summary() const {
   return os.str();
 }
 
+double default_weld_epsilon(double merged_diagonal, double smallest_piece_diagonal) {
+  constexpr double kOfScene = 1e-4, kOfPiece = 4e-4;
+  double eps = kOfScene * merged_diagonal;
+  if (smallest_piece_diagonal > 0) eps = std::min(eps, kOfPiece * smallest_piece_diagonal);
+  return eps;
+}
+
 MergeResult merge_pieces(const std::vector<MergePiece>& pieces, double mergeepsilon, qe::Mesh& out) {
   MergeResult r;
   // Transformed positions of every input vertex, and the bounding box.
   std::vector<glm::dvec3> world;
   glm::dvec3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
   bool all_normals = !pieces.empty(), all_texcoords = !pieces.empty();
+  double smallest_piece = 0;  // the smallest diagonal of a piece with facets, as placed
   for (const MergePiece& p : pieces) {
     r.piece_vertex_start.push_back(uint32_t(world.size()));
     if (!p.soup) continue;
+    glm::dvec3 plo(std::numeric_limits<double>::infinity()), phi(-std::numeric_limits<double>::infinity());
     for (const glm::dvec3& v : p.soup->positions) {
       const glm::dvec3 w = apply(p.transform, v);
       world.push_back(w);
       if (std::isfinite(w.x) && std::isfinite(w.y) && std::isfinite(w.z)) {
-        lo = glm::min(lo, w);
-        hi = glm::max(hi, w);
+        plo = glm::min(plo, w);
+        phi = glm::max(phi, w);
       }
+    }
+    if (phi.x >= plo.x) {
+      lo = glm::min(lo, plo);
+      hi = glm::max(hi, phi);
+      const double d = glm::length(phi - plo);
+      if (p.soup->facet_count() > 0 && d > 0 && (smallest_piece == 0 || d < smallest_piece)) smallest_piece = d;
     }
     all_normals &= p.soup->normals.size() == p.soup->positions.size() && !p.soup->positions.empty();
     all_texcoords &= p.soup->texcoords.size() == p.soup->positions.size() && !p.soup->positions.empty();
@@ -128,7 +143,7 @@ MergeResult merge_pieces(const std::vector<MergePiece>& pieces, double mergeepsi
   r.piece_vertex_start.push_back(uint32_t(world.size()));
   r.input_vertices = world.size();
   const double diag = world.empty() || !(hi.x >= lo.x) ? 0.0 : glm::length(hi - lo);
-  r.epsilon = mergeepsilon > 0 ? mergeepsilon : 1e-6 * diag;
+  r.epsilon = mergeepsilon > 0 ? mergeepsilon : default_weld_epsilon(diag, smallest_piece);
 
   // Weld.
   qe::PolygonSoup& s = r.soup;

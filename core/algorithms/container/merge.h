@@ -5,8 +5,7 @@
 // brings it into the container's frame. merge_pieces transforms the positions,
 // reverses the facets of pieces whose transform mirrors (negative determinant, so the
 // merged surface stays consistently oriented), welds vertices closer than the merge
-// epsilon (spec 11.3: default 1e-6 x the diagonal of the merged bounding box) with a
-// spatial hash grid, and builds the mesh through qe::build_mesh. Sharp edges, corner
+// epsilon (default_weld_epsilon below, spec 11.3) with a spatial hash grid, and builds the mesh through qe::build_mesh. Sharp edges, corner
 // flags and vertex sharpness survive the welding. Unmatched edges are boundary edges:
 // the result says how many and which facets of which instance they come from.
 #pragma once
@@ -48,6 +47,16 @@ struct MergeResult {
   // "4 boundary edges: square#5 facets 0" plus the build report's other repairs; "" when clean.
   std::string summary() const;
 };
+
+// The default weld distance (spec 11.3, decided 2026-12-21): 1e-4 of the diagonal of
+// the merged bounding box, but at most 4e-4 of the smallest piece's own diagonal (a
+// piece with facets, as placed). Copies that SLIDE users make by rotating parts with
+// constants typed to three or four digits (1.732 for sqrt 3, 0.866 for its half: a
+// relative error of 3e-5) miss each other by that error times their distance from the
+// centre of rotation, well under 1e-4 of the scene; vertices a thousandth of a part's
+// size apart are more than twice the cap apart, so they stay distinct. 0 when there
+// is nothing to weld.
+double default_weld_epsilon(double merged_diagonal, double smallest_piece_diagonal);
 
 // mergeepsilon <= 0 selects the default. A piece with a null soup is skipped.
 MergeResult merge_pieces(const std::vector<MergePiece>& pieces, double mergeepsilon, qe::Mesh& out);

@@ -26,7 +26,7 @@ TEST(Merge, SixSquaresMakeACube) {
   EXPECT_EQ(t.genus, 0);
   EXPECT_EQ(t.components.size(), 1u);
   EXPECT_NEAR(test::signed_volume(m), 1.0, 1e-12);
-  EXPECT_NEAR(r.epsilon, 1e-6 * std::sqrt(3.0), 1e-15);
+  EXPECT_NEAR(r.epsilon, 1e-4 * std::sqrt(3.0), 1e-15);  // default_weld_epsilon: 1e-4 of the diagonal
   for (qe::Index v = 0; v < 8; ++v) EXPECT_EQ(qe::valence(m, v), 3u);
 }
 
@@ -87,6 +87,52 @@ TEST(Merge, SharpEdgesAndCornersSurviveWelding) {
   size_t corners = 0;
   for (qe::Index v = 0; v < m.vertex_count(); ++v) corners += m.vertex_corner[v];
   EXPECT_EQ(corners, 1u);
+}
+
+// Spec 11.3: the default weld closes copies rotated from hand-typed constants. A
+// wedge of a disc of radius 10 has its second rim vertex at (0.5, 0.866) x 10, typed to
+// three digits as SLIDE users do; five copies rotated by exactly 60 degrees each meet
+// it 2.5e-4 away (10 x the error of 0.866). With 1e-6 of the diagonal (the old
+// default) every seam stays open.
+TEST(Merge, DefaultWeldClosesRotatedCopiesOfHandTypedConstants) {
+  qe::PolygonSoup wedge;
+  wedge.positions = {{0, 0, 0}, {10, 0, 0}, {5, 8.66, 0}};
+  wedge.add_facet({0, 1, 2});
+  std::vector<MergePiece> pieces;
+  for (int k = 0; k < 6; ++k)
+    pieces.push_back({&wedge, glm::rotate(glm::dmat4(1.0), k * M_PI / 3, glm::dvec3(0, 0, 1)), "w" + std::to_string(k)});
+  qe::Mesh m;
+  const MergeResult r = merge_pieces(pieces, 0.0, m);
+  EXPECT_EQ(r.welded_vertices, 7u);    // the centre and six rim vertices
+  EXPECT_EQ(r.boundary_edges(), 6u);   // the rim only: every seam closed
+  EXPECT_EQ(qe::topology(m).genus, 0);
+  EXPECT_TRUE(qe::check_mesh(m).empty());
+  qe::Mesh old;
+  const MergeResult o = merge_pieces(pieces, 1e-6 * 20.0, old);
+  EXPECT_EQ(o.welded_vertices, 13u);  // the centre welds; the 12 rim vertices do not
+  EXPECT_EQ(o.boundary_edges(), 18u);
+}
+
+// ... while vertices a thousandth of a part's size apart stay apart, even when the
+// part is small in a large scene (the cap: 4e-4 of the smallest piece's diagonal).
+TEST(Merge, DefaultWeldKeepsAThousandthOfAPartApart) {
+  qe::PolygonSoup small;  // two triangles of size 1 whose tips are 1e-3 apart
+  small.positions = {{0, 0, 0}, {1, 0, 0}, {0.5, 1, 0}, {0.5 + 1e-3, 1, 0}, {1.5, 0, 0}, {1, 0, 0}};
+  small.add_facet({0, 1, 2});
+  small.add_facet({5, 4, 3});
+  qe::PolygonSoup big = test::square();
+  for (const double scene_scale : {1.0, 100.0}) {
+    std::vector<MergePiece> pieces = {{&small, glm::dmat4(1.0), "small"}};
+    if (scene_scale > 1) pieces.push_back({&big, glm::scale(glm::dmat4(1.0), glm::dvec3(scene_scale)), "big"});
+    qe::Mesh m;
+    const MergeResult r = merge_pieces(pieces, 0.0, m);
+    EXPECT_LT(r.epsilon, 1e-3) << "scene scale " << scene_scale;
+    // (1, 0, 0) twice welds; the tips stay two.
+    EXPECT_EQ(r.welded_vertices, 5u + (scene_scale > 1 ? 4u : 0u)) << "scene scale " << scene_scale;
+  }
+  EXPECT_NEAR(default_weld_epsilon(1000.0, 1.0), 4e-4, 1e-18);
+  EXPECT_NEAR(default_weld_epsilon(10.0, 100.0), 1e-3, 1e-18);
+  EXPECT_EQ(default_weld_epsilon(0.0, 0.0), 0.0);
 }
 
 TEST(Merge, EpsilonDecidesWhatWelds) {
