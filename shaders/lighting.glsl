@@ -7,9 +7,14 @@
 //               times cos(off-axis angle)^angularfalloff, and zero outside `angle`.
 // A texture (surface.frag.glsl) replaces the material colour by the texel: it is
 // what ambient and diffuse light reflect, and what tints a metallic highlight.
-// specular:     ks * max(r.v, 0)^exponent * mix(light colour, light colour * material
-//               colour, metallic): plastic highlights are the light's colour, metallic
-//               ones are tinted by the surface.
+// specular:     ks * max(n.h, 0)^exponent * mix(light colour, light colour * material
+//               colour, metallic), only where n.l > 0: plastic highlights are the
+//               light's colour, metallic ones are tinted by the surface.
+//
+// As fixed-function OpenGL (which SLIDE drew with) by default: an infinite viewer
+// (the direction to the eye is the camera's axis everywhere, u_view_dir, not the
+// direction to the eye point, so a flat face under a parallel camera has one colour)
+// and Blinn's half vector h = normalize(l + v).
 #define SLV_MAX_LIGHTS 8
 #define SLV_AMBIENT 0
 #define SLV_DIRECTIONAL 1
@@ -23,6 +28,7 @@ uniform vec3 u_light_pos[SLV_MAX_LIGHTS];     // world
 uniform vec3 u_light_dir[SLV_MAX_LIGHTS];     // world, unit, the way the light shines
 uniform vec4 u_light_param[SLV_MAX_LIGHTS];   // deaddistance, falloff, angularfalloff, cos(angle)
 uniform vec3 u_eye;                           // world camera position
+uniform vec3 u_view_dir;                      // world, unit: towards the viewer (camera +z)
 uniform vec3 u_mat_color;
 uniform vec4 u_mat_k;                         // ka, kd, ks, exponent
 uniform float u_mat_metallic;
@@ -42,7 +48,7 @@ float slv_attenuation(int i, vec3 to_light, float dist) {
 // Lit colour at world point p with unit normal n (already facing the viewer's side),
 // for a surface whose colour there is `base` (u_mat_color, or a texel).
 vec3 slv_shade_base(vec3 p, vec3 n, vec3 base) {
-  vec3 v = normalize(u_eye - p);
+  vec3 v = u_view_dir;
   vec3 sum = vec3(0.0);
   for (int i = 0; i < u_num_lights && i < SLV_MAX_LIGHTS; ++i) {
     vec3 lc = u_light_color[i];
@@ -63,8 +69,8 @@ vec3 slv_shade_base(vec3 p, vec3 n, vec3 base) {
     float ndl = dot(n, l);
     if (ndl <= 0.0 || att <= 0.0) continue;
     sum += att * u_mat_k.y * ndl * lc * base;
-    vec3 r = reflect(-l, n);
-    float s = pow(max(dot(r, v), 0.0), max(u_mat_k.w, 1e-3));
+    vec3 h = normalize(l + v);
+    float s = pow(max(dot(n, h), 0.0), max(u_mat_k.w, 1e-3));
     sum += att * u_mat_k.z * s * mix(lc, lc * base, u_mat_metallic);
   }
   return sum;

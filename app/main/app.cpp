@@ -206,6 +206,7 @@ int App::run_headless() {
                    error.c_str());
       return finish(1);
     }
+    display_->render_toggles().boundary = options_.boundary;
   }
   for (const std::string& s : options_.scripts) {
     if (exit_requested_) break;

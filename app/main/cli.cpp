@@ -31,6 +31,7 @@ options:
   --check                 parse, run tclinit, build the scene, print diagnostics; no rendering
   --safe                  run the scene's Tcl in a safe interpreter (no exec/open/socket/load)
   --gl osmesa|egl         headless GL backend (default osmesa)
+  --boundary on|off       the red highlight of boundary edges (default on; key b toggles)
   -v, --verbose           say what happens
   --version, --help
 
@@ -81,7 +82,7 @@ bool parse_command_line(int argc, char** argv, Options* o, std::string* error) {
         a.rfind("--set=", 0) != 0 && a.rfind("--export=", 0) != 0 && a.rfind("--eval=", 0) != 0) {
       size_t eq = a.find('=');
       std::string name = a.substr(0, eq), val = a.substr(eq + 1);
-      if (name == "--size" || name == "--frames" || name == "--dt" || name == "--gl" ||
+      if (name == "--size" || name == "--frames" || name == "--dt" || name == "--gl" || name == "--boundary" ||
           name == "--stats" || name == "--screenshot" || name == "--script") {
         a = name;
         v = val;
@@ -158,6 +159,14 @@ bool parse_command_line(int argc, char** argv, Options* o, std::string* error) {
         return false;
       }
       o->exports.emplace_back(s.substr(0, eq), s.substr(eq + 1));
+    } else if (a == "--boundary") {
+      std::string s;
+      if (!value(&s)) return false;
+      if (s != "on" && s != "off") {
+        *error = "--boundary: expected on or off; got '" + s + "'";
+        return false;
+      }
+      o->boundary = s == "on";
     } else if (a == "--gl") {
       if (!value(&o->gl)) return false;
       if (o->gl != "osmesa" && o->gl != "egl") {

@@ -23,6 +23,7 @@ struct Options {
   bool safe = false;
   std::string gl = "osmesa";
   bool verbose = false;
+  bool boundary = true;            // --boundary on|off: the red boundary highlight at start
   bool version = false, help = false;
   bool frames_given = false;
 };

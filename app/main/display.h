@@ -4,6 +4,7 @@
 #include <memory>
 #include <string>
 
+#include "render/renderer.h"
 #include "scene/draw_list.h"
 
 namespace slv::app {
@@ -17,6 +18,8 @@ class Display {
   virtual bool draw(const scene::Frame& frame, std::string* error) = 0;
   // Draws the first window of `frame` and writes it to a PNG file.
   virtual bool screenshot(const scene::Frame& frame, const std::string& path, std::string* error) = 0;
+  // What is drawn besides the surfaces (the command line sets the start, keys toggle).
+  virtual render::RenderToggles& render_toggles() = 0;
 };
 
 // Offscreen (OSMesa or EGL). width/height 0 = each window's size hint.

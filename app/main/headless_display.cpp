@@ -29,6 +29,8 @@ class HeadlessDisplay : public Display {
     return true;
   }
 
+  render::RenderToggles& render_toggles() override { return toggles_; }
+
   bool draw(const scene::Frame& f, std::string* error) override {
     for (const scene::WindowFrame& w : f.windows)
       if (!draw_window(w, f, error)) return false;

@@ -152,6 +152,8 @@ class WindowDisplay : public Display {
     vw.framed = true;
   }
 
+  render::RenderToggles& render_toggles() override { return toggles; }
+
   bool draw(const scene::Frame& f, std::string* error) override {
     if (!ensure_windows(f, error)) return false;
     for (const scene::WindowFrame& wf : f.windows) {
@@ -352,6 +354,7 @@ int App::run_windowed() {
   WindowDisplay* wd = owned.get();
   std::error_code ec;
   wd->shot_dir = std::filesystem::current_path(ec).string();
+  wd->toggles.boundary = options_.boundary;
   display_ = std::move(owned);
   step();
   std::string error;

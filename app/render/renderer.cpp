@@ -270,9 +270,10 @@ void Renderer::draw_item(const scene::DrawItem& item, const scene::Frame& frame,
 void Renderer::draw_overlay(const scene::Overlay& o, const ViewState& vs, bool on_top_pass) {
   if (!vs.toggles->shows(o.kind)) return;
   const glm::mat4 mvp = vs.view_proj * o.model;
+  // The boundary highlight lies on control-mesh edges too: a larger pull wins it the tie.
+  const float bias = o.kind == scene::OverlayKind::Boundary ? 2.0f * kOverlayDepthBias : kOverlayDepthBias;
   if (o.lines.on_top == on_top_pass)
-    draw_lines(o.lines.points, mvp, o.lines.color, o.lines.width_px,
-               on_top_pass ? 0.0f : kOverlayDepthBias, vs);
+    draw_lines(o.lines.points, mvp, o.lines.color, o.lines.width_px, on_top_pass ? 0.0f : bias, vs);
   if (!on_top_pass) draw_points(o.points.points, mvp, o.points.color, o.points.size_px, vs);
 }
 
@@ -331,6 +332,9 @@ void Renderer::draw(const scene::WindowFrame& window, const scene::Frame& frame,
     surface_.use();
     set_lights(v);
     glUniform3fv(surface_.loc("u_eye"), 1, glm::value_ptr(v.eye));
+    // The camera's +z axis in world space: the infinite viewer's direction (lighting.glsl).
+    const glm::vec3 view_dir = glm::normalize(glm::vec3(glm::inverse(v.view)[2]));
+    glUniform3fv(surface_.loc("u_view_dir"), 1, glm::value_ptr(view_dir));
     const glm::mat3 view_rot(v.view);
     glUniformMatrix3fv(surface_.loc("u_view_rot"), 1, GL_FALSE, glm::value_ptr(view_rot));
     glUniform1i(surface_.loc("u_tex"), 0);

@@ -79,8 +79,16 @@ void ContainerNode::publish(bool topology_changed) {
   const qe::Mesh* r = result_mesh();
   static const qe::Mesh empty;
   publisher_.publish(r ? *r : empty, out_, stats_, topology_changed);
-  // Boundary edges of the merged control mesh, drawn red over everything.
-  if (needs_closed()) set_overlay(out_.overlays, boundary_overlay(control_));
+  // Boundary edges where they are on the drawn surface: the result's (a subdivision's
+  // refined rim), listed once per topology; the control mesh's while there is no result.
+  if (needs_closed()) {
+    const qe::Mesh& drawn = r && r->edge_count() > 0 ? *r : control_;
+    if (topology_changed || boundary_source_ != &drawn) {
+      boundary_edges_ = boundary_edge_list(drawn);
+      boundary_source_ = &drawn;
+    }
+    set_overlay(out_.overlays, boundary_overlay(drawn, boundary_edges_));
+  }
   // Closed-mesh nodes report what the merge left open; the others their result's.
   if (needs_closed()) stats_.boundary_edges = merge_.boundary_edges();
 }

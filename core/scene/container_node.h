@@ -53,6 +53,9 @@ class ContainerNode : public GeometryNode {
   std::vector<MergeInputPiece> gathered_;
   std::vector<algo::MergePiece> pieces_;
   MeshPublisher publisher_;
+  // The boundary edges of the drawn mesh (result or control), listed per topology.
+  std::vector<qe::Index> boundary_edges_;
+  const qe::Mesh* boundary_source_ = nullptr;
   // The pieces' signatures this frame, and those the control mesh was made from.
   uint64_t pieces_topology_ = 0, pieces_geometry_ = 0, merged_topology_ = 0, merged_geometry_ = 0;
 };

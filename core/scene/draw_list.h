@@ -44,7 +44,7 @@ enum class TextureMode {
 
 struct Material {
   glm::vec3 color{0.5f, 0.5f, 0.5f};
-  float ka = 1.0f, kd = 1.0f, ks = 1.0f;  // reflectivity
+  float ka = 1.0f, kd = 1.0f, ks = 0.0f;  // reflectivity (the declared default, slf/schema.cpp)
   float exponent = 1.0f;
   float metallic = 0.0f;
   // The bitmap's pixels (shared by every surface on the same file; the renderer keys

@@ -58,18 +58,29 @@ void mesh_stats(const qe::Mesh& m, NodeStats& s) {
   s.bbox_max = hi;
 }
 
-Overlay boundary_overlay(const qe::Mesh& m) {
+Overlay boundary_overlay(const qe::Mesh& m) { return boundary_overlay(m, boundary_edge_list(m)); }
+
+std::vector<qe::Index> boundary_edge_list(const qe::Mesh& m) {
+  std::vector<qe::Index> edges;
+  qe::for_each_live_edge(m, [&](qe::Index ed) {
+    if (m.is_boundary_edge(ed)) edges.push_back(ed);
+  });
+  return edges;
+}
+
+Overlay boundary_overlay(const qe::Mesh& m, const std::vector<qe::Index>& edges) {
   Overlay o;
   o.kind = OverlayKind::Boundary;
   o.lines.color = glm::vec4(1.0f, 0.05f, 0.05f, 1.0f);
-  o.lines.width_px = 4.0f;
-  o.lines.on_top = true;
-  qe::for_each_live_edge(m, [&](qe::Index ed) {
-    if (!m.is_boundary_edge(ed)) return;
-    qe::QEdge e = qe::primal(ed);
+  o.lines.width_px = 2.5f;
+  o.lines.on_top = false;
+  o.lines.points.reserve(2 * edges.size());
+  for (qe::Index ed : edges) {
+    if (!m.edge_alive(ed)) continue;
+    const qe::QEdge e = qe::primal(ed);
     o.lines.points.push_back(glm::vec3(m.position[m.org(e)]));
     o.lines.points.push_back(glm::vec3(m.position[m.dest(e)]));
-  });
+  }
   return o;
 }
 

@@ -13,8 +13,13 @@ namespace slv::scene {
 // genus, bbox).
 void mesh_stats(const qe::Mesh& m, NodeStats& stats);
 
-// Boundary edges as red on-top thick lines; edges as a yellow wireframe.
+// Boundary edges as red lines, depth-tested (drawn where the boundary is visible on
+// the surface, not through the model); edges as a yellow wireframe. The edge list
+// form is for nodes that keep it between position updates (boundary_edge_list once
+// per topology).
 Overlay boundary_overlay(const qe::Mesh& m);
+std::vector<qe::Index> boundary_edge_list(const qe::Mesh& m);
+Overlay boundary_overlay(const qe::Mesh& m, const std::vector<qe::Index>& edges);
 Overlay wire_overlay(const qe::Mesh& m, OverlayKind kind, glm::vec4 color, float width);
 Overlay facet_wire_overlay(const FacetSet& f, OverlayKind kind, glm::vec4 color, float width);
 

@@ -267,9 +267,14 @@ Table::Table() {
   };
 
   // ---- attributes and basic geometry (spec 3.1-3.5, 3.7-3.16) ----
+  // reflectivity defaults to (1 1 0): no highlight unless ks is written. The original
+  // docs' tclinit column says {1.0 1.0 0.0}, and the old viewer's screenshots agree:
+  // surfaces that write no reflectivity show ambient + diffuse only (lit lime
+  // (115,154,0) = 0.75 x (0.6 0.8 0)), where ks = 1 would whiten them
+  // (docs/compatibility.md, "Lighting").
   add(make("surface", Category::Attribute, true, {},
            Fields{triple("color", "( r g b )", {0.5, 0.5, 0.5}),
-                  triple("reflectivity", "( ka kd ks )", {1.0, 1.0, 1.0}), num("exponent", 1.0),
+                  triple("reflectivity", "( ka kd ks )", {1.0, 1.0, 0.0}), num("exponent", 1.0),
                   num("metallic", 0.0),
                   bitmap()} +
                rib()));
