@@ -438,6 +438,41 @@ TEST_F(RendererGolden, EachLightTypeFollowsTheModel) {
   expect_golden(img, "light_types");
 }
 
+// Fixed-function lighting's infinite viewer (lighting.glsl): with a directional light the
+// highlight depends on the normal alone, so a flat face is one colour under a parallel
+// and under a perspective camera alike. (A local viewer, the direction to the eye
+// point, made one flat gear face of GearMovie.slf range from (94,94,187) to
+// (196,196,255).) The expected value is the formula: kd n.l + ks (n.h)^e with h between
+// the light and the camera axis.
+TEST_F(RendererGolden, FlatFaceIsOneColourUnderEitherCamera) {
+  scene::MeshBuffers quad = make_quad(11, 6.0f);
+  const glm::vec3 c(0.3f, 0.3f, 0.7f);
+  const glm::vec3 light_dir = glm::normalize(glm::vec3(0.3f, -0.5f, -0.8f));
+  for (const bool perspective : {false, true}) {
+    View v = look_at_view({0, 0, 5}, {0, 0, 0}, perspective ? 0.04f : 1.2f, perspective);  // the quad fills the view
+    v.lights = {directional(light_dir)};
+    scene::DrawItem it = item(quad, glm::mat4(1.0f), c, scene::Shading::Phong);
+    it.material.ka = 0.0f;
+    it.material.kd = 0.6f;
+    it.material.ks = 0.5f;
+    it.material.exponent = 8.0f;
+    v.items = {it};
+    Image img = render(window_with({v}));
+    const glm::vec3 l = -light_dir, h = glm::normalize(l + glm::vec3(0, 0, 1));
+    const glm::vec3 want = 0.6f * l.z * c + 0.5f * std::pow(h.z, 8.0f) * glm::vec3(1.0f);
+    int lo = 255, hi = 0;
+    for (int y = 10; y < H - 10; y += 7)
+      for (int x = 10; x < W - 10; x += 7) {
+        const Px p = pixel(img, x, y);
+        ASSERT_FALSE(is_background(p)) << x << "," << y;
+        lo = std::min(lo, p[2]);
+        hi = std::max(hi, p[2]);
+      }
+    EXPECT_LE(hi - lo, 1) << (perspective ? "perspective" : "parallel");
+    EXPECT_TRUE(near(pixel(img, W / 2, H / 2), want, 2)) << str(pixel(img, W / 2, H / 2));
+  }
+}
+
 TEST_F(RendererGolden, BatchesUseFrameMaterials) {
   scene::MeshBuffers cube = make_cube(10);
   cube.batches = {{0, 6, 0}, {6, 6, 1}};  // faces +x,-x,+y: material 0; the rest: 1
