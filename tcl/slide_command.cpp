@@ -76,8 +76,10 @@ int cmd_delete(Session& s, Tcl_Interp* interp, const Words& w) {
 }
 
 int cmd_set(Session& s, Tcl_Interp* interp, const Words& w) {
-  if (w.size() < 4 || (w.size() - 2) % 2 != 0)
-    return fail(interp, "wrong # args: should be \"slide set TYPE ID -option value ?-option value ...?\"");
+  // An option takes the words up to the next option, as in `slide create`: `slide set
+  // camera cam -frustum {-1 -1 -10} {1 1 -0.1}` gives frustum both of its lists.
+  if (w.size() < 4 || w[2].size() < 2 || w[2][0] != '-')
+    return fail(interp, "wrong # args: should be \"slide set TYPE ID -option value ?value ...? ?-option ...?\"");
   scene::Node* n = s.scene().find(w[0], w[1]);
   const slf::Statement* old = n ? s.scene().statement_of(n) : nullptr;
   if (!old) return fail(interp, "slide set: no " + w[0] + " named '" + w[1] + "'");
@@ -85,7 +87,12 @@ int cmd_set(Session& s, Tcl_Interp* interp, const Words& w) {
   opts.insert(opts.end(), w.begin() + 2, w.end());
   std::string error;
   auto upd = build(s, interp, w[0], opts, &error);
-  if (!upd) return fail(interp, "slide set " + w[0] + " " + w[1] + ": " + error);
+  if (!upd) {
+    // The statement builder names the command it was made for: say `slide set` once.
+    const std::string made_for = "slide create " + w[0] + " " + w[1] + ": ";
+    if (error.rfind(made_for, 0) == 0) error.erase(0, made_for.size());
+    return fail(interp, "slide set " + w[0] + " " + w[1] + ": " + error);
+  }
   slf::Statement merged = slf::with_fields_replaced(*old, upd->fields);
   s.scene().add(merged);
   return TCL_OK;

@@ -40,9 +40,11 @@ for f in framebuffer window; do
   note "headless.png vs $f.png: $n pixels differ by more than 10%"
   [ "$n" -le 1536 ] || fail "$f.png differs from the headless render in $n pixels (> 1536)"
 done
-# The picture is not trivially empty: shaded meshes give hundreds of colours, an
-# empty or black frame one or two.
+# The picture is not trivially empty: the tetrahedron's lit facets, the floor (one
+# colour: a flat face under a directional light and the infinite viewer) and their
+# anti-aliased edges give a few dozen colours (31 today); an empty or black frame one
+# or two.
 k=$(identify -format '%k' "$WORK/headless.png")
 note "headless.png has $k distinct colours"
-[ "$k" -ge 50 ] || fail "headless.png looks empty ($k colours)"
+[ "$k" -ge 20 ] || fail "headless.png looks empty ($k colours)"
 note "PASS"

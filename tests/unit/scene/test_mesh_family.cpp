@@ -68,7 +68,7 @@ TEST(MeshFamily, CubeWithAFaceLeftOutHasFourBoundaryEdgesReportedAndDrawn) {
   for (const auto& o : f.windows.at(0).views.at(0).overlays)
     if (o.kind == scene::OverlayKind::Boundary) {
       red_segments += o.lines.points.size() / 2;
-      EXPECT_TRUE(o.lines.on_top);
+      EXPECT_FALSE(o.lines.on_top);  // depth-tested: drawn where the boundary is visible
       EXPECT_GT(o.lines.color.r, 0.9f);
     }
   EXPECT_EQ(red_segments, 4u);

@@ -386,3 +386,17 @@ tclinit { source SLIDEUI.tcl }
   EXPECT_FALSE(has_error("SLIDEUI")) << diags.format_all();
   EXPECT_EQ(eval("info commands CreateRadioButtonFrame"), "CreateRadioButtonFrame");
 }
+
+// `slide set` takes an option's values as `slide create` does: every word up to the next
+// option (a frustum's two lists); a bad value names `slide set`, once.
+TEST_F(TclFixture, SlideSetTakesMultiValueOptions) {
+  start("camera cam projection SLF_PARALLEL endcamera\n");
+  EXPECT_EQ(eval("slide set camera cam -frustum {-2 -1 -10} {2 1 -0.5} -projection $SLF_PERSPECTIVE"), "");
+  EXPECT_EQ(eval("slide get camera cam -frustum"), "{-2 -1 -10} {2 1 -0.5}");
+  EXPECT_EQ(eval("slide get camera cam -projection"), eval("set SLF_PERSPECTIVE"));
+  const std::string bad = eval("slide set camera cam -frustum {1 2} {3 4 5}");
+  EXPECT_EQ(bad.rfind("ERROR: slide set camera cam: ", 0), 0u) << bad;
+  EXPECT_EQ(bad.find("slide create"), std::string::npos) << bad;
+  EXPECT_EQ(eval("slide set camera cam -frustum").rfind("ERROR: ", 0), 0u);
+  EXPECT_EQ(eval("slide set camera cam frustum {1 1 1}").rfind("ERROR: wrong # args", 0), 0u);
+}
