@@ -9,6 +9,10 @@ uniform int u_mode;      // 0 flat, 1 gouraud, 2 phong, 3 unlit
 uniform int u_tex_mode;  // 0 none, 1 SLF_TEXMAP, 2 SLF_ENVMAP
 uniform sampler2D u_tex;
 uniform mat3 u_view_rot; // world to eye rotation (the sphere map is in eye space)
+uniform mat3 u_normal_matrix;        // as in the vertex stage
+uniform samplerBuffer u_facet_normals;  // FLAT: one model-space normal per triangle
+uniform int u_facet_mode;            // 1: read them; 0: the triangle's own plane
+uniform int u_triangle_base;         // the draw call's first triangle (batches)
 
 out vec4 o_color;
 
@@ -31,8 +35,14 @@ void main() {
     return;
   }
   vec3 n;
-  if (u_mode == 0) {
-    // The facet's own plane from screen-space derivatives: in GL's window
+  if (u_mode == 0 && u_facet_mode == 1) {
+    // The whole facet's normal (a non-planar quad is one colour), turned to the side
+    // seen (HOLLOW back faces are lit on their own side).
+    vec3 fn = texelFetch(u_facet_normals, gl_PrimitiveID + u_triangle_base).xyz;
+    n = normalize(u_normal_matrix * fn);
+    if (!gl_FrontFacing) n = -n;
+  } else if (u_mode == 0) {
+    // The triangle's own plane from screen-space derivatives: in GL's window
     // coordinates (x right, y up) this cross product always points at the viewer,
     // which is the "flip on back faces" that HOLLOW asks for.
     n = normalize(cross(dFdx(v_world), dFdy(v_world)));

@@ -2,6 +2,8 @@
 
 #include <vector>
 
+#include <glm/geometric.hpp>
+
 namespace slv::render {
 namespace {
 
@@ -39,8 +41,9 @@ MeshCache::~MeshCache() { clear(); }
 
 void MeshCache::release(GpuMesh& g) {
   if (!glDeleteBuffers) return;  // GL already gone
-  GLuint bufs[] = {g.vbo_pos, g.vbo_nrm, g.vbo_col, g.vbo_uv, g.ebo_tri, g.ebo_edge};
-  glDeleteBuffers(6, bufs);
+  GLuint bufs[] = {g.vbo_pos, g.vbo_nrm, g.vbo_col, g.vbo_uv, g.ebo_tri, g.ebo_edge, g.tbo_facet};
+  glDeleteBuffers(7, bufs);
+  if (g.tex_facet) glDeleteTextures(1, &g.tex_facet);
   GLuint vaos[] = {g.vao_tri, g.vao_edge};
   glDeleteVertexArrays(2, vaos);
   g = GpuMesh{};
@@ -51,11 +54,52 @@ void MeshCache::clear() {
   entries_.clear();
 }
 
+// id 0 means "not assigned": fall back to the object's address, which is at least
+// stable for as long as the object lives.
+uint64_t MeshCache::key(const scene::MeshBuffers& m) {
+  return m.id ? m.id : (reinterpret_cast<uintptr_t>(&m) | (uint64_t{1} << 63));
+}
+
+GLuint MeshCache::facet_normals(const scene::MeshBuffers& m) {
+  auto it = entries_.find(key(m));
+  if (it == entries_.end() || m.facet_triangles.empty()) return 0;
+  GpuMesh& g = it->second;
+  const size_t tris = m.triangles.size() / 3;
+  if (g.tex_facet && g.facet_geometry_version == m.geometry_version && g.facet_topology_version == m.topology_version)
+    return g.tex_facet;
+  // A facet's normal is the sum of its fan triangles' cross products (Newell's normal
+  // of the polygon), the same for each of its triangles.
+  facet_scratch_.assign(tris, glm::vec4(0.0f, 0.0f, 1.0f, 0.0f));
+  const size_t n = m.positions.size();
+  size_t t = 0;
+  for (uint32_t k : m.facet_triangles) {
+    glm::vec3 sum(0.0f);
+    for (uint32_t i = 0; i < k && t + i < tris; ++i) {
+      const uint32_t* v = &m.triangles[3 * (t + i)];
+      if (v[0] >= n || v[1] >= n || v[2] >= n) continue;
+      sum += glm::cross(m.positions[v[1]] - m.positions[v[0]], m.positions[v[2]] - m.positions[v[0]]);
+    }
+    const float len = glm::length(sum);
+    const glm::vec3 unit = len > 0 ? sum / len : glm::vec3(0.0f, 0.0f, 1.0f);
+    for (uint32_t i = 0; i < k && t < tris; ++i) facet_scratch_[t++] = glm::vec4(unit, 0.0f);
+  }
+  if (!g.tbo_facet) {
+    glGenBuffers(1, &g.tbo_facet);
+    glGenTextures(1, &g.tex_facet);
+  }
+  glBindBuffer(GL_TEXTURE_BUFFER, g.tbo_facet);
+  glBufferData(GL_TEXTURE_BUFFER, static_cast<GLsizeiptr>(tris * sizeof(glm::vec4)), facet_scratch_.data(),
+               GL_DYNAMIC_DRAW);
+  glBindTexture(GL_TEXTURE_BUFFER, g.tex_facet);
+  glTexBuffer(GL_TEXTURE_BUFFER, GL_RGBA32F, g.tbo_facet);
+  glBindBuffer(GL_TEXTURE_BUFFER, 0);
+  g.facet_geometry_version = m.geometry_version;
+  g.facet_topology_version = m.topology_version;
+  return g.tex_facet;
+}
+
 const GpuMesh& MeshCache::get(const scene::MeshBuffers& m, uint64_t frame) {
-  // id 0 means "not assigned": fall back to the object's address, which is at least
-  // stable for as long as the object lives.
-  uint64_t key = m.id ? m.id : (reinterpret_cast<uintptr_t>(&m) | (uint64_t{1} << 63));
-  auto [it, fresh] = entries_.try_emplace(key);
+  auto [it, fresh] = entries_.try_emplace(key(m));
   GpuMesh& g = it->second;
   g.last_used = frame;
   if (fresh) {

@@ -8,6 +8,9 @@
 
 #include <cstdint>
 #include <unordered_map>
+#include <vector>
+
+#include <glm/vec4.hpp>
 
 #include "scene/draw_list.h"
 
@@ -20,6 +23,11 @@ struct GpuMesh {
   uint64_t topology_version = 0, geometry_version = 0;
   size_t vertex_count = 0, triangle_index_count = 0, edge_index_count = 0;
   bool has_normals = false, has_colors = false, has_texcoords = false;
+  // FLAT shading's facet normals, one per triangle, in a buffer texture (made on first
+  // FLAT use, refreshed when the geometry changes): the fragment stage reads its
+  // triangle's by gl_PrimitiveID.
+  GLuint tbo_facet = 0, tex_facet = 0;
+  uint64_t facet_geometry_version = 0, facet_topology_version = 0;
   uint64_t last_used = 0;
 };
 
@@ -32,6 +40,9 @@ class MeshCache {
   ~MeshCache();
   // The GPU copy of `m`, uploaded or refreshed as needed, marked used in `frame`.
   const GpuMesh& get(const scene::MeshBuffers& m, uint64_t frame);
+  // The buffer texture of m's per-triangle facet normals (m must have been get() this
+  // frame), or 0 when m does not say which triangles make a facet.
+  GLuint facet_normals(const scene::MeshBuffers& m);
   // Frees entries idle for more than max_idle_frames.
   void collect(uint64_t frame, uint64_t max_idle_frames);
   void clear();
@@ -40,6 +51,8 @@ class MeshCache {
 
  private:
   static void release(GpuMesh& g);
+  static uint64_t key(const scene::MeshBuffers& m);
+  std::vector<glm::vec4> facet_scratch_;  // RGBA32F: core 3.3 buffer textures have no RGB32F
   std::unordered_map<uint64_t, GpuMesh> entries_;
   CacheStats stats_;
 };

@@ -242,6 +242,17 @@ void Renderer::draw_item(const scene::DrawItem& item, const scene::Frame& frame,
   } else {
     glDisable(GL_CULL_FACE);
   }
+  // FLAT lights whole facets: their normals in a buffer texture on unit 1.
+  GLuint facets = 0;
+  if (mode == 0 && !item.unlit && m.facet_triangles.size() > 0) facets = cache_.facet_normals(m);
+  glUniform1i(surface_.loc("u_facet_mode"), facets ? 1 : 0);
+  glUniform1i(surface_.loc("u_triangle_base"), 0);
+  if (facets) {
+    glActiveTexture(GL_TEXTURE1);
+    glBindTexture(GL_TEXTURE_BUFFER, facets);
+    glActiveTexture(GL_TEXTURE0);
+  }
+  surface_.use();
   glBindVertexArray(g.vao_tri);
   const size_t total_tris = g.triangle_index_count / 3;
   if (m.batches.empty()) {
@@ -255,6 +266,7 @@ void Renderer::draw_item(const scene::DrawItem& item, const scene::Frame& frame,
       size_t count = std::min<size_t>(b.triangle_count, total_tris - b.first_triangle);
       const bool own = b.surface >= 0 && static_cast<size_t>(b.surface) < frame.materials.size();
       set_material(own ? frame.materials[static_cast<size_t>(b.surface)] : item.material, g.has_texcoords);
+      glUniform1i(surface_.loc("u_triangle_base"), static_cast<GLint>(b.first_triangle));
       glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(count * 3), GL_UNSIGNED_INT,
                      reinterpret_cast<const void*>(static_cast<uintptr_t>(b.first_triangle) * 3 *
                                                    sizeof(uint32_t)));
@@ -338,6 +350,7 @@ void Renderer::draw(const scene::WindowFrame& window, const scene::Frame& frame,
     const glm::mat3 view_rot(v.view);
     glUniformMatrix3fv(surface_.loc("u_view_rot"), 1, GL_FALSE, glm::value_ptr(view_rot));
     glUniform1i(surface_.loc("u_tex"), 0);
+    glUniform1i(surface_.loc("u_facet_normals"), 1);
     for (const scene::DrawItem& it : v.items) draw_item(it, frame, vs);
 
     glEnable(GL_BLEND);  // overlay colours may be translucent

@@ -26,6 +26,11 @@ struct MeshBuffers {
   // topology (a rebuild), so the renderer uploads them with the indices.
   std::vector<glm::vec2> texcoords;
   std::vector<uint32_t> triangles;    // 3 indices per triangle (facets fan-triangulated)
+  // Per facet, in triangle order: how many consecutive triangles it was cut into, so
+  // FLAT shading can light a whole facet with one normal (a non-planar quad is one
+  // colour, as in SLIDE, not two). Changes with the topology only; may be empty (then
+  // each triangle is shaded by its own plane).
+  std::vector<uint32_t> facet_triangles;
   std::vector<uint32_t> edges;        // 2 indices per polygon edge (for WIRE and LOD EDGES)
   // Consecutive triangle ranges with their own surface (faces with a `surface` field).
   struct Batch {

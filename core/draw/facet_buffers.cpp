@@ -55,6 +55,7 @@ void build_buffers(const FacetSet& f, MeshBuffers& out) {
   out.triangles.clear();
   out.edges.clear();
   out.batches.clear();
+  out.facet_triangles.clear();
   std::set<std::pair<uint32_t, uint32_t>> seen;
   int current = -2;
   for (size_t fi = 0; fi + 1 < f.facet_start.size(); ++fi) {
@@ -75,6 +76,7 @@ void build_buffers(const FacetSet& f, MeshBuffers& out) {
         out.triangles.push_back(f.facet_vertices[b + j + 1]);
         out.batches.back().triangle_count += 1;
       }
+      out.facet_triangles.push_back(k - 2);
     }
     for (uint32_t j = 0; j < k; ++j) {
       uint32_t a = f.facet_vertices[b + j], c = f.facet_vertices[b + (j + 1) % k];

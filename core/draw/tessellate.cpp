@@ -103,6 +103,8 @@ void Tessellator::build(const qe::Mesh& mesh, MeshBuffers& out) {
                      [&](qe::Index a, qe::Index b) { return mesh.face_surface[a] < mesh.face_surface[b]; });
   out.triangles.clear();
   out.batches.clear();
+  out.facet_triangles.clear();
+  out.facet_triangles.reserve(faces.size());
   seam_source_.clear();
   seam_uv_.clear();
   seam_copies_.clear();
@@ -141,6 +143,7 @@ void Tessellator::build(const qe::Mesh& mesh, MeshBuffers& out) {
       out.triangles.push_back(drawn[i]);
       out.triangles.push_back(drawn[i + 1]);
     }
+    out.facet_triangles.push_back(n >= 3 ? n - 2 : 0);
     if (any_surface) out.batches.back().triangle_count = uint32_t(out.triangles.size() / 3) - out.batches.back().first_triangle;
   }
   loop_start_.push_back(uint32_t(loop_vertex_.size()));

@@ -473,6 +473,35 @@ TEST_F(RendererGolden, FlatFaceIsOneColourUnderEitherCamera) {
   }
 }
 
+// FLAT lights a whole facet with one normal (MeshBuffers::facet_triangles, read by
+// gl_PrimitiveID): a non-planar quad is one colour, as SLIDE drew it. Without the facet
+// list each triangle takes its own plane and the two halves differ.
+TEST_F(RendererGolden, FlatShadesAWholeNonPlanarFacetInOneColour) {
+  scene::MeshBuffers quad = make_quad(12, 2.4f);
+  quad.positions[2].z = 0.9f;  // lift one corner: the quad's two triangles tilt apart
+  quad.facet_triangles = {2};
+  quad.geometry_version += 1;
+  View v = look_at_view({0, 0, 5}, {0, 0, 0}, 1.5f, false);
+  v.lights = {directional(glm::normalize(glm::vec3(0.6f, -0.2f, -0.8f)))};
+  v.items = {item(quad, glm::mat4(1.0f), glm::vec3(0.8f, 0.6f, 0.4f))};
+  v.items[0].material.ka = 0.0f;
+  const View seen = v;
+  auto halves = [&](const Image& img) {
+    // Points inside the (0 1 2) and (0 2 3) triangles.
+    const glm::ivec2 a = project(seen, {0.6f, -0.6f, 0.1f}, 0, 0, W, H), b = project(seen, {-0.6f, 0.6f, 0.1f}, 0, 0, W, H);
+    return std::pair{pixel(img, a.x, a.y), pixel(img, b.x, b.y)};
+  };
+  const auto [p, q] = halves(render(window_with({v})));
+  ASSERT_FALSE(is_background(p));
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(p[i], q[i], 1) << str(p) << " vs " << str(q);
+  scene::MeshBuffers plain = quad;  // the same quad without its facet list
+  plain.id = 13;
+  plain.facet_triangles.clear();
+  v.items[0].mesh = &plain;
+  const auto [r, t] = halves(render(window_with({v})));
+  EXPECT_GT(std::abs(r[0] - t[0]) + std::abs(r[1] - t[1]), 10) << str(r) << " vs " << str(t);
+}
+
 TEST_F(RendererGolden, BatchesUseFrameMaterials) {
   scene::MeshBuffers cube = make_cube(10);
   cube.batches = {{0, 6, 0}, {6, 6, 1}};  // faces +x,-x,+y: material 0; the rest: 1
