@@ -5,6 +5,8 @@
 //   naive      both versions bumped every frame: what a renderer without the cache
 //              does (the peer)
 //   phong      static, PHONG instead of FLAT
+//   tri-planes static and geometry, FLAT from each triangle's plane (the mesh without its
+//              facet list): what lighting whole facets costs
 // and the ratios naive/static and naive/geometry.
 #include <glad/gl.h>
 
@@ -39,6 +41,7 @@ scene::MeshBuffers sphere(int stacks, int slices) {
     for (int j = 0; j < slices; ++j) {
       uint32_t a = i * (slices + 1) + j, b = a + slices + 1;
       m.triangles.insert(m.triangles.end(), {a, b, b + 1, a, b + 1, a + 1});
+      m.facet_triangles.push_back(2);  // quads, as the tessellator says (FLAT lights facets)
       m.edges.insert(m.edges.end(), {a, b, a, a + 1});
     }
   m.bbox_min = glm::vec3(-1);
@@ -122,6 +125,14 @@ int main(int argc, char** argv) {
   Timing t_geom = run(r, wf, m, frames, true, false);
   Timing t_naive = run(r, wf, m, frames, true, true);
   Timing t_nomsaa = run(r, wf, m, frames, false, false, 0);
+  // FLAT without the facet list: each triangle by its own plane (no buffer texture).
+  scene::MeshBuffers tri_planes = m;
+  tri_planes.id = 2;
+  tri_planes.facet_triangles.clear();
+  wf.views[0].items[0].mesh = &tri_planes;
+  Timing t_triplanes = run(r, wf, tri_planes, frames, false, false);
+  Timing t_triplanes_geom = run(r, wf, tri_planes, frames, true, false);
+  wf.views[0].items[0].mesh = &m;
   wf.views[0].items[0].shading = scene::Shading::Phong;
   Timing t_phong = run(r, wf, m, frames, false, false);
   print("static", t_static);
@@ -129,6 +140,8 @@ int main(int argc, char** argv) {
   print("naive", t_naive, "(peer: everything re-uploaded)");
   print("no-msaa", t_nomsaa, "(static, no MSAA FBO)");
   print("phong", t_phong, "(static)");
+  print("tri-planes", t_triplanes, "(static, FLAT by each triangle's plane: no facet normals)");
+  print("tri-geom", t_triplanes_geom, "(the same, vertices re-uploaded)");
   std::printf("ratio naive/static   cpu %.2fx  wall %.2fx\n", t_naive.cpu_ms / t_static.cpu_ms,
               t_naive.wall_ms / t_static.wall_ms);
   std::printf("ratio naive/geometry cpu %.2fx  wall %.2fx\n", t_naive.cpu_ms / t_geom.cpu_ms,
