@@ -502,6 +502,45 @@ TEST_F(RendererGolden, FlatShadesAWholeNonPlanarFacetInOneColour) {
   EXPECT_GT(std::abs(r[0] - t[0]) + std::abs(r[1] - t[1]), 10) << str(r) << " vs " << str(t);
 }
 
+// A lit sphere under a parallel (left) and a perspective (right) camera. With the
+// infinite viewer the highlight sits where the normal is the half vector between the
+// light and the camera axis, in both views: the brightest pixel of each half is the
+// projection of radius x h (to a few pixels: facets and the exponent's flat top).
+TEST_F(RendererGolden, LitSphereUnderParallelAndPerspectiveCameras) {
+  scene::MeshBuffers sphere = make_sphere(14, 1.0f, 24, 36);
+  const glm::vec3 light_dir = glm::normalize(glm::vec3(-0.4f, -0.5f, -0.75f));
+  std::vector<View> views;
+  for (const bool perspective : {false, true}) {
+    View v = look_at_view({0, 0, 6}, {0, 0, 0}, perspective ? 0.25f : 1.4f, perspective);
+    v.x = perspective ? 0.5f : 0.0f;
+    v.w = 0.5f;
+    v.lights = {ambient(0.15f), directional(light_dir)};
+    scene::DrawItem it = item(sphere, glm::mat4(1.0f), glm::vec3(0.2f, 0.45f, 0.8f), scene::Shading::Phong);
+    it.material.ka = 1.0f;
+    it.material.kd = 0.8f;
+    it.material.ks = 0.6f;
+    it.material.exponent = 40.0f;
+    v.items = {it};
+    views.push_back(v);
+  }
+  Image img = render(window_with(views));
+  const glm::vec3 h = glm::normalize(-light_dir + glm::vec3(0, 0, 1));
+  for (int half = 0; half < 2; ++half) {
+    int bx = 0, by = 0, best = -1;
+    for (int y = 0; y < H; ++y)
+      for (int x = half * W / 2; x < (half + 1) * W / 2; ++x) {
+        const Px p = pixel(img, x, y);
+        if (p[0] + p[1] + p[2] > best) best = p[0] + p[1] + p[2], bx = x, by = y;
+      }
+    const glm::ivec2 want = project(views[half], h, half * W / 2, 0, W / 2, H);
+    EXPECT_LE(std::abs(bx - want.x) + std::abs(by - want.y), 4)
+        << (half ? "perspective" : "parallel") << ": brightest at " << bx << "," << by << ", h projects to "
+        << want.x << "," << want.y;
+    EXPECT_GT(best, 600) << "no highlight";
+  }
+  expect_golden(img, "sphere_cameras");
+}
+
 TEST_F(RendererGolden, BatchesUseFrameMaterials) {
   scene::MeshBuffers cube = make_cube(10);
   cube.batches = {{0, 6, 0}, {6, 6, 1}};  // faces +x,-x,+y: material 0; the rest: 1

@@ -29,6 +29,8 @@ const Case kCases[] = {
     {"octahedron", "octahedron.slf", ""},
     {"cube_merged", "container-cube.slf", "", false, true},
     {"cube_open_boundary", "container-cube.slf", "--set open=1", true, true},
+    // The same with the highlight switched off from the command line: no red.
+    {"cube_open_boundary_off", "container-cube.slf", "--set open=1 --boundary off", false, true},
     {"dual_octahedron", "dual-octahedron.slf", "--set oDual(drawcontrols)=1", false, true},
     {"mirror_octahedron", "mirror-octahedron.slf", "--set oMirror(shading)=1"},
     {"subdiv_loop_1", "subdivision-octahedron.slf", "--set oSubdivision(type)=3 --set oSubdivision(subdivisions)=1", false, true},
