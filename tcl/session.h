@@ -61,6 +61,10 @@ class Session {
   bool eval_file(const std::string& path);
   // Sets a global (`name` or `arr(elem)`), for --set.
   bool set_var(const std::string& name, const std::string& value);
+  // For --set after tclinit: what is wrong with setting `arr(elem)` in this scene, or
+  // "" when nothing is: the scene made no array `arr`, or `arr` has no element `elem`
+  // (a typo such as oSubdivision(tpye); the message lists the elements it has).
+  std::string unknown_element(const std::string& name) const;
   void set_time(double seconds, long frame);
 
   // Processes pending Tk/Tcl events, at most `max_events` (bounded: a

@@ -78,9 +78,18 @@ bool App::load() {
 
   // Spec 5.1 / 11.5: every tclinit block once, in file order, after the whole file was
   // read; then the %{ }% macros; names resolve after that.
+  // --set of a plain variable also goes in before tclinit, so a scene that reads it once
+  // there (`if {![info exists iPoints]} {set iPoints 20}`) takes it; every --set goes in
+  // again after tclinit, where the panels' arrays exist (and traces fire).
+  for (const auto& [name, value] : options_.sets)
+    if (name.find('(') == std::string::npos) session_->set_var(name, value);
   for (const slf::TclBlock& b : file_.tcl_blocks)
     if (b.kind == slf::TclBlock::Kind::Init && !session_->exit_requested()) session_->run_block(b);
-  for (const auto& [name, value] : options_.sets) session_->set_var(name, value);
+  for (const auto& [name, value] : options_.sets) {
+    const std::string problem = session_->unknown_element(name);
+    if (!problem.empty()) diags_.warning({}, "--set " + name + ": " + problem + "; set anyway");
+    session_->set_var(name, value);
+  }
   for (const std::string& e : options_.evals) session_->eval(e, "--eval");
   scene_->compile_scripts(session_->engine());
 

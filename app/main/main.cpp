@@ -21,7 +21,9 @@ int main(int argc, char** argv) {
   slv::app::Options options;
   std::string error;
   if (!slv::app::parse_command_line(argc, argv, &options, &error)) {
-    std::fprintf(stderr, "slideview: %s\n%s", error.c_str(), slv::app::usage_text().c_str());
+    // The one useful line, and where the rest is (the whole help buried it).
+    std::fprintf(stderr, "slideview: %s\nusage: slideview [options] FILE.slf   (slideview --help for the options)\n",
+                 error.c_str());
     return 2;
   }
   if (options.help) {

@@ -67,7 +67,9 @@ class WindowDisplay : public Display {
       auto vw = std::make_unique<ViewerWindow>();
       vw->id = wf.id;
       context::WindowOptions o;
-      o.title = wf.id;
+      // The scene's file name first (several scenes open at once stay apart), then the
+      // window statement's id: "demo.slf (wDemo)".
+      o.title = std::filesystem::path(app_.options().file).filename().string() + " (" + wf.id + ")";
       o.width = app_.options().width > 0 ? app_.options().width : wf.width_hint;
       o.height = app_.options().height > 0 ? app_.options().height : wf.height_hint;
       o.x_frac = wf.origin_x;

@@ -82,7 +82,8 @@ wait_window() {
   local title=$1 limit=$2 t=0 id
   while [ "$t" -lt $((limit * 10)) ]; do
     kill -0 "$VIEWER_PID" 2>/dev/null || fail "the viewer exited before its window '$title' appeared"
-    id=$(xdotool search --all --onlyvisible --pid "$VIEWER_PID" --name "^$title\$" 2>/dev/null | head -1)
+    # A GL window is titled "scene.slf (ID)", a Tk one by its own title.
+    id=$(xdotool search --all --onlyvisible --pid "$VIEWER_PID" --name "(^$title\$)|( \($title\)\$)" 2>/dev/null | head -1)
     if [ -n "$id" ]; then
       echo "$id"
       return 0

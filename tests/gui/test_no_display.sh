@@ -22,4 +22,11 @@ env -u DISPLAY "$SLIDEVIEW" --headless -o "$WORK/t.png" "$scene" >"$WORK/h.txt" 
 env -u DISPLAY "$SLIDEVIEW" --headless -o "$WORK/p.png" "$SRC/scenes/panel-mesh.slf" >"$WORK/p.txt" 2>&1 ||
   { cat "$WORK/p.txt"; fail "panel-mesh.slf --headless without a display failed"; }
 [ -s "$WORK/p.txt" ] && fail "panel-mesh.slf headless should print nothing, got: $(cat "$WORK/p.txt")"
+# A usage error is its one line and a pointer to --help, not the whole help.
+env -u DISPLAY "$SLIDEVIEW" --boundary maybe "$scene" >"$WORK/u.txt" 2>&1
+status=$?
+[ "$status" = 2 ] || fail "a usage error should exit 2, got $status"
+[ "$(wc -l <"$WORK/u.txt")" = 2 ] || fail "a usage error should print 2 lines, got: $(cat "$WORK/u.txt")"
+grep -q -- "--boundary: expected on or off; got 'maybe'" "$WORK/u.txt" || fail "the usage error does not say what was wrong: $(cat "$WORK/u.txt")"
+grep -q -- "--help" "$WORK/u.txt" || fail "the usage error does not point at --help"
 note "PASS"
