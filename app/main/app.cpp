@@ -47,6 +47,11 @@ bool App::load() {
   options_.file = absolute(options_.file);
   options_.screenshot = absolute(options_.screenshot);
   if (options_.stats != "-") options_.stats = absolute(options_.stats);
+  if (options_.stats == "-" && json_fd_ < 0) {
+    std::fflush(stdout);
+    json_fd_ = ::dup(STDOUT_FILENO);
+    if (json_fd_ >= 0) ::dup2(STDERR_FILENO, STDOUT_FILENO);
+  }
   for (auto& [node, file] : options_.exports) file = absolute(file);
   for (auto& s : options_.scripts) s = absolute(s);
   std::error_code ec;
@@ -186,7 +191,16 @@ bool App::write_outputs() {
     run.frame_ms = mean_frame_ms();
     std::string json = scene::stats_json(*scene_, diags_, run);
     if (options_.stats == "-") {
-      std::fwrite(json.data(), 1, json.size(), stdout);
+      std::fflush(stdout);
+      if (json_fd_ >= 0) {
+        for (size_t at = 0; at < json.size();) {
+          const ssize_t w = ::write(json_fd_, json.data() + at, json.size() - at);
+          if (w <= 0) break;
+          at += static_cast<size_t>(w);
+        }
+      } else {
+        std::fwrite(json.data(), 1, json.size(), stdout);
+      }
     } else {
       std::ofstream out(options_.stats, std::ios::binary);
       out << json;

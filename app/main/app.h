@@ -50,6 +50,9 @@ class App : public tcl::Host {
   double mean_frame_ms() const { return frames_run_ ? total_ms_ / double(frames_run_) : 0.0; }
 
  private:
+  // With --stats -: the real standard output, kept for the JSON; fd 1 then goes to
+  // stderr, so whatever the scene prints (Tcl `puts`, "reading stl file") cannot break it.
+  int json_fd_ = -1;
   int run_headless();
   int run_windowed();
   int finish(int status);

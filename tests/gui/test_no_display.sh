@@ -22,6 +22,13 @@ env -u DISPLAY "$SLIDEVIEW" --headless -o "$WORK/t.png" "$scene" >"$WORK/h.txt" 
 env -u DISPLAY "$SLIDEVIEW" --headless -o "$WORK/p.png" "$SRC/scenes/panel-mesh.slf" >"$WORK/p.txt" 2>&1 ||
   { cat "$WORK/p.txt"; fail "panel-mesh.slf --headless without a display failed"; }
 [ -s "$WORK/p.txt" ] && fail "panel-mesh.slf headless should print nothing, got: $(cat "$WORK/p.txt")"
+# --stats - is the JSON alone on stdout, whatever the scene prints (it goes to stderr).
+printf 'tclinit { puts "reading stl file" }\nmesh m vertex a (0 0 0) endvertex vertex b (1 0 0) endvertex vertex c (0 1 0) endvertex facet f (a b c) endfacet endmesh\n' >"$WORK/prints.slf"
+env -u DISPLAY "$SLIDEVIEW" --check --stats - "$WORK/prints.slf" >"$WORK/stats.json" 2>"$WORK/stats.err" || fail "--check --stats - failed: $(cat "$WORK/stats.err")"
+python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); assert d["nodes"]["m"]["facets"] == 1' "$WORK/stats.json" ||
+  fail "--stats - is not the JSON alone: $(head -c 200 "$WORK/stats.json")"
+grep -q "reading stl file" "$WORK/stats.err" || fail "the scene's output went missing"
+
 # A usage error is its one line and a pointer to --help, not the whole help.
 env -u DISPLAY "$SLIDEVIEW" --boundary maybe "$scene" >"$WORK/u.txt" 2>&1
 status=$?
