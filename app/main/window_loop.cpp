@@ -87,6 +87,11 @@ class WindowDisplay : public Display {
       glfwSetFramebufferSizeCallback(h, [](GLFWwindow* w, int, int) {
         static_cast<WindowDisplay*>(glfwGetWindowUserPointer(w))->dirty = true;
       });
+      // Exposed again (a panel moved off it, a window manager uncovered it): redraw at
+      // once, or the idle loop leaves the other window's ghost until the next input.
+      glfwSetWindowRefreshCallback(h, [](GLFWwindow* w) {
+        static_cast<WindowDisplay*>(glfwGetWindowUserPointer(w))->dirty = true;
+      });
 #ifdef SLV_HAVE_OVERLAY
       // After our callbacks, so ImGui chains to them.
       std::string oerr;
