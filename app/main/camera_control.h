@@ -20,6 +20,14 @@ class CameraControl {
   CameraMode mode = CameraMode::Cad;
   void reset();
   void set_center(const glm::vec3& c, float radius) { center_ = c; radius_ = radius > 0 ? radius : 1.0f; }
+  // `f`: keeps the rotation; moves the centre onto the view axis by `pan` (world) and
+  // scales the scene about it by `scale`; drops EXPLORE/FLY travel.
+  void frame(const glm::vec3& pan, float scale) {
+    pan_ = pan;
+    scale_ = scale;
+    travel_ = glm::vec3(0.0f);
+    changed_ = true;
+  }
 
   // Mouse in window pixels (origin upper-left); size of the window.
   void press(int button, double x, double y, int w, int h, bool shift);

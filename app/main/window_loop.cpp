@@ -6,6 +6,7 @@
 #include <GLFW/glfw3.h>
 
 #include <chrono>
+#include <algorithm>
 #include <filesystem>
 #include <cstdio>
 #include <map>
@@ -36,6 +37,7 @@ struct ViewerWindow {
 #endif
   CameraControl camera;
   bool framed = false;
+  bool fit_requested = false;  // `f`: frame_all also fits pan and zoom
   bool closed = false;
 };
 
@@ -155,8 +157,27 @@ class WindowDisplay : public Display {
         }
       }
     if (lo.x > hi.x) lo = hi = glm::vec3(0.0f);
-    vw.camera.set_center(0.5f * (lo + hi), 0.5f * glm::length(hi - lo));
+    const glm::vec3 center = 0.5f * (lo + hi);
+    const float radius = 0.5f * glm::length(hi - lo);
+    vw.camera.set_center(center, radius);
     vw.framed = true;
+    if (!vw.fit_requested || wf.views.empty() || !(radius > 0)) return;
+    // `f` fits the whole scene into the first view: the centre onto the camera's axis
+    // at its own depth, and the bounding sphere to 90% of the view's smaller half-size.
+    vw.fit_requested = false;
+    const scene::View& v = wf.views.front();
+    int w = 0, h = 0;
+    vw.window->framebuffer_size(&w, &h);
+    const float aspect = w > 0 && h > 0 ? (v.w * w) / (v.h * h) : 1.0f;
+    const glm::mat4 proj = scene::projection_matrix(v, aspect);
+    const glm::mat4 cam = glm::inverse(v.view);
+    const glm::vec3 eye(cam[3]), forward = -glm::normalize(glm::vec3(cam[2]));
+    float depth = glm::dot(center - eye, forward);
+    if (!(depth > 0)) depth = 3.0f * radius;  // the scene behind the camera: bring it in front
+    const glm::vec3 on_axis = eye + forward * depth;
+    const float per_unit = v.perspective ? depth : 1.0f;  // half-size = per_unit / P[i][i]
+    const float half = std::min(per_unit / std::abs(proj[0][0]), per_unit / std::abs(proj[1][1]));
+    vw.camera.frame(on_axis - center, std::clamp(0.9f * half / radius, 1e-4f, 1e4f));
   }
 
   render::RenderToggles& render_toggles() override { return toggles; }
@@ -283,8 +304,11 @@ class WindowDisplay : public Display {
       case GLFW_KEY_R: d->app_.restart_time(); break;
       case GLFW_KEY_S: d->take_screenshot(); break;
       case GLFW_KEY_F1: d->overlay_visible = !d->overlay_visible; break;
-      case GLFW_KEY_F:
-        if (vw) vw->framed = false;
+      case GLFW_KEY_F:  // fit: rotation centre, pan and zoom (frame_all)
+        if (vw) {
+          vw->framed = false;
+          vw->fit_requested = true;
+        }
         break;
       case GLFW_KEY_HOME:
         if (vw) vw->camera.reset();

@@ -5,6 +5,7 @@
 #   F1 shows and hides the ImGui overlay the same way,
 #   s writes slideview-1.png (the window's picture) into the scene's folder,
 #   a left drag rotates (trackball), Home resets the view exactly, the wheel zooms,
+#   f fits the scene again after a zoom and a pan pushed it off the window,
 #   Esc quits with status 1 (the scene has one error: the cycle added below).
 source "$(dirname "$0")/gui_lib.sh"
 gui_init "$@"
@@ -79,6 +80,23 @@ xdotool mousemove --window "$win" 160 120 click 4 click 4 click 4
 until_differs zoomed start
 xdotool key Home
 until_same reset2 start
+
+# f fits the whole scene after a pan and a zoom that push it out of the window: the
+# drawn part (trimmed off the background) comes back whole, off the edges, and large.
+xdotool mousemove --window "$win" 160 120 click 4 click 4 click 4 click 4 click 4 click 4 click 4 click 4
+xdotool mousemove --window "$win" 100 100 mousedown 3
+for x in 140 180 220 260; do xdotool mousemove --window "$win" "$x" 160; sleep 0.05; done
+xdotool mouseup 3
+until_differs pushed start
+xdotool key f
+until_differs fitted pushed
+read -r fw fh fx fy <<<"$(convert "$WORK/fitted.png" -fuzz 8% -trim -format '%w %h %X %Y' info: | tr -d '+')"
+note "fitted: the drawing is ${fw}x${fh} at $fx,$fy"
+[ "$fx" -gt 0 ] && [ "$fy" -gt 0 ] && [ $((fx + fw)) -lt 320 ] && [ $((fy + fh)) -lt 240 ] ||
+  fail "after f the scene still touches the window's edges (${fw}x${fh} at $fx,$fy)"
+[ "$fw" -ge 120 ] || [ "$fh" -ge 120 ] || fail "after f the scene is small (${fw}x${fh})"
+xdotool key Home
+until_same reset3 start
 
 xdotool key Escape
 wait_viewer 20
