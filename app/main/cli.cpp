@@ -37,7 +37,7 @@ options:
 
 viewer keys: w wireframe overlay, c control meshes, b boundary highlight, n normals,
 space pause/resume time, r restart time (SLF_TIME, SLF_FRAME to 0), s screenshot,
-F1 overlay (scene tree, inspector, statistics, diagnostics), f frame all, Home reset view,
+F1 overlay (scene tree, inspector, statistics, diagnostics), f fit the scene, Home reset view,
 1/2/3 camera mode CAD/EXPLORE/FLY, q/Esc quit.
 mouse: left drag rotates (trackball), right drag or shift+left pans, wheel zooms.
 
