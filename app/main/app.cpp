@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <cctype>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -68,7 +69,17 @@ bool App::load() {
     frame_options_.default_width = options_.width;
     frame_options_.default_height = options_.height;
   }
-  file_ = slf::parse_file(options_.file, files_, diags_);
+  // A mesh file (slideview model.obj) is viewed as the scene that imports it: one object
+  // in the default window, camera and light (spec 11.4), not parsed as SLIDE text.
+  std::string ext = fs::path(options_.file).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (ext == ".obj" || ext == ".ply" || ext == ".off" || ext == ".stl") {
+    const std::string stem = fs::path(options_.file).stem().string();
+    std::string text = "# " + stem + ext + " as a scene\ntclinit { slide import object model {" + options_.file + "} }\n";
+    file_ = slf::parse_string(text, options_.file, files_, diags_);
+  } else {
+    file_ = slf::parse_file(options_.file, files_, diags_);
+  }
   scene_ = std::make_unique<scene::Scene>(diags_);
   scene_->add_file(file_);
 

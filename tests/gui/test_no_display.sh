@@ -29,6 +29,14 @@ python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); assert d["nodes"]["
   fail "--stats - is not the JSON alone: $(head -c 200 "$WORK/stats.json")"
 grep -q "reading stl file" "$WORK/stats.err" || fail "the scene's output went missing"
 
+# A mesh file is viewed as a scene that imports it (not parsed as SLIDE text): the
+# tetrahedron exported as OBJ comes back as one object of 4 facets, with no diagnostic.
+env -u DISPLAY "$SLIDEVIEW" --export mTetra="$WORK/tetra.obj" "$scene" >/dev/null 2>&1 || fail "--export mTetra failed"
+env -u DISPLAY "$SLIDEVIEW" --check --stats - "$WORK/tetra.obj" >"$WORK/obj.json" 2>"$WORK/obj.err" || fail "--check tetra.obj failed: $(cat "$WORK/obj.err")"
+[ -s "$WORK/obj.err" ] && fail "viewing tetra.obj printed diagnostics: $(head -3 "$WORK/obj.err")"
+python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); assert d["nodes"]["model"]["facets"] == 4, d["nodes"]' "$WORK/obj.json" ||
+  fail "tetra.obj did not load as one object of 4 facets"
+
 # A usage error is its one line and a pointer to --help, not the whole help.
 env -u DISPLAY "$SLIDEVIEW" --boundary maybe "$scene" >"$WORK/u.txt" 2>&1
 status=$?
