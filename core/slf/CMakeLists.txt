@@ -3,6 +3,7 @@
 add_library(slv_slf STATIC
   ast.cpp
   lexer.cpp
+  line_ends.cpp
   schema.cpp
   flags.cpp
   reference.cpp

@@ -1,5 +1,7 @@
 #include "slf/lexer.h"
 
+#include "slf/line_ends.h"
+
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -111,13 +113,20 @@ void Lexer::report_invalid_byte() {
 void Lexer::advance() {
   if (at_end()) return;
   if (is_invalid_byte(static_cast<unsigned char>(text_[pos_]))) report_invalid_byte();
-  if (text_[pos_] == '\n') {
+  // A CR that begins CR LF or CR CR LF is not a line end of its own: the LF ends the
+  // line (slf/line_ends.h).
+  const char c = text_[pos_];
+  if (c == '\n' || (c == '\r' && line_end_length(text_, pos_) == 1)) {
     ++line_;
     col_ = 1;
   } else {
     ++col_;
   }
   ++pos_;
+}
+
+bool Lexer::continues_line() const {
+  return peek() == '\\' && line_end_length(text_, pos_ + 1) > 0;
 }
 
 void Lexer::skip_region_comment() {
@@ -151,8 +160,13 @@ void Lexer::skip_space_and_comments() {
     char c = peek();
     if (is_space(c) || is_invalid_byte(static_cast<unsigned char>(c))) {
       advance();
+    } else if (continues_line()) {
+      advance();  // the backslash; the line end is whitespace
     } else if (c == '#') {
-      while (!at_end() && peek() != '\n') advance();
+      // To the line end of any kind (a CR-only file is not one long comment). A
+      // backslash does not continue a comment (spec 2.2: "to the end of the line"),
+      // so a stray one cannot hide the next statement.
+      while (!at_end() && peek() != '\n' && peek() != '\r') advance();
     } else if (c == '(' && peek(1) == '*') {
       skip_region_comment();
     } else if (c == '*' && peek(1) == ')') {
@@ -264,7 +278,7 @@ Token Lexer::lex_word() {
   size_t start = pos_;
   while (!at_end()) {
     char c = peek();
-    if (ends_word(c) || is_invalid_byte(static_cast<unsigned char>(c))) break;
+    if (ends_word(c) || is_invalid_byte(static_cast<unsigned char>(c)) || continues_line()) break;
     if (c == '%' && peek(1) == '{' && pos_ > start) break;
     advance();
   }

@@ -44,6 +44,9 @@ class Lexer {
     return pos_ + ahead < text_.size() ? text_[pos_ + ahead] : '\0';
   }
   void advance();  // one byte, keeping line/col
+  // A backslash right before a line end (of any kind): as in Tcl, the pair is
+  // whitespace, so a statement may be continued on the next line.
+  bool continues_line() const;
   SourceLoc here() const { return {file_, line_, col_}; }
 
   void skip_space_and_comments();

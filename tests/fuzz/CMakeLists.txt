@@ -7,7 +7,7 @@
 set(SLF_DIR ${PROJECT_SOURCE_DIR}/core/slf)
 set(SLF_FUZZ_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_parse.cpp
-  ${SLF_DIR}/ast.cpp ${SLF_DIR}/lexer.cpp ${SLF_DIR}/schema.cpp ${SLF_DIR}/flags.cpp ${SLF_DIR}/parser.cpp
+  ${SLF_DIR}/ast.cpp ${SLF_DIR}/lexer.cpp ${SLF_DIR}/line_ends.cpp ${SLF_DIR}/schema.cpp ${SLF_DIR}/flags.cpp ${SLF_DIR}/parser.cpp
   ${SLF_DIR}/command.cpp ${PROJECT_SOURCE_DIR}/core/util/diagnostics.cpp)
 set(SLF_SEEDS ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
 
@@ -36,7 +36,7 @@ if(SLV_CLANGXX)
     COMMAND ${SLV_CLANGXX} -std=c++20 -O1 -g -fno-omit-frame-pointer
             -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
             -I${PROJECT_SOURCE_DIR}/core ${SLF_FUZZ_SOURCES} -o ${fuzz_bin}
-    DEPENDS ${SLF_FUZZ_SOURCES} ${SLF_DIR}/lexer.h ${SLF_DIR}/schema.h ${SLF_DIR}/parser.h
+    DEPENDS ${SLF_FUZZ_SOURCES} ${SLF_DIR}/lexer.h ${SLF_DIR}/line_ends.h ${SLF_DIR}/schema.h ${SLF_DIR}/parser.h
             ${SLF_DIR}/command.h ${SLF_DIR}/ast.h ${PROJECT_SOURCE_DIR}/core/util/diagnostics.h
     COMMENT "Building the libFuzzer target fuzz_slf with ${SLV_CLANGXX}"
     VERBATIM)
