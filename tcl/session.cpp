@@ -12,6 +12,7 @@
 #include <tk.h>
 
 #include "slf/flags.h"
+#include "slf/line_ends.h"
 #include "tcl/slide_command.h"
 
 #ifndef SLV_TCL_LIB_DIR
@@ -233,33 +234,10 @@ void Session::setup_tk() {
                              "); using inert stand-ins for Tk widgets");
     }
   }
-  if (!tk_loaded_) {
-    std::string path = (fs::path(lib_dir_) / "tkstandin" / "tkstandin.tcl").string();
-    std::error_code ec;
-    if (fs::exists(path, ec)) {
-      int code;
-      if (options_.safe) {
-        code = Tcl_EvalEx(master_, ("slvscene eval [list source " + list_of(master_, {path}) + "]").c_str(),
-                          -1, TCL_EVAL_GLOBAL);
-        // The child cannot read files: the parent feeds it the stand-in's text.
-        if (code != TCL_OK) {
-          std::string feed = "set f [open " + list_of(master_, {path}) +
-                             "]; set t [read $f]; close $f; slvscene eval $t";
-          code = Tcl_EvalEx(master_, feed.c_str(), -1, TCL_EVAL_GLOBAL);
-        }
-      } else {
-        Tcl_Obj* p = Tcl_NewStringObj(path.c_str(), -1);
-        Tcl_IncrRefCount(p);
-        code = Tcl_FSEvalFileEx(scene_interp_, p, "utf-8");
-        Tcl_DecrRefCount(p);
-      }
-      if (code != TCL_OK)
-        diags_.warning({}, "Tk stand-ins failed to load: " +
-                               std::string(Tcl_GetStringResult(options_.safe ? master_ : scene_interp_)));
-    } else {
-      diags_.warning({}, "Tk stand-ins not found at " + path);
-    }
-  }
+  if (!tk_loaded_) source_lib("tkstandin/tkstandin.tcl", "Tk stand-ins");
+  // Scales run their -command once when first displayed, as SLIDE's Tk did, with real
+  // Tk and the stand-ins alike (display_scales below).
+  source_lib("tkcompat/scale_display.tcl", "scale start-up rule");
   // The viewer's own Tk windows, never required to be shown (spec 11.5).
   const char* script =
       "foreach w {.slfWindow .slfWINDOW} {\n"
@@ -268,6 +246,44 @@ void Session::setup_tk() {
       "if {[info commands wm] ne \"\"} { catch {wm withdraw .} }\n";
   if (Tcl_EvalEx(scene_interp_, script, -1, TCL_EVAL_GLOBAL) != TCL_OK)
     diags_.warning({}, std::string("creating .slfWindow: ") + Tcl_GetStringResult(scene_interp_));
+}
+
+bool Session::source_lib(const std::string& relative, const std::string& what) {
+  std::string path = (fs::path(lib_dir_) / relative).string();
+  std::error_code ec;
+  if (!fs::exists(path, ec)) {
+    diags_.warning({}, what + " not found at " + path);
+    return false;
+  }
+  int code;
+  if (options_.safe) {
+    code = Tcl_EvalEx(master_, ("slvscene eval [list source " + list_of(master_, {path}) + "]").c_str(),
+                      -1, TCL_EVAL_GLOBAL);
+    // The child cannot read files: the parent feeds it the file's text.
+    if (code != TCL_OK) {
+      std::string feed = "set f [open " + list_of(master_, {path}) +
+                         "]; set t [read $f]; close $f; slvscene eval $t";
+      code = Tcl_EvalEx(master_, feed.c_str(), -1, TCL_EVAL_GLOBAL);
+    }
+  } else {
+    Tcl_Obj* p = Tcl_NewStringObj(path.c_str(), -1);
+    Tcl_IncrRefCount(p);
+    code = Tcl_FSEvalFileEx(scene_interp_, p, "utf-8");
+    Tcl_DecrRefCount(p);
+  }
+  if (code != TCL_OK)
+    diags_.warning({}, what + " failed to load: " +
+                           std::string(Tcl_GetStringResult(options_.safe ? master_ : scene_interp_)));
+  return code == TCL_OK;
+}
+
+void Session::display_scales() {
+  if (limit_exceeded()) return;
+  TimeLimit limit(scene_interp_, options_.limits.events);
+  const char* script =
+      "if {[info commands ::slv::scales::startup] ne {}} { ::slv::scales::startup }";
+  if (Tcl_EvalEx(scene_interp_, script, -1, TCL_EVAL_GLOBAL) != TCL_OK)
+    report_error({}, "the scales' start-up commands");
 }
 
 void Session::request_exit(int code) {
@@ -313,14 +329,11 @@ void Session::report_error(SourceLoc loc, const std::string& what) {
 }
 
 std::string tcl_text(const std::string& script) {
-  // Scenes written on Windows have CRLF line ends; Tcl's `source` translates them, and
-  // a backslash-CR would otherwise not continue a line.
-  if (script.find('\r') == std::string::npos) return script;
-  std::string out;
-  out.reserve(script.size());
-  for (size_t i = 0; i < script.size(); ++i)
-    if (!(script[i] == '\r' && i + 1 < script.size() && script[i + 1] == '\n')) out += script[i];
-  return out;
+  // Scenes written on Windows or classic Mac OS end their lines with CR LF, CR or
+  // (converted twice) CR CR LF. Tcl's `source` would translate them; Tcl_EvalEx does
+  // not, and a backslash-CR would not continue a line. Every kind becomes one LF, as
+  // the lexer counts it one line, so -errorline maps to the file line.
+  return slf::normalize_line_ends(script);
 }
 
 bool Session::run_block(const slf::TclBlock& block) {

@@ -31,7 +31,8 @@ struct SessionOptions {
   TclLimits limits;          // how long scene scripts may run (no hang on `while 1 {}`)
 };
 
-// A scene's Tcl text with CRLF line ends made LF (as Tcl's `source` would).
+// A scene's Tcl text with every line end (CR LF, CR, CR CR LF) made LF, as Tcl's
+// `source` would (slf/line_ends.h).
 std::string tcl_text(const std::string& script);
 
 class Session {
@@ -63,6 +64,12 @@ class Session {
   bool set_var(const std::string& name, const std::string& value);
   void set_time(double seconds, long frame);
 
+  // The moment the panels are first displayed (after the tclinit blocks and --set,
+  // before --eval, --script and the first frame): every classic scale made so far runs
+  // its -command once with its value appended, as in SLIDE's Tk 8.2-8.4; scales made
+  // later do at the next idle time (tcl/lib/tkcompat/scale_display.tcl). Call once.
+  void display_scales();
+
   // Processes pending Tk/Tcl events, at most `max_events` (bounded: a
   // self-rescheduling `after idle` would otherwise never return). Returns how many ran.
   int process_events(int max_events = 1000);
@@ -92,6 +99,9 @@ class Session {
   void setup_paths();
   void setup_tk();
   void install_commands();
+  // Sources tcl/lib/RELATIVE into the scene's interpreter (through the parent with
+  // --safe); a failure is a warning naming `what`.
+  bool source_lib(const std::string& relative, const std::string& what);
 
   scene::Scene& scene_;
   Diagnostics& diags_;

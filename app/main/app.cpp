@@ -81,6 +81,10 @@ bool App::load() {
   for (const slf::TclBlock& b : file_.tcl_blocks)
     if (b.kind == slf::TclBlock::Kind::Init && !session_->exit_requested()) session_->run_block(b);
   for (const auto& [name, value] : options_.sets) session_->set_var(name, value);
+  // The panels come up now (SLIDE's Tk ran each scale's -command as it was first
+  // displayed): after --set, so a scale set from the command line shows the same
+  // state as its picture, and before --eval and the first frame.
+  if (!session_->exit_requested()) session_->display_scales();
   for (const std::string& e : options_.evals) session_->eval(e, "--eval");
   scene_->compile_scripts(session_->engine());
 

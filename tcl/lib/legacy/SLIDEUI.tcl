@@ -68,7 +68,8 @@ proc ::slfui::LegacyCreateScale {name parent this text default min max resolutio
     set var ${name}_$this
     setDefault $var $default
     set path [childPath $parent [widgetName s $this]]
-    # Tk (8.6) runs -command only when the scale is moved, not at creation.
+    # Tk 8.6 runs -command only when the scale is moved; slideview runs it once more
+    # when the panel first comes up, as SLIDE's Tk did (tcl/lib/tkcompat/scale_display.tcl).
     scale $path -label $text -from $min -to $max -resolution $resolution \
         -tickinterval [tickInterval $tick $min $max] -orient $orient \
         -length $::slfui::scaleLength -showvalue 1 -variable $var -command $command

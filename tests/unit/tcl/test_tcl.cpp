@@ -364,6 +364,70 @@ tclinit {
   EXPECT_EQ(eval("winfo exists .slfWINDOW"), "1");
 }
 
+// Each block has its own kind of line end (LF, CR LF, CR, CR CR LF), with a backslash
+// continuation: Tcl sees proper newlines (the continued `expr` works), and an error's
+// line in each block maps to the file line the lexer counts.
+TEST_F(TclFixture, TclBlocksWithEveryKindOfLineEnd) {
+  const char* eols[] = {"\n", "\r\n", "\r", "\r\r\n"};
+  std::string text;
+  for (int k = 0; k < 4; ++k) {
+    const std::string e = eols[k];
+    std::string K = std::to_string(k);
+    // Five lines per block: block k starts at line 5k+1, its error is on line 5k+4.
+    text += "tclinit {" + e + "  set v" + K + " [expr {1 \\" + e + "    + " + K + "}]" + e +
+            "  error_in_" + K + e + "}" + e;
+  }
+  start(text);
+  for (int k = 0; k < 4; ++k) {
+    std::string K = std::to_string(k);
+    SCOPED_TRACE("block " + K);
+    EXPECT_EQ(eval("set v" + K), std::to_string(1 + k));
+    const Diagnostic* d = find_diag("invalid command name \"error_in_" + K + "\"");
+    ASSERT_NE(d, nullptr) << diags.format_all();
+    EXPECT_EQ(d->loc.line, 5 * k + 4);
+  }
+}
+
+// A classic scale's -command runs once when the panel is first displayed (SLIDE's Tk
+// 8.2-8.4, tcl/lib/tkcompat/scale_display.tcl), not at creation, and after every
+// tclinit block: here the command's proc is defined in the block after the scale's.
+const char* kScalePanel = R"(
+tclinit {
+  toplevel .slfWindow.p
+  set n 4
+  scale .slfWindow.p.n -from 3 -to 20 -resolution 1 -variable n -command Build
+  pack .slfWindow.p.n
+}
+tclinit {
+  set calls {}
+  proc Build {k} { lappend ::calls $k }
+  Build 3
+}
+)";
+
+TEST_F(TclFixture, ScaleCommandRunsOnceWhenThePanelIsDisplayed) {
+  start(kScalePanel);
+  EXPECT_EQ(eval("set calls"), "3");
+  session->display_scales();
+  EXPECT_EQ(eval("set calls"), "3 4");
+  session->process_events();
+  EXPECT_EQ(eval("set calls"), "3 4");  // once
+  EXPECT_FALSE(diags.has_errors()) << diags.format_all();
+}
+
+TEST_F(TclFixture, ScaleCommandRunsAtStartupInSafeMode) {
+  start(kScalePanel, true);
+  session->display_scales();
+  EXPECT_EQ(eval("set calls"), "3 4");
+  EXPECT_FALSE(diags.has_errors()) << diags.format_all();
+}
+
+TEST_F(TclFixture, ScaleCommandErrorAtStartupIsReported) {
+  start("tclinit {\n  scale .s -from 0 -to 5 -command NoSuchProc\n}\n");
+  session->display_scales();
+  EXPECT_TRUE(has_error("invalid command name \"NoSuchProc\"")) << diags.format_all();
+}
+
 TEST_F(TclFixture, SafeModeRefusesExecOpenSocketLoadButKeepsSlide) {
   start(R"(
 tclinit { slide create point p0 {0 0 0} }
