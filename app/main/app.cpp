@@ -106,6 +106,10 @@ bool App::load() {
     if (!problem.empty()) diags_.warning({}, "--set " + name + ": " + problem + "; set anyway");
     session_->set_var(name, value);
   }
+  // The panels come up now (SLIDE's Tk ran each scale's -command as it was first
+  // displayed): after --set, so a scale set from the command line shows the same
+  // state as its picture, and before --eval and the first frame.
+  if (!session_->exit_requested()) session_->display_scales();
   for (const std::string& e : options_.evals) session_->eval(e, "--eval");
   scene_->compile_scripts(session_->engine());
 
