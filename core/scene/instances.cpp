@@ -92,11 +92,22 @@ const Instance* InstanceList::find(const std::string& instance_id) const {
   return nullptr;
 }
 
+// The surface below an explicit `surface` slot (spec 11.5: the innermost explicit value
+// wins, SLF_INHERIT and an empty slot defer upward), as the frame builder resolves it.
+// Its version is part of the topology signature: the merged facets carry the surface.
+static int inner_surface(RefreshContext& ctx, const Slot& slot, int outer, uint64_t& tsig) {
+  tsig = mix(tsig, slot.version);
+  if (slot.text.empty()) return outer;
+  const int idx = ctx.scene().surface_index(slot.text);
+  return idx >= 0 ? idx : outer;
+}
+
 // `groups` is the chain of groups being walked into: a group met again on it instances
 // itself, and is cut there (walking on would repeat the chain 64 levels deep, and
-// exponentially often when a group instances itself twice).
+// exponentially often when a group instances itself twice). `surface` is the one the
+// instances above give (-1: none), which the pieces' own facets may still override.
 static void gather(RefreshContext& ctx, const InstanceList& list, const glm::dmat4& parent,
-                   const std::string& prefix, std::vector<const Node*>& groups,
+                   const std::string& prefix, std::vector<const Node*>& groups, int surface,
                    std::vector<MergeInputPiece>& out, uint64_t& tsig, uint64_t& gsig) {
   for (const Instance& in : list.items) {
     if (!in.target || !in.target->is_geometry()) continue;
@@ -114,6 +125,9 @@ static void gather(RefreshContext& ctx, const InstanceList& list, const glm::dma
       ctx.report_too_deep(g);
       continue;
     }
+    // The instance's surface, then the node's own (an object's `surface` beats the
+    // instance's, as in the frame builder).
+    const int s = inner_surface(ctx, g.common.surface, inner_surface(ctx, in.surface(), surface, tsig), tsig);
     glm::dmat4 m = parent * in.matrix();
     // A mirrored placement reverses the facets it contributes: that is a topology change.
     tsig = mix(tsig, glm::determinant(m) < 0.0 ? 1 : 2);
@@ -122,7 +136,7 @@ static void gather(RefreshContext& ctx, const InstanceList& list, const glm::dma
     if (g.kind() == NodeKind::Group) {
       tsig = mix(tsig, reinterpret_cast<uintptr_t>(&g));
       groups.push_back(&g);
-      gather(ctx, static_cast<GroupNode&>(g).instances, m, path, groups, out, tsig, gsig);
+      gather(ctx, static_cast<GroupNode&>(g).instances, m, path, groups, s, out, tsig, gsig);
       groups.pop_back();
       continue;
     }
@@ -130,7 +144,7 @@ static void gather(RefreshContext& ctx, const InstanceList& list, const glm::dma
     p.node = &g;
     p.transform = m;
     p.origin = path;
-    if (!in.surface().text.empty()) p.surface = ctx.scene().surface_index(in.surface().text);
+    p.surface = s;
     out.push_back(p);
     tsig = mix(mix(tsig, reinterpret_cast<uintptr_t>(&g)), g.output().topology_version);
     gsig = mix(gsig, g.output().geometry_version);
@@ -143,7 +157,7 @@ void gather_pieces(RefreshContext& ctx, const InstanceList& list, std::vector<Me
   topology_sig = 11;
   geometry_sig = 13;
   std::vector<const Node*> groups;
-  gather(ctx, list, glm::dmat4(1.0), "", groups, out, topology_sig, geometry_sig);
+  gather(ctx, list, glm::dmat4(1.0), "", groups, -1, out, topology_sig, geometry_sig);
 }
 
 }  // namespace slv::scene

@@ -9,6 +9,26 @@ using qe::Index;
 using qe::kNone;
 using qe::QEdge;
 
+namespace {
+
+bool has_surfaces(const qe::Mesh& m) {
+  for (int32_t s : m.face_surface)
+    if (s != -1) return true;
+  return false;
+}
+
+// The surface of the lowest-numbered facet around v (dual.h), -1 if none.
+int32_t vertex_surface(const qe::Mesh& m, Index v) {
+  Index lowest = kNone;
+  for (QEdge e : qe::onext_orbit(m, m.vertex_edge(v))) {
+    const Index f = m.left(e);
+    if (f != kNone && !m.is_hole(f) && (lowest == kNone || f < lowest)) lowest = f;
+  }
+  return lowest == kNone || lowest >= m.face_surface.size() ? -1 : m.face_surface[lowest];
+}
+
+}  // namespace
+
 glm::dvec3 face_centroid(const qe::Mesh& m, Index f) {
   glm::dvec3 c(0.0);
   size_t n = 0;
@@ -26,6 +46,7 @@ qe::PolygonSoup dual_soup(const qe::Mesh& in) {
     if (!in.is_hole(f)) s.positions[f] = face_centroid(in, f);
   s.facet_start.push_back(0);
   std::vector<uint32_t> ring;
+  const bool surfaces = has_surfaces(in);
   for (Index v = 0; v < in.vertex_count(); ++v) {
     if (in.vertex_edge(v) == kNone) continue;
     ring.clear();
@@ -36,7 +57,10 @@ qe::PolygonSoup dual_soup(const qe::Mesh& in) {
       if (f == kNone || in.is_hole(f)) { closed = false; break; }
       ring.push_back(f);
     }
-    if (closed && ring.size() >= 3) s.add_facet(ring.data(), ring.size());
+    if (closed && ring.size() >= 3) {
+      s.add_facet(ring.data(), ring.size());
+      if (surfaces) s.facet_surface.push_back(vertex_surface(in, v));
+    }
   }
   return s;
 }
@@ -75,10 +99,12 @@ void dual_mesh(const qe::Mesh& in_raw, qe::Mesh& out) {
   auto& vedge = qe::MeshAccess::vertex_edge(out);
   for (Index f = 0; f < in.face_count(); ++f)
     vedge[f] = in.face_edge(f) == kNone ? kNone : to_out(qe::invrot(in.face_edge(f)));
+  const bool surfaces = has_surfaces(in);
   for (Index v = 0; v < in.vertex_count(); ++v) {
     const bool used = in.vertex_edge(v) != kNone;
     const Index f = out.add_face(!used);  // an isolated primal vertex: an empty hole record
     qe::MeshAccess::face_edge(out)[f] = used ? to_out(qe::rot(in.vertex_edge(v))) : kNone;
+    if (used && surfaces) out.face_surface[f] = vertex_surface(in, v);
   }
 }
 

@@ -12,6 +12,12 @@
 // Facets of the dual of an open mesh are built through qe::build_mesh.
 //
 // The dual keeps the primal's orientation (outward stays outward).
+//
+// Surfaces: a facet of the dual stands for a vertex of the primal, so it has no facet
+// of its own to inherit from; it takes the surface of the lowest-numbered facet
+// around that vertex (as a Doo-Sabin vertex face among control facets does,
+// subdivision/face_origin.h: where two instanced pieces meet, the piece merged
+// first). A dual of a mesh whose facets all inherit (-1) inherits everywhere.
 #pragma once
 
 #include "quadedge/builder.h"

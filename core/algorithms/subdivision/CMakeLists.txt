@@ -1,6 +1,7 @@
 add_library(slv_subdivision STATIC
   control_level.cpp
   crease.cpp
+  face_origin.cpp
   level.cpp
   limit_normals.cpp
   primal_child_mesh.cpp

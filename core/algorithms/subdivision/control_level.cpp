@@ -1,5 +1,7 @@
 #include "algorithms/subdivision/control_level.h"
 
+#include "algorithms/subdivision/face_origin.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -24,6 +26,9 @@ void control_level(const qe::Mesh& m, BoundaryInterpolation boundary, bool trian
   std::vector<uint32_t> face_begin{0}, face_verts;
   std::vector<uint32_t> corner_rec;  // the mesh edge record of each corner (kNoIndex: a new diagonal)
   std::vector<uint32_t> loop_v, loop_e;
+  // Origins are tracked only when a facet has a surface of its own (face_origin.h).
+  const bool track = has_face_surfaces(m.face_surface);
+  std::vector<uint32_t> face_origin;
   const size_t guard = 2 * m.edge_capacity() + 1;
   for (qe::Index f = 0; f < m.face_count(); ++f) {
     if (m.is_hole(f) || m.face_edge(f) == qe::kNone) continue;
@@ -46,11 +51,13 @@ void control_level(const qe::Mesh& m, BoundaryInterpolation boundary, bool trian
         face_verts.insert(face_verts.end(), {loop_v[0], loop_v[i], loop_v[i + 1]});
         corner_rec.insert(corner_rec.end(), {i == 1 ? loop_e[0] : kNoIndex, loop_e[i], i + 2 == n ? loop_e[n - 1] : kNoIndex});
         face_begin.push_back(static_cast<uint32_t>(face_verts.size()));
+        if (track) face_origin.push_back(f);  // every triangle of the fan is facet f's
       }
     } else {
       face_verts.insert(face_verts.end(), loop_v.begin(), loop_v.end());
       corner_rec.insert(corner_rec.end(), loop_e.begin(), loop_e.end());
       face_begin.push_back(static_cast<uint32_t>(face_verts.size()));
+      if (track) face_origin.push_back(f);
     }
   }
   // (Equal loops mean equal pairing: a default Level has no faces, and so no edges to
@@ -70,6 +77,7 @@ void control_level(const qe::Mesh& m, BoundaryInterpolation boundary, bool trian
     L.unpaired_edges = build_edges(L);
   }
   rep.unpaired_edges = L.unpaired_edges;
+  L.face_origin.swap(face_origin);  // an attribute: redone even when the pairing is kept
   for (size_t c = 0; c < corner_rec.size(); ++c) {
     const uint32_t rec = corner_rec[c];
     if (rec != kNoIndex && rec < m.edge_sharpness.size()) {

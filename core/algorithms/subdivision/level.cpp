@@ -13,7 +13,7 @@ uint32_t Level::find_edge(uint32_t u, uint32_t w) const {
 size_t Level::memory_bytes() const {
   auto b = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
   return b(face_begin) + b(face_verts) + b(face_edges) + b(edge_verts) + b(edge_faces) +
-         b(edge_sharpness) + b(vertex_sharpness) + b(face_hole) + b(vertex_corner) +
+         b(edge_sharpness) + b(vertex_sharpness) + b(face_hole) + b(vertex_corner) + b(face_origin) +
          b(vedge_begin) + b(vedges) + b(vface_begin) + b(vfaces);
 }
 

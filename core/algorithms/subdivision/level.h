@@ -43,6 +43,10 @@ struct Level {
   std::vector<float> vertex_sharpness;  // SLF_VERTEX_CORNER is infinite
   std::vector<uint8_t> face_hole;       // faces dropped from the output (BoundaryInterpolation::None); empty = none
   std::vector<uint8_t> vertex_corner;   // carried to the output mesh
+  // The control facet (its face index in the control qe::Mesh) each face descends
+  // from, by the rule of face_origin.h; empty = not tracked (no control facet has a
+  // surface of its own, the common case, which then costs nothing).
+  std::vector<uint32_t> face_origin;
   // The size of every face when they all have the same (then face f starts at
   // face_begin[f] = size * f); 0 = mixed or not known. The primal splits set it, and
   // control_level.

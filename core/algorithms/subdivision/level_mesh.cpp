@@ -1,5 +1,7 @@
 #include "algorithms/subdivision/level_mesh.h"
 
+#include <algorithm>
+
 #include "quadedge/builder.h"
 #include "quadedge/mesh_access.h"
 
@@ -11,7 +13,8 @@ using qe::MeshAccess;
 using qe::QEdge;
 
 // The fallback: through the kernel's builder (holes dropped, anything repaired).
-std::vector<uint32_t> via_builder(const Level& L, qe::Mesh& out, std::string& warning) {
+std::vector<uint32_t> via_builder(const Level& L, qe::Mesh& out, std::string& warning,
+                                  const std::vector<int32_t>& face_surface) {
   qe::PolygonSoup soup;
   soup.positions.assign(L.vertex_count, glm::dvec3(0.0));
   soup.facet_start.push_back(0);
@@ -20,6 +23,7 @@ std::vector<uint32_t> via_builder(const Level& L, qe::Mesh& out, std::string& wa
     soup.facet_vertices.insert(soup.facet_vertices.end(), L.face_verts.begin() + L.face_begin[f],
                                L.face_verts.begin() + L.face_begin[f + 1]);
     soup.facet_start.push_back(static_cast<uint32_t>(soup.facet_vertices.size()));
+    if (!face_surface.empty()) soup.facet_surface.push_back(face_surface[f]);  // (the builder maps them to its facets)
   }
   for (uint32_t e = 0; e < L.edge_count(); ++e)
     if (L.edge_sharpness[e] > 0.0f && !L.is_boundary_edge(e))
@@ -36,14 +40,15 @@ std::vector<uint32_t> via_builder(const Level& L, qe::Mesh& out, std::string& wa
 
 }  // namespace
 
-std::vector<uint32_t> level_to_mesh(const Level& L, qe::Mesh& out, std::string& warning) {
+std::vector<uint32_t> level_to_mesh(const Level& L, qe::Mesh& out, std::string& warning,
+                                    const std::vector<int32_t>& face_surface) {
   warning.clear();
   const uint32_t nv = L.vertex_count, nf = L.face_count(), ne = L.edge_count();
   bool direct = !L.has_holes();
   // Each boundary vertex must have exactly one boundary fan (no bow-ties).
   std::vector<uint32_t> bout, bin;
   direct = direct && boundary_corners(L, bout, bin);
-  if (!direct) return via_builder(L, out, warning);
+  if (!direct) return via_builder(L, out, warning, face_surface);
 
   out.clear();
   qe::reserve_big(MeshAccess::onext(out), 4 * size_t(ne));  // kept by allocate_edges' assign
@@ -91,6 +96,7 @@ std::vector<uint32_t> level_to_mesh(const Level& L, qe::Mesh& out, std::string& 
   auto& fedge = MeshAccess::face_edge(out);
   big_assign(out.face_hole, nf, uint8_t(0));
   big_assign(out.face_surface, nf, int32_t(-1));
+  if (!face_surface.empty()) std::copy(face_surface.begin(), face_surface.begin() + nf, out.face_surface.begin());
   big_assign(fedge, nf, qe::kNone);
   for (uint32_t f = 0; f < nf; ++f) fedge[f] = qc(L.face_begin[f]);
   for (uint32_t v = 0; v < bout.size(); ++v)  // one hole per boundary loop

@@ -16,7 +16,10 @@ namespace slv::algo::subdiv {
 // Replaces `out`. Positions are sized (zero); the caller runs the tables into them.
 // Returns the builder's vertex_source (copies of split vertices) when it fell back to
 // the builder, else empty; a repair summary goes to `warning` (empty if none).
-std::vector<uint32_t> level_to_mesh(const Level& level, qe::Mesh& out, std::string& warning);
+// face_surface: one surface per face of the level (face_origin.h), carried to the
+// facet made from that face; empty = every facet inherits (-1).
+std::vector<uint32_t> level_to_mesh(const Level& level, qe::Mesh& out, std::string& warning,
+                                    const std::vector<int32_t>& face_surface = {});
 
 // The hole face of the boundary loop whose quarter-edge s has the hole on its left:
 // added, and set as the left face of every quarter-edge of the loop, unless s already

@@ -14,11 +14,14 @@
 // no edge face: both sides share the child edge Q(e, a)-Q(e, b), so the crease polygon
 // is cut by Chaikin's rule (1/4, 3/4) at every level and stays one polyline. Semi-sharp
 // s < 1: Q blends s * Chaikin + (1 - s) * the mean of the two Doo-Sabin points.
+// Origins (face_origin.h): a face face has its parent face's; an edge face joins the
+// edge's two faces', a vertex (sector) face its sector's faces' (OriginJoin).
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 
 #include "algorithms/subdivision/crease.h"
+#include "algorithms/subdivision/face_origin.h"
 #include "algorithms/subdivision/other_refiners.h"
 
 namespace slv::algo::subdiv {
@@ -52,7 +55,7 @@ class DooSabinRefiner {
     for (uint32_t f = 0; f < nf; ++f) {
       poly_.clear();
       for (uint32_t k = p_.face_begin[f]; k < p_.face_begin[f + 1]; ++k) corner_images(k, poly_);
-      emit_face(poly_, hole(f));
+      emit_face(poly_, hole(f), origin(f));
     }
     // Edge faces (smooth interior edges only).
     for (uint32_t e = 0; e < ne; ++e) {
@@ -64,7 +67,10 @@ class DooSabinRefiner {
       poly_.push_back(image_toward_next(k0));               // (f0, a)
       poly_.push_back(image_toward_prev(next_corner(k1)));  // (f1, a)
       poly_.push_back(image_toward_next(k1));               // (f1, b)
-      emit_face(poly_, hole(f0) || hole(f1));
+      OriginJoin join;
+      join.add(origin(f0));
+      join.add(origin(f1));
+      emit_face(poly_, hole(f0) || hole(f1), join.origin());
     }
     // Vertex (sector) faces.
     for (uint32_t v = 0; v < nv; ++v) vertex_faces(v);
@@ -90,6 +96,8 @@ class DooSabinRefiner {
 
   bool is_sharp(uint32_t e) const { return p_.edge_sharpness[e] > 0.0f || p_.is_boundary_edge(e); }
   bool hole(uint32_t f) const { return !p_.face_hole.empty() && p_.face_hole[f]; }
+  // kNoIndex when the parent tracks no origins (then none are written).
+  uint32_t origin(uint32_t f) const { return p_.face_origin.empty() ? kNoIndex : p_.face_origin[f]; }
   uint32_t next_corner(uint32_t k) const {
     const uint32_t f = corner_face_[k], b = p_.face_begin[f];
     return b + (k - b + 1) % p_.face_size(f);
@@ -149,6 +157,7 @@ class DooSabinRefiner {
     poly_.clear();
     uint32_t sector_faces = 0;
     bool sector_hole = false;
+    sector_origin_ = OriginJoin();
     uint32_t sector_start = e_next(start);
     uint32_t k = start;
     for (uint32_t step = 0; step < nvf; ++step) {
@@ -156,6 +165,7 @@ class DooSabinRefiner {
       corner_images(k, imgs_);
       ++sector_faces;
       sector_hole |= hole(corner_face_[k]);
+      sector_origin_.add(origin(corner_face_[k]));
       if (imgs_.size() == 1) poly_.push_back(imgs_[0]);
       const uint32_t ep = e_prev(k);
       const uint32_t f = corner_face_[k];
@@ -164,6 +174,7 @@ class DooSabinRefiner {
         close_sector(v, corner, sector_faces, sector_hole, sector_start, ep);
         sector_faces = 0;
         sector_hole = false;
+        sector_origin_ = OriginJoin();
         sector_start = ep;
         poly_.clear();
       }
@@ -171,7 +182,7 @@ class DooSabinRefiner {
       k = corner_in(g, v);
       if (k == start) break;
     }
-    if (!has_sharp && sector_faces >= 3) emit_face(poly_, sector_hole);
+    if (!has_sharp && sector_faces >= 3) emit_face(poly_, sector_hole, sector_origin_.origin());
   }
 
   float sharpness_of(uint32_t e) const {
@@ -194,7 +205,7 @@ class DooSabinRefiner {
     } else if (rule_[v] == Rule::Crease) {
       sharp_segments_.push_back({qa, qb, decay(std::min(sharpness_of(e_start), sharpness_of(e_end)))});
     }
-    if (sector_faces >= 2) emit_face(poly_, sector_hole);
+    if (sector_faces >= 2) emit_face(poly_, sector_hole, sector_origin_.origin());
   }
   uint32_t corner_in(uint32_t f, uint32_t v) const {
     for (uint32_t k = p_.face_begin[f]; k < p_.face_begin[f + 1]; ++k)
@@ -202,7 +213,7 @@ class DooSabinRefiner {
     return kNoIndex;
   }
 
-  void emit_face(std::vector<uint32_t>& poly, bool is_hole) {
+  void emit_face(std::vector<uint32_t>& poly, bool is_hole, uint32_t origin) {
     // Drop repeated consecutive vertices (the images of a pinned or dart vertex).
     std::vector<uint32_t>& q = clean_;
     q.clear();
@@ -213,6 +224,7 @@ class DooSabinRefiner {
     c_.face_verts.insert(c_.face_verts.end(), q.begin(), q.end());
     c_.face_begin.push_back(static_cast<uint32_t>(c_.face_verts.size()));
     c_.face_hole.push_back(is_hole);
+    if (!p_.face_origin.empty()) c_.face_origin.push_back(origin);
   }
 
   // ---- child vertices: ids in creation order, one table row each --------------------
@@ -269,6 +281,7 @@ class DooSabinRefiner {
   std::vector<Rule> rule_;
   std::vector<uint32_t> poly_, imgs_, clean_;
   std::vector<Segment> sharp_segments_;
+  OriginJoin sector_origin_;  // the origins of the sector being walked
 };
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <array>
 
 #include "algorithms/subdivision/crease.h"
+#include "algorithms/subdivision/face_origin.h"
 #include "algorithms/subdivision/primal_scheme.h"
 
 namespace slv::algo::subdiv {
@@ -359,6 +360,7 @@ void child_incidence_lists(const Level& p, Split split, Level& c) {
 
 void split_primal(const Level& p, Split split, Level& c, bool incidence_lists) {
   if (split == Split::Quad) split_quads(p, c); else split_triangles(p, c);
+  primal_child_origins(p, split, c.face_origin);
   if (p.vedge_begin.size() == size_t(p.vertex_count) + 1 && p.vface_begin.size() == size_t(p.vertex_count) + 1) {
     child_incidence(p, split, c, incidence_lists);
   } else {

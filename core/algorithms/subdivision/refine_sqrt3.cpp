@@ -12,6 +12,7 @@
 #include <numbers>
 
 #include "algorithms/subdivision/crease.h"
+#include "algorithms/subdivision/face_origin.h"
 #include "algorithms/subdivision/other_refiners.h"
 
 namespace slv::algo::subdiv {
@@ -76,11 +77,18 @@ void refine_sqrt3(const Level& p, Level& c, StencilTable& t) {
   c = Level();
   c.vertex_count = nv + nf;
   c.face_begin.assign(1, 0);
-  auto tri = [&](uint32_t a, uint32_t b, uint32_t d, bool hole) {
+  // Origins (face_origin.h): a sharp edge's triangle lies in its parent face; of the
+  // two across a flipped edge, each face keeps the one at the vertex where its own
+  // walk of the edge begins (f0 walks a -> b, f1 b -> a), so every face keeps one
+  // child per edge: 3.
+  const bool track = !p.face_origin.empty();
+  auto tri = [&](uint32_t a, uint32_t b, uint32_t d, bool hole, uint32_t origin) {
     c.face_verts.insert(c.face_verts.end(), {a, b, d});
     c.face_begin.push_back(static_cast<uint32_t>(c.face_verts.size()));
     c.face_hole.push_back(hole);
+    if (track) c.face_origin.push_back(origin);
   };
+  auto origin = [&](uint32_t f) { return track ? p.face_origin[f] : kNoIndex; };
   auto is_hole = [&](uint32_t f) { return f != kNoIndex && !p.face_hole.empty() && p.face_hole[f]; };
   struct Kept { uint32_t a, b; float s; };
   std::vector<Kept> kept;
@@ -91,13 +99,13 @@ void refine_sqrt3(const Level& p, Level& c, StencilTable& t) {
     const uint32_t a = p.face_verts[k0], b = p.face_verts[b0 + (k0 - b0 + 1) % n0];  // a -> b in f0
     const bool sharp = f1 == kNoIndex || p.edge_sharpness[e] > 0.0f;
     if (sharp) {
-      tri(a, b, nv + f0, is_hole(f0));
-      if (f1 != kNoIndex) tri(b, a, nv + f1, is_hole(f1));
+      tri(a, b, nv + f0, is_hole(f0), origin(f0));
+      if (f1 != kNoIndex) tri(b, a, nv + f1, is_hole(f1), origin(f1));
       if (f1 != kNoIndex) kept.push_back({a, b, decay(p.edge_sharpness[e])});
     } else {
       const bool h = is_hole(f0) || is_hole(f1);
-      tri(a, nv + f1, nv + f0, h);
-      tri(b, nv + f0, nv + f1, h);
+      tri(a, nv + f1, nv + f0, h, origin(f0));
+      tri(b, nv + f0, nv + f1, h, origin(f1));
     }
   }
   build_edges(c);

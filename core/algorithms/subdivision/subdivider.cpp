@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "algorithms/subdivision/control_level.h"
+#include "algorithms/subdivision/face_origin.h"
 #include "algorithms/subdivision/level_mesh.h"
 #include "algorithms/subdivision/limit_normals.h"
 #include "algorithms/subdivision/other_refiners.h"
@@ -37,6 +38,11 @@ struct SubdivisionEngine {
   size_t last_level_vertices = 0;
   bool passthrough = false;                         // levels == 0: the control mesh itself
   subdiv::LimitNormals normals;                     // prepared at rebuild (when wanted)
+  // The control facets' surfaces, when any facet has one (then the levels track their
+  // faces' origins, face_origin.h); the result's facets take their origin's.
+  std::vector<int32_t> control_surface;
+  std::vector<uint32_t> scratch_origin;             // the origins of a mesh written from its parent
+  std::vector<int32_t> scratch_surface;             // per face of the last level
   bool normals_prepared = false;
 
   // The bow-tie copies take the position of the vertex they copy.
@@ -162,6 +168,8 @@ void Subdivider::rebuild(const qe::Mesh& control, const SubdivisionOptions& opti
   // of the same node writes into memory it already has.
   if (E.levels.size() < size_t(options.levels) + 1) E.levels.resize(options.levels + 1);
   subdiv::control_level(control, options.boundary, triangle_only(options.scheme), rep, E.levels[0]);
+  if (E.levels[0].face_origin.empty()) E.control_surface.clear();
+  else E.control_surface = control.face_surface;
   stats_.control_topology_kept = rep.topology_reused;
   if (rep.triangulated_facets)
     warnings_.push_back("triangulated " + std::to_string(rep.triangulated_facets) + " non-triangle facet" +
@@ -204,7 +212,10 @@ void Subdivider::rebuild(const qe::Mesh& control, const SubdivisionOptions& opti
 // The last level through its Level arrays (not from its parent): holes, bow-ties.
 void Subdivider::last_level_mesh(const Level& level) {
   std::string repair;
-  engine_->copy_sources = subdiv::level_to_mesh(level, result_, repair);
+  SubdivisionEngine& E = *engine_;
+  E.scratch_surface.clear();
+  if (!level.face_origin.empty()) subdiv::surfaces_of_origins(level.face_origin, E.control_surface, E.scratch_surface);
+  E.copy_sources = subdiv::level_to_mesh(level, result_, repair, E.scratch_surface);
   if (!repair.empty()) warnings_.push_back("refined mesh: " + repair);
 }
 
@@ -299,7 +310,13 @@ glm::dvec3* Subdivider::primal_level(int l, const glm::dvec3* src, int threads, 
       if (!mesh_direct) topology();
     }
   }
-  if (mesh_direct) mesh.finish();
+  if (mesh_direct) {
+    mesh.finish();
+    // The writer leaves every facet inheriting; the facets of parent face f are
+    // numbered as split_primal numbers them, so the origins follow from the parent.
+    subdiv::primal_child_origins(cur, split, E.scratch_origin);
+    if (!E.scratch_origin.empty()) subdiv::surfaces_of_origins(E.scratch_origin, E.control_surface, result_.face_surface);
+  }
   return dst;
 }
 

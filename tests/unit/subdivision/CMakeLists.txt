@@ -3,7 +3,7 @@
 add_library(slv_subdivision_test_shapes STATIC shapes.cpp)
 target_link_libraries(slv_subdivision_test_shapes PUBLIC slv_quadedge glm::glm)
 
-set(_subdiv_tests test_child_mesh.cpp test_counts.cpp test_interpolating.cpp test_incremental.cpp test_sharp_features.cpp
+set(_subdiv_tests test_child_mesh.cpp test_counts.cpp test_face_surfaces.cpp test_interpolating.cpp test_incremental.cpp test_sharp_features.cpp
     test_bad_input.cpp)
 set(_subdiv_libs slv_subdivision slv_subdivision_test_shapes)
 if(TARGET slv::opensubdiv)
