@@ -206,5 +206,70 @@ TEST(Mirror, OpenMeshKeepsItsHole) {
   EXPECT_EQ(qe::boundary_loops(mir).at(0).size(), 4u);
 }
 
+// Surfaces (dual.h): a dual facet stands for a primal vertex and takes the surface of
+// the lowest-numbered facet around it. The surfaces are a permutation of the facet
+// numbers so that the lowest-numbered facet and the lowest surface id differ.
+std::vector<int32_t> lowest_facet_surface_per_vertex(const qe::Mesh& m) {
+  std::vector<int32_t> out(m.vertex_count(), -1);
+  std::vector<qe::Index> lowest(m.vertex_count(), qe::kNone);
+  qe::for_each_facet(m, [&](qe::Index f) {
+    for (qe::QEdge e : qe::lnext_orbit(m, m.face_edge(f))) lowest[m.org(e)] = std::min(lowest[m.org(e)], f);
+  });
+  for (qe::Index v = 0; v < m.vertex_count(); ++v)
+    if (lowest[v] != qe::kNone) out[v] = m.face_surface[lowest[v]];
+  return out;
+}
+
+TEST(Dual, FacetsTakeTheLowestNumberedSurfaceAroundTheirVertex) {
+  qe::Mesh cube = merged_cube();
+  const int32_t surfaces[6] = {13, 11, 15, 10, 14, 12};
+  qe::for_each_facet(cube, [&](qe::Index f) { cube.face_surface[f] = surfaces[f]; });
+  const std::vector<int32_t> expected = lowest_facet_surface_per_vertex(cube);
+  qe::Mesh octa;
+  dual_mesh(cube, octa);
+  size_t facets = 0;
+  qe::for_each_facet(octa, [&](qe::Index f) {
+    ASSERT_LT(f, expected.size());  // dual facet f is primal vertex f
+    EXPECT_EQ(octa.face_surface[f], expected[f]) << "dual facet " << f;
+    EXPECT_NE(octa.face_surface[f], -1);
+    ++facets;
+  });
+  EXPECT_EQ(facets, 8u);
+  // Without surfaces, every dual facet inherits.
+  qe::Mesh plain;
+  dual_mesh(merged_cube(), plain);
+  qe::for_each_facet(plain, [&](qe::Index f) { EXPECT_EQ(plain.face_surface[f], -1); });
+}
+
+TEST(Dual, OpenMeshFacetsTakeTheLowestNumberedSurfaceAroundTheirVertex) {
+  qe::PolygonSoup g;
+  for (int j = 0; j <= 3; ++j)
+    for (int i = 0; i <= 3; ++i) g.positions.push_back({double(i), double(j), 0});
+  for (uint32_t j = 0; j < 3; ++j)
+    for (uint32_t i = 0; i < 3; ++i) {
+      g.add_facet({j * 4 + i, j * 4 + i + 1, j * 4 + i + 5, j * 4 + i + 4});
+      g.facet_surface.push_back(int32_t(40 - 3 * j - i));  // decreasing: lowest facet != lowest id
+    }
+  qe::Mesh grid, d;
+  qe::build_mesh(g, grid);
+  dual_mesh(grid, d);
+  // Each dual facet is a quad around interior vertex (i, j), i, j in 1..2, whose
+  // lowest-numbered facet is the one at (i - 1, j - 1).
+  std::multiset<int32_t> got, want;
+  qe::for_each_facet(d, [&](qe::Index f) { got.insert(d.face_surface[f]); });
+  for (int j = 1; j <= 2; ++j)
+    for (int i = 1; i <= 2; ++i) want.insert(40 - 3 * (j - 1) - (i - 1));
+  EXPECT_EQ(got, want);
+}
+
+// Mirror reverses every facet in place: facet f keeps its surface.
+TEST(Mirror, FacetsKeepTheirSurfaces) {
+  qe::Mesh cube = merged_cube();
+  qe::for_each_facet(cube, [&](qe::Index f) { cube.face_surface[f] = int32_t(50 + f); });
+  qe::Mesh mir;
+  mirror_mesh(cube, mir);
+  EXPECT_EQ(mir.face_surface, cube.face_surface);
+}
+
 }  // namespace
 }  // namespace slv::algo
