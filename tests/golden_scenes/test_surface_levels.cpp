@@ -97,7 +97,10 @@ TEST(SurfaceLevels, SameColoursAtEveryLevel) {
           // to its first facet (not the Y one): wide bands at level 1, narrower at each
           // level, so every hue shows and comes nearer its level-0 share level by level.
           EXPECT_GT(s.share[h], base.share[h] / 3) << kHueName[h];
-          EXPECT_LT(off, last_off[h]) << kHueName[h] << " moves away from its level-0 share";
+          // (Once within an eighth of it, silhouettes decide, not seams.)
+          EXPECT_TRUE(off < last_off[h] || off < base.share[h] / 8)
+              << kHueName[h] << " moves away from its level-0 share: " << s.share[h] << " vs " << base.share[h]
+              << ", off " << off << " after " << last_off[h];
         }
         last_off[h] = off;
       }

@@ -10,14 +10,18 @@
 //    triangle at the vertex where its walk of an edge begins), so every facet keeps
 //    exactly 3 children per level and no region grows or shrinks with the level;
 //  - a Doo-Sabin edge or vertex face, made across several parent faces: a parent
-//    "across" a seam (kAcross: it straddles two control facets' regions) does not
-//    decide where a "pure" parent is beside it, since the child then lies on the pure
-//    parent's side; so the child takes the one facet of its pure parents, and only a
-//    child between pure parents of different facets, or among across parents only, is
-//    itself across and takes the lowest-numbered facet. The control facets are
-//    numbered in merge order: a seam goes to the piece listed first. (Taking the
-//    lowest-numbered facet everywhere would let a seam band eat a band of the
-//    higher-numbered facet's region at every level, until it vanished.)
+//    "across" a seam (kAcross: it straddles control facets' regions) does not decide
+//    where a "pure" parent is beside it, since the child then lies on the pure
+//    parent's side; so the child takes the one facet of its pure parents. A child
+//    between pure parents of different facets lies across a seam itself and takes
+//    the lowest-numbered facet: on an edge seam (two facets), or at a corner (three or
+//    more: kCorner). A child among across parents only lies on the seam they share:
+//    beside a corner and an edge seam, on the edge seam, so it takes the edge seam's
+//    origin (else a corner's facet would creep along every seam leaving the corner, one
+//    face further at each level); among seams of one kind, the lowest-numbered facet.
+//    The control facets are numbered in merge order: a seam goes to the piece listed
+//    first. (The lowest-numbered facet for every child made across faces would let a
+//    seam band take a band of the higher-numbered facet's region at every level.)
 // Levels track origins only when some control facet has a surface (Level::face_origin).
 #pragma once
 
@@ -38,10 +42,11 @@ bool has_face_surfaces(const std::vector<int32_t>& face_surface);
 // Empty when the parent tracks none.
 void primal_child_origins(const Level& parent, Split split, std::vector<uint32_t>& out);
 
-// An origin is a control facet, with this bit set when the face lies across a seam
-// between two control facets' regions.
+// An origin is a control facet, with kAcross set when the face lies across a seam
+// between control facets' regions, and kCorner too when that seam is a corner.
 inline constexpr uint32_t kAcross = 0x80000000u;
-inline uint32_t facet_of(uint32_t origin) { return origin & ~kAcross; }
+inline constexpr uint32_t kCorner = 0x40000000u;
+inline uint32_t facet_of(uint32_t origin) { return origin & ~(kAcross | kCorner); }
 
 // The origin of a child made across several parent faces, by the rule above: add()
 // each parent's origin, then origin().
@@ -50,22 +55,27 @@ class OriginJoin {
   void add(uint32_t origin) {
     const uint32_t f = facet_of(origin);
     if (origin & kAcross) {
-      across_min_ = std::min(across_min_, f);
+      const uint32_t kind = origin & kCorner;  // an edge seam (0) wins over a corner
+      if (across_ == kNone || kind < across_kind_ || (kind == across_kind_ && f < across_)) {
+        across_ = f;
+        across_kind_ = kind;
+      }
       return;
     }
+    if (pure_count_ < 3 && std::find(pure_, pure_ + pure_count_, f) == pure_ + pure_count_) pure_[pure_count_++] = f;
     pure_min_ = std::min(pure_min_, f);
-    pure_max_ = std::max(pure_max_, f);
-    any_pure_ = true;
   }
   uint32_t origin() const {
-    if (any_pure_) return pure_min_ == pure_max_ ? pure_min_ : pure_min_ | kAcross;  // one facet, or between
-    return across_min_ == kNone ? kNone : across_min_ | kAcross;                     // among across ones
+    if (pure_count_ == 1) return pure_min_;
+    if (pure_count_ == 2) return pure_min_ | kAcross;
+    if (pure_count_ == 3) return pure_min_ | kAcross | kCorner;
+    return across_ == kNone ? kNone : across_ | kAcross | across_kind_;
   }
 
  private:
-  static constexpr uint32_t kNone = 0x7fffffffu;
-  uint32_t pure_min_ = kNone, pure_max_ = 0, across_min_ = kNone;
-  bool any_pure_ = false;
+  static constexpr uint32_t kNone = 0x3fffffffu;
+  uint32_t pure_[3] = {0, 0, 0};  // the first three distinct pure facets
+  uint32_t pure_count_ = 0, pure_min_ = kNone, across_ = kNone, across_kind_ = 0;
 };
 
 // Per face of a level (or mesh written in its face order): the control surface of its

@@ -192,6 +192,27 @@ TEST(FaceSurfaces, ChildrenAcrossFacets) {
   }
 }
 
+// A corner goes to the lowest-numbered facet around it, but the seams leaving it do
+// not: facet 0 of the cube has surface A, the other five B. The Doo-Sabin faces that
+// take A stay near facet 0 (its face, its seams, its four corners) at every level; A
+// must not creep up the seams between the B facets, one face further at each level.
+TEST(FaceSurfaces, DooSabinCornersDoNotCreepAlongSeams) {
+  qe::Mesh control = test::to_mesh(test::cube());
+  qe::for_each_facet(control, [&](qe::Index f) { control.face_surface[f] = f == 0 ? 1 : 2; });
+  const glm::dvec3 n0 = glm::normalize(centroid(control, 0));
+  for (int level = 1; level <= 4; ++level) {
+    const qe::Mesh r = refine(control, Scheme::DooSabin, level);
+    size_t a = 0;
+    qe::for_each_facet(r, [&](qe::Index f) {
+      if (r.face_surface[f] != 1) return;
+      ++a;
+      // The cube's corners are at cosine 1/sqrt(3) = 0.577 from facet 0's direction.
+      EXPECT_GT(glm::dot(glm::normalize(centroid(r, f)), n0), 0.55) << "level " << level << " facet " << f;
+    });
+    EXPECT_GT(a, 0u);
+  }
+}
+
 // Doo-Sabin level 1 on the cube, counted: facet f gets its face face, the edge faces
 // of its edges to higher-numbered facets and the vertex faces of the corners where it
 // is the lowest-numbered facet.
