@@ -64,6 +64,8 @@ until_same nooverlay start
 xdotool key s
 for i in $(seq 50); do [ -f "$WORK/slideview-1.png" ] && break; sleep 0.2; done
 [ -f "$WORK/slideview-1.png" ] || fail "s wrote no slideview-1.png beside the scene"
+# The message may follow the file by a moment (the log is the viewer's stderr).
+for i in $(seq 50); do grep -q "wrote .*slideview-1.png" "$WORK/viewer.log" && break; sleep 0.1; done
 grep -q "wrote .*slideview-1.png" "$WORK/viewer.log" || fail "s did not say where it wrote"
 n=$(pixels_differing "$WORK/slideview-1.png" "$WORK/start.png" 0)
 [ "$n" -le 384 ] || fail "slideview-1.png differs from the window in $n pixels"
