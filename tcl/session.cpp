@@ -97,10 +97,25 @@ int LegacySourceCmd(ClientData cd, Tcl_Interp* interp, int objc, Tcl_Obj* const 
 
 void Session::init_process(const char* argv0) { Tcl_FindExecutable(argv0); }
 
+// Where our tcl/lib is: SLV_TCL_LIB_DIR in the environment; the caller's; beside the
+// executable as `cmake --install` lays it out (bin/slideview, share/slideview/tcl/lib),
+// so an installed binary needs no source tree; else the source folder compiled in.
+static std::string find_lib_dir(const std::string& given) {
+  if (const char* env = std::getenv("SLV_TCL_LIB_DIR")) return env;
+  if (!given.empty()) return given;
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const fs::path installed = exe.parent_path().parent_path() / "share" / "slideview" / "tcl" / "lib";
+    if (fs::is_directory(installed / "slideui", ec)) return installed.string();
+  }
+  return SLV_TCL_LIB_DIR;
+}
+
 Session::Session(scene::Scene& scene, Diagnostics& diags, Host* host, SessionOptions options)
     : scene_(scene), diags_(diags), host_(host), options_(std::move(options)) {
-  lib_dir_ = options_.lib_dir.empty() ? std::string(SLV_TCL_LIB_DIR) : options_.lib_dir;
-  if (const char* env = std::getenv("SLV_TCL_LIB_DIR")) lib_dir_ = env;
+  lib_dir_ = find_lib_dir(options_.lib_dir);
+  if (options_.verbose) std::fprintf(stderr, "slideview: Tcl library %s\n", lib_dir_.c_str());
   master_ = Tcl_CreateInterp();
   if (Tcl_Init(master_) != TCL_OK)
     diags_.warning({}, std::string("Tcl library not found: ") + Tcl_GetStringResult(master_));

@@ -11,3 +11,13 @@ function(slv_link_overlay)
   endif()
 endfunction()
 cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR} CALL slv_link_overlay)
+# `cmake --install build [--prefix P]`: the binary, its Tcl library where the binary
+# looks for it (P/share/slideview/tcl/lib beside P/bin, tcl/session.cpp), the example
+# scenes, the docs, a man page and a desktop entry.
+include(GNUInstallDirs)
+install(TARGETS slideview RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/tcl/lib/ DESTINATION ${CMAKE_INSTALL_DATADIR}/slideview/tcl/lib)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenes/ DESTINATION ${CMAKE_INSTALL_DATADIR}/slideview/scenes)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(FILES slideview.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+install(FILES slideview.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
