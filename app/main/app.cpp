@@ -34,12 +34,23 @@ App::~App() {
 }
 
 void App::print_new_diagnostics() {
+  // A broken file can produce hundreds of messages: the first kMaxPrinted are printed,
+  // the rest counted once at the end (`--stats` and the overlay keep them all).
+  constexpr size_t kMaxPrinted = 100;
   const auto& all = diags_.all();
   for (; printed_ < all.size(); ++printed_) {
     const Diagnostic& d = all[printed_];
     if (d.severity == Severity::Note && !options_.verbose) continue;
-    std::fprintf(stderr, "%s\n", diags_.format(d).c_str());
+    if (shown_ < kMaxPrinted) std::fprintf(stderr, "%s\n", diags_.format(d).c_str());
+    else ++held_back_;
+    ++shown_;
   }
+}
+
+void App::print_held_back() {
+  if (held_back_ == 0) return;
+  std::fprintf(stderr, "slideview: ... and %zu more diagnostics (--stats FILE lists every one)\n", held_back_);
+  held_back_ = 0;
 }
 
 bool App::load() {
@@ -99,6 +110,7 @@ bool App::load() {
   // again after tclinit, where the panels' arrays exist (and traces fire).
   for (const auto& [name, value] : options_.sets)
     if (name.find('(') == std::string::npos) session_->set_var(name, value);
+  for (const auto& [name, value] : options_.defines) session_->set_var(name, value);
   for (const slf::TclBlock& b : file_.tcl_blocks)
     if (b.kind == slf::TclBlock::Kind::Init && !session_->exit_requested()) session_->run_block(b);
   for (const auto& [name, value] : options_.sets) {
@@ -230,6 +242,7 @@ bool App::write_outputs() {
 
 int App::finish(int status) {
   print_new_diagnostics();
+  print_held_back();
   if (exit_requested_ && exit_code_ != 0) return exit_code_;
   if (status != 0) return status;
   return diags_.has_errors() ? 1 : 0;

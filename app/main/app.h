@@ -47,6 +47,7 @@ class App : public tcl::Host {
   void set_time(double t) { time_ = t; }
   bool time_dependent() const { return time_dependent_; }
   void print_new_diagnostics();
+  void print_held_back();  // "... and N more", once, at the end
   double mean_frame_ms() const { return frames_run_ ? total_ms_ / double(frames_run_) : 0.0; }
 
  private:
@@ -72,6 +73,7 @@ class App : public tcl::Host {
   long frames_run_ = 0;
   double total_ms_ = 0.0;
   size_t printed_ = 0;
+  size_t shown_ = 0, held_back_ = 0;  // diagnostics printed, and those past the cap
   bool exit_requested_ = false;
   int exit_code_ = 0;
   bool time_dependent_ = false;

@@ -20,6 +20,8 @@ options:
   --dt SECONDS            SLF_TIME step per frame when headless (default 1/30)
   --set NAME=VALUE        set a Tcl variable after tclinit (array elements: 'oSub(type)=3');
                           repeatable
+  --define NAME=VALUE     set a Tcl variable before tclinit (for one the scene reads there
+                          once); repeatable
   --eval SCRIPT           run Tcl after tclinit; repeatable
   --script FILE           run a Tcl file after tclinit in the scene's interpreter (it may
                           use 'slide frames N', 'slide screenshot F', 'exit'); repeatable
@@ -79,7 +81,8 @@ bool parse_command_line(int argc, char** argv, Options* o, std::string* error) {
     std::string a = argv[i], v;
     // --opt=value
     if (a.rfind("--", 0) == 0 && a.find('=') != std::string::npos && a != "--set" &&
-        a.rfind("--set=", 0) != 0 && a.rfind("--export=", 0) != 0 && a.rfind("--eval=", 0) != 0) {
+        a.rfind("--set=", 0) != 0 && a.rfind("--define=", 0) != 0 && a.rfind("--export=", 0) != 0 &&
+        a.rfind("--eval=", 0) != 0) {
       size_t eq = a.find('=');
       std::string name = a.substr(0, eq), val = a.substr(eq + 1);
       if (name == "--size" || name == "--frames" || name == "--dt" || name == "--gl" || name == "--boundary" ||
@@ -131,15 +134,17 @@ bool parse_command_line(int argc, char** argv, Options* o, std::string* error) {
         *error = "--dt: expected a non-negative number of seconds; got '" + s + "'";
         return false;
       }
-    } else if (a == "--set" || a.rfind("--set=", 0) == 0) {
-      std::string s = a == "--set" ? "" : a.substr(6);
+    } else if (a == "--set" || a.rfind("--set=", 0) == 0 || a == "--define" || a.rfind("--define=", 0) == 0) {
+      const bool define = a.rfind("--define", 0) == 0;
+      const std::string opt = define ? "--define" : "--set";
+      std::string s = a == opt ? "" : a.substr(opt.size() + 1);
       if (s.empty() && !need(i, a, &s)) return false;
       size_t eq = s.find('=');
       if (eq == std::string::npos || eq == 0) {
-        *error = "--set: expected NAME=VALUE; got '" + s + "'";
+        *error = opt + ": expected NAME=VALUE; got '" + s + "'";
         return false;
       }
-      o->sets.emplace_back(s.substr(0, eq), s.substr(eq + 1));
+      (define ? o->defines : o->sets).emplace_back(s.substr(0, eq), s.substr(eq + 1));
     } else if (a == "--eval" || a.rfind("--eval=", 0) == 0) {
       std::string s = a == "--eval" ? "" : a.substr(7);
       if (s.empty() && !need(i, a, &s)) return false;

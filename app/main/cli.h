@@ -15,6 +15,7 @@ struct Options {
   long frames = 1;
   double dt = 1.0 / 30.0;
   std::vector<std::pair<std::string, std::string>> sets;  // --set NAME=VALUE
+  std::vector<std::pair<std::string, std::string>> defines;  // --define NAME=VALUE (before tclinit)
   std::vector<std::string> evals;  // --eval SCRIPT
   std::vector<std::string> scripts;  // --script FILE
   std::string stats;               // --stats FILE|-

@@ -37,6 +37,18 @@ env -u DISPLAY "$SLIDEVIEW" --check --stats - "$WORK/tetra.obj" >"$WORK/obj.json
 python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); assert d["nodes"]["model"]["facets"] == 4, d["nodes"]' "$WORK/obj.json" ||
   fail "tetra.obj did not load as one object of 4 facets"
 
+# --define sets a variable before tclinit: the terrain scene reads iPoints there once.
+env -u DISPLAY "$SLIDEVIEW" --check --define iPoints=50 --stats - "$SRC/scenes/terrain-random.slf" >"$WORK/def.json" 2>/dev/null
+python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); assert d["nodes"]["oTerrain"]["vertices"] == 50, d["nodes"]["oTerrain"]' "$WORK/def.json" ||
+  fail "--define iPoints=50 did not reach the scene's tclinit"
+
+# Diagnostics are capped at 100 lines, then counted once.
+i=0; : >"$WORK/many.slf"
+while [ $i -lt 130 ]; do echo "point p$i ( 1 2 ) endpoint" >>"$WORK/many.slf"; i=$((i + 1)); done
+env -u DISPLAY "$SLIDEVIEW" --check "$WORK/many.slf" >/dev/null 2>"$WORK/many.err"
+[ "$(wc -l <"$WORK/many.err")" = 101 ] || fail "expected 100 diagnostics and one summary line, got $(wc -l <"$WORK/many.err") lines"
+grep -q "and 30 more diagnostics" "$WORK/many.err" || fail "the summary line is missing: $(tail -1 "$WORK/many.err")"
+
 # A usage error is its one line and a pointer to --help, not the whole help.
 env -u DISPLAY "$SLIDEVIEW" --boundary maybe "$scene" >"$WORK/u.txt" 2>&1
 status=$?
