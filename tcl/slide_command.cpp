@@ -5,6 +5,7 @@
 #include "scene/instances.h"
 #include "scene/stats.h"
 #include "slf/command.h"
+#include "slf/schema.h"
 #include "tcl/session.h"
 
 namespace slv::tcl {
@@ -224,6 +225,20 @@ int cmd_frames(Session& s, Tcl_Interp* interp, const Words& w) {
   return TCL_OK;
 }
 
+// `slide implemented KEYWORD FIELD`: 1 when the statement kind declares the field and
+// the viewer acts on it, 0 when it is not declared or only parsed and kept (slideui
+// leaves such controls out of a panel: a control that does nothing is not shown).
+int cmd_implemented(Tcl_Interp* interp, const Words& w) {
+  if (w.size() != 2) return fail(interp, "wrong # args: should be \"slide implemented KEYWORD FIELD\"");
+  const slf::StatementSpec* spec = slf::find_statement(w[0]);
+  bool acts = false;
+  if (spec && spec->implemented)
+    for (const slf::FieldSpec& f : spec->fields)
+      if (f.name == w[1]) acts = f.role != slf::Role::Kept;
+  Tcl_SetObjResult(interp, Tcl_NewBooleanObj(acts));
+  return TCL_OK;
+}
+
 int SlideCmd(ClientData cd, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[]) {
   auto& s = *static_cast<Session*>(cd);
   if (objc < 2)
@@ -241,8 +256,9 @@ int SlideCmd(ClientData cd, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[])
   if (sub == "import") return cmd_import(s, interp, w);
   if (sub == "screenshot") return cmd_screenshot(s, interp, w);
   if (sub == "frames") return cmd_frames(s, interp, w);
+  if (sub == "implemented") return cmd_implemented(interp, w);
   return fail(interp, "bad option \"" + sub +
-                          "\": must be create, delete, set, get, list, stats, export, import, screenshot or frames");
+                          "\": must be create, delete, set, get, list, stats, export, import, screenshot, frames or implemented");
 }
 
 }  // namespace

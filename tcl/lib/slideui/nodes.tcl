@@ -8,7 +8,9 @@
 # bound to those elements (radio buttons for flags, check buttons for on/off, scales
 # for numbers; -resolution 1 for integers) and returns its path, unpacked. Missing
 # elements are filled with defaults first, so the UI also works without the Object
-# call.
+# call. A field the viewer only parses and keeps (`slide implemented KIND FIELD` is 0:
+# subdivision's errormetric, facetsmax, tolerance, ...) gets no control: a control
+# that changes nothing is not shown. Its array element stays, for scenes that bind it.
 #
 # Kinds: Mesh ConvexHull Terrain GeneralFace Subdivision Offset Dual Mirror Object
 # Group.
@@ -145,6 +147,8 @@ proc ::slideui::makeUI {kind parent name} {
     foreach entry $fields($kind) {
         set rest [lassign $entry field type default]
         set var ${name}($field)
+        # (Without the viewer's `slide` command, as in the library's own tests, all show.)
+        if {![catch {slide implemented [string tolower $kind] $field} acts] && [string is false -strict $acts]} continue
         switch -- $type {
             flag {
                 lassign $rest namesVar

@@ -464,3 +464,19 @@ TEST_F(TclFixture, SlideSetTakesMultiValueOptions) {
   EXPECT_EQ(eval("slide set camera cam -frustum").rfind("ERROR: ", 0), 0u);
   EXPECT_EQ(eval("slide set camera cam frustum {1 1 1}").rfind("ERROR: wrong # args", 0), 0u);
 }
+
+// A panel shows a control only for a field the viewer acts on: `slide implemented`
+// reads the declarations, and slideui leaves out what is only parsed and kept (the
+// subdivision's facetsmax, tolerance, ...), keeping the array element for the scene.
+TEST_F(TclFixture, PanelsShowOnlyControlsThatAct) {
+  start("tclinit { package require slideui }\n");
+  EXPECT_EQ(eval("slide implemented subdivision type"), "1");
+  EXPECT_EQ(eval("slide implemented subdivision facetsmax"), "0");  // kept, no effect
+  EXPECT_EQ(eval("slide implemented subdivision nosuchfield"), "0");
+  EXPECT_EQ(eval("slide implemented nosuchkind type"), "0");
+  EXPECT_EQ(eval("slide implemented subdivision").rfind("ERROR: wrong # args", 0), 0u);
+  EXPECT_EQ(eval("CreateSLIDESubdivisionObject oS; toplevel .p; set w [CreateSLIDESubdivisionUI .p oS]; "
+                 "list [winfo exists $w.scales.subdivisions] [winfo exists $w.scales.facetsmax] "
+                 "[winfo exists $w.scales.tolerance] [info exists oS(facetsmax)]"),
+            "1 0 0 1");
+}
