@@ -446,28 +446,19 @@ std::string Session::unknown_element(const std::string& name) const {
   const size_t open = name.find('(');
   if (open == std::string::npos || open == 0 || name.back() != ')') return "";
   const std::string arr = name.substr(0, open), elem = name.substr(open + 1, name.size() - open - 2);
-  Tcl_Obj* names = nullptr;
-  {
-    Tcl_Obj* cmd = Tcl_NewListObj(0, nullptr);
-    Tcl_IncrRefCount(cmd);
-    Tcl_ListObjAppendElement(nullptr, cmd, Tcl_NewStringObj("array", -1));
-    Tcl_ListObjAppendElement(nullptr, cmd, Tcl_NewStringObj("names", -1));
-    Tcl_ListObjAppendElement(nullptr, cmd, Tcl_NewStringObj(arr.c_str(), -1));
-    if (Tcl_EvalObjEx(scene_interp_, cmd, TCL_EVAL_GLOBAL) == TCL_OK) names = Tcl_GetObjResult(scene_interp_);
-    Tcl_DecrRefCount(cmd);
-    if (names) Tcl_IncrRefCount(names);
-  }
-  int n = 0;
-  Tcl_Obj** items = nullptr;
-  if (!names || Tcl_ListObjGetElements(nullptr, names, &n, &items) != TCL_OK || n == 0) {
-    if (names) Tcl_DecrRefCount(names);
-    Tcl_ResetResult(scene_interp_);
-    return "the scene has no array '" + arr + "'";
-  }
+  // `array names ARR`, as the words of one command (no quoting of the name needed).
+  Tcl_Obj* words[] = {Tcl_NewStringObj("array", -1), Tcl_NewStringObj("names", -1), Tcl_NewStringObj(arr.c_str(), -1)};
+  for (Tcl_Obj* w : words) Tcl_IncrRefCount(w);
   std::vector<std::string> have;
-  for (int i = 0; i < n; ++i) have.emplace_back(Tcl_GetString(items[i]));
-  Tcl_DecrRefCount(names);
+  if (Tcl_EvalObjv(scene_interp_, 3, words, TCL_EVAL_GLOBAL) == TCL_OK) {
+    int n = 0;
+    Tcl_Obj** items = nullptr;
+    if (Tcl_ListObjGetElements(nullptr, Tcl_GetObjResult(scene_interp_), &n, &items) == TCL_OK)
+      for (int i = 0; i < n; ++i) have.emplace_back(Tcl_GetString(items[i]));
+  }
+  for (Tcl_Obj* w : words) Tcl_DecrRefCount(w);
   Tcl_ResetResult(scene_interp_);
+  if (have.empty()) return "the scene has no array '" + arr + "'";
   if (std::find(have.begin(), have.end(), elem) != have.end()) return "";
   std::sort(have.begin(), have.end());
   std::string list;

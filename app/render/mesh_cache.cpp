@@ -35,6 +35,23 @@ std::vector<uint32_t> checked_indices(const std::vector<uint32_t>& idx, size_t p
   return out;
 }
 
+// An optional per-vertex attribute of the bound VAO: uploaded and enabled when the
+// mesh has one value per vertex, else disabled (the renderer then sets a constant).
+// Returns whether it is present; `had` says whether the buffer held one before.
+template <class T>
+bool vertex_attribute(GLuint index, GLuint vbo, const std::vector<T>& data, size_t vertices, bool had,
+                      size_t old_count, GLint components) {
+  const bool present = data.size() == vertices && vertices > 0;
+  if (present) {
+    upload(GL_ARRAY_BUFFER, vbo, data, had ? old_count : 0);
+    glEnableVertexAttribArray(index);
+    glVertexAttribPointer(index, components, GL_FLOAT, GL_FALSE, 0, nullptr);
+  } else {
+    glDisableVertexAttribArray(index);
+  }
+  return present;
+}
+
 }  // namespace
 
 MeshCache::~MeshCache() { clear(); }
@@ -125,42 +142,18 @@ const GpuMesh& MeshCache::get(const scene::MeshBuffers& m, uint64_t frame) {
   const bool vertices_changed = fresh || g.geometry_version != m.geometry_version || g.vertex_count != n;
   const bool topology_changed = fresh || g.topology_version != m.topology_version || g.vertex_count != n;
   if (vertices_changed) {
-    const bool normals = m.normals.size() == n && n > 0;
-    const bool colors = m.colors.size() == n && n > 0;
     upload(GL_ARRAY_BUFFER, g.vbo_pos, m.positions, g.vertex_count);
     glBindVertexArray(g.vao_tri);
-    if (normals) {
-      upload(GL_ARRAY_BUFFER, g.vbo_nrm, m.normals, g.has_normals ? g.vertex_count : 0);
-      glEnableVertexAttribArray(1);
-      glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
-    } else {
-      glDisableVertexAttribArray(1);
-    }
-    if (colors) {
-      upload(GL_ARRAY_BUFFER, g.vbo_col, m.colors, g.has_colors ? g.vertex_count : 0);
-      glEnableVertexAttribArray(2);
-      glVertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, 0, nullptr);
-    } else {
-      glDisableVertexAttribArray(2);
-    }
+    g.has_normals = vertex_attribute(1, g.vbo_nrm, m.normals, n, g.has_normals, g.vertex_count, 3);
+    g.has_colors = vertex_attribute(2, g.vbo_col, m.colors, n, g.has_colors, g.vertex_count, 4);
     glBindVertexArray(0);
-    g.has_normals = normals;
-    g.has_colors = colors;
     g.geometry_version = m.geometry_version;
     ++stats_.vertex_uploads;
   }
   if (topology_changed) {
-    const bool uv = m.texcoords.size() == n && n > 0;
     glBindVertexArray(g.vao_tri);
-    if (uv) {
-      upload(GL_ARRAY_BUFFER, g.vbo_uv, m.texcoords, g.has_texcoords ? g.vertex_count : 0);
-      glEnableVertexAttribArray(3);
-      glVertexAttribPointer(3, 2, GL_FLOAT, GL_FALSE, 0, nullptr);
-    } else {
-      glDisableVertexAttribArray(3);
-    }
+    g.has_texcoords = vertex_attribute(3, g.vbo_uv, m.texcoords, n, g.has_texcoords, g.vertex_count, 2);
     glBindVertexArray(0);
-    g.has_texcoords = uv;
     std::vector<uint32_t> tri = checked_indices(m.triangles, 3, n, true);
     std::vector<uint32_t> edge = checked_indices(m.edges, 2, n, false);
     // Element buffers are bound through their VAO.

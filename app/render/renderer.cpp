@@ -252,7 +252,6 @@ void Renderer::draw_item(const scene::DrawItem& item, const scene::Frame& frame,
     glBindTexture(GL_TEXTURE_BUFFER, facets);
     glActiveTexture(GL_TEXTURE0);
   }
-  surface_.use();
   glBindVertexArray(g.vao_tri);
   const size_t total_tris = g.triangle_index_count / 3;
   if (m.batches.empty()) {

@@ -14,6 +14,8 @@ scene="$GUI_DIR/scenes/static-scene.slf"
 start_viewer --size 320x240 --script "$GUI_DIR/shot_ready.tcl" "$scene"
 wait_file "$WORK/ready" 60
 win=$(wait_window wStatic 30)
+title=$(xdotool getwindowname "$win")
+[ "$title" = "static-scene.slf (wStatic)" ] || fail "the GL window is titled '$title', not 'static-scene.slf (wStatic)'"
 import -window "$win" "$WORK/window.png" || fail "import -window $win failed"
 
 # q in the window quits cleanly. xdotool sends a real key press (XTEST) to the window

@@ -26,79 +26,55 @@ bool PrimitiveNode::evaluate_geometry(RefreshContext& ctx) {
 }
 
 algo::Revolution SphereNode::revolution() const {
-  algo::SphereSpec s;
+  auto s = turn<algo::SphereSpec>();
   s.radius = number("radius");
-  s.thetamin = number("thetamin");
-  s.thetamax = number("thetamax");
   s.phimin = number("phimin");
   s.phimax = number("phimax");
-  s.thetaslices = count("thetaslices");
-  s.phislices = count("phislices");
   return algo::sphere_revolution(s);
 }
 
 algo::Revolution CylinderNode::revolution() const {
-  algo::CylinderSpec s;
+  auto s = turn<algo::CylinderSpec>();
   s.radius = number("radius");
   s.zmin = number("zmin");
   s.zmax = number("zmax");
-  s.thetamin = number("thetamin");
-  s.thetamax = number("thetamax");
-  s.thetaslices = count("thetaslices");
-  s.phislices = count("phislices");
   s.begincap = on("begincap");
   s.endcap = on("endcap");
   return algo::cylinder_revolution(s);
 }
 
 algo::Revolution ConeNode::revolution() const {
-  algo::ConeSpec s;
+  auto s = turn<algo::ConeSpec>();
   s.radius = number("radius");
   s.height = number("height");
   s.zmin = number("zmin");
   s.zmax = number("zmax");
-  s.thetamin = number("thetamin");
-  s.thetamax = number("thetamax");
-  s.thetaslices = count("thetaslices");
-  s.phislices = count("phislices");
   s.begincap = on("begincap");
   s.endcap = on("endcap");
   return algo::cone_revolution(s);
 }
 
 algo::Revolution DiskNode::revolution() const {
-  algo::DiskSpec s;
+  auto s = turn<algo::DiskSpec>();
   s.radius = number("radius");
   s.height = number("height");
-  s.thetamin = number("thetamin");
-  s.thetamax = number("thetamax");
-  s.thetaslices = count("thetaslices");
-  s.phislices = count("phislices");
   return algo::disk_revolution(s);
 }
 
 algo::Revolution RingNode::revolution() const {
-  algo::RingSpec s;
+  auto s = turn<algo::RingSpec>();
   s.innerradius = number("innerradius");
   s.outerradius = number("outerradius");
   s.height = number("height");
-  s.thetamin = number("thetamin");
-  s.thetamax = number("thetamax");
-  s.thetaslices = count("thetaslices");
-  s.phislices = count("phislices");
   return algo::ring_revolution(s);
 }
 
 algo::Revolution TorusNode::revolution() const {
-  algo::TorusSpec s;
+  auto s = turn<algo::TorusSpec>();
   s.majorradius = number("majorradius");
   s.minorradius = number("minorradius");
-  s.thetamin = number("thetamin");
-  s.thetamax = number("thetamax");
   s.phimin = number("phimin");
   s.phimax = number("phimax");
-  s.thetaslices = count("thetaslices");
-  s.phislices = count("phislices");
   return algo::torus_revolution(s);
 }
 

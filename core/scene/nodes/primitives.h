@@ -32,6 +32,16 @@ class PrimitiveNode : public GeometryNode {
   double number(std::string_view field) const { return fields_.scalar(field).number; }
   int count(std::string_view field) const { return fields_.scalar(field).as_int(); }
   bool on(std::string_view field) const { return fields_.scalar(field).as_bool(); }
+  // The fields every shape has: the theta range and both slice counts.
+  template <class Spec>
+  Spec turn() const {
+    Spec s;
+    s.thetamin = number("thetamin");
+    s.thetamax = number("thetamax");
+    s.thetaslices = count("thetaslices");
+    s.phislices = count("phislices");
+    return s;
+  }
 
  private:
   void build(RefreshContext& ctx, const algo::Revolution& r);

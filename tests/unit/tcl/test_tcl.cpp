@@ -480,3 +480,14 @@ TEST_F(TclFixture, PanelsShowOnlyControlsThatAct) {
                  "[winfo exists $w.scales.tolerance] [info exists oS(facetsmax)]"),
             "1 0 0 1");
 }
+
+// --set's check after tclinit: an element the scene's array lacks (a typo) or an array
+// it never made is named, with the elements the array has; a real element is fine.
+TEST_F(TclFixture, UnknownArrayElementsAreNamed) {
+  start("tclinit { array set oS {type 5 subdivisions 0} ; set plain 1 }\n");
+  EXPECT_EQ(session->unknown_element("oS(type)"), "");
+  EXPECT_EQ(session->unknown_element("oS(tpye)"), "'oS' has no element 'tpye' (it has subdivisions, type)");
+  EXPECT_EQ(session->unknown_element("nope(x)"), "the scene has no array 'nope'");
+  EXPECT_EQ(session->unknown_element("plain"), "");  // plain variables are not checked
+  EXPECT_EQ(eval("set oS(type)"), "5");                // the check leaves the interpreter as it was
+}

@@ -122,13 +122,20 @@ TEST(Texcoords, MergeKeepsBothPiecesValuesWhereTheyWeld) {
   EXPECT_TRUE(qe::check_mesh(m).empty());
   EXPECT_EQ(m.corner_texcoord.size(), 2u);  // the right square's corners on the shared edge
   qe::for_each_facet(m, [&](qe::Index f) {
+    // Which piece the facet came from, by where it is (its centroid's x), not by the
+    // coordinates under test: the right square is x in [1, 2].
+    glm::dvec3 centroid(0.0);
+    int corners = 0;
+    for (qe::QEdge e : qe::lnext_orbit(m, m.face_edge(f))) {
+      centroid += m.position[m.org(e)];
+      ++corners;
+    }
+    const bool right_facet = centroid.x / corners > 1.0;
+    // Each corner's uv is its own piece's: the right piece's is its position plus (4 0 0),
+    // also at the two vertices it shares with the left one (whose value they hold).
     for (qe::QEdge e : qe::lnext_orbit(m, m.face_edge(f))) {
       const glm::dvec3 p = m.position[m.org(e)];
-      // Each corner's uv is its own piece's: the position minus the piece's offset.
-      const glm::dvec3 uv = m.texcoord_at(e);
-      const bool right_facet = uv.x >= 4.0;
-      const glm::dvec3 want = right_facet ? p + glm::dvec3(4, 0, 0) : p;
-      EXPECT_EQ(uv, want);
+      EXPECT_EQ(m.texcoord_at(e), right_facet ? p + glm::dvec3(4, 0, 0) : p);
     }
   });
 }
