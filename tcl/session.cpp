@@ -147,6 +147,7 @@ Session::Session(scene::Scene& scene, Diagnostics& diags, Host* host, SessionOpt
 }
 
 Session::~Session() {
+  for (Deferred& d : deferred_) Tcl_DecrRefCount(d.command);
   engine_.reset();
   if (master_) Tcl_DeleteInterp(master_);
 }
@@ -465,6 +466,32 @@ std::string Session::unknown_element(const std::string& name) const {
   for (size_t i = 0; i < have.size() && i < 16; ++i) list += (i ? ", " : "") + have[i];
   if (have.size() > 16) list += ", ...";
   return "'" + arr + "' has no element '" + elem + "' (it has " + list + ")";
+}
+
+void Session::defer(Tcl_Interp* interp, int objc, Tcl_Obj* const objv[]) {
+  Tcl_Obj* cmd = Tcl_NewListObj(objc, objv);
+  Tcl_IncrRefCount(cmd);
+  deferred_.push_back({interp, cmd});
+}
+
+size_t Session::run_deferred() {
+  size_t n = 0;
+  // A kept command may keep more (it cannot: the scene is not busy now), or run a
+  // script that defers nothing; take the list first so the loop ends either way.
+  std::vector<Deferred> todo;
+  todo.swap(deferred_);
+  for (Deferred& d : todo) {
+    if (!exit_requested_ && !limit_exceeded()) {
+      TimeLimit limit(scene_interp_, options_.limits.events);
+      if (Tcl_EvalObjEx(d.interp, d.command, TCL_EVAL_GLOBAL) != TCL_OK) {
+        if (d.interp != scene_interp_) Tcl_TransferResult(d.interp, TCL_ERROR, scene_interp_);
+        report_error({}, std::string("'") + Tcl_GetString(d.command) + "' (run after the evaluation it arrived during)");
+      }
+      ++n;
+    }
+    Tcl_DecrRefCount(d.command);
+  }
+  return n;
 }
 
 int Session::process_events(int max_events) {

@@ -78,6 +78,16 @@ class Session {
   // self-rescheduling `after idle` would otherwise never return). Returns how many ran.
   int process_events(int max_events = 1000);
 
+  // While a long evaluation pumps events (util/progress.h: the panels stay live), the
+  // nodes are half evaluated: `slide` commands that change or export the scene are
+  // kept, in order, and run when the evaluation is over (run_deferred); those that only
+  // read (get, list, stats, implemented) run at once.
+  void set_scene_busy(bool busy) { scene_busy_ = busy; }
+  bool scene_busy() const { return scene_busy_; }
+  void defer(Tcl_Interp* interp, int objc, Tcl_Obj* const objv[]);
+  // Runs the kept commands (errors reported like a Tk callback's); returns how many ran.
+  size_t run_deferred();
+
   bool exit_requested() const { return exit_requested_; }
   int exit_code() const { return exit_code_; }
   void request_exit(int code);
@@ -119,6 +129,12 @@ class Session {
   bool exit_requested_ = false;
   int exit_code_ = 0;
   const slf::TclBlock* running_block_ = nullptr;  // set while run_block runs it
+  bool scene_busy_ = false;
+  struct Deferred {
+    Tcl_Interp* interp;
+    Tcl_Obj* command;  // a list: slide SUB ARGS..., one reference held
+  };
+  std::vector<Deferred> deferred_;
 };
 
 }  // namespace slv::tcl

@@ -161,9 +161,12 @@ int cmd_stats(Session& s, Tcl_Interp* interp, const Words& w) {
   scene::GeometryNode* g = s.scene().find_geometry(w[0]);
   if (!g) return fail(interp, "slide stats: no geometry node named '" + w[0] + "'");
   // Bring the node up to date with the current values, so a script that changed a
-  // variable and asks again sees the new counts without waiting for a frame.
-  s.scene().evaluate(s.engine());
-  s.scene().refresh();
+  // variable and asks again sees the new counts without waiting for a frame; during a
+  // long evaluation (a panel asking while it runs) the counts of the last one.
+  if (!s.scene_busy()) {
+    s.scene().evaluate(s.engine());
+    s.scene().refresh();
+  }
   const scene::NodeStats& st = g->stats();
   Tcl_Obj* d = Tcl_NewDictObj();
   auto put = [&](const char* k, Tcl_Obj* v) { Tcl_DictObjPut(interp, d, Tcl_NewStringObj(k, -1), v); };
@@ -244,6 +247,10 @@ int SlideCmd(ClientData cd, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[])
   if (objc < 2)
     return fail(interp, "wrong # args: should be \"slide create|delete|set|get|list|stats|export|import|screenshot|frames ...\"");
   std::string sub = Tcl_GetString(objv[1]);
+  if (s.scene_busy() && sub != "get" && sub != "list" && sub != "stats" && sub != "implemented") {
+    s.defer(interp, objc, objv);  // a panel clicked during a long evaluation: after it
+    return TCL_OK;
+  }
   Words w;
   for (int i = 2; i < objc; ++i) w.emplace_back(Tcl_GetString(objv[i]));
   if (sub == "create") return cmd_create(s, interp, w);

@@ -138,13 +138,57 @@ size_t App::step() {
   for (const slf::TclBlock& b : file_.tcl_blocks)
     if (b.kind == slf::TclBlock::Kind::Update) session_->run_block(b);
   size_t changed = scene_->evaluate(session_->engine());
-  scene_->refresh();
+  refresh_watched();
+  // `slide` commands a panel ran during a long evaluation waited for its end.
+  if (session_->run_deferred() > 0) {
+    changed += scene_->evaluate(session_->engine());
+    refresh_watched();
+  }
   scene_->build_frame(frame_, frame_options_);
   ++frame_no_;
   ++frames_run_;
   total_ms_ += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   print_new_diagnostics();
   return changed;
+}
+
+void App::refresh_watched() {
+  {
+    progress::Watch watch(this);
+    scene_->refresh();
+  }
+  if (progress_line_) {
+    if (isatty(2)) std::fprintf(stderr, scene_->refresh_cancelled() ? " cancelled\n" : " done\n");
+    progress_line_ = false;
+  }
+  if (display_) display_->end_progress();
+}
+
+bool App::on_progress(const progress::Report& r) {
+  print_new_diagnostics();  // a warning said before a slow stage began
+  // On a terminal the line is redrawn in place; into a file or pipe, once a second.
+  using Clock = std::chrono::steady_clock;
+  const auto now = Clock::now();
+  const bool print_now = now - last_progress_print_ >= (isatty(2) ? std::chrono::milliseconds(200)
+                                                                   : std::chrono::milliseconds(1000));
+  if (options_.verbose && print_now) {
+    last_progress_print_ = now;
+    std::string line = r.subject.empty() ? "evaluating" : r.subject;
+    if (!r.stage.empty()) line += ": " + r.stage;
+    char tail[64];
+    if (r.fraction >= 0) std::snprintf(tail, sizeof tail, " %3.0f%% (%.1f s)", 100.0 * r.fraction, r.seconds);
+    else std::snprintf(tail, sizeof tail, " (%.1f s)", r.seconds);
+    std::fprintf(stderr, isatty(2) ? "\rslideview: %s%s" : "slideview: %s%s\n", line.c_str(), tail);
+    progress_line_ = true;
+  }
+  if (!display_) return true;
+  bool go = display_->show_progress(r);
+  // The panels stay live: their clicks and drags register now, and what they ask of
+  // the scene (a `slide` command) runs when this evaluation is over.
+  session_->set_scene_busy(true);
+  session_->process_events(200);
+  session_->set_scene_busy(false);
+  return go && !exit_requested_ && !session_->exit_requested();
 }
 
 bool App::screenshot(const std::string& path, std::string* error) {
@@ -155,7 +199,7 @@ bool App::screenshot(const std::string& path, std::string* error) {
   if (frames_run_ == 0) step();
   // Bring the picture up to date with whatever the script changed since the last frame.
   scene_->evaluate(session_->engine());
-  scene_->refresh();
+  refresh_watched();
   scene_->build_frame(frame_, frame_options_);
   return display_->screenshot(frame_, absolute(path), error);
 }

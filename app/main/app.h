@@ -4,6 +4,7 @@
 //   -> flatten to a draw list -> draw.
 #pragma once
 
+#include <chrono>
 #include <memory>
 #include <string>
 
@@ -14,12 +15,13 @@
 #include "tcl/host.h"
 #include "tcl/session.h"
 #include "util/diagnostics.h"
+#include "util/progress.h"
 
 namespace slv::app {
 
 class Display;  // where frames are drawn: headless context or GLFW windows
 
-class App : public tcl::Host {
+class App : public tcl::Host, public progress::Listener {
  public:
   explicit App(Options options);
   ~App() override;
@@ -32,6 +34,10 @@ class App : public tcl::Host {
   bool screenshot(const std::string& path, std::string* error) override;
   bool run_frames(int n, std::string* error) override;
   void request_exit(int code) override;
+
+  // progress::Listener: a long evaluation is running (shown after a quarter second):
+  // the windows show it and stay live, the panels too, and Esc cancels it.
+  bool on_progress(const progress::Report& r) override;
 
   // The frame step (no drawing). Returns how many dynamic values changed.
   size_t step();
@@ -54,6 +60,8 @@ class App : public tcl::Host {
   // With --stats -: the real standard output, kept for the JSON; fd 1 then goes to
   // stderr, so whatever the scene prints (Tcl `puts`, "reading stl file") cannot break it.
   int json_fd_ = -1;
+  // Scene::refresh with this App watching its progress.
+  void refresh_watched();
   int run_headless();
   int run_windowed();
   int finish(int status);
@@ -78,6 +86,8 @@ class App : public tcl::Host {
   int exit_code_ = 0;
   bool time_dependent_ = false;
   int nested_frames_ = 0;
+  bool progress_line_ = false;
+  std::chrono::steady_clock::time_point last_progress_print_{};  // -v: a "\r..." progress line is on stderr
 };
 
 }  // namespace slv::app

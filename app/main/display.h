@@ -6,6 +6,7 @@
 
 #include "render/renderer.h"
 #include "scene/draw_list.h"
+#include "util/progress.h"
 
 namespace slv::app {
 
@@ -20,6 +21,12 @@ class Display {
   virtual bool screenshot(const scene::Frame& frame, const std::string& path, std::string* error) = 0;
   // What is drawn besides the surfaces (the command line sets the start, keys toggle).
   virtual render::RenderToggles& render_toggles() = 0;
+  // A long evaluation is running (util/progress.h): pump the windows' events and show
+  // the last picture with the progress panel, without reading the scene (it is half
+  // evaluated). false: the user asked to cancel it (Esc, the panel's button, closing).
+  virtual bool show_progress(const progress::Report&) { return true; }
+  // The evaluation is over (done or cancelled): window titles back, redraw.
+  virtual void end_progress() {}
 };
 
 // Offscreen (OSMesa or EGL). width/height 0 = each window's size hint.

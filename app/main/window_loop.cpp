@@ -36,6 +36,7 @@ struct ViewerWindow {
   overlay::Overlay overlay;
 #endif
   CameraControl camera;
+  std::string title;  // "demo.slf (wDemo)"; a long evaluation's progress is appended
   bool framed = false;
   bool fit_requested = false;  // `f`: frame_all also fits pan and zoom
   bool closed = false;
@@ -62,6 +63,11 @@ class WindowDisplay : public Display {
   bool dirty = true;  // input happened: redraw
   int shots = 0;
   std::string shot_dir;
+  // A long evaluation is pumping events (show_progress): keys other than Esc/q/F1 and
+  // the camera wait; Esc (or the panel's button) asks to cancel it.
+  bool in_progress = false;
+  bool cancel_requested = false;
+  std::chrono::steady_clock::time_point progress_ended{};
 
   bool ensure_windows(const scene::Frame& f, std::string* error) {
     for (const scene::WindowFrame& wf : f.windows) {
@@ -72,6 +78,7 @@ class WindowDisplay : public Display {
       // The scene's file name first (several scenes open at once stay apart), then the
       // window statement's id: "demo.slf (wDemo)".
       o.title = std::filesystem::path(app_.options().file).filename().string() + " (" + wf.id + ")";
+      vw->title = o.title;
       o.width = app_.options().width > 0 ? app_.options().width : wf.width_hint;
       o.height = app_.options().height > 0 ? app_.options().height : wf.height_hint;
       o.x_frac = wf.origin_x;
@@ -156,11 +163,14 @@ class WindowDisplay : public Display {
           hi = glm::max(hi, w);
         }
       }
-    if (lo.x > hi.x) lo = hi = glm::vec3(0.0f);
+    // Nothing drawn yet (the windows open before the first evaluation): frame again
+    // at the next draw, when there is something to frame.
+    const bool empty = lo.x > hi.x;
+    if (empty) lo = hi = glm::vec3(0.0f);
     const glm::vec3 center = 0.5f * (lo + hi);
     const float radius = 0.5f * glm::length(hi - lo);
     vw.camera.set_center(center, radius);
-    vw.framed = true;
+    vw.framed = !empty;
     if (!vw.fit_requested || wf.views.empty() || !(radius > 0)) return;
     // `f` fits the whole scene into the first view: the centre onto the camera's axis
     // at its own depth, and the bounding sphere to 90% of the view's smaller half-size.
@@ -181,6 +191,43 @@ class WindowDisplay : public Display {
   }
 
   render::RenderToggles& render_toggles() override { return toggles; }
+
+  bool show_progress(const progress::Report& r) override {
+    in_progress = true;
+    context::poll_window_events();  // Esc, the Cancel button, closing, exposure
+    update_closed();
+    if (all_closed()) cancel_requested = true;
+    char pct[32] = "";
+    if (r.fraction >= 0) std::snprintf(pct, sizeof pct, " %.0f%%", 100.0 * r.fraction);
+    for (auto& w : windows_) {
+      if (w->closed) continue;
+      w->window->set_title(w->title + " - " + (r.subject.empty() ? std::string("evaluating") : r.subject) + pct +
+                           " (Esc cancels)");
+      w->window->make_current();
+      int fw = 0, fh = 0;
+      w->window->framebuffer_size(&fw, &fh);
+      if (fw <= 0 || fh <= 0) continue;
+      w->renderer.show_last(fw, fh);  // not draw(): the scene is half evaluated
+#ifdef SLV_HAVE_OVERLAY
+      overlay::ProgressView pv{r.subject, r.stage, r.fraction, r.seconds};
+      w->overlay.begin_frame(fw, fh, 1.0f / 25.0f);
+      if (w->overlay.build_progress(pv)) cancel_requested = true;
+      w->overlay.end_frame();
+#endif
+      w->window->swap();
+    }
+    return !cancel_requested;
+  }
+
+  void end_progress() override {
+    if (!in_progress) return;
+    in_progress = false;
+    if (cancel_requested) progress_ended = std::chrono::steady_clock::now();
+    cancel_requested = false;
+    for (auto& w : windows_)
+      if (!w->closed) w->window->set_title(w->title);
+    dirty = true;
+  }
 
   bool draw(const scene::Frame& f, std::string* error) override {
     if (!ensure_windows(f, error)) return false;
@@ -294,6 +341,18 @@ class WindowDisplay : public Display {
     WindowDisplay* d = self(h);
     ViewerWindow* vw = d->find(h);
     d->dirty = true;
+    if (d->in_progress) {  // the scene is half evaluated: only stopping it
+      if (key == GLFW_KEY_ESCAPE) d->cancel_requested = true;
+      if (key == GLFW_KEY_Q) {
+        d->cancel_requested = true;
+        d->app_.request_exit(0);
+      }
+      return;
+    }
+    // An Esc pressed again just after one that cancelled an evaluation is not "quit".
+    if (key == GLFW_KEY_ESCAPE &&
+        std::chrono::steady_clock::now() - d->progress_ended < std::chrono::milliseconds(800))
+      return;
     if (key != GLFW_KEY_F1 && d->overlay_wants_keyboard(vw)) return;  // typing into the overlay
     switch (key) {
       case GLFW_KEY_W: d->toggles.wireframe = !d->toggles.wireframe; break;
@@ -324,7 +383,7 @@ class WindowDisplay : public Display {
   static void button_cb(GLFWwindow* h, int button, int action, int mods) {
     WindowDisplay* d = self(h);
     ViewerWindow* vw = d->find(h);
-    if (!vw) return;
+    if (!vw || d->in_progress) return;
     d->dirty = true;
     if (action == GLFW_PRESS && d->overlay_wants_mouse(vw)) return;
     if (action == GLFW_PRESS) {
@@ -342,7 +401,7 @@ class WindowDisplay : public Display {
     WindowDisplay* d = self(h);
     ViewerWindow* vw = d->find(h);
     if (d->overlay_visible) d->dirty = true;  // hover feedback in the overlay
-    if (!vw || !vw->camera.active()) return;
+    if (!vw || !vw->camera.active() || d->in_progress) return;
     int w, hh;
     glfwGetWindowSize(h, &w, &hh);
     glm::mat4 view(1.0f);
@@ -355,7 +414,7 @@ class WindowDisplay : public Display {
   static void scroll_cb(GLFWwindow* h, double, double dy) {
     WindowDisplay* d = self(h);
     ViewerWindow* vw = d->find(h);
-    if (vw && !d->overlay_wants_mouse(vw)) vw->camera.scroll(dy);
+    if (vw && !d->in_progress && !d->overlay_wants_mouse(vw)) vw->camera.scroll(dy);
     d->dirty = true;
   }
 
@@ -387,8 +446,15 @@ int App::run_windowed() {
   wd->shot_dir = std::filesystem::current_path(ec).string();
   wd->toggles.boundary = options_.boundary;
   display_ = std::move(owned);
-  step();
   std::string error;
+  // The windows open before the first evaluation, so that a long one shows its
+  // progress in them (the frame is built from the scene as loaded: nothing drawn yet).
+  scene_->build_frame(frame_, frame_options_);
+  if (!display_->draw(frame_, &error)) {
+    std::fprintf(stderr, "slideview: %s\n", error.c_str());
+    return finish(1);
+  }
+  step();
   if (!display_->draw(frame_, &error)) {
     std::fprintf(stderr, "slideview: %s\n", error.c_str());
     return finish(1);

@@ -11,7 +11,7 @@ if(NOT SLV_RENDER_WANTED)
 endif()
 set(SLV_IMGUI_BACKENDS ${IMGUI_BACKEND_DIR}/imgui_impl_glfw.cpp
                        ${IMGUI_BACKEND_DIR}/imgui_impl_opengl3.cpp)
-add_library(slv_overlay STATIC overlay.cpp overlay_panels.cpp ${SLV_IMGUI_BACKENDS})
+add_library(slv_overlay STATIC overlay.cpp overlay_panels.cpp overlay_progress.cpp ${SLV_IMGUI_BACKENDS})
 target_include_directories(slv_overlay PUBLIC ${PROJECT_SOURCE_DIR}/app ${IMGUI_INCLUDE_DIR})
 target_include_directories(slv_overlay PRIVATE ${IMGUI_INCLUDE_DIR}/backends)
 target_compile_definitions(slv_overlay PRIVATE IMGUI_IMPL_OPENGL_LOADER_CUSTOM)

@@ -61,6 +61,13 @@ struct OverlayModel {
   std::vector<Edit> edits;                 // constant fields changed in the inspector
 };
 
+// A long evaluation's progress (util/progress.h's Report, as shown).
+struct ProgressView {
+  std::string subject, stage;
+  double fraction = -1;  // -1: no count
+  double seconds = 0;
+};
+
 class Overlay {
  public:
   Overlay();
@@ -75,6 +82,9 @@ class Overlay {
   void build(OverlayModel& model);
   // Renders into the currently bound framebuffer.
   void end_frame();
+  // Between begin_frame and end_frame, visible or not: the progress panel of a long
+  // evaluation (overlay_progress.cpp). Returns true when its Cancel button was clicked.
+  bool build_progress(const ProgressView& p);
 
   bool visible = true;  // F1
   // True while ImGui wants the mouse / keyboard (the camera should then ignore them).

@@ -18,6 +18,7 @@ class MsaaTarget {
   // Resolves the colour into framebuffer `dst` (same size) and binds `dst`.
   void resolve_to(GLuint dst) const;
   int samples() const { return samples_; }
+  bool holds(int w, int h) const { return fbo_ != 0 && w == w_ && h == h_; }
   void release();
 
  private:

@@ -288,6 +288,20 @@ void Renderer::draw_overlay(const scene::Overlay& o, const ViewState& vs, bool o
   if (!on_top_pass) draw_points(o.points.points, mvp, o.points.color, o.points.size_px, vs);
 }
 
+bool Renderer::show_last(int fb_width, int fb_height) {
+  GLint dst = 0;
+  glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &dst);
+  if (ready_ && last_through_msaa_ && msaa_.holds(fb_width, fb_height)) {
+    msaa_.resolve_to(static_cast<GLuint>(dst));
+    return true;
+  }
+  glDisable(GL_SCISSOR_TEST);
+  glViewport(0, 0, fb_width, fb_height);
+  glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  return false;
+}
+
 void Renderer::draw(const scene::WindowFrame& window, const scene::Frame& frame, int fb_width,
                     int fb_height, const RenderToggles& toggles) {
   stats_ = RenderStats{};
@@ -369,6 +383,7 @@ void Renderer::draw(const scene::WindowFrame& window, const scene::Frame& frame,
   glDisable(GL_SCISSOR_TEST);
   glViewport(0, 0, fb_width, fb_height);
   if (msaa) msaa_.resolve_to(static_cast<GLuint>(dst));
+  last_through_msaa_ = msaa;
   glUseProgram(0);
   cache_.collect(frame_, max_idle_frames_);
   textures_.collect(frame_, max_idle_frames_);

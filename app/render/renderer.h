@@ -68,6 +68,11 @@ class Renderer {
   void draw(const scene::WindowFrame& window, const scene::Frame& frame, int fb_width,
             int fb_height, const RenderToggles& toggles);
 
+  // Puts the last picture draw() made into the bound framebuffer again, without reading
+  // the scene (a long evaluation is changing it): true if it could (same size, drawn
+  // through the multisampled target), else it clears to black and returns false.
+  bool show_last(int fb_width, int fb_height);
+
   const RenderStats& stats() const { return stats_; }
   const MeshCache& cache() const { return cache_; }
   const TextureCache& textures() const { return textures_; }
@@ -101,6 +106,7 @@ class Renderer {
   RenderStats stats_;
   uint64_t frame_ = 0, max_idle_frames_ = 120;
   bool ready_ = false;
+  bool last_through_msaa_ = false;  // the last draw() left its picture in msaa_
 };
 
 }  // namespace slv::render

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "quadedge/mesh_access.h"
+#include "util/progress.h"
 
 namespace slv::qe {
 
@@ -104,7 +105,9 @@ BuildReport build_mesh(const PolygonSoup& soup, Mesh& out, const BuildOptions& o
   {
     std::vector<uint32_t> stamp(nv, kNone);  // last facet that used each vertex
     const size_t fv_size = soup.facet_vertices.size();
+    progress::Stage stage("building the mesh", nf);
     for (uint32_t f = 0; f < nf; ++f) {
+      stage.advance(f);
       const uint32_t b = soup.facet_start[f], e = soup.facet_start[f + 1];
       if (b > e || e > fv_size) { rep.invalid_facets.push_back(f); continue; }
       bool bad_index = false, repeated = false;

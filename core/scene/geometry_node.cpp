@@ -1,6 +1,7 @@
 // The node base: fields from the declaration, and the one refresh skeleton.
 #include <cassert>
 #include <chrono>
+#include <cstdio>
 #include <stdexcept>
 
 #include "quadedge/checks.h"
@@ -53,30 +54,58 @@ void GeometryNode::refresh(RefreshContext& ctx) {
   InputSignatures in{fields_.signature(slf::Role::Topology), fields_.signature(slf::Role::Geometry),
                      fields_.signature(slf::Role::View)};
   add_inputs(ctx, in);
-  const bool topology = !evaluated_ || in.topology != last_.topology;
+  const bool changed = !evaluated_ || in.topology != last_.topology || in.geometry != last_.geometry ||
+                       in.view != last_.view;
+  if (!changed) return;
+  // After a cancelled evaluation the node's working state (its mesh, caches) is half
+  // made: the next change of any input rebuilds it whole.
+  const bool topology = !evaluated_ || rebuild_next_ || in.topology != last_.topology;
   const bool geometry = !topology && in.geometry != last_.geometry;
-  const bool view = topology || geometry || in.view != last_.view;
-  if (!view) return;
   const auto t0 = std::chrono::steady_clock::now();
+  // The inputs count as seen even if the evaluation is cancelled, so that it is not
+  // restarted every frame: the previous output stays until an input changes again.
   last_ = in;
   evaluated_ = true;
-  if (topology || geometry) {
-    bool topology_changed = true;
-    if (topology) evaluate_topology(ctx);
-    else topology_changed = evaluate_geometry(ctx);
-    ++(topology_changed ? stats_.topology_builds : stats_.geometry_updates);
-    publish(topology_changed);
+  progress::Subject subject(keyword(), id());
+  try {
+    if (topology || geometry) {
+      bool topology_changed = true;
+      if (topology) evaluate_topology(ctx);
+      else topology_changed = evaluate_geometry(ctx);
+      rebuild_next_ = false;
+      ++(topology_changed ? stats_.topology_builds : stats_.geometry_updates);
+      publish(topology_changed);
 #ifndef NDEBUG
-    // The kernel's invariants after every evaluation (debug builds): a node that
-    // corrupts its mesh is caught where it did, not where the mesh is next read.
-    if (const qe::Mesh* m = mesh()) {
-      std::vector<std::string> problems = qe::check_mesh(*m, 3);
-      if (!problems.empty()) throw std::logic_error(keyword() + " " + id() + ": " + problems.front());
-    }
+      // The kernel's invariants after every evaluation (debug builds): a node that
+      // corrupts its mesh is caught where it did, not where the mesh is next read.
+      if (const qe::Mesh* m = mesh()) {
+        std::vector<std::string> problems = qe::check_mesh(*m, 3);
+        if (!problems.empty()) throw std::logic_error(keyword() + " " + id() + ": " + problems.front());
+      }
 #endif
+    }
+    evaluate_view(ctx);
+  } catch (progress::Cancelled& c) {
+    rebuild_next_ = true;
+    if (!c.reported) {
+      c.reported = true;
+      ctx.diags().warning(loc(), cancelled_message(c.where));
+    }
+    throw;
   }
-  evaluate_view(ctx);
   stats_.eval_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+std::string GeometryNode::cancelled_message(const progress::Report& r) const {
+  char how_far[96] = "";
+  if (r.fraction >= 0) std::snprintf(how_far, sizeof how_far, " at %.0f%%", 100.0 * r.fraction);
+  char after[64];
+  std::snprintf(after, sizeof after, " after %.1f s", r.seconds);
+  std::string msg = keyword() + " " + id() + ": evaluation cancelled";
+  if (!r.stage.empty()) msg += " in " + r.stage + how_far;
+  msg += after;
+  msg += "; the previous result stays until one of its inputs changes";
+  return msg;
 }
 
 bool RefreshContext::refresh(GeometryNode& node) {
@@ -89,11 +118,20 @@ bool RefreshContext::refresh(GeometryNode& node) {
     report_too_deep(node);
     return false;
   }
-  node.refreshing = true;
-  ++depth_;
+  // Restored also when a cancelled evaluation (util/progress.h) unwinds through here.
+  struct Entered {
+    GeometryNode& n;
+    int& depth;
+    Entered(GeometryNode& node, int& d) : n(node), depth(d) {
+      n.refreshing = true;
+      ++depth;
+    }
+    ~Entered() {
+      --depth;
+      n.refreshing = false;
+    }
+  } entered(node, depth_);
   node.refresh(*this);
-  --depth_;
-  node.refreshing = false;
   node.refreshed_frame = frame_;
   return true;
 }

@@ -32,6 +32,7 @@
 #include "scene/slot.h"
 #include "slf/ast.h"
 #include "util/diagnostics.h"
+#include "util/progress.h"
 
 namespace slv::scene {
 
@@ -182,6 +183,9 @@ class GeometryNode : public Node {
   // rectangle, 3 a parallelogram (D = A + C - B), 4 a bilinear patch; 1 is warned
   // about once and reads as the unit square, as does the field's absence.
   geom::TextureDomain texture_domain(Diagnostics& d) const;
+  // The last evaluation was cancelled (Esc during a long one): mesh() may be half made
+  // and must not be read until an input changes and the node is rebuilt.
+  bool cancelled() const { return rebuild_next_; }
 
  protected:
   // Inputs besides the declared fields, mixed into `in` by role: the points a node
@@ -208,8 +212,11 @@ class GeometryNode : public Node {
 
  private:
   std::unique_ptr<class MeshPublisher> publisher_;
+  std::string cancelled_message(const progress::Report& r) const;
+
   InputSignatures last_;
   bool evaluated_ = false;
+  bool rebuild_next_ = false;  // a cancelled evaluation left the working state half made
 };
 
 }  // namespace slv::scene

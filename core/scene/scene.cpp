@@ -191,8 +191,15 @@ void Scene::refresh() {
   resolve();
   ++frame_;
   RefreshContext ctx(*this, diags_, frame_);
-  for (Node* n : order_)
-    if (n->is_geometry()) ctx.refresh(static_cast<GeometryNode&>(*n));
+  cancelled_ = false;
+  try {
+    for (Node* n : order_)
+      if (n->is_geometry()) ctx.refresh(static_cast<GeometryNode&>(*n));
+  } catch (const progress::Cancelled&) {
+    // Esc during a long evaluation (util/progress.h): the node said so and keeps its
+    // previous output; the nodes after it are refreshed next frame.
+    cancelled_ = true;
+  }
 }
 
 // ---- lookups ----------------------------------------------------------------------

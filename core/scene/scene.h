@@ -58,8 +58,11 @@ class Scene {
   void compile_scripts(ScriptEngine& engine);
   // Evaluates every dynamic value; returns how many changed.
   size_t evaluate(ScriptEngine& engine);
-  // Re-evaluates what changed (children before parents).
+  // Re-evaluates what changed (children before parents). A long evaluation reports to
+  // the progress listener of this thread, if any (util/progress.h), which may cancel it.
   void refresh();
+  // The last refresh() was cancelled part way.
+  bool refresh_cancelled() const { return cancelled_; }
   void build_frame(Frame& frame, const FrameOptions& options = {});
   uint64_t frame_number() const { return frame_; }
 
@@ -106,6 +109,7 @@ class Scene {
   SlotTable slots_;
   bool resolve_needed_ = true, slots_needed_ = true;
   uint64_t frame_ = 0;
+  bool cancelled_ = false;  // the last refresh() was cancelled
 };
 
 }  // namespace slv::scene

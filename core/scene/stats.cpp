@@ -92,6 +92,10 @@ bool export_node(const Scene& scene, const std::string& id, const std::string& p
     if (error) *error = "unknown file type '" + path + "' (use .obj, .ply, .off or .stl)";
     return false;
   }
+  if (g->cancelled()) {
+    if (error) *error = g->keyword() + " " + id + ": its last evaluation was cancelled; change one of its inputs to evaluate it again";
+    return false;
+  }
   if (const qe::Mesh* m = g->mesh()) return io::write_mesh(*m, path, error);
   qe::PolygonSoup soup;
   if (!node_soup(*g, soup)) {

@@ -23,6 +23,20 @@ inline bool use_two_threads(size_t n, size_t min_items) {
   return second_thread_allowed() && n >= min_items;
 }
 
+// Runs work() here, then joins `other`, also when work() throws (a cancelled evaluation,
+// util/progress.h, unwinds from the calling thread's half): a std::thread destroyed
+// while joinable ends the process.
+template <class Work>
+void joined_on_unwind(std::thread& other, Work&& work) {
+  try {
+    work();
+  } catch (...) {
+    other.join();
+    throw;
+  }
+  other.join();
+}
+
 // Calls body(lo, hi) on [0, n/2) here and on [n/2, n) in a second thread (or body(0, n)
 // once, when that does not pay). body must not write what the other half reads.
 template <class Body>
@@ -32,16 +46,14 @@ void parallel_halves(size_t n, size_t min_items, Body&& body) {
     return;
   }
   std::thread other([&] { body(n / 2, n); });
-  body(size_t(0), n / 2);
-  other.join();
+  joined_on_unwind(other, [&] { body(size_t(0), n / 2); });
 }
 
 // Runs first() here and second() in another thread, and returns when both are done.
 template <class First, class Second>
 void run_both(First&& first, Second&& second) {
   std::thread other([&] { second(); });
-  first();
-  other.join();
+  joined_on_unwind(other, first);
 }
 
 // Scatter sums (per-vertex normals from facets, say) over items [0, n): sum is resized

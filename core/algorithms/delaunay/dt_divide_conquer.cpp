@@ -24,6 +24,7 @@
 #include "algorithms/delaunay/dt_flat_mesh.h"
 #include "algorithms/delaunay/dt_internal.h"
 #include "util/parallel.h"
+#include "util/progress.h"
 
 namespace slv::algo::dt {
 namespace {
@@ -41,6 +42,9 @@ class alignas(64) DivideConquer {
       : p_(pts), m_(m), g_{pts.data()}, cap_(4 * pts.size() + 64) {}
 
   bool broken = false;  // a cap was hit (contradictory naive signs)
+  // Counts the points placed in base cases; only on the thread that watches progress.
+  progress::Stage* stage = nullptr;
+  size_t placed = 0;
 
 
   Handles plain(uint32_t* ids, size_t n) {
@@ -174,6 +178,8 @@ class alignas(64) DivideConquer {
   }
 
   Handles base(uint32_t* s, size_t n) {
+    placed += n;
+    if (stage) stage->advance(placed);
     if (n == 2) {
       const QEdge a = m_.make_edge();
       m_.set_org(a, s[0]);
@@ -383,12 +389,21 @@ void divide_and_conquer(Job& job, qe::Mesh& out, bool alternating) {
                       : rdc.plain(ids.data() + at, m - at);
     };
     const bool two = util::use_two_threads(m, kSplitPoints);
-    run_two(two, job.res->stats, left, right);
+    // With two threads this one builds the left half: the count covers that.
+    progress::Stage stage("Delaunay: divide and conquer", two ? at : m);
+    dc.stage = &stage;
+    if (!two) rdc.stage = &stage;
+    run_two(two, job.res->stats, left, [&] {
+      if (!two) rdc.placed = dc.placed;
+      right();
+    });
     job.res->stats.two_threads = two;
     w.join(part);
     root = alternating ? dc.merge_along(l, r, axis) : dc.merge(l, r);
     broken = rdc.broken;
   } else {
+    progress::Stage stage("Delaunay: divide and conquer", m);
+    dc.stage = &stage;
     root = alternating ? dc.zorder(ids.data(), keys.data(), m, 2 * kZBits - 1)
                        : dc.plain(ids.data(), m);
   }

@@ -28,6 +28,7 @@
 
 #include "algorithms/delaunay/dt_flat_mesh.h"
 #include "algorithms/delaunay/dt_internal.h"
+#include "util/progress.h"
 
 namespace slv::algo::dt {
 namespace {
@@ -130,6 +131,7 @@ class Inserter {
   Where scan(uint32_t x, QEdge& e) {
     QEdge outside = kNone;
     for (qe::Index ed = 0; ed < m_.edge_capacity(); ++ed) {
+      if ((ed & 4095) == 4095) progress::poll();  // O(n) per point: stay cancellable
       if (!m_.edge_alive(ed)) continue;
       for (QEdge q : {qe::primal(ed), qe::sym(qe::primal(ed))}) {
         ++steps;
@@ -290,6 +292,15 @@ bool fill_pockets(QEdge e0, const std::vector<uint8_t>& on_hull, size_t npts,
   return lawson_flips(m, g, stack, 64 * npts + 1024, flips);
 }
 
+const char* stage_name(bool naive_locate) {
+  return naive_locate ? "Delaunay: inserting points (exhaustive location, quadratic)"
+                      : "Delaunay: inserting points";
+}
+
+// The work done after inserting k points, for the progress bar: exhaustive location
+// costs in proportion to the triangles so far, so its work grows as k squared.
+size_t work(bool naive_locate, size_t k) { return naive_locate ? k * k : k; }
+
 }  // namespace
 
 template <geom::Accuracy A>
@@ -329,7 +340,11 @@ void incremental(Job& job, qe::Mesh& out, bool bounded, bool naive_locate) {
     const QEdge first = build_chain(chain, w);
     Inserter<A, FlatMesh> ins(job, w, local.data(), m, naive_locate, false);
     ins.insert_beside_chain(k, first);
-    for (uint32_t i = k + 1; i < m && !ins.broken; ++i) ins.insert(i, ins.last_edge());
+    progress::Stage stage(stage_name(naive_locate), work(naive_locate, m));
+    for (uint32_t i = k + 1; i < m && !ins.broken; ++i) {
+      ins.insert(i, ins.last_edge());
+      stage.advance(work(naive_locate, i));
+    }
     job.res->stats.flips += ins.flips;
     job.res->stats.walk_steps += ins.steps;
     write();
@@ -356,7 +371,11 @@ void incremental(Job& job, qe::Mesh& out, bool bounded, bool naive_locate) {
     w.connect(e2, e1);
   }
   Inserter<A, FlatMesh> ins(job, w, local.data(), m + 3, naive_locate, true);
-  for (uint32_t i = 0; i < m && !ins.broken; ++i) ins.insert(i, i == 0 ? e1 : ins.last_edge());
+  progress::Stage stage(stage_name(naive_locate), work(naive_locate, m));
+  for (uint32_t i = 0; i < m && !ins.broken; ++i) {
+    ins.insert(i, i == 0 ? e1 : ins.last_edge());
+    stage.advance(work(naive_locate, i));
+  }
   job.res->stats.flips += ins.flips;
   job.res->stats.walk_steps += ins.steps;
   // Remove the bounding vertices: every edge touching one (one pass over the records).

@@ -17,6 +17,7 @@
 #include "algorithms/subdivision/primal_scheme.h"
 #include "algorithms/subdivision/subdivision.h"
 #include "util/parallel.h"
+#include "util/progress.h"
 
 namespace slv::algo {
 
@@ -192,7 +193,10 @@ void Subdivider::rebuild(const qe::Mesh& control, const SubdivisionOptions& opti
   // the row writing.)
   const glm::dvec3* src = control.position.data();
   bool parent_closed = false;  // known to have no boundary (set by the level above)
+  progress::Stage stage("subdivision: refining level by level", size_t(options.levels));
   for (int l = 0; l < options.levels; ++l) {
+    stage.advance(size_t(l));
+    progress::poll();  // a level is long work: check at each (outside its two-thread spans)
     Level& cur = E.levels[l];
     // A primal split leaves its child with incidence; the control level and the other
     // refiners' levels get it here.

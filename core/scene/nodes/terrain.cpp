@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 #include <glm/geometric.hpp>
 
@@ -44,6 +46,7 @@ void TerrainNode::lift() {
 
 void TerrainNode::triangulate(RefreshContext& ctx) {
   const auto type = fields_.flag<algo::DelaunayType>("type");
+  warn_if_quadratic(ctx, type);
   algo::DelaunayResult r = algo::delaunay(xy_, type, accuracy(), fields_.scalar("random").as_bool(), mesh_);
   report_messages(ctx.diags(), *this, r.warnings, r.errors);
   if (r.inconsistent && ctx.diags().once(id() + ":inconsistent"))
@@ -51,6 +54,24 @@ void TerrainNode::triangulate(RefreshContext& ctx) {
                         "terrain " + id() +
                             ": SLF_FLOAT_NAIVE predicates contradicted each other; the triangulation may be wrong "
                             "(use SLF_FLOAT)");
+}
+
+// Exhaustive location visits every triangle for every point: minutes on inputs the
+// other types take in a fraction of a second. Said before it starts (the progress bar
+// then shows it and Esc cancels it), once per node and size.
+void TerrainNode::warn_if_quadratic(RefreshContext& ctx, algo::DelaunayType type) {
+  constexpr size_t kQuadraticWarnPoints = 20000;
+  const size_t n = xy_.size();
+  if (type != algo::DelaunayType::IncrementalSlow || n < kQuadraticWarnPoints) return;
+  if (!ctx.diags().once(id() + ":quadratic:" + std::to_string(n))) return;
+  // Measured on the 2-core test machine: 10 to 40 ns per point pair (its load varies).
+  const double seconds = 2e-8 * double(n) * double(n);
+  char est[64];
+  std::snprintf(est, sizeof est, "%.0f", seconds);
+  ctx.diags().warning(fields_.scalar("type").source.loc,
+                      "terrain " + id() + ": SLF_TERRAIN_DELAUNAY_INCREMENTAL_SLOW tests every triangle for each of the " +
+                          std::to_string(n) + " points (quadratic: about " + est +
+                          " s here); Esc cancels it; SLF_TERRAIN_DELAUNAY_INCREMENTAL is the same with walking location");
 }
 
 void TerrainNode::evaluate_topology(RefreshContext& ctx) {

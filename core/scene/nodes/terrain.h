@@ -10,6 +10,7 @@
 
 #include <glm/vec2.hpp>
 
+#include "algorithms/delaunay/delaunay.h"
 #include "geom/predicates.h"
 #include "quadedge/mesh.h"
 #include "scene/node.h"
@@ -33,6 +34,7 @@ class TerrainNode : public GeometryNode {
   geom::Accuracy accuracy() const;
   void read_points();
   void triangulate(RefreshContext& ctx);
+  void warn_if_quadratic(RefreshContext& ctx, algo::DelaunayType type);
   void lift();
   void build_voronoi(const std::vector<glm::dvec2>& xy, const std::vector<glm::dvec3>& pts);
 

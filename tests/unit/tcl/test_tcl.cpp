@@ -491,3 +491,34 @@ TEST_F(TclFixture, UnknownArrayElementsAreNamed) {
   EXPECT_EQ(session->unknown_element("plain"), "");  // plain variables are not checked
   EXPECT_EQ(eval("set oS(type)"), "5");                // the check leaves the interpreter as it was
 }
+
+// A panel clicked during a long evaluation (the viewer pumps events from inside it):
+// commands that change the scene wait for its end, in order; reading ones answer now.
+TEST_F(TclFixture, SlideCommandsDuringABusySceneRunAfterIt) {
+  start(R"(
+tclinit {
+  slide create point p0 {0 0 0}
+  slide create point p1 {2 0 0}
+  slide create point p2 {0 2 0}
+  slide create face f1 {p0 p1 p2}
+  slide create object o1 {f1} -shading $SLF_GOURAUD
+}
+)");
+  frame();
+  session->set_scene_busy(true);
+  EXPECT_EQ(eval("slide set object o1 -shading $SLF_WIRE"), "");
+  EXPECT_EQ(eval("slide create point p3 {5 5 5}"), "");
+  EXPECT_EQ(eval("slide set point p3 {6 6 6}; slide bogus"), "");  // kept as written
+  EXPECT_EQ(eval("slide get object o1 -shading"), "3");  // not yet
+  EXPECT_EQ(eval("slide list point"), "p0 p1 p2");
+  EXPECT_NE(eval("slide stats o1").find("facets 1"), std::string::npos);
+  session->set_scene_busy(false);
+  EXPECT_EQ(session->run_deferred(), 4u);
+  EXPECT_EQ(eval("slide get object o1 -shading"), "1");
+  EXPECT_EQ(eval("slide list point"), "p0 p1 p2 p3");
+  // The bad one is reported like a callback's error, naming the command.
+  const Diagnostic* d = find_diag("slide bogus");
+  ASSERT_NE(d, nullptr) << diags.format_all();
+  EXPECT_NE(d->message.find("run after the evaluation"), std::string::npos) << d->message;
+  EXPECT_EQ(session->run_deferred(), 0u);
+}
