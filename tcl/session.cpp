@@ -8,6 +8,7 @@
 #include <array>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <vector>
 
@@ -15,6 +16,7 @@
 
 #include "slf/flags.h"
 #include "slf/line_ends.h"
+#include "tcl/block_progress.h"
 #include "tcl/slide_command.h"
 
 #ifndef SLV_TCL_LIB_DIR
@@ -363,6 +365,10 @@ bool Session::run_block(const slf::TclBlock& block) {
   {
     TimeLimit limit(scene_interp_, block.kind == slf::TclBlock::Kind::Init ? options_.limits.tclinit
                                                                              : options_.limits.tclupdate);
+    // tclupdate blocks run every frame: only tclinit ones are watched.
+    std::optional<BlockProgress> progress;
+    if (block.kind == slf::TclBlock::Kind::Init)
+      progress.emplace(std::string(kind) + " at " + diags_.format_location(block.loc), [this] { return created_; });
     code = Tcl_EvalEx(scene_interp_, text.c_str(), static_cast<int>(text.size()), TCL_EVAL_GLOBAL);
   }
   running_block_ = outer;

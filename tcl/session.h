@@ -93,6 +93,8 @@ class Session {
   void request_exit(int code);
 
   std::string lib_dir() const { return lib_dir_; }
+  // Statements `slide create` made (a long tclinit reports how far it is).
+  void count_created() { ++created_; }
 
   // Reports the interpreter's current error (result + -errorline mapped into `loc`).
   void report_error(SourceLoc loc, const std::string& what);
@@ -130,6 +132,7 @@ class Session {
   int exit_code_ = 0;
   const slf::TclBlock* running_block_ = nullptr;  // set while run_block runs it
   bool scene_busy_ = false;
+  size_t created_ = 0;
   struct Deferred {
     Tcl_Interp* interp;
     Tcl_Obj* command;  // a list: slide SUB ARGS..., one reference held

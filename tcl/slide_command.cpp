@@ -42,6 +42,7 @@ int cmd_create(Session& s, Tcl_Interp* interp, const Words& w) {
   std::string type = w[0];
   Words rest(w.begin() + 1, w.end());
   std::string error;
+  s.count_created();
   if (type == "instance") {
     // slide create instance IID GROUP TARGET ?-xforms {...}? ?-surface S? ...
     if (rest.size() < 3)

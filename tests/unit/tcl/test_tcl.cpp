@@ -522,3 +522,14 @@ tclinit {
   EXPECT_NE(d->message.find("run after the evaluation"), std::string::npos) << d->message;
   EXPECT_EQ(session->run_deferred(), 0u);
 }
+
+// A tclinit that runs long says so on stderr (before any window exists), with how many
+// statements it made; a quick one says nothing.
+TEST_F(TclFixture, LongTclinitReportsOnStderr) {
+  testing::internal::CaptureStderr();
+  start("tclinit { slide create point p0 {0 0 0} }\ntclinit {\n  slide create point p1 {1 0 0}\n  after 2300\n}\n");
+  const std::string err = testing::internal::GetCapturedStderr();
+  EXPECT_EQ(err.find("test.slf:1"), std::string::npos) << err;
+  EXPECT_NE(err.find("tclinit at test.slf:2:1 still running (2 s, 2 statements created)"), std::string::npos) << err;
+  EXPECT_NE(err.find("tclinit at test.slf:2:1 finished after 2 s"), std::string::npos) << err;
+}
