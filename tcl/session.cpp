@@ -474,6 +474,52 @@ std::string Session::unknown_element(const std::string& name) const {
   return "'" + arr + "' has no element '" + elem + "' (it has " + list + ")";
 }
 
+std::map<std::string, std::string> Session::scene_variables() const {
+  // One Tcl pass: the list {name value name value ...}; arrays by element.
+  static const char* kScript = R"TCL(
+    set ::slv__out {}
+    foreach ::slv__v [info globals] {
+      if {[string match SLF_* $::slv__v] || [string match tcl_* $::slv__v] || [string match tk_* $::slv__v] ||
+          [string match auto_* $::slv__v] || [string match slv__* $::slv__v] ||
+          $::slv__v in {env errorInfo errorCode argv argv0 argc}} continue
+      if {[array exists ::$::slv__v]} {
+        foreach ::slv__e [array names ::$::slv__v] {
+          lappend ::slv__out "${::slv__v}($::slv__e)" [set ::${::slv__v}($::slv__e)]
+        }
+      } elseif {[info exists ::$::slv__v]} {
+        lappend ::slv__out $::slv__v [set ::$::slv__v]
+      }
+    }
+    set ::slv__r $::slv__out
+    unset ::slv__out ::slv__v
+    catch {unset ::slv__e}
+    set ::slv__r
+  )TCL";
+  std::map<std::string, std::string> out;
+  Tcl_Obj* saved = Tcl_GetObjResult(scene_interp_);
+  Tcl_IncrRefCount(saved);
+  if (Tcl_EvalEx(scene_interp_, kScript, -1, TCL_EVAL_GLOBAL) == TCL_OK) {
+    Tcl_Obj* list = Tcl_GetObjResult(scene_interp_);
+    int n = 0;
+    Tcl_Obj** items = nullptr;
+    if (Tcl_ListObjGetElements(nullptr, list, &n, &items) == TCL_OK)
+      for (int i = 0; i + 1 < n; i += 2) out[Tcl_GetString(items[i])] = Tcl_GetString(items[i + 1]);
+  }
+  Tcl_UnsetVar(scene_interp_, "slv__r", TCL_GLOBAL_ONLY);
+  Tcl_SetObjResult(scene_interp_, saved);
+  Tcl_DecrRefCount(saved);
+  return out;
+}
+
+bool Session::restore_var(const std::string& name, const std::string& value) {
+  // Only where the new scene made the variable: a panel value of a control that is
+  // gone is left out, and so is an array element the new panel does not have.
+  const char* now = Tcl_GetVar(scene_interp_, name.c_str(), TCL_GLOBAL_ONLY);
+  if (!now) return false;
+  if (value == now) return true;
+  return set_var(name, value);
+}
+
 void Session::defer(Tcl_Interp* interp, int objc, Tcl_Obj* const objv[]) {
   Tcl_Obj* cmd = Tcl_NewListObj(objc, objv);
   Tcl_IncrRefCount(cmd);

@@ -7,6 +7,7 @@
 // our own libraries and files under the scene's folder.
 #pragma once
 
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -67,6 +68,12 @@ class Session {
   // (a typo such as oSubdivision(tpye); the message lists the elements it has).
   std::string unknown_element(const std::string& name) const;
   void set_time(double seconds, long frame);
+  // The global variables the scene made (not the SLF_ constants, Tcl's or Tk's own),
+  // scalars by name and arrays by element, `arr(elem)`, with their values: what a
+  // reload compares and carries over.
+  std::map<std::string, std::string> scene_variables() const;
+  // Sets `name` (scalar or arr(elem)) to `value` if this scene has it; false if not.
+  bool restore_var(const std::string& name, const std::string& value);
 
   // The moment the panels are first displayed (after the tclinit blocks and --set,
   // before --eval, --script and the first frame): every classic scale made so far runs

@@ -72,7 +72,7 @@ bool App::load() {
                  fs::exists(options_.file, ec) ? "not a regular file" : "no such file");
     return false;
   }
-  std::string dir = fs::path(options_.file).parent_path().string();
+  const std::string dir = fs::path(options_.file).parent_path().string();
   if (!dir.empty() && ::chdir(dir.c_str()) != 0)
     std::fprintf(stderr, "slideview: warning: cannot change to '%s'\n", dir.c_str());
 
@@ -80,6 +80,14 @@ bool App::load() {
     frame_options_.default_width = options_.width;
     frame_options_.default_height = options_.height;
   }
+  const int first_file = files_.count();
+  file_ = parse_scene(diags_);
+  watch_sources(first_file);
+  start_scene();
+  return true;
+}
+
+slf::SceneFile App::parse_scene(Diagnostics& diags) {
   // A mesh file (slideview model.obj) is viewed as the scene that imports it: one object
   // in the default window, camera and light (spec 11.4), not parsed as SLIDE text.
   std::string ext = fs::path(options_.file).extension().string();
@@ -87,10 +95,13 @@ bool App::load() {
   if (ext == ".obj" || ext == ".ply" || ext == ".off" || ext == ".stl") {
     const std::string stem = fs::path(options_.file).stem().string();
     std::string text = "# " + stem + ext + " as a scene\ntclinit { slide import object model {" + options_.file + "} }\n";
-    file_ = slf::parse_string(text, options_.file, files_, diags_);
-  } else {
-    file_ = slf::parse_file(options_.file, files_, diags_);
+    return slf::parse_string(text, options_.file, files_, diags);
   }
+  return slf::parse_file(options_.file, files_, diags);
+}
+
+void App::start_scene() {
+  const std::string dir = fs::path(options_.file).parent_path().string();
   scene_ = std::make_unique<scene::Scene>(diags_);
   scene_->add_file(file_);
 
@@ -118,6 +129,12 @@ bool App::load() {
     if (!problem.empty()) diags_.warning({}, "--set " + name + ": " + problem + "; set anyway");
     session_->set_var(name, value);
   }
+  // The scene's own values, before a reload puts back what the user had changed in the
+  // panels of the scene before (where the variable still exists): the changes are
+  // what differs from these at the next reload, so they keep being carried.
+  as_loaded_ = session_->scene_variables();
+  for (const auto& [name, value] : carried_over_) session_->restore_var(name, value);
+  carried_over_.clear();
   // The panels come up now (SLIDE's Tk ran each scale's -command as it was first
   // displayed): after --set, so a scale set from the command line shows the same
   // state as its picture, and before --eval and the first frame.
@@ -126,9 +143,82 @@ bool App::load() {
   scene_->compile_scripts(session_->engine());
 
   // Anything reading the clock needs frames even when nobody touches the scene.
+  time_dependent_ = false;
   for (const slf::TclBlock& b : file_.tcl_blocks)
     if (b.kind == slf::TclBlock::Kind::Update) time_dependent_ = true;
   print_new_diagnostics();
+}
+
+void App::watch_sources(int first_file) {
+  watched_.clear();
+  for (int f = first_file; f < files_.count(); ++f) watched_.push_back({files_.path(f), stamp_of(files_.path(f))});
+}
+
+App::FileStamp App::stamp_of(const std::string& path) {
+  std::error_code ec;
+  FileStamp st;
+  st.time = fs::last_write_time(path, ec);
+  if (ec) return {};
+  st.size = fs::file_size(path, ec);
+  st.exists = !ec;
+  return st;
+}
+
+bool App::sources_changed() const {
+  for (const Watched& w : watched_)
+    if (stamp_of(w.path) != w.stamp) return true;
+  return false;
+}
+
+bool App::reload() {
+  // Parse first, on the side: a file that does not parse (an editor's half-saved
+  // state, a typo) leaves the scene on screen as it was, and says why.
+  const int first_file = files_.count();
+  Diagnostics trial(&files_);
+  slf::SceneFile next = parse_scene(trial);
+  watch_sources(first_file);
+  if (trial.has_errors()) {
+    SourceLoc file_loc;
+    file_loc.file = first_file;
+    diags_.error(file_loc, "reload: " + std::to_string(trial.error_count()) +
+                               " error(s) in the edited file; the last good scene stays on screen");
+    std::string first;
+    for (const Diagnostic& d : trial.all())
+      if (d.severity == Severity::Error) {
+        if (first.empty()) {  // short: the file's name, not its path
+          first = d.loc.file >= 0 ? fs::path(files_.path(d.loc.file)).filename().string() : std::string("?");
+          if (d.loc.line > 0) first += ":" + std::to_string(d.loc.line) + ":" + std::to_string(d.loc.col);
+          first += ": " + d.message;
+        }
+        diags_.add(d);
+      }
+    // Shown over the picture until a reload succeeds.
+    reload_problem_ = fs::path(options_.file).filename().string() + " has " + std::to_string(trial.error_count()) +
+                      " error(s); the last good scene stays (F1: diagnostics)\n" + first;
+    print_new_diagnostics();
+    return false;
+  }
+  // What the user changed since the scene was loaded (panel values, --eval'd state).
+  const auto now = session_->scene_variables();
+  carried_over_.clear();
+  for (const auto& [name, value] : now) {
+    auto it = as_loaded_.find(name);
+    if (it != as_loaded_.end() && it->second != value) carried_over_.emplace_back(name, value);
+  }
+  // Frames point into the old scene's nodes: drop them before the nodes go. The old
+  // interpreter takes its Tk panels with it.
+  frame_ = scene::Frame{};
+  session_.reset();
+  scene_.reset();
+  diags_ = Diagnostics(&files_);
+  printed_ = shown_ = held_back_ = 0;
+  for (const Diagnostic& d : trial.all()) diags_.add(d);
+  file_ = std::move(next);
+  reload_problem_.clear();
+  std::fprintf(stderr, "slideview: reloaded %s (%zu panel value(s) kept)\n", options_.file.c_str(),
+               carried_over_.size());
+  start_scene();
+  restart_time();
   return true;
 }
 

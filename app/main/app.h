@@ -5,7 +5,11 @@
 #pragma once
 
 #include <chrono>
+#include <filesystem>
+#include <map>
 #include <memory>
+#include <utility>
+#include <vector>
 #include <string>
 
 #include "main/cli.h"
@@ -39,6 +43,15 @@ class App : public tcl::Host, public progress::Listener {
   // the windows show it and stay live, the panels too, and Esc cancels it.
   bool on_progress(const progress::Report& r) override;
 
+  // Reads the scene file again (Ctrl+R, or a change on disk): the camera stays, and
+  // so do the panel values the user changed that exist in the new scene; a file that
+  // no longer parses keeps the last good scene (its errors reported). false then.
+  bool reload();
+  // The .slf file, or one it includes, changed on disk since it was last read.
+  bool sources_changed() const;
+  // Why the last reload kept the old scene (its first error), "" after a good one.
+  const std::string& reload_problem() const { return reload_problem_; }
+
   // The frame step (no drawing). Returns how many dynamic values changed.
   size_t step();
   const scene::Frame& frame() const { return frame_; }
@@ -60,6 +73,25 @@ class App : public tcl::Host, public progress::Listener {
   // With --stats -: the real standard output, kept for the JSON; fd 1 then goes to
   // stderr, so whatever the scene prints (Tcl `puts`, "reading stl file") cannot break it.
   int json_fd_ = -1;
+  slf::SceneFile parse_scene(Diagnostics& diags);
+  // Makes the scene and its Tcl session from file_: tclinit, --set, panels, --eval.
+  void start_scene();
+  struct FileStamp {
+    std::filesystem::file_time_type time{};
+    uintmax_t size = 0;
+    bool exists = false;
+    bool operator!=(const FileStamp& o) const { return time != o.time || size != o.size || exists != o.exists; }
+  };
+  struct Watched {
+    std::string path;
+    FileStamp stamp;
+  };
+  static FileStamp stamp_of(const std::string& path);
+  void watch_sources(int first_file);  // the files read since files_ index first_file
+  std::vector<Watched> watched_;
+  std::string reload_problem_;
+  std::map<std::string, std::string> as_loaded_;  // scene variables after the last (re)load
+  std::vector<std::pair<std::string, std::string>> carried_over_;  // for the next start_scene
   // Scene::refresh with this App watching its progress.
   void refresh_watched();
   int run_headless();

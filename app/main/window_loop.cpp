@@ -37,6 +37,7 @@ struct ViewerWindow {
 #endif
   CameraControl camera;
   std::string title;  // "demo.slf (wDemo)"; a long evaluation's progress is appended
+  std::string shown_notice;  // the notice drawn last (overlay_progress.cpp)
   bool framed = false;
   bool fit_requested = false;  // `f`: frame_all also fits pan and zoom
   bool closed = false;
@@ -65,6 +66,8 @@ class WindowDisplay : public Display {
   std::string shot_dir;
   // A long evaluation is pumping events (show_progress): keys other than Esc/q/F1 and
   // the camera wait; Esc (or the panel's button) asks to cancel it.
+  bool reload_requested = false;  // Ctrl+R
+  bool redraw_again = false;      // the next loop iteration draws even if nothing changed
   bool in_progress = false;
   bool cancel_requested = false;
   std::chrono::steady_clock::time_point progress_ended{};
@@ -249,10 +252,22 @@ class WindowDisplay : public Display {
   void draw_overlay(ViewerWindow& vw, int w, int h) {
 #ifdef SLV_HAVE_OVERLAY
     vw.overlay.visible = overlay_visible;
-    if (!overlay_visible) return;
+    const std::string& notice = app_.reload_problem();
+    if (!overlay_visible && notice.empty()) return;
+    vw.overlay.begin_frame(w, h, 1.0f / 60.0f);
+    if (!notice.empty()) {
+      vw.overlay.build_notice(notice);
+      // ImGui lays an auto-sized window out in its first frame and shows it from the
+      // second: draw once more, or an idle window never shows a new notice.
+      if (notice != vw.shown_notice) redraw_again = true;
+    }
+    vw.shown_notice = notice;
+    if (!overlay_visible) {
+      vw.overlay.end_frame();
+      return;
+    }
     fill_overlay_model(app_, model_);
     model_.toggles = &toggles;
-    vw.overlay.begin_frame(w, h, 1.0f / 60.0f);
     vw.overlay.build(model_);
     vw.overlay.end_frame();
     if (!model_.edits.empty()) {
@@ -325,6 +340,20 @@ class WindowDisplay : public Display {
     }
   }
 
+  // After a reload: windows whose statement is gone are hidden (closed); the others
+  // keep their camera.
+  void keep_windows_of(const scene::Frame& f) {
+    for (auto& w : windows_) {
+      bool still = false;
+      for (const scene::WindowFrame& wf : f.windows) still = still || wf.id == w->id;
+      if (!still && !w->closed) {
+        w->closed = true;
+        glfwHideWindow(w->window->handle());
+      }
+    }
+    dirty = true;
+  }
+
   void update_closed() {
     for (auto& w : windows_)
       if (!w->closed && w->window->should_close()) {
@@ -336,7 +365,7 @@ class WindowDisplay : public Display {
  private:
   static WindowDisplay* self(GLFWwindow* w) { return static_cast<WindowDisplay*>(glfwGetWindowUserPointer(w)); }
 
-  static void key_cb(GLFWwindow* h, int key, int, int action, int) {
+  static void key_cb(GLFWwindow* h, int key, int, int action, int mods) {
     if (action != GLFW_PRESS) return;
     WindowDisplay* d = self(h);
     ViewerWindow* vw = d->find(h);
@@ -360,7 +389,10 @@ class WindowDisplay : public Display {
       case GLFW_KEY_B: d->toggles.boundary = !d->toggles.boundary; break;
       case GLFW_KEY_N: d->toggles.normals = !d->toggles.normals; break;
       case GLFW_KEY_SPACE: d->paused = !d->paused; break;
-      case GLFW_KEY_R: d->app_.restart_time(); break;
+      case GLFW_KEY_R:
+        if (mods & GLFW_MOD_CONTROL) d->reload_requested = true;  // Ctrl+R: read the file again
+        else d->app_.restart_time();
+        break;
       case GLFW_KEY_S: d->take_screenshot(); break;
       case GLFW_KEY_F1: d->overlay_visible = !d->overlay_visible; break;
       case GLFW_KEY_F:  // fit: rotation centre, pan and zoom (frame_all)
@@ -468,6 +500,7 @@ int App::run_windowed() {
   auto start = clock::now();
   double paused_at = 0.0;
   bool was_paused = false;
+  auto last_stat = start;
   while (!exit_requested_ && !session_->exit_requested()) {
     bool busy = time_dependent_ || wd->dirty;
     if (busy) context::poll_window_events();
@@ -483,6 +516,19 @@ int App::run_windowed() {
     was_paused = wd->paused;
     if (frame_no_ == 0 && time_ > 0.0) start = clock::now();  // 'r' restarted time
     if (!wd->paused) set_time(std::chrono::duration<double>(clock::now() - start).count());
+    // Reload on Ctrl+R, or when the file (or one it includes) changed on disk: looked
+    // at twice a second (a stat per file).
+    if (wd->reload_requested || clock::now() - last_stat > std::chrono::milliseconds(500)) {
+      last_stat = clock::now();
+      if (wd->reload_requested || sources_changed()) {
+        wd->reload_requested = false;
+        if (reload()) {
+          step();
+          wd->keep_windows_of(frame_);
+        }
+        wd->dirty = true;
+      }
+    }
     size_t changed = step();
     if (changed == 0 && !wd->dirty && !time_dependent_) continue;  // nothing to redraw
     wd->export_crystal_ball(frame_);
@@ -490,7 +536,8 @@ int App::run_windowed() {
       std::fprintf(stderr, "slideview: %s\n", error.c_str());
       break;
     }
-    wd->dirty = false;
+    wd->dirty = wd->redraw_again;
+    wd->redraw_again = false;
   }
   display_.reset();
   return finish(0);

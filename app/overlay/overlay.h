@@ -85,6 +85,8 @@ class Overlay {
   // Between begin_frame and end_frame, visible or not: the progress panel of a long
   // evaluation (overlay_progress.cpp). Returns true when its Cancel button was clicked.
   bool build_progress(const ProgressView& p);
+  // Likewise: a notice at the top (a reload that kept the last good scene, and why).
+  void build_notice(const std::string& text);
 
   bool visible = true;  // F1
   // True while ImGui wants the mouse / keyboard (the camera should then ignore them).

@@ -1,8 +1,11 @@
-// The progress panel a long evaluation shows in every window (overlay or not): what is
-// evaluated, how far, how long, and how to stop it. Drawn over the last picture while
-// the evaluation pumps events (util/progress.h), so it must not touch the scene.
+// What the windows show over the picture whether the overlay is on or not: the
+// progress panel of a long evaluation (what is evaluated, how far, how long, how to
+// stop it; drawn over the last picture while the evaluation pumps events,
+// util/progress.h, so it must not touch the scene), and a notice such as a reload
+// that kept the last good scene.
 #include <imgui.h>
 
+#include <algorithm>
 #include <cstdio>
 
 #include "overlay/overlay.h"
@@ -40,6 +43,23 @@ bool Overlay::build_progress(const ProgressView& p) {
   }
   ImGui::End();
   return cancel;
+}
+
+void Overlay::build_notice(const std::string& text) {
+  if (!initialised_) return;
+  ImGui::SetCurrentContext(ctx_);
+  const ImGuiIO& io = ImGui::GetIO();
+  ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x * 0.5f, 8.0f), ImGuiCond_Always, ImVec2(0.5f, 0.0f));
+  ImGui::SetNextWindowBgAlpha(0.9f);
+  const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
+                                 ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing |
+                                 ImGuiWindowFlags_NoInputs;
+  if (ImGui::Begin("##notice", nullptr, flags)) {
+    ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + std::max(200.0f, io.DisplaySize.x - 48.0f));
+    ImGui::TextColored(ImVec4(1.0f, 0.55f, 0.45f, 1.0f), "%s", text.c_str());
+    ImGui::PopTextWrapPos();
+  }
+  ImGui::End();
 }
 
 }  // namespace slv::overlay
