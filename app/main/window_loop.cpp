@@ -234,6 +234,12 @@ class WindowDisplay : public Display {
 
   bool draw(const scene::Frame& f, std::string* error) override {
     if (!ensure_windows(f, error)) return false;
+    // Redraws per second for the overlay, smoothed; a pause longer than a second
+    // (idle) starts the measure again.
+    const auto now = std::chrono::steady_clock::now();
+    const double dt = std::chrono::duration<double>(now - last_draw_).count();
+    last_draw_ = now;
+    if (dt > 0 && dt < 1.0) fps_ = fps_ > 0 ? 0.9 * fps_ + 0.1 / dt : 1.0 / dt;
     for (const scene::WindowFrame& wf : f.windows) {
       ViewerWindow* vw = find(wf.id);
       if (!vw || vw->closed) continue;
@@ -268,6 +274,7 @@ class WindowDisplay : public Display {
     }
     fill_overlay_model(app_, model_);
     model_.toggles = &toggles;
+    model_.fps = fps_;
     vw.overlay.build(model_);
     vw.overlay.end_frame();
     if (!model_.edits.empty()) {
@@ -452,6 +459,8 @@ class WindowDisplay : public Display {
 
   App& app_;
   std::vector<std::unique_ptr<ViewerWindow>> windows_;
+  std::chrono::steady_clock::time_point last_draw_{};
+  double fps_ = 0.0;
 #ifdef SLV_HAVE_OVERLAY
   overlay::OverlayModel model_;
 #endif

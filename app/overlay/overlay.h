@@ -48,6 +48,7 @@ struct OverlayModel {
   std::vector<Field> fields;               // of `selected`
   std::vector<NodeStats> stats;
   double frame_ms = 0.0;
+  double fps = 0.0;                        // redraws per second (0: not measured)
   std::vector<std::string> diagnostics;    // "file:line:col: error: message"
   std::vector<std::string> key_help;       // "w  wireframe overlay", ...
   render::RenderToggles* toggles = nullptr;  // edited in place by the checkboxes

@@ -66,7 +66,10 @@ struct Panels {
   }
 
   static void stats(Overlay&, OverlayModel& m) {
-    ImGui::Text("frame %.2f ms", m.frame_ms);
+    // The rate the windows are redrawn at (an idle scene is not redrawn: it then shows
+    // the rate of the last busy stretch), and the mean cost of a frame step.
+    if (m.fps > 0) ImGui::Text("%.0f fps, frame step %.2f ms", m.fps, m.frame_ms);
+    else ImGui::Text("frame step %.2f ms", m.frame_ms);
     if (m.stats.empty()) return;
     const ImGuiTableFlags flags =
         ImGuiTableFlags_RowBg | ImGuiTableFlags_Borders | ImGuiTableFlags_SizingFixedFit;

@@ -19,9 +19,25 @@ grep -q "Tcl library $prefix/share/slideview/tcl/lib" "$prefix/run.err" ||
   { echo "FAIL: the installed binary did not use the installed Tcl library:"; cat "$prefix/run.err"; exit 1; }
 if grep -E "error|warning" "$prefix/run.err"; then echo "FAIL: diagnostics"; exit 1; fi
 [ -s "$prefix/demo.png" ] || { echo "FAIL: no picture"; exit 1; }
+# Moved elsewhere as a whole (a relocated prefix, the build tree not where the binary
+# was built to expect anything): it finds its library relative to itself, and renders a
+# scene that lives in a third, unrelated folder.
+moved=$(mktemp -d)
+trap 'rm -rf "$prefix" "$moved"' EXIT
+mv "$prefix"/* "$moved"/
+mkdir "$moved/elsewhere" && cp "$moved/share/slideview/scenes/demo.slf" "$moved/elsewhere/mine.slf" &&
+  cp "$moved/share/slideview/scenes/tetrahedron.slf" "$moved/elsewhere/"  # demo.slf includes it
+cd "$moved/elsewhere"
+env -u DISPLAY -u SLV_TCL_LIB_DIR "$moved/bin/slideview" -v --headless -o mine.png mine.slf 2>run.err ||
+  { cat run.err; exit 1; }
+grep -q "Tcl library $moved/share/slideview/tcl/lib" run.err ||
+  { echo "FAIL: the moved binary did not find the Tcl library beside itself:"; cat run.err; exit 1; }
+[ -s mine.png ] || { echo "FAIL: no picture from the moved prefix"; exit 1; }
+cmp -s mine.png "$moved/demo.png" || { echo "FAIL: the moved prefix rendered the demo differently"; exit 1; }
+cd /
 # The man page is valid roff where a formatter is installed (groff warns on errors).
 if command -v groff >/dev/null 2>&1; then
-  w=$(groff -man -Tutf8 -ww "$prefix/share/man/man1/slideview.1" 2>&1 >/dev/null)
+  w=$(groff -man -Tutf8 -ww "$moved/share/man/man1/slideview.1" 2>&1 >/dev/null)
   [ -z "$w" ] || { echo "FAIL: the man page: $w"; exit 1; }
 fi
 echo PASS
