@@ -2,6 +2,7 @@
 #include <cassert>
 #include <chrono>
 #include <cstdio>
+#include <new>
 #include <stdexcept>
 
 #include "quadedge/checks.h"
@@ -92,6 +93,17 @@ void GeometryNode::refresh(RefreshContext& ctx) {
       ctx.diags().warning(loc(), cancelled_message(c.where));
     }
     throw;
+  } catch (const std::exception& e) {
+    // No exception escapes a node (an algorithm's invalid_argument on degenerate
+    // input, bad_alloc on a huge one): it becomes an error naming the node, which keeps
+    // its previous output like a cancelled one, and the other nodes go on.
+    rebuild_next_ = true;
+    // Once per node and cause: moving inputs would fail the same way every frame.
+    const bool memory = dynamic_cast<const std::bad_alloc*>(&e) != nullptr;
+    const std::string why = memory ? std::string("out of memory") : std::string(e.what());
+    if (ctx.diags().once("failed:" + id() + ":" + why))
+      ctx.diags().error(loc(), keyword() + " " + id() + ": evaluation failed: " + why +
+                                   "; the previous result stays until one of its inputs changes");
   }
   stats_.eval_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }

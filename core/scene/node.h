@@ -183,9 +183,10 @@ class GeometryNode : public Node {
   // rectangle, 3 a parallelogram (D = A + C - B), 4 a bilinear patch; 1 is warned
   // about once and reads as the unit square, as does the field's absence.
   geom::TextureDomain texture_domain(Diagnostics& d) const;
-  // The last evaluation was cancelled (Esc during a long one): mesh() may be half made
-  // and must not be read until an input changes and the node is rebuilt.
-  bool cancelled() const { return rebuild_next_; }
+  // The last evaluation did not finish (cancelled by Esc during a long one, or failed
+  // with an error): mesh() may be half made and must not be read until an input
+  // changes and the node is rebuilt; output() is still the last finished one.
+  bool unfinished() const { return rebuild_next_; }
 
  protected:
   // Inputs besides the declared fields, mixed into `in` by role: the points a node

@@ -92,8 +92,8 @@ bool export_node(const Scene& scene, const std::string& id, const std::string& p
     if (error) *error = "unknown file type '" + path + "' (use .obj, .ply, .off or .stl)";
     return false;
   }
-  if (g->cancelled()) {
-    if (error) *error = g->keyword() + " " + id + ": its last evaluation was cancelled; change one of its inputs to evaluate it again";
+  if (g->unfinished()) {
+    if (error) *error = g->keyword() + " " + id + ": its last evaluation did not finish (cancelled or failed); change one of its inputs to evaluate it again";
     return false;
   }
   if (const qe::Mesh* m = g->mesh()) return io::write_mesh(*m, path, error);

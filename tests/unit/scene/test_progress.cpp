@@ -103,7 +103,7 @@ TEST(Progress, CancelKeepsThePreviousResultUntilAnInputChanges) {
   stop.cancel_after = 3;
   refresh_watched(fx, eng, &stop);
   EXPECT_TRUE(fx.scene->refresh_cancelled());
-  EXPECT_TRUE(t->cancelled());
+  EXPECT_TRUE(t->unfinished());
   EXPECT_EQ(stop.reports.size(), 3u);
   EXPECT_EQ(t->output().topology_version, version);  // the previous triangulation is drawn
   EXPECT_EQ(t->stats().facets, facets);
@@ -124,7 +124,7 @@ TEST(Progress, CancelKeepsThePreviousResultUntilAnInputChanges) {
   // An input changes: rebuilt whole, the same triangulation size as before.
   eng.vars["type"] = "0";
   fx.frame(&eng);
-  EXPECT_FALSE(t->cancelled());
+  EXPECT_FALSE(t->unfinished());
   EXPECT_EQ(t->stats().topology_builds, builds + 1);
   EXPECT_EQ(t->stats().facets, facets);
   EXPECT_NE(t->output().topology_version, version);
@@ -161,4 +161,43 @@ TEST(Progress, CancelThroughATwoThreadLoopJoinsTheOtherThread) {
                                      }),
                progress::Cancelled);
   EXPECT_TRUE(other_ran);
+}
+
+// An exception from an algorithm (here the offset's check of non-finite input, which a
+// transform near DBL_MAX produces) does not escape the scene: one error names the
+// node, the node keeps its previous output, and the other nodes are evaluated.
+TEST(EvaluationFailure, BecomesAnErrorNamingTheNode) {
+  SceneFixture fx;
+  fx.load(R"(
+point a (0 0 0) endpoint  point b (1 0 0) endpoint  point c (0 1 0) endpoint  point d (0 0 1) endpoint
+face f1 (a b c) endface  face f2 (a d b) endface  face f3 (b d c) endface  face f4 (a c d) endface
+object tet (f1 f2 f3 f4) endobject
+offset o
+  height 0.1
+  instance tet scale ({ s } { s } { s }) translate ({ s } 0 0) endinstance
+endoffset
+offset fine
+  height 0.1
+  instance tet endinstance
+endoffset
+)");
+  FakeEngine eng;
+  eng.vars["s"] = "1";
+  fx.frame(&eng);
+  scene::GeometryNode* o = fx.scene->find_geometry("o");
+  const size_t facets = o->stats().facets;
+  ASSERT_GT(facets, 0u);
+  eng.vars["s"] = "1e308";
+  fx.frame(&eng);
+  fx.frame(&eng);
+  const auto errors = fx.located(Severity::Error, "offset o: evaluation failed");
+  ASSERT_EQ(errors.size(), 1u) << fx.diags.format_all();
+  EXPECT_NE(errors[0].find("5:1 offset o: evaluation failed: offset: input vertex"), std::string::npos) << errors[0];
+  EXPECT_TRUE(o->unfinished());
+  EXPECT_EQ(o->stats().facets, facets);
+  EXPECT_GT(fx.scene->find_geometry("fine")->stats().facets, 0u);
+  eng.vars["s"] = "2";  // a finite input again: rebuilt
+  fx.frame(&eng);
+  EXPECT_FALSE(o->unfinished());
+  EXPECT_EQ(o->stats().facets, facets);
 }
