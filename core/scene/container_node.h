@@ -26,9 +26,10 @@ class ContainerNode : public GeometryNode {
   const qe::Mesh* mesh() const override { return result_mesh(); }
 
   InstanceList instances;
+  // The merged instances in the node's frame (what the node turns into its result).
+  const qe::Mesh& control() const { return control_; }
 
  protected:
-  const qe::Mesh& control() const { return control_; }
   virtual void rebuild_result(RefreshContext& ctx) = 0;
   // Returns true if the result's topology changed anyway (e.g. a perforation appeared).
   virtual bool update_result(RefreshContext& ctx) = 0;

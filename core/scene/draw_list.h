@@ -10,8 +10,10 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include <glm/ext/matrix_double4x4.hpp>
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
@@ -21,6 +23,8 @@
 #include "slf/flags.h"
 
 namespace slv::scene {
+
+class Node;
 
 // The draw buffers live below the algorithms (draw/); the scene speaks of them by
 // these names.
@@ -92,6 +96,9 @@ struct View {
   std::string tcltag;      // the render statement's crystal-ball tag, if any
   std::vector<Light> lights;
   std::vector<DrawItem> items;
+  // What the view shows before flattening, for exports that keep the hierarchy
+  // (export_rib.h): each root node with its world matrix.
+  std::vector<std::pair<const Node*, glm::dmat4>> roots;
   std::vector<Overlay> overlays;
 };
 

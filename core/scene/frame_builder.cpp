@@ -237,8 +237,10 @@ void Scene::build_frame(Frame& frame, const FrameOptions& options) {
           for (const Instance& in : l->items) instanced.insert(in.target);
     for (Node* n : order_)
       if (n->is_geometry() && !instanced.count(n) && n->kind() != NodeKind::Camera &&
-          n->kind() != NodeKind::Light)
+          n->kind() != NodeKind::Light) {
         flat.emit(n, glm::dmat4(1.0), Attr{}, v, 0);
+        v.roots.emplace_back(n, glm::dmat4(1.0));
+      }
     frame_camera(v, flat.any() ? flat.lo() : glm::dvec3(-1), flat.any() ? flat.hi() : glm::dvec3(1),
                  double(options.default_width) / std::max(1, options.default_height));
     Light amb;
@@ -313,6 +315,7 @@ void Scene::build_frame(Frame& frame, const FrameOptions& options) {
     glm::dmat4 root_world(1.0);
     Node* root = resolve_path(r->root, &root_world);
     flat.emit(root, root_world, Attr{}, v, 0);
+    if (root) v.roots.emplace_back(root, root_world);
     wit->views.push_back(std::move(v));
   }
 }

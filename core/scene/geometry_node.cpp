@@ -108,6 +108,13 @@ void GeometryNode::refresh(RefreshContext& ctx) {
   stats_.eval_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
+std::string GeometryNode::rib_text(bool begin) const {
+  const char* name = begin ? "ribbegin" : "ribend";
+  if (!fields_.declares(name)) return "";
+  const std::string& t = fields_.scalar(name).text;
+  return t == "SLF_NULL" || t == "$SLF_NULL" ? std::string() : t;
+}
+
 std::string GeometryNode::cancelled_message(const progress::Report& r) const {
   char how_far[96] = "";
   if (r.fraction >= 0) std::snprintf(how_far, sizeof how_far, " at %.0f%%", 100.0 * r.fraction);

@@ -183,6 +183,9 @@ class GeometryNode : public Node {
   // rectangle, 3 a parallelogram (D = A + C - B), 4 a bilinear patch; 1 is warned
   // about once and reads as the unit square, as does the field's absence.
   geom::TextureDomain texture_domain(Diagnostics& d) const;
+  // The node's `ribbegin` / `ribend` text (RenderMan requests written around it in a
+  // RIB export), "" when absent or SLF_NULL.
+  std::string rib_text(bool begin) const;
   // The last evaluation did not finish (cancelled by Esc during a long one, or failed
   // with an error): mesh() may be half made and must not be read until an input
   // changes and the node is rebuilt; output() is still the last finished one.

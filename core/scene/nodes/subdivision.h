@@ -13,6 +13,10 @@ namespace slv::scene {
 class SubdivisionNode : public ContainerNode {
  public:
   SubdivisionNode(const slf::Statement& st, Diagnostics& d) : ContainerNode(NodeKind::Subdivision, st, d) {}
+  algo::Scheme scheme() const { return fields_.flag<algo::Scheme>("type"); }
+  algo::BoundaryInterpolation boundary() const {
+    return fields_.flag<algo::BoundaryInterpolation>("interpolateboundary");
+  }
 
  protected:
   void rebuild_result(RefreshContext& ctx) override;
