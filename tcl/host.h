@@ -13,6 +13,9 @@ class Host {
   virtual bool screenshot(const std::string& path, std::string* error) = 0;
   // `slide frames N`: runs N frames of the main loop, then returns to the script.
   virtual bool run_frames(int n, std::string* error) = 0;
+  // `slfwin handleWriteRIB` (the movie panel's WriteRib): writes the current frame as
+  // RenderMan RIB to a numbered file and says which.
+  virtual bool write_frame_rib(std::string* written, std::string* error) = 0;
   // `exit` from Tcl: the viewer should stop after the current frame.
   virtual void request_exit(int code) = 0;
 };

@@ -269,10 +269,28 @@ int SlideCmd(ClientData cd, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[])
                           "\": must be create, delete, set, get, list, stats, export, import, screenshot, frames or implemented");
 }
 
+// `slfwin handleWriteRIB`: the command SLIDE's viewer gave its Tcl for the window,
+// of which the movie helper (MOVIE.tcl's WriteRibFile) uses this one subcommand.
+int SlfwinCmd(ClientData cd, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[]) {
+  auto& s = *static_cast<Session*>(cd);
+  if (objc != 2 || std::string(Tcl_GetString(objv[1])) != "handleWriteRIB")
+    return fail(interp, "slfwin: the one subcommand is \"slfwin handleWriteRIB\" (writes the frame as RIB)");
+  if (s.scene_busy()) {
+    s.defer(interp, objc, objv);
+    return TCL_OK;
+  }
+  std::string written, error;
+  if (!s.host() || !s.host()->write_frame_rib(&written, &error))
+    return fail(interp, "slfwin handleWriteRIB: " + (error.empty() ? std::string("no viewer") : error));
+  Tcl_SetObjResult(interp, Tcl_NewStringObj(written.c_str(), -1));
+  return TCL_OK;
+}
+
 }  // namespace
 
 void install_slide_command(Session& session) {
   Tcl_CreateObjCommand(session.interp(), "slide", SlideCmd, &session, nullptr);
+  Tcl_CreateObjCommand(session.interp(), "slfwin", SlfwinCmd, &session, nullptr);
 }
 
 }  // namespace slv::tcl

@@ -9,6 +9,7 @@
 #include <fstream>
 
 #include "main/display.h"
+#include "scene/export_rib.h"
 #include "scene/stats.h"
 #include "slf/parser.h"
 
@@ -73,6 +74,8 @@ bool App::load() {
     return false;
   }
   const std::string dir = fs::path(options_.file).parent_path().string();
+  std::error_code cwd_ec;
+  launch_dir_ = fs::current_path(cwd_ec).string();
   if (!dir.empty() && ::chdir(dir.c_str()) != 0)
     std::fprintf(stderr, "slideview: warning: cannot change to '%s'\n", dir.c_str());
 
@@ -292,6 +295,39 @@ bool App::screenshot(const std::string& path, std::string* error) {
   refresh_watched();
   scene_->build_frame(frame_, frame_options_);
   return display_->screenshot(frame_, absolute(path), error);
+}
+
+bool App::write_frame_rib(std::string* written, std::string* error) {
+  // The frame as last drawn, not re-evaluated: the movie helper calls this from a
+  // tclupdate block, in the update after the one that set the state it records.
+  if (frames_run_ == 0) {  // nothing drawn yet (a script before the first frame): the state as it is
+    scene_->evaluate(session_->engine());
+    refresh_watched();
+    scene_->build_frame(frame_, frame_options_);
+  }
+  // <scene>-NNNN.rib in the folder slideview was started from, NNNN counting the RIB
+  // files of this run (the movie panel writes one per frame; a renderer then makes
+  // <scene>-NNNN.tif).
+  char num[32];
+  std::snprintf(num, sizeof num, "-%04d", ++ribs_written_);
+  const std::string stem = fs::path(options_.file).stem().string() + num;
+  const std::string path = (fs::path(launch_dir_.empty() ? "." : launch_dir_) / (stem + ".rib")).string();
+  std::ofstream out(path, std::ios::binary);
+  if (!out) {
+    *error = "cannot write " + path;
+    return false;
+  }
+  scene::RibOptions o;
+  o.display = stem + ".tif";
+  if (!scene::write_rib(*scene_, frame_, o, out, error)) return false;
+  out.close();
+  if (!out) {
+    *error = "cannot write " + path;
+    return false;
+  }
+  *written = path;
+  if (options_.verbose) std::fprintf(stderr, "slideview: wrote %s\n", path.c_str());
+  return true;
 }
 
 bool App::run_frames(int n, std::string* error) {

@@ -37,6 +37,7 @@ class App : public tcl::Host, public progress::Listener {
   // tcl::Host
   bool screenshot(const std::string& path, std::string* error) override;
   bool run_frames(int n, std::string* error) override;
+  bool write_frame_rib(std::string* written, std::string* error) override;
   void request_exit(int code) override;
 
   // progress::Listener: a long evaluation is running (shown after a quarter second):
@@ -73,6 +74,8 @@ class App : public tcl::Host, public progress::Listener {
   // With --stats -: the real standard output, kept for the JSON; fd 1 then goes to
   // stderr, so whatever the scene prints (Tcl `puts`, "reading stl file") cannot break it.
   int json_fd_ = -1;
+  std::string launch_dir_;
+  int ribs_written_ = 0;  // slfwin handleWriteRIB's file counter  // where slideview was started (before it moved to the scene's folder)
   slf::SceneFile parse_scene(Diagnostics& diags);
   // Makes the scene and its Tcl session from file_: tclinit, --set, panels, --eval.
   void start_scene();
