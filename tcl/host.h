@@ -10,7 +10,11 @@ class Host {
  public:
   virtual ~Host() = default;
   // `slide screenshot FILE`: writes the next drawn frame of the first window to PNG.
+  // `path` is as the script wrote it; the host resolves a relative one (output_path).
   virtual bool screenshot(const std::string& path, std::string* error) = 0;
+  // Where a relative output path of a script goes (slideview: the folder it was started
+  // in, not the scene's folder it runs in), made absolute; the messages name this.
+  virtual std::string output_path(const std::string& path) const { return path; }
   // `slide frames N`: runs N frames of the main loop, then returns to the script.
   virtual bool run_frames(int n, std::string* error) = 0;
   // `exit` from Tcl: the viewer should stop after the current frame.

@@ -1,5 +1,6 @@
 #include "tcl/slide_command.h"
 
+#include <cstdio>
 #include <sstream>
 
 #include "scene/instances.h"
@@ -212,6 +213,11 @@ int cmd_screenshot(Session& s, Tcl_Interp* interp, const Words& w) {
   std::string error;
   if (!s.host() || !s.host()->screenshot(w[0], &error))
     return fail(interp, "slide screenshot: " + (error.empty() ? std::string("no renderer") : error));
+  // The result is the file written, absolute: a relative name went to the folder
+  // slideview was started in, which the script may not know.
+  const std::string written = s.host()->output_path(w[0]);
+  if (s.options().verbose) std::fprintf(stderr, "slideview: wrote %s\n", written.c_str());
+  Tcl_SetObjResult(interp, Tcl_NewStringObj(written.c_str(), -1));
   return TCL_OK;
 }
 

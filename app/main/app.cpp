@@ -2,13 +2,13 @@
 
 #include <unistd.h>
 
-#include <cctype>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 
 #include "main/display.h"
+#include "main/mesh_scene.h"
 #include "scene/stats.h"
 #include "slf/parser.h"
 
@@ -28,6 +28,7 @@ std::string absolute(const std::string& p) {
 App::App(Options options) : options_(std::move(options)) {}
 
 App::~App() {
+  set_watch_.reset();  // its traces live in the session's interpreter
   display_.reset();
   session_.reset();
   scene_.reset();
@@ -56,6 +57,10 @@ void App::print_held_back() {
 bool App::load() {
   // Paths on the command line are relative to where slideview was started; the scene
   // then runs in its own folder, as SLIDE scenes expect (`source SLIDEUI.tcl`, STL files).
+  if (options_.start_dir.empty()) {
+    std::error_code cwd_ec;
+    options_.start_dir = fs::current_path(cwd_ec).string();
+  }
   options_.file = absolute(options_.file);
   options_.screenshot = absolute(options_.screenshot);
   if (options_.stats != "-") options_.stats = absolute(options_.stats);
@@ -80,18 +85,16 @@ bool App::load() {
     frame_options_.default_width = options_.width;
     frame_options_.default_height = options_.height;
   }
-  // A mesh file (slideview model.obj) is viewed as the scene that imports it: one object
-  // in the default window, camera and light (spec 11.4), not parsed as SLIDE text.
-  std::string ext = fs::path(options_.file).extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (ext == ".obj" || ext == ".ply" || ext == ".off" || ext == ".stl") {
-    const std::string stem = fs::path(options_.file).stem().string();
-    std::string text = "# " + stem + ext + " as a scene\ntclinit { slide import object model {" + options_.file + "} }\n";
-    file_ = slf::parse_string(text, options_.file, files_, diags_);
+  // A mesh file (slideview model.obj) is viewed as a generated scene (main/mesh_scene.h):
+  // the mesh under a subdivision node and its slideui panel, not parsed as SLIDE text.
+  // A broken mesh file leaves an empty scene and its located errors.
+  scene_ = std::make_unique<scene::Scene>(diags_);
+  if (is_mesh_file(options_.file)) {
+    const bool read = import_mesh_file(*scene_, options_.file, files_, diags_);
+    file_ = slf::parse_string(read ? mesh_scene_text(options_.file) : "", options_.file, files_, diags_);
   } else {
     file_ = slf::parse_file(options_.file, files_, diags_);
   }
-  scene_ = std::make_unique<scene::Scene>(diags_);
   scene_->add_file(file_);
 
   tcl::SessionOptions so;
@@ -111,11 +114,19 @@ bool App::load() {
   for (const auto& [name, value] : options_.sets)
     if (name.find('(') == std::string::npos) session_->set_var(name, value);
   for (const auto& [name, value] : options_.defines) session_->set_var(name, value);
+  // Who reads the --set variables, from tclinit on (tcl/set_watch.h); reported after
+  // the first frame.
+  set_watch_ = std::make_unique<tcl::SetWatch>(session_->interp());
+  for (const auto& [name, value] : options_.sets) set_watch_->watch(name, value);
   for (const slf::TclBlock& b : file_.tcl_blocks)
     if (b.kind == slf::TclBlock::Kind::Init && !session_->exit_requested()) session_->run_block(b);
+  set_watch_->applied();
   for (const auto& [name, value] : options_.sets) {
     const std::string problem = session_->unknown_element(name);
-    if (!problem.empty()) diags_.warning({}, "--set " + name + ": " + problem + "; set anyway");
+    if (!problem.empty()) {
+      diags_.warning({}, "--set " + name + ": " + problem + "; set anyway");
+      set_watch_->forget(name);  // one warning for a typo is enough
+    }
     session_->set_var(name, value);
   }
   // The panels come up now (SLIDE's Tk ran each scale's -command as it was first
@@ -142,6 +153,10 @@ size_t App::step() {
   scene_->build_frame(frame_, frame_options_);
   ++frame_no_;
   ++frames_run_;
+  if (set_watch_) {  // the first frame has read what it reads
+    for (const std::string& w : set_watch_->unread()) diags_.warning({}, w);
+    set_watch_.reset();
+  }
   total_ms_ += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   print_new_diagnostics();
   return changed;
@@ -157,7 +172,15 @@ bool App::screenshot(const std::string& path, std::string* error) {
   scene_->evaluate(session_->engine());
   scene_->refresh();
   scene_->build_frame(frame_, frame_options_);
-  return display_->screenshot(frame_, absolute(path), error);
+  return display_->screenshot(frame_, output_path(path), error);
+}
+
+std::string App::output_path(const std::string& path) const {
+  // The process runs in the scene's folder; a relative name means the folder the user
+  // started slideview in, as every other path on its command line does.
+  fs::path p(path);
+  if (p.is_relative() && !options_.start_dir.empty()) p = fs::path(options_.start_dir) / p;
+  return p.lexically_normal().string();
 }
 
 bool App::run_frames(int n, std::string* error) {

@@ -13,6 +13,7 @@
 #include "slf/ast.h"
 #include "tcl/host.h"
 #include "tcl/session.h"
+#include "tcl/set_watch.h"
 #include "util/diagnostics.h"
 
 namespace slv::app {
@@ -30,6 +31,7 @@ class App : public tcl::Host {
 
   // tcl::Host
   bool screenshot(const std::string& path, std::string* error) override;
+  std::string output_path(const std::string& path) const override;
   bool run_frames(int n, std::string* error) override;
   void request_exit(int code) override;
 
@@ -66,6 +68,7 @@ class App : public tcl::Host {
   std::unique_ptr<scene::Scene> scene_;
   std::unique_ptr<tcl::Session> session_;
   std::unique_ptr<Display> display_;
+  std::unique_ptr<tcl::SetWatch> set_watch_;  // until the first frame ran
   scene::Frame frame_;
   scene::FrameOptions frame_options_;
   double time_ = 0.0;

@@ -9,6 +9,9 @@ namespace slv::app {
 
 struct Options {
   std::string file;
+  // The working directory slideview was started in (App::load fills it before it
+  // changes into the scene's folder): relative screenshot paths go here.
+  std::string start_dir;
   bool headless = false;
   std::string screenshot;          // -o PNG
   int width = 0, height = 0;       // --size; 0 = the window statement's, else 800x600

@@ -219,7 +219,12 @@ class WindowDisplay : public Display {
   }
 
   void take_screenshot() {
-    std::string path = shot_dir + "/slideview-" + std::to_string(++shots) + ".png", err;
+    // The next free number: the folder is the user's own, where an earlier session's
+    // screenshots may be.
+    std::string path, err;
+    std::error_code ec;
+    do path = (std::filesystem::path(shot_dir) / ("slideview-" + std::to_string(++shots) + ".png")).string();
+    while (std::filesystem::exists(path, ec) && shots < 100000);
     if (screenshot(app_.frame(), path, &err)) std::fprintf(stderr, "slideview: wrote %s\n", path.c_str());
     else std::fprintf(stderr, "slideview: screenshot: %s\n", err.c_str());
   }
@@ -383,8 +388,7 @@ int App::run_windowed() {
     }
   auto owned = std::make_unique<WindowDisplay>(*this);
   WindowDisplay* wd = owned.get();
-  std::error_code ec;
-  wd->shot_dir = std::filesystem::current_path(ec).string();
+  wd->shot_dir = options_.start_dir;  // `s` writes where slideview was started (absolute)
   wd->toggles.boundary = options_.boundary;
   display_ = std::move(owned);
   step();

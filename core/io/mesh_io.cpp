@@ -3,7 +3,9 @@
 #include <cctype>
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <string_view>
 
 #include "io/mesh_io.h"
 
@@ -81,6 +83,36 @@ bool read_soup(const std::string& path, qe::PolygonSoup& soup, std::string* erro
     case Format::Off: return read_off(data, soup, error, path);
     default: return read_stl(data, soup, error, path);
   }
+}
+
+bool read_soup(const std::string& path, qe::PolygonSoup& soup, std::vector<ReadError>& errors, size_t* dropped) {
+  errors.clear();
+  if (dropped) *dropped = 0;
+  std::string data, error;
+  if (format_from_path(path) == Format::Obj) {
+    if (!read_file(path, data, &error)) {
+      errors.push_back({0, 0, error.substr(std::min(error.size(), path.size() + 2))});
+      return false;
+    }
+    return read_obj(data, soup, errors, dropped);
+  }
+  if (read_soup(path, soup, &error)) return true;
+  // The readers' messages start with "path:LINE: " (detail::where) or "path: ".
+  ReadError e;
+  std::string_view m = error;
+  if (m.substr(0, path.size() + 1) == path + ":") {
+    m.remove_prefix(path.size() + 1);
+    size_t digits = 0;
+    while (digits < m.size() && std::isdigit(static_cast<unsigned char>(m[digits]))) ++digits;
+    if (digits > 0 && digits < m.size() && m[digits] == ':') {
+      e.line = std::atoi(std::string(m.substr(0, digits)).c_str());
+      m.remove_prefix(digits + 1);
+    }
+    while (!m.empty() && m[0] == ' ') m.remove_prefix(1);
+  }
+  e.message = std::string(m);
+  errors.push_back(std::move(e));
+  return false;
 }
 
 bool read_mesh(const std::string& path, qe::Mesh& mesh, qe::BuildReport* report, std::string* error) {

@@ -7,7 +7,9 @@
 //
 //   OBJ  v / vn / vt / f (v, v/t, v//n, v/t/n, negative = relative), plus the
 //        OpenSubdiv shape tags, with 0-based vertex indices as OpenSubdiv writes them:
-//          t crease 2/1/0 v0 v1 s   edge sharpness s (>= 10: infinitely sharp)
+//          t crease 2/1/0 v0 v1 s   edge sharpness s (>= 10: infinitely sharp); also
+//                                   2/1 (no string count) and N/1/0 or N/N-1/0: a
+//                                   chain of N vertices, one sharpness or one per edge
 //          t corner 1/1/0 v s       vertex sharpness s; s >= 10 is a corner vertex
 //        (corner vertices are written with s = 10). Other tags are ignored.
 //   PLY  read: ascii, binary_little_endian, binary_big_endian; vertex x y z (and
@@ -18,8 +20,10 @@
 //        write: binary, facets fan-triangulated, float32 (the format's precision).
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "quadedge/builder.h"
 #include "quadedge/mesh.h"
@@ -44,5 +48,20 @@ bool read_obj(std::string_view data, qe::PolygonSoup& soup, std::string* error, 
 bool read_off(std::string_view data, qe::PolygonSoup& soup, std::string* error, const std::string& name = "<off>");
 bool read_ply(std::string_view data, qe::PolygonSoup& soup, std::string* error, const std::string& name = "<ply>");
 bool read_stl(std::string_view data, qe::PolygonSoup& soup, std::string* error, const std::string& name = "<stl>");
+
+// One problem of a mesh file, where it is: 1-based line and column (0: unknown).
+// Warnings (a crease tag naming no edge) do not fail the read.
+struct ReadError {
+  int line = 0, col = 0;
+  std::string message;
+  bool warning = false;
+};
+constexpr size_t kMaxReadErrors = 1000;  // kept; the rest are only counted
+// OBJ read to the end: every bad line is reported, not only the first.
+bool read_obj(std::string_view data, qe::PolygonSoup& soup, std::vector<ReadError>& errors, size_t* dropped);
+// read_soup with located problems: OBJ lists them all; the other formats stop at their
+// first (a binary or counted layout cannot be resumed after a bad record). A file that
+// cannot be opened is one problem at line 0.
+bool read_soup(const std::string& path, qe::PolygonSoup& soup, std::vector<ReadError>& errors, size_t* dropped);
 
 }  // namespace slv::io

@@ -104,6 +104,11 @@ bool export_node(const Scene& scene, const std::string& id, const std::string& p
 bool import_object(Scene& scene, const std::string& id, const std::string& path, std::string* error) {
   qe::PolygonSoup soup;
   if (!io::read_soup(path, soup, error)) return false;
+  import_soup(scene, id, std::move(soup));
+  return true;
+}
+
+void import_soup(Scene& scene, const std::string& id, qe::PolygonSoup soup) {
   slf::Statement st;
   st.keyword = "object";
   st.id = id;
@@ -111,7 +116,6 @@ bool import_object(Scene& scene, const std::string& id, const std::string& path,
   if (soup.facet_surface.size() != soup.facet_count()) soup.facet_surface.assign(soup.facet_count(), -1);
   node->set_imported(std::move(soup));
   scene.adopt(std::move(node), st);
-  return true;
 }
 
 }  // namespace slv::scene

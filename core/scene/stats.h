@@ -23,5 +23,7 @@ bool node_soup(const GeometryNode& node, qe::PolygonSoup& soup);
 bool export_node(const Scene& scene, const std::string& id, const std::string& path, std::string* error);
 // Reads a mesh file into a new object node `id` (parselib's CreateSTLObject).
 bool import_object(Scene& scene, const std::string& id, const std::string& path, std::string* error);
+// A soup already read (its edge tags and corners kept) as a new object node `id`.
+void import_soup(Scene& scene, const std::string& id, qe::PolygonSoup soup);
 
 }  // namespace slv::scene

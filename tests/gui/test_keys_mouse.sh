@@ -3,7 +3,9 @@
 # input (xdotool, XTEST) in a static scene, seen through `import -window`:
 #   w toggles the wireframe overlay (picture changes; a second w restores it exactly),
 #   F1 shows and hides the ImGui overlay the same way,
-#   s writes slideview-1.png (the window's picture) into the scene's folder,
+#   s writes slideview-1.png (the window's picture) into the folder slideview was
+#     started in (not the scene's folder, where it runs) and prints its absolute path;
+#     a second s does not overwrite an earlier session's slideview-2.png there,
 #   a left drag rotates (trackball), Home resets the view exactly, the wheel zooms,
 #   f fits the scene again after a zoom and a pan pushed it off the window,
 #   Esc quits with status 1 (the scene has one error: the cycle added below).
@@ -11,7 +13,8 @@ source "$(dirname "$0")/gui_lib.sh"
 gui_init "$@"
 need_display
 
-# The scene is copied so that `s` writes its PNG into the work folder. A group that
+# The scene is copied into the work folder and the viewer started from $WORK/started,
+# so that `s` must write there and not beside the scene. A group that
 # instances itself twice is added under a root the render does not draw: the overlay's
 # scene tree (F1) lists it once, cut (it used to expand it 2^32 times: a hang).
 cp "$GUI_DIR/scenes/static-scene.slf" "$WORK/scene.slf"
@@ -19,7 +22,11 @@ cat >> "$WORK/scene.slf" <<'EOF'
 group gLoop instance gLoop endinstance instance gLoop endinstance endgroup
 group gLoopRoot instance gLoop endinstance endgroup
 EOF
+mkdir -p "$WORK/started" || fail "cannot make $WORK/started"
+echo "an earlier session's screenshot" >"$WORK/started/slideview-2.png"
+cd "$WORK/started" || fail "cannot cd to $WORK/started"
 start_viewer --size 320x240 --script "$GUI_DIR/shot_ready.tcl" "$WORK/scene.slf"
+cd "$GUI_DIR" || fail "cannot cd back to $GUI_DIR"
 wait_file "$WORK/ready" 60
 win=$(wait_window wStatic 30)
 xdotool mousemove --window "$win" 160 120
@@ -62,13 +69,20 @@ xdotool key F1
 until_same nooverlay start
 
 xdotool key s
-for i in $(seq 50); do [ -f "$WORK/slideview-1.png" ] && break; sleep 0.2; done
-[ -f "$WORK/slideview-1.png" ] || fail "s wrote no slideview-1.png beside the scene"
+shot1="$WORK/started/slideview-1.png"
+for i in $(seq 50); do [ -f "$shot1" ] && break; sleep 0.2; done
+[ -f "$shot1" ] || fail "s wrote no slideview-1.png in the folder slideview was started in"
+[ -f "$WORK/slideview-1.png" ] && fail "s wrote slideview-1.png beside the scene, not where slideview was started"
 # The message may follow the file by a moment (the log is the viewer's stderr).
-for i in $(seq 50); do grep -q "wrote .*slideview-1.png" "$WORK/viewer.log" && break; sleep 0.1; done
-grep -q "wrote .*slideview-1.png" "$WORK/viewer.log" || fail "s did not say where it wrote"
-n=$(pixels_differing "$WORK/slideview-1.png" "$WORK/start.png" 0)
+for i in $(seq 50); do grep -qF "wrote $shot1" "$WORK/viewer.log" && break; sleep 0.1; done
+grep -qF "wrote $shot1" "$WORK/viewer.log" || fail "s did not name the absolute file it wrote ($shot1)"
+n=$(pixels_differing "$shot1" "$WORK/start.png" 0)
 [ "$n" -le 384 ] || fail "slideview-1.png differs from the window in $n pixels"
+# A second s skips the number an earlier session used.
+xdotool key s
+for i in $(seq 50); do grep -qF "wrote $WORK/started/slideview-3.png" "$WORK/viewer.log" && break; sleep 0.1; done
+grep -qF "wrote $WORK/started/slideview-3.png" "$WORK/viewer.log" || fail "the second s did not write slideview-3.png"
+[ "$(cat "$WORK/started/slideview-2.png")" = "an earlier session's screenshot" ] || fail "s overwrote slideview-2.png"
 
 # Trackball: press, move in steps, release.
 xdotool mousemove --window "$win" 120 120 mousedown 1

@@ -107,6 +107,68 @@ TEST(Obj, ErrorsNameTheLine) {
   EXPECT_EQ(err, "x.obj:3: no facets ('f' lines) in 3 lines: not an OBJ mesh");
 }
 
+// The crease tag's forms: OpenSubdiv's 2/1/0, the same without the string count (2/1),
+// and a chain of N vertices with one sharpness for all its edges or one per edge.
+TEST(Obj, CreaseTagForms) {
+  const std::string quad = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n";
+  qe::PolygonSoup s;
+  std::string err;
+  ASSERT_TRUE(read_obj(quad + "t crease 2/1 0 1 2.5\n", s, &err)) << err;
+  ASSERT_EQ(s.edge_tags.size(), 1u);
+  EXPECT_EQ(s.edge_tags[0].v0, 0u);
+  EXPECT_EQ(s.edge_tags[0].v1, 1u);
+  EXPECT_EQ(s.edge_tags[0].sharpness, 2.5f);
+  ASSERT_TRUE(read_obj(quad + "t crease 3/1/0 0 1 2 10\n", s, &err)) << err;
+  ASSERT_EQ(s.edge_tags.size(), 2u);  // 0-1 and 1-2
+  EXPECT_EQ(s.edge_tags[1].v0, 1u);
+  EXPECT_EQ(s.edge_tags[1].v1, 2u);
+  EXPECT_EQ(s.edge_tags[1].sharpness, 10.0f);
+  ASSERT_TRUE(read_obj(quad + "t crease 4/3/0 0 1 2 3 1 2 3\n", s, &err)) << err;
+  ASSERT_EQ(s.edge_tags.size(), 3u);
+  EXPECT_EQ(s.edge_tags[2].sharpness, 3.0f);
+  // A chain of 3 vertices has 2 edges: 1 or 2 sharpnesses, not 3; a crease needs 2 vertices.
+  EXPECT_FALSE(read_obj(quad + "t crease 3/3/0 0 1 2 1 2 3\n", s, &err));
+  EXPECT_NE(err.find("expects argument counts 2/1/0"), std::string::npos) << err;
+  EXPECT_FALSE(read_obj(quad + "t crease 1/1/0 0 1\n", s, &err));
+  EXPECT_FALSE(read_obj(quad + "t crease 2/1/1 0 1 1 name\n", s, &err));  // no string arguments
+}
+
+// Every bad line of an OBJ file is reported, with its line and column, not only the
+// first; a crease naming two vertices that share no facet edge is a warning.
+TEST(Obj, EveryBadLineIsListed) {
+  qe::PolygonSoup s;
+  std::vector<ReadError> errors;
+  size_t dropped = 0;
+  EXPECT_FALSE(read_obj("v 0 0 0\nv 1 0 0\nv 0 1 nan?\nf 1 2 3\nf 1 2 7\nt crease 2/1/0 0 2 1\n"
+                        "t crease 2/1/0 0 5 1\nt corner 1/1/0 9 10\n",
+                        s, errors, &dropped));
+  ASSERT_EQ(errors.size(), 4u);
+  EXPECT_EQ(errors[0].line, 3);
+  EXPECT_EQ(errors[0].col, 7);
+  EXPECT_EQ(errors[0].message, "bad number 'nan?'");
+  EXPECT_EQ(errors[1].line, 5);
+  EXPECT_EQ(errors[1].col, 7);
+  EXPECT_EQ(errors[1].message, "bad vertex index '7'");
+  EXPECT_EQ(errors[2].line, 7);
+  EXPECT_EQ(errors[2].col, 16);
+  EXPECT_EQ(errors[2].message, "'t crease' names vertex 5 but there are 3 (indices are 0-based)");
+  EXPECT_EQ(errors[3].line, 8);
+  EXPECT_EQ(errors[3].message, "'t corner' names vertex 9 but there are 3 (indices are 0-based)");
+  EXPECT_TRUE(s.positions.empty());
+  // 0-2 is an edge of the triangle; 0-3 of none: a warning, and the read succeeds.
+  EXPECT_TRUE(read_obj("v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 3\nt crease 2/1/0 0 3 1\n", s, errors, &dropped));
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_TRUE(errors[0].warning);
+  EXPECT_EQ(errors[0].line, 6);
+  EXPECT_TRUE(s.edge_tags.empty());
+  // Past kMaxReadErrors the problems are counted, not kept.
+  std::string many = "v 0 0 0\n";
+  for (size_t i = 0; i < kMaxReadErrors + 5; ++i) many += "f 1 2 3\n";
+  EXPECT_FALSE(read_obj(many, s, errors, &dropped));
+  EXPECT_EQ(errors.size(), kMaxReadErrors);
+  EXPECT_EQ(dropped, 5u);
+}
+
 TEST(Off, RoundTripIsExact) {
   const qe::PolygonSoup s = awkward();
   qe::PolygonSoup back;

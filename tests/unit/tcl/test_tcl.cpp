@@ -9,6 +9,7 @@
 #include "scene/scene.h"
 #include "slf/parser.h"
 #include "tcl/session.h"
+#include "tcl/set_watch.h"
 
 using namespace slv;
 
@@ -26,6 +27,11 @@ struct TclFixture : ::testing::Test {
   tcl::TclLimits limits;  // tests that need short ones set them before start()
 
   void start(const std::string& text, bool safe = false) {
+    begin(text, safe);
+    run_init();
+  }
+  // start() in two steps, for tests that act between making the interpreter and tclinit.
+  void begin(const std::string& text, bool safe = false) {
     file = slf::parse_string(text, "test.slf", files, diags);
     scene.add_file(file);
     tcl::SessionOptions o;
@@ -34,6 +40,8 @@ struct TclFixture : ::testing::Test {
     o.want_tk = false;
     o.lib_dir = SLV_TCL_LIB_DIR;
     session = std::make_unique<tcl::Session>(scene, diags, nullptr, o);
+  }
+  void run_init() {
     for (const auto& b : file.tcl_blocks)
       if (b.kind == slf::TclBlock::Kind::Init) session->run_block(b);
     scene.compile_scripts(session->engine());
@@ -490,4 +498,61 @@ TEST_F(TclFixture, UnknownArrayElementsAreNamed) {
   EXPECT_EQ(session->unknown_element("nope(x)"), "the scene has no array 'nope'");
   EXPECT_EQ(session->unknown_element("plain"), "");  // plain variables are not checked
   EXPECT_EQ(eval("set oS(type)"), "5");                // the check leaves the interpreter as it was
+}
+
+// --set's read watch (tcl/set_watch.h), in App::load's order: plain variables set before
+// tclinit, watch, tclinit, applied, the --set values written, one frame, unread. Each
+// --set nothing read after it was set is named, with why.
+TEST_F(TclFixture, SetValuesNothingReadAreNamed) {
+  begin(std::string("tclinit {\n"
+                    "  if {![info exists iPoints]} { set iPoints 20 }\n"  // reads the value --set gave
+                    "  set n $iPoints\n"
+                    "  array set cfg {z 0}\n"
+                    "  catch { set early $cfg(a) }\n"                       // reads cfg(a) before it is set
+                    "  array set cfg {a 1 b 2 c 3}\n"
+                    "  set got $cfg(b)\n"                                   // written, then read, here only
+                    "  set level 1\n"                                       // overwrites --set level
+                    "  set l $level\n"
+                    "}\n") +
+        kTri + "point q ({expr $cfg(c)} 0 0) endpoint\n");
+  const std::vector<std::pair<std::string, std::string>> sets = {
+      {"iPoints", "100"}, {"unused", "1"}, {"level", "3"}, {"cfg(a)", "7"}, {"cfg(b)", "8"}, {"cfg(c)", "9"}};
+  for (const auto& [name, value] : sets)
+    if (name.find('(') == std::string::npos) session->set_var(name, value);
+  tcl::SetWatch watch(session->interp());
+  for (const auto& [name, value] : sets) watch.watch(name, value);
+  run_init();
+  watch.applied();
+  for (const auto& [name, value] : sets) session->set_var(name, value);
+  frame();  // the point's dynamic value reads cfg(c)
+  const std::vector<std::string> unread = watch.unread();
+  EXPECT_EQ(unread, (std::vector<std::string>{
+                        "--set unused=1: nothing read unused after it was set (no dynamic value, tclupdate block, "
+                        "panel or trace read it in the first frame)",
+                        "--set level=3: nothing read level after it was set (the scene's tclinit sets it and "
+                        "reads it there, before --set applies)",
+                        "--set cfg(a)=7: nothing read cfg(a) after it was set (a tclinit reads it before --set "
+                        "applies: use --define cfg(a)=7)",
+                        "--set cfg(b)=8: nothing read cfg(b) after it was set (the scene's tclinit sets it and "
+                        "reads it there, before --set applies)"}));
+  EXPECT_EQ(eval("set n"), "100");     // iPoints took effect in tclinit: not reported
+  EXPECT_EQ(eval("set cfg(c)"), "9");  // the traces left the values alone
+  // The traces are gone: reading and writing after unread() records nothing more.
+  EXPECT_EQ(eval("set unused"), "1");
+  EXPECT_TRUE(watch.unread().empty());
+}
+
+// The array traced before tclinit made it does not disturb slideui: CreateSLIDE*Object
+// still sees no variable of that name and makes the array.
+TEST_F(TclFixture, SetWatchBeforeThePanelArrayExists) {
+  begin("tclinit { package require slideui; CreateSLIDESubdivisionObject oS; set seen $oS(type) }\n");
+  tcl::SetWatch watch(session->interp());
+  watch.watch("oS(subdivisions)", "2");
+  run_init();
+  EXPECT_FALSE(has_error("scalar")) << diags.format_all();
+  EXPECT_EQ(eval("array exists oS"), "1");
+  watch.applied();
+  session->set_var("oS(subdivisions)", "2");
+  EXPECT_EQ(eval("set x $oS(subdivisions)"), "2");  // a read after --set: not reported
+  EXPECT_TRUE(watch.unread().empty());
 }

@@ -1,0 +1,27 @@
+// `slideview MODEL.obj|.ply|.off|.stl`: a mesh file is opened as a small generated
+// scene, not parsed as SLIDE text. The mesh becomes the object `model`, the instance of
+// the subdivision node `sModel`, whose fields read the array sModel that slideui's
+// subdivision panel edits (scheme, levels, control mesh, shading, lod, solid), in the
+// default window, camera and light (spec 11.4). OBJ crease and corner tags become the
+// control mesh's sharp and semi-sharp edges and corners.
+#pragma once
+
+#include <string>
+
+#include "scene/scene.h"
+#include "util/diagnostics.h"
+
+namespace slv::app {
+
+// By extension, case-insensitive.
+bool is_mesh_file(const std::string& path);
+
+// The scene text for `path`: the panel in tclinit and the subdivision node.
+std::string mesh_scene_text(const std::string& path);
+
+// Reads `path` into the object `model` of `scene`. A broken file adds one located
+// error per problem (file:line:column, every bad line of an OBJ file) and no object;
+// returns false then.
+bool import_mesh_file(scene::Scene& scene, const std::string& path, SourceFiles& files, Diagnostics& diags);
+
+}  // namespace slv::app
