@@ -46,6 +46,10 @@ void TerrainNode::triangulate(RefreshContext& ctx) {
   const auto type = fields_.flag<algo::DelaunayType>("type");
   algo::DelaunayResult r = algo::delaunay(xy_, type, accuracy(), fields_.scalar("random").as_bool(), mesh_);
   report_messages(ctx.diags(), *this, r.warnings, r.errors);
+  // What the chosen algorithm did: the types (and the random order) give the same
+  // triangulation, and differ in this work (spec: "a great effect on the running time").
+  set_extra(stats_, "delaunay_flips", static_cast<double>(r.stats.flips));
+  set_extra(stats_, "delaunay_walk_steps", static_cast<double>(r.stats.walk_steps));
   if (r.inconsistent && ctx.diags().once(id() + ":inconsistent"))
     ctx.diags().warning(fields_.scalar("accuracy").source.loc,
                         "terrain " + id() +

@@ -38,6 +38,10 @@ namespace eval ::slideui {
         SLF_VORONOI_OFF SLF_VORONOI_DELAUNAY SLF_VORONOI_DIVIDE_AND_CONQUER
         SLF_VORONOI_DIVIDE_AND_CONQUER_ALTERNATING SLF_VORONOI_CONES SLF_VORONOI_PLANES
     }
+    # A generalface's sites are points and segments: SLF_VORONOI_PLANES (planes tangent
+    # to the lifting paraboloid) exists for point sites only, and the node draws cones
+    # for it (with a warning), so its panel does not offer it: the same picture twice.
+    variable faceVoronoiNames [lsearch -all -inline -not -exact $voronoiNames SLF_VORONOI_PLANES]
     variable accuracyNames {SLF_FLOAT_NAIVE SLF_FLOAT SLF_EXACT}
 
     # Field tables. Each entry: field kind default ?details?
@@ -63,18 +67,19 @@ namespace eval ::slideui {
     # generalface panel starts from the plain one (its node's own default, without a
     # type, is the seed's y-monotone sweep).
     set terrainCommon {
-        {voronoi  flag SLF_VORONOI_OFF voronoiNames}
         {accuracy flag SLF_FLOAT accuracyNames}
         {random   onoff SLF_OFF}
     }
     set fields(Terrain) [concat $common {
         {type     flag SLF_TERRAIN_DELAUNAY_DIVIDE_AND_CONQUER_ALTERNATING delaunayNames}
+        {voronoi  flag SLF_VORONOI_OFF voronoiNames}
     } $terrainCommon {
         {drawdelaunay onoff SLF_ON}
         {drawvertices onoff SLF_OFF}
     }]
     set fields(GeneralFace) [concat $common {
         {type     flag SLF_TERRAIN_DELAUNAY_DIVIDE_AND_CONQUER delaunayNames}
+        {voronoi  flag SLF_VORONOI_OFF faceVoronoiNames}
     } $terrainCommon {
         {offsets      int   0   0 20}
         {offsetmin    float 0.0 -2.0 2.0 0.01}
