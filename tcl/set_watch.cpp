@@ -73,6 +73,12 @@ void SetWatch::forget(const std::string& name) {
     }
 }
 
+bool SetWatch::read_first_by_init(const std::string& name) const {
+  for (const auto& e : entries_)
+    if (e->name == name && e->init_read_first) return true;
+  return false;
+}
+
 std::vector<std::string> SetWatch::unread() {
   std::vector<std::string> out;
   for (auto& e : entries_) {

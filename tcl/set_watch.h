@@ -31,6 +31,9 @@ class SetWatch {
   void applied();
   // Stops watching NAME (already reported otherwise).
   void forget(const std::string& name);
+  // A tclinit block read NAME before it wrote it (`info exists` counts: Tcl runs read
+  // traces for it), e.g. `if {[info exists cfg(k)]} ...`: --define would reach it.
+  bool read_first_by_init(const std::string& name) const;
   // One warning text per --set nothing read after it was set, e.g. "--set iPoints=100:
   // nothing read iPoints after it was set (...)". Removes the traces; call once.
   std::vector<std::string> unread();

@@ -124,7 +124,10 @@ bool App::load() {
   for (const auto& [name, value] : options_.sets) {
     const std::string problem = session_->unknown_element(name);
     if (!problem.empty()) {
-      diags_.warning({}, "--set " + name + ": " + problem + "; set anyway");
+      const std::string hint = set_watch_->read_first_by_init(name)
+                                   ? "; a tclinit read it before --set applies: use --define " + name + "=" + value
+                                   : "";
+      diags_.warning({}, "--set " + name + ": " + problem + hint + "; set anyway");
       set_watch_->forget(name);  // one warning for a typo is enough
     }
     session_->set_var(name, value);

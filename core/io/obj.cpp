@@ -134,7 +134,11 @@ bool read_obj(std::string_view data, qe::PolygonSoup& s, std::vector<ReadError>&
           break;
         }
       }
-      if (ok && got < need) bad(key, "'" + std::string(key) + "' needs " + std::to_string(need) + " numbers");
+      if (ok && got < need) {
+        std::string msg(1, '\'');  // built in steps: GCC 12 warns falsely (-Wrestrict) on "'" + string
+        msg.append(key).append("' needs ").append(std::to_string(need)).append(" numbers");
+        bad(key, std::move(msg));
+      }
       if (key == "v") s.positions.push_back({c[0], c[1], c[2]});
       else if (key == "vn") vn.push_back({c[0], c[1], c[2]});
       // vt is accepted and ignored: texture indices need not match vertex indices.
