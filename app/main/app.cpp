@@ -91,7 +91,7 @@ bool App::load() {
   scene_ = std::make_unique<scene::Scene>(diags_);
   if (is_mesh_file(options_.file)) {
     const bool read = import_mesh_file(*scene_, options_.file, files_, diags_);
-    file_ = slf::parse_string(read ? mesh_scene_text(options_.file) : "", options_.file, files_, diags_);
+    file_ = parse_mesh_scene(options_.file, read, files_, diags_);
   } else {
     file_ = slf::parse_file(options_.file, files_, diags_);
   }

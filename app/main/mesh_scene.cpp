@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "io/mesh_io.h"
+#include "slf/parser.h"
 #include "scene/stats.h"
 
 namespace slv::app {
@@ -38,6 +39,33 @@ std::string mesh_scene_text(const std::string& path) {
          "  solid {expr $sModel(solid)}\n"
          "  instance model endinstance\n"
          "endsubdivision\n";
+}
+
+namespace {
+
+void unlocate(SourceLoc& l) { l.line = l.col = 0; }
+void unlocate(slf::Arg& a) {
+  unlocate(a.loc);
+  for (slf::Scalar& s : a.elems) unlocate(s.loc);
+}
+void unlocate(slf::Statement& st) {
+  unlocate(st.loc);
+  unlocate(st.id_loc);
+  for (slf::Arg& a : st.positional) unlocate(a);
+  for (slf::Field& f : st.fields) {
+    unlocate(f.loc);
+    for (slf::Arg& a : f.args) unlocate(a);
+  }
+  for (slf::Statement& c : st.children) unlocate(c);
+}
+
+}  // namespace
+
+slf::SceneFile parse_mesh_scene(const std::string& path, bool read, SourceFiles& files, Diagnostics& diags) {
+  slf::SceneFile f = slf::parse_string(read ? mesh_scene_text(path) : "", path, files, diags);
+  for (slf::Statement& st : f.statements) unlocate(st);
+  for (slf::TclBlock& b : f.tcl_blocks) unlocate(b.loc);
+  return f;
 }
 
 bool import_mesh_file(scene::Scene& scene, const std::string& path, SourceFiles& files, Diagnostics& diags) {

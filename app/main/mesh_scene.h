@@ -9,6 +9,7 @@
 #include <string>
 
 #include "scene/scene.h"
+#include "slf/ast.h"
 #include "util/diagnostics.h"
 
 namespace slv::app {
@@ -18,6 +19,12 @@ bool is_mesh_file(const std::string& path);
 
 // The scene text for `path`: the panel in tclinit and the subdivision node.
 std::string mesh_scene_text(const std::string& path);
+
+// mesh_scene_text parsed under the mesh file's name, with no lines or columns in its
+// locations: a diagnostic about the generated nodes (an open mesh's boundary edges)
+// then names the mesh file alone, not a line of a text nobody wrote. `read` false (the
+// file was broken): an empty scene.
+slf::SceneFile parse_mesh_scene(const std::string& path, bool read, SourceFiles& files, Diagnostics& diags);
 
 // Reads `path` into the object `model` of `scene`. A broken file adds one located
 // error per problem (file:line:column, every bad line of an OBJ file) and no object;

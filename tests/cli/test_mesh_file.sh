@@ -6,7 +6,8 @@
 #     Catmull-Clark counts at levels 1 and 2, and the creases move the surface: at
 #     level 1 the midpoint of a creased edge is a vertex (the sharp edge rule), which
 #     it is not for the same cube without tags;
-#   - the panel is there, with the subdivisions scale;
+#   - the panel is there, with the subdivisions scale; an open mesh's warning names the
+#     file (no line: the scene around the mesh is generated);
 #   - a broken OBJ lists every bad line as file:line:column, capped at 100 printed.
 set -uo pipefail
 SLIDEVIEW=${1:?usage: test_mesh_file.sh SLIDEVIEW WORK}
@@ -62,6 +63,13 @@ echo "creases: the edge midpoint stays on the rim; 8 sharp edges at level 1"
 # The panel: slideui's subdivision panel for sModel, with its subdivisions scale.
 got=$(run --check --eval 'puts [winfo exists .slfWindow.panel.fsModel.scales.subdivisions]' "$WORK/plain.obj" 2>&1)
 [ "$got" = 1 ] || fail "no subdivision panel with a subdivisions scale: $got"
+
+# An open mesh: the subdivision's warning about its rim names the mesh file alone (the
+# scene around it is generated: its lines would point into a text nobody wrote).
+printf 'v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n' >"$WORK/open.obj"
+got=$(run --check "$WORK/open.obj" 2>&1 >/dev/null)
+[ "$got" = "$WORK/open.obj: warning: subdivision sModel: 4 boundary edges: model facet 0" ] ||
+  fail "open.obj: expected one warning naming the file without a line, got: $got"
 
 # A broken OBJ: every bad line, located, and exit status 1.
 printf 'v 0 0 0\nv 1 0 0\nv 0 1 x\nf 1 2 3\nf 1 2 9\nt crease 2/1/0 0 1 -3\nt crease 2 0 1\nvn 1\n' >"$WORK/broken.obj"
