@@ -8,6 +8,7 @@
 #include <array>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <vector>
 
@@ -15,6 +16,7 @@
 
 #include "slf/flags.h"
 #include "slf/line_ends.h"
+#include "tcl/block_progress.h"
 #include "tcl/slide_command.h"
 
 #ifndef SLV_TCL_LIB_DIR
@@ -147,6 +149,7 @@ Session::Session(scene::Scene& scene, Diagnostics& diags, Host* host, SessionOpt
 }
 
 Session::~Session() {
+  for (Deferred& d : deferred_) Tcl_DecrRefCount(d.command);
   engine_.reset();
   if (master_) Tcl_DeleteInterp(master_);
 }
@@ -362,6 +365,10 @@ bool Session::run_block(const slf::TclBlock& block) {
   {
     TimeLimit limit(scene_interp_, block.kind == slf::TclBlock::Kind::Init ? options_.limits.tclinit
                                                                              : options_.limits.tclupdate);
+    // tclupdate blocks run every frame: only tclinit ones are watched.
+    std::optional<BlockProgress> progress;
+    if (block.kind == slf::TclBlock::Kind::Init)
+      progress.emplace(std::string(kind) + " at " + diags_.format_location(block.loc), [this] { return created_; });
     code = Tcl_EvalEx(scene_interp_, text.c_str(), static_cast<int>(text.size()), TCL_EVAL_GLOBAL);
   }
   running_block_ = outer;
@@ -465,6 +472,78 @@ std::string Session::unknown_element(const std::string& name) const {
   for (size_t i = 0; i < have.size() && i < 16; ++i) list += (i ? ", " : "") + have[i];
   if (have.size() > 16) list += ", ...";
   return "'" + arr + "' has no element '" + elem + "' (it has " + list + ")";
+}
+
+std::map<std::string, std::string> Session::scene_variables() const {
+  // One Tcl pass: the list {name value name value ...}; arrays by element.
+  static const char* kScript = R"TCL(
+    set ::slv__out {}
+    foreach ::slv__v [info globals] {
+      if {[string match SLF_* $::slv__v] || [string match tcl_* $::slv__v] || [string match tk_* $::slv__v] ||
+          [string match auto_* $::slv__v] || [string match slv__* $::slv__v] ||
+          $::slv__v in {env errorInfo errorCode argv argv0 argc}} continue
+      if {[array exists ::$::slv__v]} {
+        foreach ::slv__e [array names ::$::slv__v] {
+          lappend ::slv__out "${::slv__v}($::slv__e)" [set ::${::slv__v}($::slv__e)]
+        }
+      } elseif {[info exists ::$::slv__v]} {
+        lappend ::slv__out $::slv__v [set ::$::slv__v]
+      }
+    }
+    set ::slv__r $::slv__out
+    unset ::slv__out ::slv__v
+    catch {unset ::slv__e}
+    set ::slv__r
+  )TCL";
+  std::map<std::string, std::string> out;
+  Tcl_Obj* saved = Tcl_GetObjResult(scene_interp_);
+  Tcl_IncrRefCount(saved);
+  if (Tcl_EvalEx(scene_interp_, kScript, -1, TCL_EVAL_GLOBAL) == TCL_OK) {
+    Tcl_Obj* list = Tcl_GetObjResult(scene_interp_);
+    int n = 0;
+    Tcl_Obj** items = nullptr;
+    if (Tcl_ListObjGetElements(nullptr, list, &n, &items) == TCL_OK)
+      for (int i = 0; i + 1 < n; i += 2) out[Tcl_GetString(items[i])] = Tcl_GetString(items[i + 1]);
+  }
+  Tcl_UnsetVar(scene_interp_, "slv__r", TCL_GLOBAL_ONLY);
+  Tcl_SetObjResult(scene_interp_, saved);
+  Tcl_DecrRefCount(saved);
+  return out;
+}
+
+bool Session::restore_var(const std::string& name, const std::string& value) {
+  // Only where the new scene made the variable: a panel value of a control that is
+  // gone is left out, and so is an array element the new panel does not have.
+  const char* now = Tcl_GetVar(scene_interp_, name.c_str(), TCL_GLOBAL_ONLY);
+  if (!now) return false;
+  if (value == now) return true;
+  return set_var(name, value);
+}
+
+void Session::defer(Tcl_Interp* interp, int objc, Tcl_Obj* const objv[]) {
+  Tcl_Obj* cmd = Tcl_NewListObj(objc, objv);
+  Tcl_IncrRefCount(cmd);
+  deferred_.push_back({interp, cmd});
+}
+
+size_t Session::run_deferred() {
+  size_t n = 0;
+  // A kept command may keep more (it cannot: the scene is not busy now), or run a
+  // script that defers nothing; take the list first so the loop ends either way.
+  std::vector<Deferred> todo;
+  todo.swap(deferred_);
+  for (Deferred& d : todo) {
+    if (!exit_requested_ && !limit_exceeded()) {
+      TimeLimit limit(scene_interp_, options_.limits.events);
+      if (Tcl_EvalObjEx(d.interp, d.command, TCL_EVAL_GLOBAL) != TCL_OK) {
+        if (d.interp != scene_interp_) Tcl_TransferResult(d.interp, TCL_ERROR, scene_interp_);
+        report_error({}, std::string("'") + Tcl_GetString(d.command) + "' (run after the evaluation it arrived during)");
+      }
+      ++n;
+    }
+    Tcl_DecrRefCount(d.command);
+  }
+  return n;
 }
 
 int Session::process_events(int max_events) {

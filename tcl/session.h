@@ -7,6 +7,7 @@
 // our own libraries and files under the scene's folder.
 #pragma once
 
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -67,6 +68,12 @@ class Session {
   // (a typo such as oSubdivision(tpye); the message lists the elements it has).
   std::string unknown_element(const std::string& name) const;
   void set_time(double seconds, long frame);
+  // The global variables the scene made (not the SLF_ constants, Tcl's or Tk's own),
+  // scalars by name and arrays by element, `arr(elem)`, with their values: what a
+  // reload compares and carries over.
+  std::map<std::string, std::string> scene_variables() const;
+  // Sets `name` (scalar or arr(elem)) to `value` if this scene has it; false if not.
+  bool restore_var(const std::string& name, const std::string& value);
 
   // The moment the panels are first displayed (after the tclinit blocks and --set,
   // before --eval, --script and the first frame): every classic scale made so far runs
@@ -78,11 +85,23 @@ class Session {
   // self-rescheduling `after idle` would otherwise never return). Returns how many ran.
   int process_events(int max_events = 1000);
 
+  // While a long evaluation pumps events (util/progress.h: the panels stay live), the
+  // nodes are half evaluated: `slide` commands that change or export the scene are
+  // kept, in order, and run when the evaluation is over (run_deferred); those that only
+  // read (get, list, stats, implemented) run at once.
+  void set_scene_busy(bool busy) { scene_busy_ = busy; }
+  bool scene_busy() const { return scene_busy_; }
+  void defer(Tcl_Interp* interp, int objc, Tcl_Obj* const objv[]);
+  // Runs the kept commands (errors reported like a Tk callback's); returns how many ran.
+  size_t run_deferred();
+
   bool exit_requested() const { return exit_requested_; }
   int exit_code() const { return exit_code_; }
   void request_exit(int code);
 
   std::string lib_dir() const { return lib_dir_; }
+  // Statements `slide create` made (a long tclinit reports how far it is).
+  void count_created() { ++created_; }
 
   // Reports the interpreter's current error (result + -errorline mapped into `loc`).
   void report_error(SourceLoc loc, const std::string& what);
@@ -119,6 +138,13 @@ class Session {
   bool exit_requested_ = false;
   int exit_code_ = 0;
   const slf::TclBlock* running_block_ = nullptr;  // set while run_block runs it
+  bool scene_busy_ = false;
+  size_t created_ = 0;
+  struct Deferred {
+    Tcl_Interp* interp;
+    Tcl_Obj* command;  // a list: slide SUB ARGS..., one reference held
+  };
+  std::vector<Deferred> deferred_;
 };
 
 }  // namespace slv::tcl

@@ -8,6 +8,7 @@ constexpr int kFlags = TCL_GLOBAL_ONLY | TCL_TRACE_READS | TCL_TRACE_WRITES;
 
 char* OnAccess(ClientData cd, Tcl_Interp*, const char*, const char* name2, int flags) {
   auto& e = *static_cast<SetWatch::Entry*>(cd);
+  if (e.paused && *e.paused) return nullptr;
   // A whole-array trace fires for every element: only ours counts.
   if (!e.elem.empty() && (!name2 || e.elem != name2)) return nullptr;
   const bool read = (flags & TCL_TRACE_READS) != 0;
@@ -44,6 +45,7 @@ void SetWatch::watch(const std::string& name, const std::string& value) {
   auto e = std::make_unique<Entry>();
   e->name = name;
   e->value = value;
+  e->paused = &paused_;
   std::string var = name;
   const size_t open = name.find('(');
   if (open != std::string::npos && open > 0 && name.back() == ')') {

@@ -29,6 +29,9 @@ class SetWatch {
   // NAME or ARR(ELEM), as given to --set, with the value (for the message).
   void watch(const std::string& name, const std::string& value);
   void applied();
+  // While paused, reads and writes are not the scene's (the viewer copying every
+  // variable for a later reload) and are not counted.
+  void pause(bool paused) { paused_ = paused; }
   // Stops watching NAME (already reported otherwise).
   void forget(const std::string& name);
   // A tclinit block read NAME before it wrote it (`info exists` counts: Tcl runs read
@@ -46,6 +49,7 @@ class SetWatch {
     bool init_read_first = false;        // tclinit read it before writing it
     bool init_read = false;
     bool traced = false;
+    const bool* paused = nullptr;        // the watch's pause flag
   };
 
  private:
@@ -53,6 +57,7 @@ class SetWatch {
   void untrace(Entry& e);
 
   Tcl_Interp* interp_;
+  bool paused_ = false;
   std::vector<std::unique_ptr<Entry>> entries_;  // stable addresses: trace client data
 };
 

@@ -77,7 +77,7 @@ bool App::load() {
                  fs::exists(options_.file, ec) ? "not a regular file" : "no such file");
     return false;
   }
-  std::string dir = fs::path(options_.file).parent_path().string();
+  const std::string dir = fs::path(options_.file).parent_path().string();
   if (!dir.empty() && ::chdir(dir.c_str()) != 0)
     std::fprintf(stderr, "slideview: warning: cannot change to '%s'\n", dir.c_str());
 
@@ -85,16 +85,34 @@ bool App::load() {
     frame_options_.default_width = options_.width;
     frame_options_.default_height = options_.height;
   }
+  const int first_file = files_.count();
+  file_ = parse_scene(diags_);
+  watch_sources(first_file);
+  start_scene();
+  return true;
+}
+
+slf::SceneFile App::parse_scene(Diagnostics& diags) {
   // A mesh file (slideview model.obj) is viewed as a generated scene (main/mesh_scene.h):
   // the mesh under a subdivision node and its slideui panel, not parsed as SLIDE text.
-  // A broken mesh file leaves an empty scene and its located errors.
-  scene_ = std::make_unique<scene::Scene>(diags_);
+  // It is read here, so that a reload of a broken file keeps the last good scene; a
+  // broken file leaves an empty scene and its located errors.
+  mesh_.reset();
   if (is_mesh_file(options_.file)) {
-    const bool read = import_mesh_file(*scene_, options_.file, files_, diags_);
-    file_ = parse_mesh_scene(options_.file, read, files_, diags_);
-  } else {
-    file_ = slf::parse_file(options_.file, files_, diags_);
+    auto soup = std::make_unique<qe::PolygonSoup>();
+    const bool read = read_mesh_file(options_.file, *soup, files_, diags);
+    if (read) mesh_ = std::move(soup);
+    return parse_mesh_scene(options_.file, read, files_, diags);
   }
+  return slf::parse_file(options_.file, files_, diags);
+}
+
+void App::start_scene() {
+  const std::string dir = fs::path(options_.file).parent_path().string();
+  set_watch_.reset();  // its traces are in the session about to be replaced
+  scene_ = std::make_unique<scene::Scene>(diags_);
+  if (mesh_) import_mesh(*scene_, std::move(*mesh_));
+  mesh_.reset();
   scene_->add_file(file_);
 
   tcl::SessionOptions so;
@@ -115,23 +133,33 @@ bool App::load() {
     if (name.find('(') == std::string::npos) session_->set_var(name, value);
   for (const auto& [name, value] : options_.defines) session_->set_var(name, value);
   // Who reads the --set variables, from tclinit on (tcl/set_watch.h); reported after
-  // the first frame.
-  set_watch_ = std::make_unique<tcl::SetWatch>(session_->interp());
-  for (const auto& [name, value] : options_.sets) set_watch_->watch(name, value);
+  // the first frame (of the first load: a reload does not say it again).
+  if (frames_run_ == 0) {
+    set_watch_ = std::make_unique<tcl::SetWatch>(session_->interp());
+    for (const auto& [name, value] : options_.sets) set_watch_->watch(name, value);
+  }
   for (const slf::TclBlock& b : file_.tcl_blocks)
     if (b.kind == slf::TclBlock::Kind::Init && !session_->exit_requested()) session_->run_block(b);
-  set_watch_->applied();
+  if (set_watch_) set_watch_->applied();
   for (const auto& [name, value] : options_.sets) {
     const std::string problem = session_->unknown_element(name);
     if (!problem.empty()) {
-      const std::string hint = set_watch_->read_first_by_init(name)
+      const std::string hint = set_watch_ && set_watch_->read_first_by_init(name)
                                    ? "; a tclinit read it before --set applies: use --define " + name + "=" + value
                                    : "";
       diags_.warning({}, "--set " + name + ": " + problem + hint + "; set anyway");
-      set_watch_->forget(name);  // one warning for a typo is enough
+      if (set_watch_) set_watch_->forget(name);  // one warning for a typo is enough
     }
     session_->set_var(name, value);
   }
+  // The scene's own values, before a reload puts back what the user had changed in the
+  // panels of the scene before (where the variable still exists): the changes are
+  // what differs from these at the next reload, so they keep being carried.
+  if (set_watch_) set_watch_->pause(true);  // the viewer's copy is no read by the scene
+  as_loaded_ = session_->scene_variables();
+  if (set_watch_) set_watch_->pause(false);
+  for (const auto& [name, value] : carried_over_) session_->restore_var(name, value);
+  carried_over_.clear();
   // The panels come up now (SLIDE's Tk ran each scale's -command as it was first
   // displayed): after --set, so a scale set from the command line shows the same
   // state as its picture, and before --eval and the first frame.
@@ -140,9 +168,83 @@ bool App::load() {
   scene_->compile_scripts(session_->engine());
 
   // Anything reading the clock needs frames even when nobody touches the scene.
+  time_dependent_ = false;
   for (const slf::TclBlock& b : file_.tcl_blocks)
     if (b.kind == slf::TclBlock::Kind::Update) time_dependent_ = true;
   print_new_diagnostics();
+}
+
+void App::watch_sources(int first_file) {
+  watched_.clear();
+  for (int f = first_file; f < files_.count(); ++f) watched_.push_back({files_.path(f), stamp_of(files_.path(f))});
+}
+
+App::FileStamp App::stamp_of(const std::string& path) {
+  std::error_code ec;
+  FileStamp st;
+  st.time = fs::last_write_time(path, ec);
+  if (ec) return {};
+  st.size = fs::file_size(path, ec);
+  st.exists = !ec;
+  return st;
+}
+
+bool App::sources_changed() const {
+  for (const Watched& w : watched_)
+    if (stamp_of(w.path) != w.stamp) return true;
+  return false;
+}
+
+bool App::reload() {
+  // Parse first, on the side: a file that does not parse (an editor's half-saved
+  // state, a typo) leaves the scene on screen as it was, and says why.
+  const int first_file = files_.count();
+  Diagnostics trial(&files_);
+  slf::SceneFile next = parse_scene(trial);
+  watch_sources(first_file);
+  if (trial.has_errors()) {
+    SourceLoc file_loc;
+    file_loc.file = first_file;
+    diags_.error(file_loc, "reload: " + std::to_string(trial.error_count()) +
+                               " error(s) in the edited file; the last good scene stays on screen");
+    std::string first;
+    for (const Diagnostic& d : trial.all())
+      if (d.severity == Severity::Error) {
+        if (first.empty()) {  // short: the file's name, not its path
+          first = d.loc.file >= 0 ? fs::path(files_.path(d.loc.file)).filename().string() : std::string("?");
+          if (d.loc.line > 0) first += ":" + std::to_string(d.loc.line) + ":" + std::to_string(d.loc.col);
+          first += ": " + d.message;
+        }
+        diags_.add(d);
+      }
+    // Shown over the picture until a reload succeeds.
+    reload_problem_ = fs::path(options_.file).filename().string() + " has " + std::to_string(trial.error_count()) +
+                      " error(s); the last good scene stays (F1: diagnostics)\n" + first;
+    print_new_diagnostics();
+    return false;
+  }
+  // What the user changed since the scene was loaded (panel values, --eval'd state).
+  const auto now = session_->scene_variables();
+  carried_over_.clear();
+  for (const auto& [name, value] : now) {
+    auto it = as_loaded_.find(name);
+    if (it != as_loaded_.end() && it->second != value) carried_over_.emplace_back(name, value);
+  }
+  // Frames point into the old scene's nodes: drop them before the nodes go. The old
+  // interpreter takes its Tk panels with it.
+  frame_ = scene::Frame{};
+  set_watch_.reset();  // its traces are in the old interpreter
+  session_.reset();
+  scene_.reset();
+  diags_ = Diagnostics(&files_);
+  printed_ = shown_ = held_back_ = 0;
+  for (const Diagnostic& d : trial.all()) diags_.add(d);
+  file_ = std::move(next);
+  reload_problem_.clear();
+  std::fprintf(stderr, "slideview: reloaded %s (%zu panel value(s) kept)\n", options_.file.c_str(),
+               carried_over_.size());
+  start_scene();
+  restart_time();
   return true;
 }
 
@@ -152,7 +254,12 @@ size_t App::step() {
   for (const slf::TclBlock& b : file_.tcl_blocks)
     if (b.kind == slf::TclBlock::Kind::Update) session_->run_block(b);
   size_t changed = scene_->evaluate(session_->engine());
-  scene_->refresh();
+  refresh_watched();
+  // `slide` commands a panel ran during a long evaluation waited for its end.
+  if (session_->run_deferred() > 0) {
+    changed += scene_->evaluate(session_->engine());
+    refresh_watched();
+  }
   scene_->build_frame(frame_, frame_options_);
   ++frame_no_;
   ++frames_run_;
@@ -165,6 +272,45 @@ size_t App::step() {
   return changed;
 }
 
+void App::refresh_watched() {
+  {
+    progress::Watch watch(this);
+    scene_->refresh();
+  }
+  if (progress_line_) {
+    if (isatty(2)) std::fprintf(stderr, scene_->refresh_cancelled() ? " cancelled\n" : " done\n");
+    progress_line_ = false;
+  }
+  if (display_) display_->end_progress();
+}
+
+bool App::on_progress(const progress::Report& r) {
+  print_new_diagnostics();  // a warning said before a slow stage began
+  // On a terminal the line is redrawn in place; into a file or pipe, once a second.
+  using Clock = std::chrono::steady_clock;
+  const auto now = Clock::now();
+  const bool print_now = now - last_progress_print_ >= (isatty(2) ? std::chrono::milliseconds(200)
+                                                                   : std::chrono::milliseconds(1000));
+  if (options_.verbose && print_now) {
+    last_progress_print_ = now;
+    std::string line = r.subject.empty() ? "evaluating" : r.subject;
+    if (!r.stage.empty()) line += ": " + r.stage;
+    char tail[64];
+    if (r.fraction >= 0) std::snprintf(tail, sizeof tail, " %3.0f%% (%.1f s)", 100.0 * r.fraction, r.seconds);
+    else std::snprintf(tail, sizeof tail, " (%.1f s)", r.seconds);
+    std::fprintf(stderr, isatty(2) ? "\rslideview: %s%s" : "slideview: %s%s\n", line.c_str(), tail);
+    progress_line_ = true;
+  }
+  if (!display_) return true;
+  bool go = display_->show_progress(r);
+  // The panels stay live: their clicks and drags register now, and what they ask of
+  // the scene (a `slide` command) runs when this evaluation is over.
+  session_->set_scene_busy(true);
+  session_->process_events(200);
+  session_->set_scene_busy(false);
+  return go && !exit_requested_ && !session_->exit_requested();
+}
+
 bool App::screenshot(const std::string& path, std::string* error) {
   if (!display_) {
     *error = "no renderer (--check runs have none)";
@@ -173,7 +319,7 @@ bool App::screenshot(const std::string& path, std::string* error) {
   if (frames_run_ == 0) step();
   // Bring the picture up to date with whatever the script changed since the last frame.
   scene_->evaluate(session_->engine());
-  scene_->refresh();
+  refresh_watched();
   scene_->build_frame(frame_, frame_options_);
   return display_->screenshot(frame_, output_path(path), error);
 }

@@ -4,7 +4,12 @@
 //   -> flatten to a draw list -> draw.
 #pragma once
 
+#include <chrono>
+#include <filesystem>
+#include <map>
 #include <memory>
+#include <utility>
+#include <vector>
 #include <string>
 
 #include "main/cli.h"
@@ -15,12 +20,13 @@
 #include "tcl/session.h"
 #include "tcl/set_watch.h"
 #include "util/diagnostics.h"
+#include "util/progress.h"
 
 namespace slv::app {
 
 class Display;  // where frames are drawn: headless context or GLFW windows
 
-class App : public tcl::Host {
+class App : public tcl::Host, public progress::Listener {
  public:
   explicit App(Options options);
   ~App() override;
@@ -34,6 +40,19 @@ class App : public tcl::Host {
   std::string output_path(const std::string& path) const override;
   bool run_frames(int n, std::string* error) override;
   void request_exit(int code) override;
+
+  // progress::Listener: a long evaluation is running (shown after a quarter second):
+  // the windows show it and stay live, the panels too, and Esc cancels it.
+  bool on_progress(const progress::Report& r) override;
+
+  // Reads the scene file again (Ctrl+R, or a change on disk): the camera stays, and
+  // so do the panel values the user changed that exist in the new scene; a file that
+  // no longer parses keeps the last good scene (its errors reported). false then.
+  bool reload();
+  // The .slf file, or one it includes, changed on disk since it was last read.
+  bool sources_changed() const;
+  // Why the last reload kept the old scene (its first error), "" after a good one.
+  const std::string& reload_problem() const { return reload_problem_; }
 
   // The frame step (no drawing). Returns how many dynamic values changed.
   size_t step();
@@ -56,6 +75,27 @@ class App : public tcl::Host {
   // With --stats -: the real standard output, kept for the JSON; fd 1 then goes to
   // stderr, so whatever the scene prints (Tcl `puts`, "reading stl file") cannot break it.
   int json_fd_ = -1;
+  slf::SceneFile parse_scene(Diagnostics& diags);
+  // Makes the scene and its Tcl session from file_: tclinit, --set, panels, --eval.
+  void start_scene();
+  struct FileStamp {
+    std::filesystem::file_time_type time{};
+    uintmax_t size = 0;
+    bool exists = false;
+    bool operator!=(const FileStamp& o) const { return time != o.time || size != o.size || exists != o.exists; }
+  };
+  struct Watched {
+    std::string path;
+    FileStamp stamp;
+  };
+  static FileStamp stamp_of(const std::string& path);
+  void watch_sources(int first_file);  // the files read since files_ index first_file
+  std::vector<Watched> watched_;
+  std::string reload_problem_;
+  std::map<std::string, std::string> as_loaded_;  // scene variables after the last (re)load
+  std::vector<std::pair<std::string, std::string>> carried_over_;  // for the next start_scene
+  // Scene::refresh with this App watching its progress.
+  void refresh_watched();
   int run_headless();
   int run_windowed();
   int finish(int status);
@@ -69,6 +109,7 @@ class App : public tcl::Host {
   std::unique_ptr<tcl::Session> session_;
   std::unique_ptr<Display> display_;
   std::unique_ptr<tcl::SetWatch> set_watch_;  // until the first frame ran
+  std::unique_ptr<qe::PolygonSoup> mesh_;      // a mesh file read by parse_scene, for start_scene
   scene::Frame frame_;
   scene::FrameOptions frame_options_;
   double time_ = 0.0;
@@ -81,6 +122,8 @@ class App : public tcl::Host {
   int exit_code_ = 0;
   bool time_dependent_ = false;
   int nested_frames_ = 0;
+  bool progress_line_ = false;
+  std::chrono::steady_clock::time_point last_progress_print_{};  // -v: a "\r..." progress line is on stderr
 };
 
 }  // namespace slv::app

@@ -68,8 +68,7 @@ slf::SceneFile parse_mesh_scene(const std::string& path, bool read, SourceFiles&
   return f;
 }
 
-bool import_mesh_file(scene::Scene& scene, const std::string& path, SourceFiles& files, Diagnostics& diags) {
-  qe::PolygonSoup soup;
+bool read_mesh_file(const std::string& path, qe::PolygonSoup& soup, SourceFiles& files, Diagnostics& diags) {
   std::vector<io::ReadError> problems;
   size_t dropped = 0;
   const bool ok = io::read_soup(path, soup, problems, &dropped);
@@ -81,9 +80,9 @@ bool import_mesh_file(scene::Scene& scene, const std::string& path, SourceFiles&
   }
   if (dropped > 0)
     diags.error({file, 0, 0}, "... and " + std::to_string(dropped) + " more problems in this file (not listed)");
-  if (!ok) return false;
-  scene::import_soup(scene, "model", std::move(soup));
-  return true;
+  return ok;
 }
+
+void import_mesh(scene::Scene& scene, qe::PolygonSoup soup) { scene::import_soup(scene, "model", std::move(soup)); }
 
 }  // namespace slv::app

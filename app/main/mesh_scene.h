@@ -8,6 +8,7 @@
 
 #include <string>
 
+#include "quadedge/builder.h"
 #include "scene/scene.h"
 #include "slf/ast.h"
 #include "util/diagnostics.h"
@@ -26,9 +27,10 @@ std::string mesh_scene_text(const std::string& path);
 // file was broken): an empty scene.
 slf::SceneFile parse_mesh_scene(const std::string& path, bool read, SourceFiles& files, Diagnostics& diags);
 
-// Reads `path` into the object `model` of `scene`. A broken file adds one located
-// error per problem (file:line:column, every bad line of an OBJ file) and no object;
-// returns false then.
-bool import_mesh_file(scene::Scene& scene, const std::string& path, SourceFiles& files, Diagnostics& diags);
+// Reads `path`. A broken file adds one located error per problem (file:line:column,
+// every bad line of an OBJ file) and returns false.
+bool read_mesh_file(const std::string& path, qe::PolygonSoup& soup, SourceFiles& files, Diagnostics& diags);
+// The soup read as the object `model` of `scene` (the scene text's instance).
+void import_mesh(scene::Scene& scene, qe::PolygonSoup soup);
 
 }  // namespace slv::app

@@ -36,6 +36,8 @@ struct ViewerWindow {
   overlay::Overlay overlay;
 #endif
   CameraControl camera;
+  std::string title;  // "demo.slf (wDemo)"; a long evaluation's progress is appended
+  std::string shown_notice;  // the notice drawn last (overlay_progress.cpp)
   bool framed = false;
   bool fit_requested = false;  // `f`: frame_all also fits pan and zoom
   bool closed = false;
@@ -62,6 +64,13 @@ class WindowDisplay : public Display {
   bool dirty = true;  // input happened: redraw
   int shots = 0;
   std::string shot_dir;
+  // A long evaluation is pumping events (show_progress): keys other than Esc/q/F1 and
+  // the camera wait; Esc (or the panel's button) asks to cancel it.
+  bool reload_requested = false;  // Ctrl+R
+  bool redraw_again = false;      // the next loop iteration draws even if nothing changed
+  bool in_progress = false;
+  bool cancel_requested = false;
+  std::chrono::steady_clock::time_point progress_ended{};
 
   bool ensure_windows(const scene::Frame& f, std::string* error) {
     for (const scene::WindowFrame& wf : f.windows) {
@@ -72,6 +81,7 @@ class WindowDisplay : public Display {
       // The scene's file name first (several scenes open at once stay apart), then the
       // window statement's id: "demo.slf (wDemo)".
       o.title = std::filesystem::path(app_.options().file).filename().string() + " (" + wf.id + ")";
+      vw->title = o.title;
       o.width = app_.options().width > 0 ? app_.options().width : wf.width_hint;
       o.height = app_.options().height > 0 ? app_.options().height : wf.height_hint;
       o.x_frac = wf.origin_x;
@@ -156,11 +166,14 @@ class WindowDisplay : public Display {
           hi = glm::max(hi, w);
         }
       }
-    if (lo.x > hi.x) lo = hi = glm::vec3(0.0f);
+    // Nothing drawn yet (the windows open before the first evaluation): frame again
+    // at the next draw, when there is something to frame.
+    const bool empty = lo.x > hi.x;
+    if (empty) lo = hi = glm::vec3(0.0f);
     const glm::vec3 center = 0.5f * (lo + hi);
     const float radius = 0.5f * glm::length(hi - lo);
     vw.camera.set_center(center, radius);
-    vw.framed = true;
+    vw.framed = !empty;
     if (!vw.fit_requested || wf.views.empty() || !(radius > 0)) return;
     // `f` fits the whole scene into the first view: the centre onto the camera's axis
     // at its own depth, and the bounding sphere to 90% of the view's smaller half-size.
@@ -182,8 +195,51 @@ class WindowDisplay : public Display {
 
   render::RenderToggles& render_toggles() override { return toggles; }
 
+  bool show_progress(const progress::Report& r) override {
+    in_progress = true;
+    context::poll_window_events();  // Esc, the Cancel button, closing, exposure
+    update_closed();
+    if (all_closed()) cancel_requested = true;
+    char pct[32] = "";
+    if (r.fraction >= 0) std::snprintf(pct, sizeof pct, " %.0f%%", 100.0 * r.fraction);
+    for (auto& w : windows_) {
+      if (w->closed) continue;
+      w->window->set_title(w->title + " - " + (r.subject.empty() ? std::string("evaluating") : r.subject) + pct +
+                           " (Esc cancels)");
+      w->window->make_current();
+      int fw = 0, fh = 0;
+      w->window->framebuffer_size(&fw, &fh);
+      if (fw <= 0 || fh <= 0) continue;
+      w->renderer.show_last(fw, fh);  // not draw(): the scene is half evaluated
+#ifdef SLV_HAVE_OVERLAY
+      overlay::ProgressView pv{r.subject, r.stage, r.fraction, r.seconds};
+      w->overlay.begin_frame(fw, fh, 1.0f / 25.0f);
+      if (w->overlay.build_progress(pv)) cancel_requested = true;
+      w->overlay.end_frame();
+#endif
+      w->window->swap();
+    }
+    return !cancel_requested;
+  }
+
+  void end_progress() override {
+    if (!in_progress) return;
+    in_progress = false;
+    if (cancel_requested) progress_ended = std::chrono::steady_clock::now();
+    cancel_requested = false;
+    for (auto& w : windows_)
+      if (!w->closed) w->window->set_title(w->title);
+    dirty = true;
+  }
+
   bool draw(const scene::Frame& f, std::string* error) override {
     if (!ensure_windows(f, error)) return false;
+    // Redraws per second for the overlay, smoothed; a pause longer than a second
+    // (idle) starts the measure again.
+    const auto now = std::chrono::steady_clock::now();
+    const double dt = std::chrono::duration<double>(now - last_draw_).count();
+    last_draw_ = now;
+    if (dt > 0 && dt < 1.0) fps_ = fps_ > 0 ? 0.9 * fps_ + 0.1 / dt : 1.0 / dt;
     for (const scene::WindowFrame& wf : f.windows) {
       ViewerWindow* vw = find(wf.id);
       if (!vw || vw->closed) continue;
@@ -202,10 +258,23 @@ class WindowDisplay : public Display {
   void draw_overlay(ViewerWindow& vw, int w, int h) {
 #ifdef SLV_HAVE_OVERLAY
     vw.overlay.visible = overlay_visible;
-    if (!overlay_visible) return;
+    const std::string& notice = app_.reload_problem();
+    if (!overlay_visible && notice.empty()) return;
+    vw.overlay.begin_frame(w, h, 1.0f / 60.0f);
+    if (!notice.empty()) {
+      vw.overlay.build_notice(notice);
+      // ImGui lays an auto-sized window out in its first frame and shows it from the
+      // second: draw once more, or an idle window never shows a new notice.
+      if (notice != vw.shown_notice) redraw_again = true;
+    }
+    vw.shown_notice = notice;
+    if (!overlay_visible) {
+      vw.overlay.end_frame();
+      return;
+    }
     fill_overlay_model(app_, model_);
     model_.toggles = &toggles;
-    vw.overlay.begin_frame(w, h, 1.0f / 60.0f);
+    model_.fps = fps_;
     vw.overlay.build(model_);
     vw.overlay.end_frame();
     if (!model_.edits.empty()) {
@@ -283,6 +352,20 @@ class WindowDisplay : public Display {
     }
   }
 
+  // After a reload: windows whose statement is gone are hidden (closed); the others
+  // keep their camera.
+  void keep_windows_of(const scene::Frame& f) {
+    for (auto& w : windows_) {
+      bool still = false;
+      for (const scene::WindowFrame& wf : f.windows) still = still || wf.id == w->id;
+      if (!still && !w->closed) {
+        w->closed = true;
+        glfwHideWindow(w->window->handle());
+      }
+    }
+    dirty = true;
+  }
+
   void update_closed() {
     for (auto& w : windows_)
       if (!w->closed && w->window->should_close()) {
@@ -294,11 +377,23 @@ class WindowDisplay : public Display {
  private:
   static WindowDisplay* self(GLFWwindow* w) { return static_cast<WindowDisplay*>(glfwGetWindowUserPointer(w)); }
 
-  static void key_cb(GLFWwindow* h, int key, int, int action, int) {
+  static void key_cb(GLFWwindow* h, int key, int, int action, int mods) {
     if (action != GLFW_PRESS) return;
     WindowDisplay* d = self(h);
     ViewerWindow* vw = d->find(h);
     d->dirty = true;
+    if (d->in_progress) {  // the scene is half evaluated: only stopping it
+      if (key == GLFW_KEY_ESCAPE) d->cancel_requested = true;
+      if (key == GLFW_KEY_Q) {
+        d->cancel_requested = true;
+        d->app_.request_exit(0);
+      }
+      return;
+    }
+    // An Esc pressed again just after one that cancelled an evaluation is not "quit".
+    if (key == GLFW_KEY_ESCAPE &&
+        std::chrono::steady_clock::now() - d->progress_ended < std::chrono::milliseconds(800))
+      return;
     if (key != GLFW_KEY_F1 && d->overlay_wants_keyboard(vw)) return;  // typing into the overlay
     switch (key) {
       case GLFW_KEY_W: d->toggles.wireframe = !d->toggles.wireframe; break;
@@ -306,7 +401,10 @@ class WindowDisplay : public Display {
       case GLFW_KEY_B: d->toggles.boundary = !d->toggles.boundary; break;
       case GLFW_KEY_N: d->toggles.normals = !d->toggles.normals; break;
       case GLFW_KEY_SPACE: d->paused = !d->paused; break;
-      case GLFW_KEY_R: d->app_.restart_time(); break;
+      case GLFW_KEY_R:
+        if (mods & GLFW_MOD_CONTROL) d->reload_requested = true;  // Ctrl+R: read the file again
+        else d->app_.restart_time();
+        break;
       case GLFW_KEY_S: d->take_screenshot(); break;
       case GLFW_KEY_F1: d->overlay_visible = !d->overlay_visible; break;
       case GLFW_KEY_F:  // fit: rotation centre, pan and zoom (frame_all)
@@ -329,7 +427,7 @@ class WindowDisplay : public Display {
   static void button_cb(GLFWwindow* h, int button, int action, int mods) {
     WindowDisplay* d = self(h);
     ViewerWindow* vw = d->find(h);
-    if (!vw) return;
+    if (!vw || d->in_progress) return;
     d->dirty = true;
     if (action == GLFW_PRESS && d->overlay_wants_mouse(vw)) return;
     if (action == GLFW_PRESS) {
@@ -347,7 +445,7 @@ class WindowDisplay : public Display {
     WindowDisplay* d = self(h);
     ViewerWindow* vw = d->find(h);
     if (d->overlay_visible) d->dirty = true;  // hover feedback in the overlay
-    if (!vw || !vw->camera.active()) return;
+    if (!vw || !vw->camera.active() || d->in_progress) return;
     int w, hh;
     glfwGetWindowSize(h, &w, &hh);
     glm::mat4 view(1.0f);
@@ -360,12 +458,14 @@ class WindowDisplay : public Display {
   static void scroll_cb(GLFWwindow* h, double, double dy) {
     WindowDisplay* d = self(h);
     ViewerWindow* vw = d->find(h);
-    if (vw && !d->overlay_wants_mouse(vw)) vw->camera.scroll(dy);
+    if (vw && !d->in_progress && !d->overlay_wants_mouse(vw)) vw->camera.scroll(dy);
     d->dirty = true;
   }
 
   App& app_;
   std::vector<std::unique_ptr<ViewerWindow>> windows_;
+  std::chrono::steady_clock::time_point last_draw_{};
+  double fps_ = 0.0;
 #ifdef SLV_HAVE_OVERLAY
   overlay::OverlayModel model_;
 #endif
@@ -391,8 +491,15 @@ int App::run_windowed() {
   wd->shot_dir = options_.start_dir;  // `s` writes where slideview was started (absolute)
   wd->toggles.boundary = options_.boundary;
   display_ = std::move(owned);
-  step();
   std::string error;
+  // The windows open before the first evaluation, so that a long one shows its
+  // progress in them (the frame is built from the scene as loaded: nothing drawn yet).
+  scene_->build_frame(frame_, frame_options_);
+  if (!display_->draw(frame_, &error)) {
+    std::fprintf(stderr, "slideview: %s\n", error.c_str());
+    return finish(1);
+  }
+  step();
   if (!display_->draw(frame_, &error)) {
     std::fprintf(stderr, "slideview: %s\n", error.c_str());
     return finish(1);
@@ -406,6 +513,7 @@ int App::run_windowed() {
   auto start = clock::now();
   double paused_at = 0.0;
   bool was_paused = false;
+  auto last_stat = start;
   while (!exit_requested_ && !session_->exit_requested()) {
     bool busy = time_dependent_ || wd->dirty;
     if (busy) context::poll_window_events();
@@ -421,6 +529,19 @@ int App::run_windowed() {
     was_paused = wd->paused;
     if (frame_no_ == 0 && time_ > 0.0) start = clock::now();  // 'r' restarted time
     if (!wd->paused) set_time(std::chrono::duration<double>(clock::now() - start).count());
+    // Reload on Ctrl+R, or when the file (or one it includes) changed on disk: looked
+    // at twice a second (a stat per file).
+    if (wd->reload_requested || clock::now() - last_stat > std::chrono::milliseconds(500)) {
+      last_stat = clock::now();
+      if (wd->reload_requested || sources_changed()) {
+        wd->reload_requested = false;
+        if (reload()) {
+          step();
+          wd->keep_windows_of(frame_);
+        }
+        wd->dirty = true;
+      }
+    }
     size_t changed = step();
     if (changed == 0 && !wd->dirty && !time_dependent_) continue;  // nothing to redraw
     wd->export_crystal_ball(frame_);
@@ -428,7 +549,8 @@ int App::run_windowed() {
       std::fprintf(stderr, "slideview: %s\n", error.c_str());
       break;
     }
-    wd->dirty = false;
+    wd->dirty = wd->redraw_again;
+    wd->redraw_again = false;
   }
   display_.reset();
   return finish(0);

@@ -48,6 +48,7 @@ struct OverlayModel {
   std::vector<Field> fields;               // of `selected`
   std::vector<NodeStats> stats;
   double frame_ms = 0.0;
+  double fps = 0.0;                        // redraws per second (0: not measured)
   std::vector<std::string> diagnostics;    // "file:line:col: error: message"
   std::vector<std::string> key_help;       // "w  wireframe overlay", ...
   render::RenderToggles* toggles = nullptr;  // edited in place by the checkboxes
@@ -59,6 +60,13 @@ struct OverlayModel {
     std::string node, field, value;
   };
   std::vector<Edit> edits;                 // constant fields changed in the inspector
+};
+
+// A long evaluation's progress (util/progress.h's Report, as shown).
+struct ProgressView {
+  std::string subject, stage;
+  double fraction = -1;  // -1: no count
+  double seconds = 0;
 };
 
 class Overlay {
@@ -75,6 +83,11 @@ class Overlay {
   void build(OverlayModel& model);
   // Renders into the currently bound framebuffer.
   void end_frame();
+  // Between begin_frame and end_frame, visible or not: the progress panel of a long
+  // evaluation (overlay_progress.cpp). Returns true when its Cancel button was clicked.
+  bool build_progress(const ProgressView& p);
+  // Likewise: a notice at the top (a reload that kept the last good scene, and why).
+  void build_notice(const std::string& text);
 
   bool visible = true;  // F1
   // True while ImGui wants the mouse / keyboard (the camera should then ignore them).
