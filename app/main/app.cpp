@@ -2,13 +2,13 @@
 
 #include <unistd.h>
 
-#include <cctype>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 
 #include "main/display.h"
+#include "main/mesh_scene.h"
 #include "scene/export_rib.h"
 #include "scene/stats.h"
 #include "slf/parser.h"
@@ -29,6 +29,7 @@ std::string absolute(const std::string& p) {
 App::App(Options options) : options_(std::move(options)) {}
 
 App::~App() {
+  set_watch_.reset();  // its traces live in the session's interpreter
   display_.reset();
   session_.reset();
   scene_.reset();
@@ -57,6 +58,10 @@ void App::print_held_back() {
 bool App::load() {
   // Paths on the command line are relative to where slideview was started; the scene
   // then runs in its own folder, as SLIDE scenes expect (`source SLIDEUI.tcl`, STL files).
+  if (options_.start_dir.empty()) {
+    std::error_code cwd_ec;
+    options_.start_dir = fs::current_path(cwd_ec).string();
+  }
   options_.file = absolute(options_.file);
   options_.screenshot = absolute(options_.screenshot);
   if (options_.stats != "-") options_.stats = absolute(options_.stats);
@@ -74,8 +79,6 @@ bool App::load() {
     return false;
   }
   const std::string dir = fs::path(options_.file).parent_path().string();
-  std::error_code cwd_ec;
-  launch_dir_ = fs::current_path(cwd_ec).string();
   if (!dir.empty() && ::chdir(dir.c_str()) != 0)
     std::fprintf(stderr, "slideview: warning: cannot change to '%s'\n", dir.c_str());
 
@@ -91,21 +94,26 @@ bool App::load() {
 }
 
 slf::SceneFile App::parse_scene(Diagnostics& diags) {
-  // A mesh file (slideview model.obj) is viewed as the scene that imports it: one object
-  // in the default window, camera and light (spec 11.4), not parsed as SLIDE text.
-  std::string ext = fs::path(options_.file).extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (ext == ".obj" || ext == ".ply" || ext == ".off" || ext == ".stl") {
-    const std::string stem = fs::path(options_.file).stem().string();
-    std::string text = "# " + stem + ext + " as a scene\ntclinit { slide import object model {" + options_.file + "} }\n";
-    return slf::parse_string(text, options_.file, files_, diags);
+  // A mesh file (slideview model.obj) is viewed as a generated scene (main/mesh_scene.h):
+  // the mesh under a subdivision node and its slideui panel, not parsed as SLIDE text.
+  // It is read here, so that a reload of a broken file keeps the last good scene; a
+  // broken file leaves an empty scene and its located errors.
+  mesh_.reset();
+  if (is_mesh_file(options_.file)) {
+    auto soup = std::make_unique<qe::PolygonSoup>();
+    const bool read = read_mesh_file(options_.file, *soup, files_, diags);
+    if (read) mesh_ = std::move(soup);
+    return parse_mesh_scene(options_.file, read, files_, diags);
   }
   return slf::parse_file(options_.file, files_, diags);
 }
 
 void App::start_scene() {
   const std::string dir = fs::path(options_.file).parent_path().string();
+  set_watch_.reset();  // its traces are in the session about to be replaced
   scene_ = std::make_unique<scene::Scene>(diags_);
+  if (mesh_) import_mesh(*scene_, std::move(*mesh_));
+  mesh_.reset();
   scene_->add_file(file_);
 
   tcl::SessionOptions so;
@@ -125,17 +133,32 @@ void App::start_scene() {
   for (const auto& [name, value] : options_.sets)
     if (name.find('(') == std::string::npos) session_->set_var(name, value);
   for (const auto& [name, value] : options_.defines) session_->set_var(name, value);
+  // Who reads the --set variables, from tclinit on (tcl/set_watch.h); reported after
+  // the first frame (of the first load: a reload does not say it again).
+  if (frames_run_ == 0) {
+    set_watch_ = std::make_unique<tcl::SetWatch>(session_->interp());
+    for (const auto& [name, value] : options_.sets) set_watch_->watch(name, value);
+  }
   for (const slf::TclBlock& b : file_.tcl_blocks)
     if (b.kind == slf::TclBlock::Kind::Init && !session_->exit_requested()) session_->run_block(b);
+  if (set_watch_) set_watch_->applied();
   for (const auto& [name, value] : options_.sets) {
     const std::string problem = session_->unknown_element(name);
-    if (!problem.empty()) diags_.warning({}, "--set " + name + ": " + problem + "; set anyway");
+    if (!problem.empty()) {
+      const std::string hint = set_watch_ && set_watch_->read_first_by_init(name)
+                                   ? "; a tclinit read it before --set applies: use --define " + name + "=" + value
+                                   : "";
+      diags_.warning({}, "--set " + name + ": " + problem + hint + "; set anyway");
+      if (set_watch_) set_watch_->forget(name);  // one warning for a typo is enough
+    }
     session_->set_var(name, value);
   }
   // The scene's own values, before a reload puts back what the user had changed in the
   // panels of the scene before (where the variable still exists): the changes are
   // what differs from these at the next reload, so they keep being carried.
+  if (set_watch_) set_watch_->pause(true);  // the viewer's copy is no read by the scene
   as_loaded_ = session_->scene_variables();
+  if (set_watch_) set_watch_->pause(false);
   for (const auto& [name, value] : carried_over_) session_->restore_var(name, value);
   carried_over_.clear();
   // The panels come up now (SLIDE's Tk ran each scale's -command as it was first
@@ -211,6 +234,7 @@ bool App::reload() {
   // Frames point into the old scene's nodes: drop them before the nodes go. The old
   // interpreter takes its Tk panels with it.
   frame_ = scene::Frame{};
+  set_watch_.reset();  // its traces are in the old interpreter
   session_.reset();
   scene_.reset();
   diags_ = Diagnostics(&files_);
@@ -240,6 +264,10 @@ size_t App::step() {
   scene_->build_frame(frame_, frame_options_);
   ++frame_no_;
   ++frames_run_;
+  if (set_watch_) {  // the first frame has read what it reads
+    for (const std::string& w : set_watch_->unread()) diags_.warning({}, w);
+    set_watch_.reset();
+  }
   total_ms_ += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   print_new_diagnostics();
   return changed;
@@ -294,7 +322,15 @@ bool App::screenshot(const std::string& path, std::string* error) {
   scene_->evaluate(session_->engine());
   refresh_watched();
   scene_->build_frame(frame_, frame_options_);
-  return display_->screenshot(frame_, absolute(path), error);
+  return display_->screenshot(frame_, output_path(path), error);
+}
+
+std::string App::output_path(const std::string& path) const {
+  // The process runs in the scene's folder; a relative name means the folder the user
+  // started slideview in, as every other path on its command line does.
+  fs::path p(path);
+  if (p.is_relative() && !options_.start_dir.empty()) p = fs::path(options_.start_dir) / p;
+  return p.lexically_normal().string();
 }
 
 bool App::write_frame_rib(std::string* written, std::string* error) {
@@ -311,7 +347,7 @@ bool App::write_frame_rib(std::string* written, std::string* error) {
   char num[32];
   std::snprintf(num, sizeof num, "-%04d", ++ribs_written_);
   const std::string stem = fs::path(options_.file).stem().string() + num;
-  const std::string path = (fs::path(launch_dir_.empty() ? "." : launch_dir_) / (stem + ".rib")).string();
+  const std::string path = output_path(stem + ".rib");
   std::ofstream out(path, std::ios::binary);
   if (!out) {
     *error = "cannot write " + path;

@@ -18,6 +18,7 @@
 #include "slf/ast.h"
 #include "tcl/host.h"
 #include "tcl/session.h"
+#include "tcl/set_watch.h"
 #include "util/diagnostics.h"
 #include "util/progress.h"
 
@@ -36,6 +37,7 @@ class App : public tcl::Host, public progress::Listener {
 
   // tcl::Host
   bool screenshot(const std::string& path, std::string* error) override;
+  std::string output_path(const std::string& path) const override;
   bool run_frames(int n, std::string* error) override;
   bool write_frame_rib(std::string* written, std::string* error) override;
   void request_exit(int code) override;
@@ -109,6 +111,8 @@ class App : public tcl::Host, public progress::Listener {
   std::unique_ptr<scene::Scene> scene_;
   std::unique_ptr<tcl::Session> session_;
   std::unique_ptr<Display> display_;
+  std::unique_ptr<tcl::SetWatch> set_watch_;  // until the first frame ran
+  std::unique_ptr<qe::PolygonSoup> mesh_;      // a mesh file read by parse_scene, for start_scene
   scene::Frame frame_;
   scene::FrameOptions frame_options_;
   double time_ = 0.0;
