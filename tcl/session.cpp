@@ -255,6 +255,8 @@ void Session::setup_tk() {
   // Scales run their -command once when first displayed, as SLIDE's Tk did, with real
   // Tk and the stand-ins alike (display_scales below).
   source_lib("tkcompat/scale_display.tcl", "scale start-up rule");
+  // Sizes and moves of the panel toplevels, for the viewer's window placement.
+  if (tk_loaded_) source_lib("tkcompat/panel_layout.tcl", "panel placement");
   // The viewer's own Tk windows, never required to be shown (spec 11.5).
   const char* script =
       "foreach w {.slfWindow .slfWINDOW} {\n"

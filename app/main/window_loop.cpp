@@ -21,6 +21,7 @@
 #include "main/camera_control.h"
 #include "main/display.h"
 #include "main/overlay_model.h"
+#include "main/window_placement.h"
 #include "render/png_io.h"
 #include "render/renderer.h"
 
@@ -156,6 +157,21 @@ class WindowDisplay : public Display {
           hi = glm::max(hi, w);
         }
       }
+    // What is drawn over the surfaces counts too: a subdivision's control mesh is
+    // larger than its limit surface, and `f` left it cut off. Not the normals, nor the
+    // Voronoi edges, whose unbounded cells reach far out of the scene.
+    for (const scene::View& v : wf.views)
+      for (const scene::Overlay& o : v.overlays) {
+        if (!toggles.shows(o.kind) || o.kind == scene::OverlayKind::Normals ||
+            o.kind == scene::OverlayKind::Voronoi)
+          continue;
+        for (const auto* pts : {&o.lines.points, &o.points.points})
+          for (const glm::vec3& p : *pts) {
+            const glm::vec3 w = glm::vec3(o.model * glm::vec4(p, 1.0f));
+            lo = glm::min(lo, w);
+            hi = glm::max(hi, w);
+          }
+      }
     if (lo.x > hi.x) lo = hi = glm::vec3(0.0f);
     const glm::vec3 center = 0.5f * (lo + hi);
     const float radius = 0.5f * glm::length(hi - lo);
@@ -278,6 +294,14 @@ class WindowDisplay : public Display {
     }
   }
 
+  // The panels beside the GL windows, not over them (window_placement.cpp).
+  void place() {
+    std::vector<GLFWwindow*> handles;
+    for (auto& w : windows_) handles.push_back(w->window->handle());
+    place_windows(app_.session(), handles, app_.options().width > 0, app_.options().verbose);
+    dirty = true;
+  }
+
   void update_closed() {
     for (auto& w : windows_)
       if (!w->closed && w->window->should_close()) {
@@ -393,6 +417,7 @@ int App::run_windowed() {
     std::fprintf(stderr, "slideview: %s\n", error.c_str());
     return finish(1);
   }
+  wd->place();
   for (const std::string& s : options_.scripts) {
     if (exit_requested_) break;
     session_->eval_file(s);

@@ -21,7 +21,8 @@ gui_init() {
   # Tcl drive scripts write their files here (slideview runs in the scene's folder).
   export SLV_GUI_OUT=$WORK
   VIEWER_PID=
-  trap stop_viewer EXIT
+  WM_PID=
+  trap 'stop_viewer; stop_wm' EXIT
 }
 
 # Skip (77) without a display, unless the suite says GUI tests are required.
@@ -33,15 +34,68 @@ need_display() {
     why="cannot reach the X server on DISPLAY=$DISPLAY"
   fi
   local tool
-  for tool in xdotool import compare identify python3; do
+  for tool in xdotool xprop import compare identify python3; do
     command -v "$tool" >/dev/null 2>&1 || why="${why:+$why; }$tool is not installed"
   done
-  [ -z "$why" ] && return 0
+  if [ -z "$why" ]; then
+    start_wm
+    return 0
+  fi
   if [ "${SLV_GUI_REQUIRED:-0}" = 1 ]; then
     fail "$why, and SLV_GUI_REQUIRED=1 (run under xvfb-run -a, as scripts/test does)"
   fi
   echo "SKIP: $why (set SLV_GUI_REQUIRED=1 to make this a failure)"
   exit 77
+}
+
+# The id of the running window manager's check window, if one runs (EWMH: the root's
+# _NET_SUPPORTING_WM_CHECK names a window that exists while the manager runs; the
+# property can outlive a manager that was killed, hence the second look-up).
+wm_running() {
+  local id
+  id=$(xprop -root _NET_SUPPORTING_WM_CHECK 2>/dev/null | grep -o '0x[0-9a-fA-F]*' | head -1)
+  [ -n "$id" ] && xprop -id "$id" _NET_WM_NAME >/dev/null 2>&1
+}
+
+# A real window manager on the display, as users have one: decorations, placement by
+# the manager, and expose events when windows are moved over one another. openbox is
+# started when no manager runs yet (xvfb-run starts none) and ended with the test;
+# SLV_GUI_WM=none runs the tests on the bare X server. With SLV_GUI_REQUIRED=1 a
+# missing openbox is a failure, as a missing display is.
+start_wm() {
+  [ "${SLV_GUI_WM:-openbox}" = none ] && return 0
+  wm_running && return 0
+  if ! command -v openbox >/dev/null 2>&1; then
+    [ "${SLV_GUI_REQUIRED:-0}" = 1 ] && fail "openbox is not installed, and SLV_GUI_REQUIRED=1 (scripts/setup installs it)"
+    note "no openbox: the test runs without a window manager"
+    return 0
+  fi
+  openbox --sm-disable >"$WORK/openbox.log" 2>&1 &
+  WM_PID=$!
+  local t
+  for t in $(seq 100); do
+    wm_running && return 0
+    kill -0 "$WM_PID" 2>/dev/null || fail "openbox exited at start: $(cat "$WORK/openbox.log")"
+    sleep 0.1
+  done
+  fail "openbox did not come up in 10 s"
+}
+
+# need_wm: the test checks what a window manager does; fail (or skip) without one.
+need_wm() {
+  wm_running && return 0
+  [ "${SLV_GUI_REQUIRED:-0}" = 1 ] && fail "no window manager runs (SLV_GUI_WM=${SLV_GUI_WM:-openbox})"
+  echo "SKIP: no window manager on the display"
+  exit 77
+}
+
+# Ends the window manager this test started (by its pid).
+stop_wm() {
+  if [ -n "${WM_PID:-}" ] && kill -0 "$WM_PID" 2>/dev/null; then
+    kill "$WM_PID" 2>/dev/null
+    wait "$WM_PID" 2>/dev/null
+  fi
+  WM_PID=
 }
 
 # start_viewer ARGS...: slideview in the background, output in $WORK/viewer.log.
@@ -84,6 +138,9 @@ wait_window() {
     kill -0 "$VIEWER_PID" 2>/dev/null || fail "the viewer exited before its window '$title' appeared"
     # A GL window is titled "scene.slf (ID)", a Tk one by its own title.
     id=$(xdotool search --all --onlyvisible --pid "$VIEWER_PID" --name "(^$title\$)|( \($title\)\$)" 2>/dev/null | head -1)
+    # Tk does not set _NET_WM_PID on its toplevels: a panel is found by its title alone
+    # (the GUI tests run one at a time, RUN_SERIAL).
+    [ -n "$id" ] || id=$(xdotool search --all --onlyvisible --name "^$title\$" 2>/dev/null | head -1)
     if [ -n "$id" ]; then
       echo "$id"
       return 0

@@ -130,8 +130,13 @@ proc ::slideui::makeObject {kind name force} {
     return $name
 }
 
-# Build the panel: flags side by side in one row, check buttons in a second row,
-# scales stacked under them. Returns the frame, unpacked.
+# Build the panel: the radio groups flow left to right into rows no wider than
+# panelWidth pixels (a terrain's six families in one row made a 1500 px panel, wider
+# than a 1366 screen), the check buttons likewise, the scales stacked under them.
+# Returns the frame, unpacked. Every widget keeps the path $root.flags.FIELD,
+# $root.checks.FIELD or $root.scales.FIELD whatever row it lands in: the rows are
+# frames of their own (rowN), and the widgets are packed into them with -in.
+namespace eval ::slideui { variable panelWidth 540 }
 proc ::slideui::makeUI {kind parent name} {
     variable fields
     makeObject $kind $name 0
@@ -143,7 +148,7 @@ proc ::slideui::makeUI {kind parent name} {
     frame $root.flags
     frame $root.checks
     frame $root.scales
-    set nFlags 0; set nChecks 0; set nScales 0
+    set flags {}; set checks {}; set nScales 0
     foreach entry $fields($kind) {
         set rest [lassign $entry field type default]
         set var ${name}($field)
@@ -154,13 +159,11 @@ proc ::slideui::makeUI {kind parent name} {
                 lassign $rest namesVar
                 variable $namesVar
                 set w [RadioFrame $root.flags $field $var $field [set $namesVar]]
-                pack $w -side left -anchor n -fill y -padx 2
-                incr nFlags
+                lappend flags $w [radioFrameWidth $field [set $namesVar]]
             }
             onoff {
                 set w [CheckButton $root.checks $field $var $field]
-                pack $w -side left -anchor w -padx 2
-                incr nChecks
+                lappend checks $w [textWidth $field 32]
             }
             int - float {
                 lassign $rest min max resolution
@@ -171,10 +174,32 @@ proc ::slideui::makeUI {kind parent name} {
             }
         }
     }
-    foreach {f n} [list flags $nFlags checks $nChecks scales $nScales] {
+    flowRows $root.flags $flags -fill y
+    flowRows $root.checks $checks
+    foreach {f n} [list flags [llength $flags] checks [llength $checks] scales $nScales] {
         if {$n} { pack $root.$f -side top -fill x -anchor w } else { destroy $root.$f }
     }
     return $root
+}
+
+# Packs the widgets of ITEMS ({widget width ...}, children of CONTAINER) left to right
+# into row frames CONTAINER.row0, row1, ..., starting a new row when the next widget
+# would take the row past panelWidth. PACKOPTS go to each widget's pack.
+proc ::slideui::flowRows {container items args} {
+    variable panelWidth
+    set row -1
+    set used $panelWidth
+    foreach {w width} $items {
+        if {$used > 0 && $used + $width > $panelWidth} {
+            frame $container.row[incr row]
+            pack $container.row$row -side top -anchor w -fill x
+            set used 0
+        }
+        pack $w -in $container.row$row -side left -anchor n -padx 2 {*}$args
+        # The row frame was made after W: without this it would hide W (stacking order).
+        raise $w
+        incr used [expr {$width + 4}]
+    }
 }
 
 # The public procs, two per kind.

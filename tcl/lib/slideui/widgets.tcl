@@ -58,18 +58,89 @@ proc ::slideui::constValue {name} {
 }
 
 # A labelled frame of radio buttons, one per SLF_ name in NAMES, each storing the
-# constant's number into the global VARNAME. Returns the frame.
+# constant's number into the global VARNAME. Returns the frame. The buttons show short
+# labels (shortLabels: "catmull clark", not SLF_SUBDIVISION_CATMULL_CLARK) and fill
+# columns of at most radioRows buttons, so that a family of six long names stays a
+# compact block and the panel fits beside the GL window on a 1366x768 screen.
+# radioConst(PATH) keeps the full SLF_ name of each button for scripts and tests.
+namespace eval ::slideui {
+    variable radioRows 4
+    variable radioConst
+    array set radioConst {}
+}
 proc ::slideui::RadioFrame {parent widget varName label names} {
+    variable radioRows
+    variable radioConst
     set path [childPath $parent $widget]
     labelframe $path -text $label -padx 2 -pady 2
+    set rows [rowsFor [llength $names]]
     set i 0
-    foreach name $names {
-        radiobutton $path.r$i -text $name -variable $varName \
+    foreach name $names text [shortLabels $names] {
+        radiobutton $path.r$i -text $text -variable $varName \
             -value [constValue $name] -anchor w
-        pack $path.r$i -side top -anchor w
+        set radioConst($path.r$i) $name
+        grid $path.r$i -row [expr {$i % $rows}] -column [expr {$i / $rows}] -sticky w
         incr i
     }
     return $path
+}
+
+# Rows of a radio group of N buttons: columns of at most radioRows, balanced (7 names
+# make 4 + 3, not 4 + 4 + ... ), and a group of up to radioRows + 1 stays one column
+# (five shadings are easier to read stacked than as 3 + 2).
+proc ::slideui::rowsFor {n} {
+    variable radioRows
+    if {$n <= $radioRows + 1} { return [expr {max($n, 1)}] }
+    set cols [expr {($n + $radioRows - 1) / $radioRows}]
+    return [expr {($n + $cols - 1) / $cols}]
+}
+
+# NAMES without the prefix they share up to an underscore and without SLF_, in lower
+# case with spaces: {SLF_VORONOI_OFF SLF_VORONOI_CONES} -> {off cones}. A single name
+# or names sharing only SLF_ lose just that.
+proc ::slideui::shortLabels {names} {
+    set prefix [lindex $names 0]
+    foreach n $names {
+        while {[string first $prefix $n] != 0} { set prefix [string range $prefix 0 end-1] }
+    }
+    # Cut back to the last underscore, so a shared partial word stays (DELAUNAY_DIVIDE
+    # and DELAUNAY_DIRECT keep DIVIDE and DIRECT whole).
+    set cut [string last _ $prefix]
+    if {[llength $names] < 2 || $cut < 0} {
+        set cut [expr {[string match SLF_* [lindex $names 0]] ? 3 : -1}]
+    }
+    set out {}
+    foreach n $names {
+        set s [string range $n [expr {$cut + 1}] end]
+        if {$s eq ""} { set s $n }
+        lappend out [string map {_ { }} [string tolower $s]]
+    }
+    return $out
+}
+
+# The width in pixels a widget showing TEXT in the default font asks for, plus EXTRA
+# (indicator, padding). Under the stand-ins, which measure nothing, 7 px a character.
+proc ::slideui::textWidth {text extra} {
+    if {[catch {font measure TkDefaultFont $text} w] || ![string is integer -strict $w]} {
+        set w [expr {7 * [string length $text]}]
+    }
+    return [expr {$w + $extra}]
+}
+
+# The width a RadioFrame of NAMES labelled LABEL asks for (computed, not measured, so
+# that the panel can be laid out before Tk has drawn anything).
+proc ::slideui::radioFrameWidth {label names} {
+    set rows [rowsFor [llength $names]]
+    set labels [shortLabels $names]
+    set w 12
+    for {set c 0} {$c * $rows < [llength $labels]} {incr c} {
+        set widest 0
+        foreach t [lrange $labels [expr {$c * $rows}] [expr {($c + 1) * $rows - 1}]] {
+            set widest [expr {max($widest, [textWidth $t 28])}]
+        }
+        incr w $widest
+    }
+    return [expr {max($w, [textWidth $label 24])}]
 }
 
 # A check button for an on/off field: SLF_ON when checked, SLF_OFF when not.

@@ -73,4 +73,51 @@ test real-panel-size "the subdivision panel is readable without resizing (fits 1
          [expr {[winfo reqwidth $w] >= 300}]
 } -result {1 1 1}
 
+
+test real-panel-widths "every generated panel is at most 560 px wide (beside a GL window on 1366x768)" -body {
+    set wide {}
+    foreach kind {Mesh ConvexHull Terrain GeneralFace Subdivision Offset Dual Mirror Object Group} {
+        toplevel .w$kind
+        pack [CreateSLIDE${kind}UI .w$kind w$kind]
+        update idletasks
+        if {[winfo reqwidth .w$kind] > 560} { lappend wide "$kind [winfo reqwidth .w$kind]" }
+        destroy .w$kind
+    }
+    set wide
+} -result {}
+
+source [file join $::libDir tkcompat panel_layout.tcl]
+
+test real-panel-sizes "::slv::panels::sizes lists the shown toplevels with their requested sizes" -body {
+    wm withdraw .slfWindow   ;# as slideview keeps its own (tcl/session.cpp)
+    toplevel .p1
+    pack [CreateSLIDEOffsetUI .p1 p1Offset]
+    set got [::slv::panels::sizes]
+    set i [lsearch -exact $got .p1]
+    list [expr {$i >= 0}] [expr {[lindex $got [expr {$i + 1}]] == [winfo reqwidth .p1]}] \
+         [expr {[lindex $got [expr {$i + 2}]] == [winfo reqheight .p1]}] \
+         [expr {".slfWindow" in $got}] [expr {"." in $got}]
+} -result {1 1 1 0 0}
+
+test real-panel-scrolls "a panel taller than asked scrolls: HEIGHT px high, a scroll bar, same widget paths" -body {
+    toplevel .tall
+    foreach n {1 2 3} { pack [CreateSLIDESubdivisionUI .tall tall$n] -side top }
+    update idletasks
+    set full [winfo reqheight .tall]
+    ::slv::panels::place .tall 20 30 0 0 300
+    update
+    set s .tall.ftall3.scales.subdivisions
+    $s set 4
+    list [expr {$full > 600}] [winfo height .tall] [winfo class .tall.slvScrollBar] \
+         [winfo exists $s] $::tall3(subdivisions) [winfo rootx .tall] [winfo rooty .tall] \
+         [expr {[lindex [.tall.slvScroll yview] 1] < 0.5}]
+} -result {1 300 Scrollbar 1 4 20 30 1}
+
+test real-panel-wheel "the wheel over the panel scrolls it" -body {
+    set before [lindex [.tall.slvScroll yview] 0]
+    event generate .tall.ftall1 <Button-5>
+    update
+    expr {[lindex [.tall.slvScroll yview] 0] > $before}
+} -result 1
+
 finishTests

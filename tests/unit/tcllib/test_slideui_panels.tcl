@@ -65,7 +65,8 @@ test every-radio-stores-its-value "in every panel, each radio button stores the 
             $c invoke
             incr n
             set var [$c cget -variable]
-            if {[set ::$var] != [set ::[$c cget -text]]} { lappend bad "$var vs [$c cget -text]" }
+            set const $::slideui::radioConst($c)
+            if {[set ::$var] != [set ::$const]} { lappend bad "$var vs $const" }
         }
     }
     list $bad [expr {$n > 60}]
@@ -100,17 +101,39 @@ test subdivision-float-fields "float fields get fractional scales" -body {
     list [expr {[$s cget -resolution] < 1}] $oSubdivision(tolerance)
 } -result {1 0.123}
 
-test subdivision-type-radios "the type radio buttons list the SLF_ names and store their values" -body {
+test subdivision-type-radios "the type radio buttons stand for the SLF_ names, show short labels and store their values" -body {
     set names {}
+    set labels {}
     foreach c [descendants .slfWindow.ui.foSubdivision] {
         if {[winfo class $c] eq "Radiobutton" && [$c cget -variable] eq "oSubdivision(type)"} {
-            lappend names [$c cget -text]
-            if {[$c cget -text] eq "SLF_SUBDIVISION_TRIANGLE_LOOP"} { $c invoke }
+            lappend names $::slideui::radioConst($c)
+            lappend labels [$c cget -text]
+            if {[$c cget -text] eq "triangle loop"} { $c invoke }
         }
     }
-    list [expr {"SLF_SUBDIVISION_CATMULL_CLARK" in $names}] [llength $names] \
+    list [expr {"SLF_SUBDIVISION_CATMULL_CLARK" in $names}] [llength $names] $labels \
          $oSubdivision(type) [expr {$oSubdivision(type) == $SLF_SUBDIVISION_TRIANGLE_LOOP}]
-} -result {1 7 3 1}
+} -result {1 7 {{triangle tesselate} {triangle butterfly} {triangle zorin} {triangle loop} {doo sabin} {catmull clark} {sqrt 3}} 3 1}
+
+test short-labels "radio labels lose the prefix their names share, up to an underscore" -body {
+    list [::slideui::shortLabels {SLF_OFF SLF_BOUND}] \
+         [::slideui::shortLabels {SLF_TERRAIN_DELAUNAY_DIVIDE_AND_CONQUER SLF_TERRAIN_DELAUNAY_DIRECT}] \
+         [::slideui::shortLabels {SLF_FLOAT_NAIVE SLF_FLOAT SLF_EXACT}] \
+         [::slideui::shortLabels {SLF_SOLID}]
+} -result {{off bound} {{divide and conquer} direct} {{float naive} float exact} solid}
+
+test radio-columns "radio groups fill columns of at most four (five stay one column), balanced" -body {
+    lmap n {1 4 5 6 7 9} { ::slideui::rowsFor $n }
+} -result {1 4 5 3 4 3}
+
+test flow-rows "a terrain panel's radio groups wrap into rows, every widget keeps its path" -body {
+    CreateSLIDETerrainObject oFlow
+    set w [CreateSLIDETerrainUI .slfWindow.ui oFlow]
+    set rows [lsort [lmap c [winfo children $w.flags] {
+        expr {[string match *.row* $c] ? [llength [pack slaves $c]] : [continue]}
+    }]]
+    list [expr {[llength $rows] >= 2}] [winfo exists $w.flags.type.r5] [winfo exists $w.checks.random]
+} -result {1 1 1}
 
 test subdivision-check "on/off fields are check buttons storing SLF_ON / SLF_OFF" -body {
     set c [boundWidget .slfWindow.ui.foSubdivision Checkbutton oSubdivision(drawcontrols)]
@@ -132,7 +155,7 @@ test offset-panel "offset height scale drives oOffset(height)" -body {
 
 test offset-perforated "picking SLF_OFFSET_PERFORATED stores 2" -body {
     foreach c [descendants .slfWindow.ui.fpOffset] {
-        if {[winfo class $c] eq "Radiobutton" && [$c cget -text] eq "SLF_OFFSET_PERFORATED"} { $c invoke }
+        if {[winfo class $c] eq "Radiobutton" && [$c cget -text] eq "perforated"} { $c invoke }
     }
     set pOffset(type)
 } -result 2
