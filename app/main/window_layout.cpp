@@ -97,8 +97,18 @@ Layout layout_windows(const LayoutInput& in) {
   const double s_right = fit_scale(in, in.screen.w - right.w - gap_after_gl, in.screen.h);
   const double s_below = fit_scale(in, in.screen.w, in.screen.h - below.h - gap_after_gl);
   out.panels_below = s_below > s_right;
+  double s = std::max(out.panels_below ? s_below : s_right, 0.0);
+  // So many panels that the GL windows would shrink below kMinScale beside them: keep
+  // the GL windows at that scale (or the screen's), panels in columns at the right
+  // edge, over the GL windows if need be. A usable GL window beats a tidy screen.
+  constexpr double kMinScale = 0.3;
+  if (s < kMinScale) {
+    out.crowded = true;
+    out.panels_below = false;
+    s = std::min(kMinScale, fit_scale(in, in.screen.w, in.screen.h));
+  }
+  if (in.keep_gl_size) s = 1.0;
   const Block& panels = out.panels_below ? below : right;
-  const double s = in.keep_gl_size ? 1.0 : std::max(out.panels_below ? s_below : s_right, 0.0);
 
   // The GL windows, shrunk alike (floor keeps them inside their region), in one row.
   int gl_row_w = 0, gl_h = 0;
@@ -122,11 +132,17 @@ Layout layout_windows(const LayoutInput& in) {
     c.y = y0 + f.top;
     x += c.w + fw + in.gap;
   }
-  const int px = out.panels_below ? x0 : x0 + gl_row_w + gap_after_gl;
+  int px = out.panels_below ? x0 : x0 + gl_row_w + gap_after_gl;
+  // Crowded, or --size wider than the room: the panels stay on the screen.
+  if (px + panels.w > in.screen.right()) px = std::max(in.screen.x, in.screen.right() - panels.w);
   const int py = out.panels_below ? y0 + gl_h + gap_after_gl : y0;
   for (size_t i = 0; i < out.panels.size(); ++i) {
-    out.panels[i].client.x = px + panels.rel[i].x + f.left;
-    out.panels[i].client.y = py + panels.rel[i].y + f.top;
+    Rect& c = out.panels[i].client;
+    c.x = px + panels.rel[i].x + f.left;
+    c.y = py + panels.rel[i].y + f.top;
+    // Crowded: columns past the screen's right edge pile up against it instead.
+    c.x = std::max(in.screen.x + f.left, std::min(c.x, in.screen.right() - f.right - c.w));
+    c.y = std::max(in.screen.y + f.top, std::min(c.y, in.screen.bottom() - f.bottom - c.h));
   }
   return out;
 }

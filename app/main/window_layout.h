@@ -12,6 +12,8 @@
 //   - The GL windows (one row of them) keep their aspect and shrink, never grow, to the
 //     space the panels leave; `keep_gl_size` (the user gave --size) keeps them as asked.
 //   - The whole block is centred on the screen.
+//   - Too many panels to leave the GL windows 30% of their size: the GL windows keep
+//     that, the panels go at the right edge over them (`crowded`), still on screen.
 // Every size and position is of a window's client area; `frame` is what the window
 // manager adds around each one (title bar, borders), the same for every window.
 #pragma once
@@ -54,6 +56,7 @@ struct Layout {
   std::vector<Rect> gl;
   std::vector<PanelPlace> panels;
   bool panels_below = false;  // the rows-below arrangement won
+  bool crowded = false;       // no room beside: panels over the GL windows (see .cpp)
 };
 
 Layout layout_windows(const LayoutInput& in);

@@ -74,6 +74,9 @@ void place_windows(tcl::Session& session, const std::vector<GLFWwindow*>& gl, bo
   for (const Panel& p : panels) in.panels.push_back(p.size);
   in.keep_gl_size = keep_gl_size;
   const Layout lay = layout_windows(in);
+  if (lay.crowded)
+    std::fprintf(stderr, "slideview: %zu panels leave no room beside the GL window on a %dx%d screen: "
+                         "they overlap it\n", panels.size(), in.screen.w, in.screen.h);
 
   for (size_t i = 0; i < gl.size(); ++i) {
     const Rect& r = lay.gl[i];

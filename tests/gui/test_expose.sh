@@ -53,6 +53,8 @@ until_back after-xlogo
 
 # 2. The panel moved over the GL window by the window manager, then back.
 read -r px py <<<"$(xwininfo -id "$panel" | awk '/Absolute upper-left X/ { x = $NF } /Absolute upper-left Y/ { y = $NF } END { print x, y }')"
+# (The viewer gave the GL window the focus, so it is on top: raise the panel first.)
+xdotool windowactivate --sync "$panel" 2>/dev/null || xdotool windowraise "$panel"
 xdotool windowmove "$panel" "$((X + 20))" "$((Y + 20))"
 sleep 0.8
 region panel-over

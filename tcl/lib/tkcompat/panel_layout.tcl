@@ -21,7 +21,9 @@ namespace eval ::slv::panels {}
 proc ::slv::panels::toplevels {{w .}} {
     set out {}
     foreach c [winfo children $w] {
-        if {[winfo class $c] eq "Toplevel" || [winfo toplevel $c] eq $c} { lappend out $c }
+        # Any class of toplevel (`toplevel .x -class Dialog`), but not menus, which
+        # are toplevels to Tk and not windows the manager places.
+        if {[winfo toplevel $c] eq $c && [winfo class $c] ne "Menu"} { lappend out $c }
         lappend out {*}[toplevels $c]
     }
     return $out
@@ -31,7 +33,7 @@ proc ::slv::panels::sizes {} {
     update idletasks
     set out {}
     foreach t [toplevels] {
-        if {[wm state $t] eq "withdrawn"} { continue }
+        if {[catch {wm state $t} state] || $state ne "normal"} { continue }
         lappend out $t [winfo reqwidth $t] [winfo reqheight $t]
     }
     return $out

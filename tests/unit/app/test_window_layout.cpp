@@ -138,5 +138,34 @@ TEST(WindowLayout, TwoGlWindows) {
   expect_sound(in, l);
 }
 
+
+// More panels than the screen holds beside a GL window: the GL window keeps 30% of its
+// size, the panels stay on screen (over it and one another: crowded).
+TEST(WindowLayout, CrowdedKeepsAUsableGlWindow) {
+  LayoutInput in;
+  in.screen = {0, 0, 1366, 768};
+  in.gl = {{1000, 1000}};
+  in.panels = std::vector<Size>(8, Size{400, 700});
+  const Layout l = layout_windows(in);
+  EXPECT_TRUE(l.crowded);
+  EXPECT_EQ(l.gl[0].w, 300);
+  EXPECT_EQ(l.gl[0].h, 300);
+  for (const PanelPlace& p : l.panels) EXPECT_TRUE(inside(p.client, in.screen));
+  EXPECT_EQ(l.panels[0].client.x, 0) << "a block wider than the screen starts at its left edge";
+  EXPECT_EQ(l.panels[7].client.x, 966) << "columns past the right edge pile up against it";
+}
+
+// --size wider than the room left: the GL window keeps it, the panel stays on screen.
+TEST(WindowLayout, KeptSizePanelStaysOnScreen) {
+  LayoutInput in;
+  in.screen = {0, 0, 1366, 768};
+  in.gl = {{1200, 700}};
+  in.panels = {{300, 300}};
+  in.keep_gl_size = true;
+  const Layout l = layout_windows(in);
+  EXPECT_EQ(l.gl[0], (Rect{0, 34, 1200, 700}));
+  EXPECT_EQ(l.panels[0].client, (Rect{1066, 34, 300, 300}));
+}
+
 }  // namespace
 }  // namespace slv::app
