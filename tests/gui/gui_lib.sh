@@ -70,15 +70,25 @@ start_wm() {
     note "no openbox: the test runs without a window manager"
     return 0
   fi
-  openbox --sm-disable >"$WORK/openbox.log" 2>&1 &
-  WM_PID=$!
-  local t
-  for t in $(seq 100); do
-    wm_running && return 0
-    kill -0 "$WM_PID" 2>/dev/null || fail "openbox exited at start: $(cat "$WORK/openbox.log")"
-    sleep 0.1
+  # Now and then openbox cannot open a display that xdotool just reached ("Failed to
+  # open the display", seen at the start of an xvfb-run on the loaded machine): it is
+  # tried up to five times.
+  local attempt t
+  for attempt in 1 2 3 4 5; do
+    openbox --sm-disable >"$WORK/openbox.log" 2>&1 &
+    WM_PID=$!
+    for t in $(seq 100); do
+      wm_running && return 0
+      kill -0 "$WM_PID" 2>/dev/null || break
+      sleep 0.1
+    done
+    kill -0 "$WM_PID" 2>/dev/null && fail "openbox did not come up in 10 s"
+    wait "$WM_PID" 2>/dev/null
+    WM_PID=
+    note "openbox exited at start (attempt $attempt): $(tr '\n' ' ' <"$WORK/openbox.log")"
+    sleep 0.5
   done
-  fail "openbox did not come up in 10 s"
+  fail "openbox would not start on DISPLAY=$DISPLAY: $(cat "$WORK/openbox.log")"
 }
 
 # need_wm: the test checks what a window manager does; fail (or skip) without one.
