@@ -298,7 +298,8 @@ class WindowDisplay : public Display {
   void place() {
     std::vector<GLFWwindow*> handles;
     for (auto& w : windows_) handles.push_back(w->window->handle());
-    place_windows(app_.session(), handles, app_.options().width > 0, app_.options().verbose);
+    place_windows(app_.session(), handles, std::filesystem::path(app_.options().file).filename().string(),
+                  app_.options().width > 0, app_.options().verbose);
     dirty = true;
   }
 

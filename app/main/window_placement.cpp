@@ -52,10 +52,18 @@ bool move_panel(Tcl_Interp* ip, const std::string& path, const PanelPlace& p, co
 
 }  // namespace
 
-void place_windows(tcl::Session& session, const std::vector<GLFWwindow*>& gl, bool keep_gl_size,
-                   bool verbose) {
+void place_windows(tcl::Session& session, const std::vector<GLFWwindow*>& gl, const std::string& scene_name,
+                   bool keep_gl_size, bool verbose) {
   if (session.tk_standin() || gl.empty()) return;
   Tcl_Interp* ip = session.interp();
+  // Untitled panels (Tk shows the widget name, "ui") take the scene's file name, as
+  // the GL windows do: several scenes open at once stay apart.
+  Tcl_Obj* titles = Tcl_NewListObj(0, nullptr);
+  Tcl_IncrRefCount(titles);
+  Tcl_ListObjAppendElement(ip, titles, Tcl_NewStringObj("::slv::panels::titles", -1));
+  Tcl_ListObjAppendElement(ip, titles, Tcl_NewStringObj(scene_name.c_str(), -1));
+  Tcl_EvalObjEx(ip, titles, TCL_EVAL_GLOBAL);
+  Tcl_DecrRefCount(titles);
   const std::vector<Panel> panels = panel_sizes(ip);
   if (panels.empty()) return;
   GLFWmonitor* mon = glfwGetPrimaryMonitor();

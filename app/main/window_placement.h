@@ -2,6 +2,7 @@
 // through GLFW, the scene's Tk toplevels through tcl/lib/tkcompat/panel_layout.tcl.
 #pragma once
 
+#include <string>
 #include <vector>
 
 struct GLFWwindow;
@@ -15,9 +16,10 @@ namespace slv::app {
 // covers another and all lie inside the primary monitor's work area. Call once the GL
 // windows are shown (their frame size is known then) and the panels are built. Nothing
 // happens without real Tk or without a visible panel: the window statements' own
-// origins stand then. keep_gl_size: the user gave --size, which is kept. verbose
-// prints the rectangles chosen.
-void place_windows(tcl::Session& session, const std::vector<GLFWwindow*>& gl, bool keep_gl_size,
-                   bool verbose);
+// origins stand then. Panels still titled with Tk's default (their widget name) are
+// titled "SCENE_NAME: name". keep_gl_size: the user gave --size, which is kept.
+// verbose prints the rectangles chosen.
+void place_windows(tcl::Session& session, const std::vector<GLFWwindow*>& gl, const std::string& scene_name,
+                   bool keep_gl_size, bool verbose);
 
 }  // namespace slv::app

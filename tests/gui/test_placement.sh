@@ -3,7 +3,8 @@
 # scenes/demo.slf, scenes/terrain-random.slf and a panel taller than the screen
 # (scenes/tall-panel.slf), every window of the viewer (GL window and Tk panels) is
 # shown whole on the screen, with its frame, and no two frames overlap. Read from the X
-# server (xwininfo, _NET_FRAME_EXTENTS), not from the viewer's own report. scripts/test
+# server (xwininfo, _NET_FRAME_EXTENTS), not from the viewer's own report. A panel the
+# scene leaves untitled is titled with the scene's file name. scripts/test
 # runs this on a 1366x768 screen, the smallest slideview lays out for.
 source "$(dirname "$0")/gui_lib.sh"
 gui_init "$@"
@@ -79,7 +80,8 @@ check_scene() {
 }
 
 check_scene "$SRC/scenes/demo.slf" wDemo "demo: subdivision"
-check_scene "$SRC/scenes/terrain-random.slf" slideview ui
+# Its panel has no title of its own: the viewer gives it the scene's name.
+check_scene "$SRC/scenes/terrain-random.slf" slideview "terrain-random.slf: ui"
 check_scene "$GUI_DIR/scenes/tall-panel.slf" wTall "tall panel"
 grep -q "panel .slfWindow.tall at .*, scrolling" "$WORK/viewer.log" ||
   fail "the tall panel was not made to scroll"

@@ -5,6 +5,9 @@
 #       -> {PATH REQWIDTH REQHEIGHT ...} for every toplevel that is not withdrawn (the
 #          viewer's own .slfWindow and the root "." are), in creation order. Runs
 #          `update idletasks` first, so the sizes are those Tk will give the windows.
+#   ::slv::panels::titles SCENE
+#       gives every shown toplevel that still has Tk's default title (its own name,
+#       `ui`) the title "SCENE: NAME", so that panels say which scene they belong to.
 #   ::slv::panels::place PATH X Y LEFT TOP ?HEIGHT?
 #       moves PATH so that its client area's top-left corner is at X,Y on the screen,
 #       LEFT and TOP being the width of the window manager's frame left of and above
@@ -37,6 +40,13 @@ proc ::slv::panels::sizes {} {
         lappend out $t [winfo reqwidth $t] [winfo reqheight $t]
     }
     return $out
+}
+
+proc ::slv::panels::titles {scene} {
+    foreach t [toplevels] {
+        if {[catch {wm state $t} state] || $state ne "normal"} { continue }
+        if {[wm title $t] eq [winfo name $t]} { wm title $t "$scene: [winfo name $t]" }
+    }
 }
 
 proc ::slv::panels::place {top x y left topd {height ""}} {
