@@ -21,6 +21,7 @@
 #include "main/camera_control.h"
 #include "main/display.h"
 #include "main/overlay_model.h"
+#include "main/window_placement.h"
 #include "render/png_io.h"
 #include "render/renderer.h"
 
@@ -165,6 +166,21 @@ class WindowDisplay : public Display {
           lo = glm::min(lo, w);
           hi = glm::max(hi, w);
         }
+      }
+    // What is drawn over the surfaces counts too: a subdivision's control mesh is
+    // larger than its limit surface, and `f` left it cut off. Not the normals, nor the
+    // Voronoi edges, whose unbounded cells reach far out of the scene.
+    for (const scene::View& v : wf.views)
+      for (const scene::Overlay& o : v.overlays) {
+        if (!toggles.shows(o.kind) || o.kind == scene::OverlayKind::Normals ||
+            o.kind == scene::OverlayKind::Voronoi)
+          continue;
+        for (const auto* pts : {&o.lines.points, &o.points.points})
+          for (const glm::vec3& p : *pts) {
+            const glm::vec3 w = glm::vec3(o.model * glm::vec4(p, 1.0f));
+            lo = glm::min(lo, w);
+            hi = glm::max(hi, w);
+          }
       }
     // Nothing drawn yet (the windows open before the first evaluation): frame again
     // at the next draw, when there is something to frame.
@@ -366,6 +382,15 @@ class WindowDisplay : public Display {
     dirty = true;
   }
 
+  // The panels beside the GL windows, not over them (window_placement.cpp).
+  void place() {
+    std::vector<GLFWwindow*> handles;
+    for (auto& w : windows_) handles.push_back(w->window->handle());
+    place_windows(app_.session(), handles, std::filesystem::path(app_.options().file).filename().string(),
+                  app_.options().width > 0, app_.options().verbose);
+    dirty = true;
+  }
+
   void update_closed() {
     for (auto& w : windows_)
       if (!w->closed && w->window->should_close()) {
@@ -499,6 +524,7 @@ int App::run_windowed() {
     std::fprintf(stderr, "slideview: %s\n", error.c_str());
     return finish(1);
   }
+  wd->place();  // the panels exist (tclinit made them): beside the GL windows now
   step();
   if (!display_->draw(frame_, &error)) {
     std::fprintf(stderr, "slideview: %s\n", error.c_str());
@@ -538,6 +564,7 @@ int App::run_windowed() {
         if (reload()) {
           step();
           wd->keep_windows_of(frame_);
+          wd->place();  // the new scene's panels, beside the windows again
         }
         wd->dirty = true;
       }
