@@ -10,6 +10,7 @@
 #include "main/display.h"
 #include "main/mesh_scene.h"
 #include "scene/export_rib.h"
+#include "scene/print_check.h"
 #include "scene/stats.h"
 #include "slf/parser.h"
 
@@ -473,7 +474,22 @@ int App::run_headless() {
   if (options_.check) {
     step();
     options_.screenshot.clear();  // --check never renders
-    return finish(write_outputs() ? 0 : 1);
+    bool printable = true;
+    if (options_.print_check) {
+      const std::vector<scene::PrintReport> reports = scene::print_check_frame(*scene_, frame_);
+      for (const scene::PrintReport& r : reports) {
+        std::printf("%s\n", r.line().c_str());
+        printable = printable && r.printable;
+      }
+      if (reports.empty()) {
+        std::printf("print check: the scene draws no mesh\n");
+        printable = false;
+      }
+      std::fflush(stdout);
+    }
+    const bool ok = write_outputs();
+    const int status = finish(ok ? 0 : 1);
+    return status != 0 ? status : (printable ? 0 : 1);
   }
   long n = options_.frames;
   bool progress = n > 50 && isatty(2);

@@ -31,6 +31,8 @@ options:
   --export NODE=FILE      after the last frame, write NODE's evaluated mesh (.obj .ply .off
                           .stl); repeatable
   --check                 parse, run tclinit, build the scene, print diagnostics; no rendering
+  --print-check           can the drawn meshes be 3D-printed? one line per node (closed,
+                          manifold, outward, self-intersections, thinnest wall); exit 1 if not
   --safe                  run the scene's Tcl in a safe interpreter (no exec/open/socket/load)
   --gl osmesa|egl         headless GL backend (default osmesa)
   --boundary on|off       the red highlight of boundary edges (default on; key b toggles)
@@ -103,6 +105,7 @@ bool parse_command_line(int argc, char** argv, Options* o, std::string* error) {
     else if (a == "-v" || a == "--verbose") o->verbose = true;
     else if (a == "--headless") o->headless = true;
     else if (a == "--check") o->check = true;
+    else if (a == "--print-check") o->print_check = o->check = true;
     else if (a == "--safe") o->safe = true;
     else if (a == "-o" || a == "--screenshot") {
       if (!value(&o->screenshot)) return false;

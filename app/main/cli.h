@@ -24,6 +24,7 @@ struct Options {
   std::string stats;               // --stats FILE|-
   std::vector<std::pair<std::string, std::string>> exports;  // --export NODE=FILE
   bool check = false;
+  bool print_check = false;  // --print-check (implies --check)
   bool safe = false;
   std::string gl = "osmesa";
   bool verbose = false;

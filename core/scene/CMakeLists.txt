@@ -4,7 +4,8 @@
 file(GLOB SLV_NODE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/nodes/*.cpp)
 add_library(slv_scene STATIC
   container_node.cpp draw_list.cpp field_values.cpp fields.cpp frame_builder.cpp geometry_node.cpp instances.cpp
-  export_rib.cpp literal_checks.cpp mesh_output.cpp node_factory.cpp path.cpp scene.cpp slot.cpp stats.cpp
+  export_rib.cpp literal_checks.cpp mesh_output.cpp node_factory.cpp path.cpp print_check.cpp scene.cpp slot.cpp
+  stats.cpp
   texture_images.cpp
   transform.cpp
   ${SLV_NODE_SOURCES})
