@@ -7,3 +7,10 @@ slv_add_gtest(NAME test_scene
 # docs/architecture.md's code examples are the tree's code, line for line.
 add_test(NAME architecture_doc_code COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/architecture_doc_code.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(architecture_doc_code PROPERTIES LABELS unit)
+# The RIB checker as a program, and whole scenes exported as RIB checked with it.
+add_executable(rib_check rib_check_main.cpp)
+if(TARGET slideview)
+  add_test(NAME rib_scenes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_rib_scenes.sh $<TARGET_FILE:slideview>
+                                   $<TARGET_FILE:rib_check> ${CMAKE_CURRENT_BINARY_DIR}/rib_scenes)
+  set_tests_properties(rib_scenes PROPERTIES LABELS unit TIMEOUT 300)
+endif()
