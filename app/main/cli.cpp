@@ -1,6 +1,7 @@
 #include "main/cli.h"
 
 #include <cerrno>
+#include <cmath>
 #include <cstdlib>
 #include <string_view>
 
@@ -133,7 +134,7 @@ bool parse_command_line(int argc, char** argv, Options* o, std::string* error) {
     } else if (a == "--dt") {
       std::string s;
       if (!value(&s)) return false;
-      if (!parse_double(s, &o->dt) || o->dt < 0) {
+      if (!parse_double(s, &o->dt) || !std::isfinite(o->dt) || o->dt < 0) {
         *error = "--dt: expected a non-negative number of seconds; got '" + s + "'";
         return false;
       }

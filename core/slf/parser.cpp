@@ -9,6 +9,7 @@
 //    end keyword, or to the next file-level keyword.
 #include "slf/parser.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -71,21 +72,35 @@ bool ends_some_statement(std::string_view w) {
   return s != nullptr || w == "endpoint";
 }
 
-std::string read_file(const std::string& path, size_t max_bytes, bool& ok, bool& too_big) {
+// Only regular files are read (a device such as /dev/zero, a FIFO or a directory
+// would never end or make no sense), and at most max_bytes of them: `why` says which
+// rule a refused file broke ("" when it could not be opened at all).
+std::string read_file(const std::string& path, size_t max_bytes, bool& ok, bool& too_big, std::string* why) {
   ok = too_big = false;
+  why->clear();
+  std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);
+  if (!ec && fs::exists(st) && !fs::is_regular_file(st)) {
+    *why = fs::is_directory(st) ? "is a directory" : "is not a regular file (a device, FIFO or socket)";
+    return {};
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) return {};
-  std::error_code ec;
   auto size = fs::file_size(path, ec);
   if (!ec && size > max_bytes) {
     too_big = true;
     return {};
   }
-  if (fs::is_directory(path, ec)) return {};
-  std::ostringstream ss;
-  ss << in.rdbuf();
+  // Read no more than the limit even if the file grows meanwhile.
+  std::string text(std::min<uintmax_t>(ec ? max_bytes + 1 : size + 1, max_bytes + 1), '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<size_t>(in.gcount()));
+  if (text.size() > max_bytes) {
+    too_big = true;
+    return {};
+  }
   ok = true;
-  return std::move(ss).str();
+  return text;
 }
 
 class Parser {
@@ -400,12 +415,14 @@ class Parser {
       }
     }
     bool ok = false, too_big = false;
-    std::string text = read_file(resolved, limits_.max_file_bytes, ok, too_big);
+    std::string why;
+    std::string text = read_file(resolved, limits_.max_file_bytes, ok, too_big, &why);
     if (!ok) {
       diags_.error(kw.loc, too_big ? "include " + q(name.text) + ": file is larger than " +
                                          std::to_string(limits_.max_file_bytes >> 20) + " MB"
-                                   : "cannot open include file " + q(name.text) +
-                                         " (looked for " + q(resolved) + ")");
+                           : !why.empty() ? "include " + q(name.text) + ": " + q(resolved) + " " + why
+                                          : "cannot open include file " + q(name.text) +
+                                                " (looked for " + q(resolved) + ")");
       return;
     }
     int idx = files_.add(resolved, kw.loc);
@@ -518,11 +535,13 @@ SceneFile parse_file(const std::string& path, SourceFiles& files, Diagnostics& d
                      const ParseLimits& limits) {
   int file = files.add(path);
   bool ok = false, too_big = false;
-  std::string text = read_file(path, limits.max_file_bytes, ok, too_big);
+  std::string why;
+  std::string text = read_file(path, limits.max_file_bytes, ok, too_big, &why);
   if (!ok) {
     diags.error({file, 0, 0}, too_big ? "file is larger than " +
                                             std::to_string(limits.max_file_bytes >> 20) + " MB"
-                                      : "cannot open file");
+                              : !why.empty() ? why
+                                             : "cannot open file");
     return {};
   }
   return parse_with(text, file, files, diags, limits, path);

@@ -1,5 +1,7 @@
 #include "util/diagnostics.h"
 
+#include <algorithm>
+
 namespace slv {
 
 int SourceFiles::add(std::string path, SourceLoc included_from) {
@@ -29,7 +31,48 @@ void Diagnostics::note(SourceLoc loc, std::string message) {
   add({Severity::Note, loc, std::move(message)});
 }
 
+namespace {
+// A message quotes what it found, which may be anything: a 100 MB macro result, bytes
+// that are not UTF-8. What is kept is at most kMaxMessageBytes, valid UTF-8 (other
+// bytes as \xNN), so a log line stays a line and --stats stays valid JSON.
+constexpr size_t kMaxMessageBytes = 600;
+
+// Length of the valid UTF-8 sequence at s[i], or 0.
+size_t utf8_length(const std::string& s, size_t i) {
+  const auto c = static_cast<unsigned char>(s[i]);
+  size_t n = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 0;
+  if (n == 0 || i + n > s.size()) return 0;
+  for (size_t k = 1; k < n; ++k)
+    if ((static_cast<unsigned char>(s[i + k]) >> 6) != 0x2) return 0;
+  if (n == 2 && c < 0xC2) return 0;  // overlong
+  return n;
+}
+}  // namespace
+
+std::string sanitize_message(const std::string& m) {
+  std::string out;
+  out.reserve(std::min(m.size(), kMaxMessageBytes + 32));
+  size_t i = 0;
+  for (; i < m.size() && out.size() < kMaxMessageBytes;) {
+    const size_t n = utf8_length(m, i);
+    if (n == 0) {
+      static const char* hex = "0123456789abcdef";
+      const auto c = static_cast<unsigned char>(m[i]);
+      out += "\\x";
+      out += hex[c >> 4];
+      out += hex[c & 15];
+      ++i;
+    } else {
+      out.append(m, i, n);
+      i += n;
+    }
+  }
+  if (i < m.size()) out += "... (" + std::to_string(m.size() - i) + " more bytes)";
+  return out;
+}
+
 void Diagnostics::add(Diagnostic d) {
+  d.message = sanitize_message(d.message);
   if (d.severity == Severity::Error) ++errors_;
   if (d.severity == Severity::Warning) ++warnings_;
   if (list_.size() >= kMaxKept) {

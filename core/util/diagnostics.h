@@ -34,6 +34,10 @@ class SourceFiles {
 
 enum class Severity { Note, Warning, Error };
 
+// A message as diagnostics keep it: at most a few hundred bytes ("... (N more bytes)"),
+// bytes that are not UTF-8 written as \xNN.
+std::string sanitize_message(const std::string& m);
+
 struct Diagnostic {
   Severity severity = Severity::Error;
   SourceLoc loc;

@@ -3,7 +3,11 @@
 // garbage, binary, unterminated constructs. None may crash, hang or blow up.
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <chrono>
+#include <filesystem>
 #include <random>
 
 #include "slf/lexer.h"
@@ -213,4 +217,42 @@ TEST(SlfBadInput, IncludeDepthCap) {
   ASSERT_EQ(p.diags.error_count(), 1u) << p.all();
   EXPECT_NE(p.diags.all()[0].message.find("includes nested more than 1 levels deep"),
             std::string::npos);
+}
+
+// Only regular files are scenes or includes: a device would never end (/dev/zero), a
+// FIFO would block, a directory is no text; each is one located error.
+TEST(SlfBadInput, DevicesFifosAndDirectoriesAreRefused) {
+  const std::string dir = testing::TempDir() + "slv_special";
+  std::filesystem::create_directories(dir);
+  const std::string fifo = dir + "/pipe";
+  ::unlink(fifo.c_str());
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  for (const std::string& target : {std::string("/dev/zero"), fifo, dir}) {
+    SourceFiles files;
+    Diagnostics diags(&files);
+    const auto t0 = std::chrono::steady_clock::now();
+    parse_string("include \"" + target + "\"\n", dir + "/main.slf", files, diags);
+    EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(2)) << target;
+    ASSERT_EQ(diags.error_count(), 1u) << target << ": " << diags.format_all();
+    const std::string m = diags.all().front().message;
+    EXPECT_TRUE(m.find("is not a regular file") != std::string::npos || m.find("is a directory") != std::string::npos)
+        << m;
+    SourceFiles f2;
+    Diagnostics d2(&f2);
+    parse_file(target, f2, d2);
+    EXPECT_EQ(d2.error_count(), 1u) << target;
+  }
+  ::unlink(fifo.c_str());
+}
+
+// A diagnostic quoting a huge or non-UTF-8 value keeps a few hundred bytes of valid
+// UTF-8 and says how much it left out.
+TEST(SlfBadInput, DiagnosticsQuoteBoundedValidUtf8) {
+  Diagnostics d;
+  d.error({}, "value '" + std::string(100000, 'x') + "'");
+  d.error({}, std::string("bad \xff\xfe bytes, and \xc3\xa9 stays"));
+  const std::string& big = d.all()[0].message;
+  EXPECT_LT(big.size(), 700u);
+  EXPECT_NE(big.find("more bytes)"), std::string::npos);
+  EXPECT_EQ(d.all()[1].message, "bad \\xff\\xfe bytes, and \xc3\xa9 stays");
 }
