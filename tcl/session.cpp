@@ -17,6 +17,7 @@
 #include "slf/flags.h"
 #include "slf/line_ends.h"
 #include "tcl/block_progress.h"
+#include "util/confine.h"
 #include "tcl/slide_command.h"
 
 #ifndef SLV_TCL_LIB_DIR
@@ -49,6 +50,13 @@ int ExitCmd(ClientData cd, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[]) 
     return TCL_ERROR;
   }
   if (objc == 2 && Tcl_GetIntFromObj(interp, objv[1], &code) != TCL_OK) return TCL_ERROR;
+  if (s->options().safe) {
+    // A safe scene cannot end the viewer (or choose its exit status): its scripts stop.
+    s->stop_scene_scripts(code);
+    Tcl_SetObjResult(interp, Tcl_NewStringObj("exit requested", -1));
+    Tcl_SetErrorCode(interp, "SLIDEVIEW", "EXIT", nullptr);
+    return TCL_ERROR;
+  }
   s->request_exit(code);
   Tcl_SetObjResult(interp, Tcl_NewStringObj("exit requested", -1));
   Tcl_SetErrorCode(interp, "SLIDEVIEW", "EXIT", nullptr);
@@ -358,7 +366,15 @@ std::string tcl_text(const std::string& script) {
   return slf::normalize_line_ends(script);
 }
 
+void Session::stop_scene_scripts(int code) {
+  if (!scripts_stopped_)
+    diags_.warning({}, "the scene called exit " + std::to_string(code) +
+                           ": with --safe its tclinit and tclupdate blocks stop, the viewer stays");
+  scripts_stopped_ = true;
+}
+
 bool Session::run_block(const slf::TclBlock& block) {
+  if (scripts_stopped_) return false;
   const char* kind = block.kind == slf::TclBlock::Kind::Init ? "tclinit" : "tclupdate";
   std::string text = tcl_text(block.script);
   const slf::TclBlock* outer = running_block_;
@@ -520,6 +536,25 @@ bool Session::restore_var(const std::string& name, const std::string& value) {
   if (!now) return false;
   if (value == now) return true;
   return set_var(name, value);
+}
+
+bool Session::allowed_file(const std::string& path, bool write, std::string* resolved, std::string* why) {
+  if (!options_.safe) {
+    *resolved = path;
+    return true;
+  }
+  if (!util::inside_folder(path, options_.scene_dir, resolved)) {
+    *why = "'" + path + "' is outside the scene's folder (--safe " + (write ? "writes" : "reads") +
+           " only there and below)";
+    return false;
+  }
+  std::error_code ec;
+  if (write && fs::exists(*resolved, ec) && !written_.count(*resolved)) {
+    *why = "'" + path + "' exists and this run did not write it (--safe never replaces a file it did not make)";
+    return false;
+  }
+  if (write) written_.insert(*resolved);
+  return true;
 }
 
 void Session::defer(Tcl_Interp* interp, int objc, Tcl_Obj* const objv[]) {

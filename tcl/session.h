@@ -8,6 +8,7 @@
 #pragma once
 
 #include <map>
+#include <set>
 #include <memory>
 #include <string>
 #include <vector>
@@ -98,8 +99,16 @@ class Session {
   bool exit_requested() const { return exit_requested_; }
   int exit_code() const { return exit_code_; }
   void request_exit(int code);
+  // `exit` in a --safe scene: one warning, and its tclinit/tclupdate blocks run no more.
+  void stop_scene_scripts(int code);
 
   std::string lib_dir() const { return lib_dir_; }
+  // --safe: whether a `slide` command may read (write = false) or write `path`: only
+  // in the scene's folder and below, and a write never replaces a file this run did not
+  // write itself. `resolved` gets the absolute path (relative ones from the scene's
+  // folder); `why` the refusal. Without --safe everything is allowed as given.
+  bool allowed_file(const std::string& path, bool write, std::string* resolved, std::string* why);
+
   // Statements `slide create` made (a long tclinit reports how far it is).
   void count_created() { ++created_; }
 
@@ -140,6 +149,8 @@ class Session {
   const slf::TclBlock* running_block_ = nullptr;  // set while run_block runs it
   bool scene_busy_ = false;
   size_t created_ = 0;
+  bool scripts_stopped_ = false;
+  std::set<std::string> written_;  // --safe: files this run wrote (it may write them again)
   struct Deferred {
     Tcl_Interp* interp;
     Tcl_Obj* command;  // a list: slide SUB ARGS..., one reference held

@@ -195,18 +195,20 @@ int cmd_stats(Session& s, Tcl_Interp* interp, const Words& w) {
 
 int cmd_export(Session& s, Tcl_Interp* interp, const Words& w) {
   if (w.size() != 2) return fail(interp, "wrong # args: should be \"slide export ID FILE\"");
+  std::string path, error;
+  if (!s.allowed_file(w[1], true, &path, &error)) return fail(interp, "slide export " + w[0] + ": " + error);
   s.scene().evaluate(s.engine());
   s.scene().refresh();
-  std::string error;
-  if (!scene::export_node(s.scene(), w[0], w[1], &error)) return fail(interp, "slide export " + w[0] + ": " + error);
+  if (!scene::export_node(s.scene(), w[0], path, &error)) return fail(interp, "slide export " + w[0] + ": " + error);
   return TCL_OK;
 }
 
 int cmd_import(Session& s, Tcl_Interp* interp, const Words& w) {
   if (w.size() != 3 || w[0] != "object")
     return fail(interp, "wrong # args: should be \"slide import object ID FILE\"");
-  std::string error;
-  if (!scene::import_object(s.scene(), w[1], w[2], &error))
+  std::string path, error;
+  if (!s.allowed_file(w[2], false, &path, &error)) return fail(interp, "slide import object " + w[1] + ": " + error);
+  if (!scene::import_object(s.scene(), w[1], path, &error))
     return fail(interp, "slide import object " + w[1] + ": " + error);
   Tcl_SetObjResult(interp, Tcl_NewStringObj(w[1].c_str(), -1));
   return TCL_OK;
@@ -214,12 +216,16 @@ int cmd_import(Session& s, Tcl_Interp* interp, const Words& w) {
 
 int cmd_screenshot(Session& s, Tcl_Interp* interp, const Words& w) {
   if (w.size() != 1) return fail(interp, "wrong # args: should be \"slide screenshot FILE\"");
-  std::string error;
-  if (!s.host() || !s.host()->screenshot(w[0], &error))
+  // --safe: in the scene's folder (relative names from there), never over a file the
+  // run did not write.
+  std::string target = w[0], error;
+  if (s.options().safe && !s.allowed_file(w[0], true, &target, &error))
+    return fail(interp, "slide screenshot: " + error);
+  if (!s.host() || !s.host()->screenshot(target, &error))
     return fail(interp, "slide screenshot: " + (error.empty() ? std::string("no renderer") : error));
   // The result is the file written, absolute: a relative name went to the folder
   // slideview was started in, which the script may not know.
-  const std::string written = s.host()->output_path(w[0]);
+  const std::string written = s.host()->output_path(target);
   if (s.options().verbose) std::fprintf(stderr, "slideview: wrote %s\n", written.c_str());
   Tcl_SetObjResult(interp, Tcl_NewStringObj(written.c_str(), -1));
   return TCL_OK;

@@ -106,7 +106,9 @@ slf::SceneFile App::parse_scene(Diagnostics& diags) {
     if (read) mesh_ = std::move(soup);
     return parse_mesh_scene(options_.file, read, files_, diags);
   }
-  return slf::parse_file(options_.file, files_, diags);
+  slf::ParseLimits limits;
+  if (options_.safe) limits.confine_to = fs::path(options_.file).parent_path().string();
+  return slf::parse_file(options_.file, files_, diags, limits);
 }
 
 void App::start_scene() {

@@ -17,6 +17,7 @@
 #include "slf/lexer.h"
 #include "slf/scalar_token.h"
 #include "slf/schema.h"
+#include "util/confine.h"
 
 namespace slv::slf {
 
@@ -400,6 +401,11 @@ class Parser {
     if (static_cast<int>(include_stack.size()) >= limits_.max_include_depth) {
       diags_.error(kw.loc, "include " + q(name.text) + ": includes nested more than " +
                                std::to_string(limits_.max_include_depth) + " levels deep");
+      return;
+    }
+    if (!limits_.confine_to.empty() && !util::inside_folder(resolved, limits_.confine_to, nullptr)) {
+      diags_.error(kw.loc, "include " + q(name.text) +
+                               ": outside the scene's folder (--safe reads only the scene's folder and below)");
       return;
     }
     std::error_code ec;

@@ -20,6 +20,9 @@ struct ParseLimits {
   int max_depth = 256;               // nested statement blocks
   int max_include_depth = 32;        // include within include within ...
   size_t max_file_bytes = 256u << 20;  // a larger file is refused, not read
+  // --safe: includes only from this folder and below ("" = anywhere). A refused file is
+  // not opened, so nothing of it can be quoted.
+  std::string confine_to;
 };
 
 // Parses the file at `path` (added to `files`), expanding includes relative to the

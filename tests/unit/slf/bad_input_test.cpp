@@ -8,6 +8,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <fstream>
 #include <random>
 
 #include "slf/lexer.h"
@@ -255,4 +256,24 @@ TEST(SlfBadInput, DiagnosticsQuoteBoundedValidUtf8) {
   EXPECT_LT(big.size(), 700u);
   EXPECT_NE(big.find("more bytes)"), std::string::npos);
   EXPECT_EQ(d.all()[1].message, "bad \\xff\\xfe bytes, and \xc3\xa9 stays");
+}
+
+// --safe (ParseLimits::confine_to): an include outside the scene's folder is refused
+// without being opened, so the error cannot quote it; one inside is read.
+TEST(SlfBadInput, SafeIncludesStayInTheScenesFolder) {
+  const std::string dir = testing::TempDir() + "slv_confined";
+  std::filesystem::create_directories(dir + "/parts");
+  { std::ofstream(dir + "/parts/p.slf") << "point p (0 0 0) endpoint\n"; }
+  ParseLimits limits;
+  limits.confine_to = dir;
+  SourceFiles files;
+  Diagnostics diags(&files);
+  SceneFile f = parse_string("include \"/etc/passwd\"\ninclude \"../x.slf\"\ninclude \"parts/p.slf\"\n",
+                             dir + "/main.slf", files, diags, limits);
+  ASSERT_EQ(diags.error_count(), 2u) << diags.format_all();
+  for (const Diagnostic& d : diags.all()) {
+    EXPECT_NE(d.message.find("outside the scene's folder"), std::string::npos) << d.message;
+    EXPECT_EQ(d.message.find("root"), std::string::npos) << d.message;
+  }
+  EXPECT_EQ(f.statements.size(), 1u);
 }

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
 
 #include "scene/instances.h"
 #include "scene/scene.h"
@@ -25,6 +27,7 @@ struct TclFixture : ::testing::Test {
   slf::SceneFile file;
 
   tcl::TclLimits limits;  // tests that need short ones set them before start()
+  std::string scene_dir;  // the scene's folder (--safe confines files to it)
 
   void start(const std::string& text, bool safe = false) {
     begin(text, safe);
@@ -37,6 +40,7 @@ struct TclFixture : ::testing::Test {
     tcl::SessionOptions o;
     o.limits = limits;
     o.safe = safe;
+    o.scene_dir = scene_dir;
     o.want_tk = false;
     o.lib_dir = SLV_TCL_LIB_DIR;
     session = std::make_unique<tcl::Session>(scene, diags, nullptr, o);
@@ -597,4 +601,44 @@ TEST_F(TclFixture, LongTclinitReportsOnStderr) {
   EXPECT_EQ(err.find("test.slf:1"), std::string::npos) << err;
   EXPECT_NE(err.find("tclinit at test.slf:2:1 still running (2 s, 2 statements created)"), std::string::npos) << err;
   EXPECT_NE(err.find("tclinit at test.slf:2:1 finished after 2 s"), std::string::npos) << err;
+}
+
+// --safe confines the files a scene's Tcl touches to its folder, never replaces a file
+// the run did not write, and `exit` stops the scene's scripts instead of the viewer.
+TEST_F(TclFixture, SafeSceneFilesStayInItsFolder) {
+  scene_dir = testing::TempDir() + "slv_safe_scene";
+  std::filesystem::remove_all(scene_dir);
+  std::filesystem::create_directories(scene_dir + "/sub");
+  { std::ofstream(scene_dir + "/mine.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"; }
+  start(R"(
+tclinit {
+  slide create point p0 {0 0 0}
+  slide create point p1 {2 0 0}
+  slide create point p2 {0 2 0}
+  slide create face f1 {p0 p1 p2}
+  slide create object o1 {f1}
+}
+tclupdate { set ::updates [expr {[info exists ::updates] ? $::updates + 1 : 1}] }
+)", true);
+  frame();
+  EXPECT_NE(eval("slide export o1 /tmp/slv_safe_escape.obj").find("outside the scene's folder (--safe writes only"),
+            std::string::npos);
+  EXPECT_NE(eval("slide export o1 ../escape.obj").find("outside the scene's folder"), std::string::npos);
+  EXPECT_NE(eval("slide export o1 mine.obj").find("exists and this run did not write it"), std::string::npos);
+  EXPECT_EQ(eval("slide export o1 sub/new.obj"), "");
+  EXPECT_EQ(eval("slide export o1 sub/new.obj"), "");  // its own file: again is fine
+  EXPECT_TRUE(std::filesystem::exists(scene_dir + "/sub/new.obj"));
+  EXPECT_NE(eval("slide import object m /etc/hostname").find("outside the scene's folder (--safe reads only"),
+            std::string::npos);
+  EXPECT_EQ(eval("slide import object m mine.obj"), "m");
+  // Nothing of a refused file is read, so nothing of it is quoted.
+  for (const Diagnostic& d : diags.all()) EXPECT_EQ(d.message.find("root:"), std::string::npos) << d.message;
+  // exit: the scripts stop, the viewer does not.
+  eval("exit 7");
+  EXPECT_FALSE(session->exit_requested());
+  const std::string before = eval("set ::updates");
+  frame();
+  frame();
+  EXPECT_EQ(eval("set ::updates"), before);
+  EXPECT_NE(find_diag("with --safe its tclinit and tclupdate blocks stop, the viewer stays"), nullptr);
 }
