@@ -13,6 +13,12 @@ class Host {
   virtual bool screenshot(const std::string& path, std::string* error) = 0;
   // `slide frames N`: runs N frames of the main loop, then returns to the script.
   virtual bool run_frames(int n, std::string* error) = 0;
+  // `slide export-scene FILE`: writes what the first window shows (.pov .glb .obj .stl).
+  virtual bool export_scene(const std::string& path, std::string* error) {
+    (void)path;
+    *error = "this program cannot export scenes";
+    return false;
+  }
   // `exit` from Tcl: the viewer should stop after the current frame.
   virtual void request_exit(int code) = 0;
 };

@@ -219,6 +219,14 @@ int cmd_screenshot(Session& s, Tcl_Interp* interp, const Words& w) {
   return TCL_OK;
 }
 
+int cmd_export_scene(Session& s, Tcl_Interp* interp, const Words& w) {
+  if (w.size() != 1) return fail(interp, "wrong # args: should be \"slide export-scene FILE\"");
+  std::string error;
+  if (!s.host() || !s.host()->export_scene(w[0], &error))
+    return fail(interp, "slide export-scene: " + (error.empty() ? std::string("no scene to export") : error));
+  return TCL_OK;
+}
+
 int cmd_frames(Session& s, Tcl_Interp* interp, const Words& w) {
   int n = 1;
   if (w.size() > 1 || (w.size() == 1 && Tcl_GetInt(interp, w[0].c_str(), &n) != TCL_OK))
@@ -246,7 +254,7 @@ int cmd_implemented(Tcl_Interp* interp, const Words& w) {
 int SlideCmd(ClientData cd, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[]) {
   auto& s = *static_cast<Session*>(cd);
   if (objc < 2)
-    return fail(interp, "wrong # args: should be \"slide create|delete|set|get|list|stats|export|import|screenshot|frames ...\"");
+    return fail(interp, "wrong # args: should be \"slide create|delete|set|get|list|stats|export|export-scene|import|screenshot|frames ...\"");
   std::string sub = Tcl_GetString(objv[1]);
   if (s.scene_busy() && sub != "get" && sub != "list" && sub != "stats" && sub != "implemented") {
     s.defer(interp, objc, objv);  // a panel clicked during a long evaluation: after it
@@ -262,11 +270,12 @@ int SlideCmd(ClientData cd, Tcl_Interp* interp, int objc, Tcl_Obj* const objv[])
   if (sub == "stats") return cmd_stats(s, interp, w);
   if (sub == "export") return cmd_export(s, interp, w);
   if (sub == "import") return cmd_import(s, interp, w);
+  if (sub == "export-scene") return cmd_export_scene(s, interp, w);
   if (sub == "screenshot") return cmd_screenshot(s, interp, w);
   if (sub == "frames") return cmd_frames(s, interp, w);
   if (sub == "implemented") return cmd_implemented(interp, w);
   return fail(interp, "bad option \"" + sub +
-                          "\": must be create, delete, set, get, list, stats, export, import, screenshot, frames or implemented");
+                          "\": must be create, delete, set, get, list, stats, export, export-scene, import, screenshot, frames or implemented");
 }
 
 }  // namespace

@@ -8,9 +8,11 @@
 #include <filesystem>
 #include <fstream>
 
+#include "export/scene_export.h"
 #include "main/display.h"
 #include "scene/stats.h"
 #include "slf/parser.h"
+#include "util/frame_pattern.h"
 
 namespace slv::app {
 
@@ -294,6 +296,27 @@ bool App::screenshot(const std::string& path, std::string* error) {
   return display_->screenshot(frame_, absolute(path), error);
 }
 
+bool App::export_scene(const std::string& path, std::string* error) {
+  if (frames_run_ == 0) step();
+  // As the screenshot: up to date with whatever the script changed since the last frame.
+  scene_->evaluate(session_->engine());
+  refresh_watched();
+  scene_->build_frame(frame_, frame_options_);
+  return write_scene_file(absolute(path), error);
+}
+
+bool App::write_scene_file(const std::string& path, std::string* error) {
+  exporter::SceneExportOptions o;
+  o.width = options_.width;  // 0: the window statement's size, as the headless screenshot
+  o.height = options_.height;
+  o.title = fs::path(options_.file).filename().string();
+  std::string note;
+  if (!exporter::export_scene(frame_, path, o, error, &note)) return false;
+  if (!note.empty()) std::fprintf(stderr, "slideview: note: %s\n", note.c_str());
+  if (options_.verbose) std::fprintf(stderr, "slideview: wrote %s\n", path.c_str());
+  return true;
+}
+
 bool App::run_frames(int n, std::string* error) {
   if (nested_frames_ > 8) {
     *error = "slide frames called recursively too deeply";
@@ -328,10 +351,36 @@ void App::request_exit(int code) {
   exit_code_ = code;
 }
 
+// The outputs named with a frame pattern (util/frame_pattern.h), for the frame just
+// stepped: numbered by its SLF_FRAME.
+bool App::write_frame_outputs() {
+  bool ok = true;
+  std::string error;
+  FramePattern p;
+  const long n = frame_no_ - 1;
+  if (display_ && !options_.screenshot.empty() && parse_frame_pattern(options_.screenshot, &p, &error) &&
+      p.is_pattern) {
+    const std::string file = frame_file_name(p, options_.screenshot, n);
+    if (!display_->screenshot(frame_, file, &error)) {
+      std::fprintf(stderr, "slideview: screenshot: %s\n", error.c_str());
+      ok = false;
+    }
+  }
+  for (const std::string& name : options_.export_scenes)
+    if (parse_frame_pattern(name, &p, &error) && p.is_pattern &&
+        !write_scene_file(frame_file_name(p, name, n), &error)) {
+      std::fprintf(stderr, "slideview: --export-scene: %s\n", error.c_str());
+      ok = false;
+    }
+  return ok;
+}
+
 bool App::write_outputs() {
   bool ok = true;
   std::string error;
-  if (!options_.screenshot.empty()) {
+  FramePattern pattern;
+  auto patterned = [&](const std::string& name) { return parse_frame_pattern(name, &pattern, &error) && pattern.is_pattern; };
+  if (!options_.screenshot.empty() && !patterned(options_.screenshot)) {
     if (!display_->screenshot(frame_, options_.screenshot, &error)) {
       std::fprintf(stderr, "slideview: screenshot: %s\n", error.c_str());
       ok = false;
@@ -345,6 +394,11 @@ bool App::write_outputs() {
       ok = false;
     }
   }
+  for (const std::string& file : options_.export_scenes)
+    if (!patterned(file) && !write_scene_file(file, &error)) {
+      std::fprintf(stderr, "slideview: --export-scene: %s\n", error.c_str());
+      ok = false;
+    }
   print_new_diagnostics();
   if (!options_.stats.empty()) {
     scene::RunInfo run;
@@ -401,25 +455,35 @@ int App::run_headless() {
   if (options_.check) {
     step();
     options_.screenshot.clear();  // --check never renders
-    return finish(write_outputs() ? 0 : 1);
+    const bool frame_ok = write_frame_outputs();
+    return finish(write_outputs() && frame_ok ? 0 : 1);
   }
   long n = options_.frames;
   bool progress = n > 50 && isatty(2);
+  bool ok = true;
   for (long i = 0; i < n && !exit_requested_; ++i) {
     step();
     session_->process_events();
+    if (!write_frame_outputs()) {  // stop at the first frame that cannot be written
+      ok = false;
+      break;
+    }
     time_ += options_.dt;
     if (progress && (i % 10 == 0 || i + 1 == n))
       std::fprintf(stderr, "\rslideview: frame %ld/%ld", i + 1, n);
   }
   if (progress) std::fprintf(stderr, "\n");
-  if (frames_run_ == 0) step();
-  bool ok = write_outputs();
+  if (frames_run_ == 0) {
+    step();
+    ok = write_frame_outputs() && ok;
+  }
+  ok = write_outputs() && ok;
   return finish(ok ? 0 : 1);
 }
 
 int App::run() {
-  if (options_.headless || options_.check || !options_.stats.empty() || !options_.exports.empty())
+  if (options_.headless || options_.check || !options_.stats.empty() || !options_.exports.empty() ||
+      !options_.export_scenes.empty())
     return run_headless();
   return run_windowed();
 }

@@ -37,6 +37,7 @@ class App : public tcl::Host, public progress::Listener {
   // tcl::Host
   bool screenshot(const std::string& path, std::string* error) override;
   bool run_frames(int n, std::string* error) override;
+  bool export_scene(const std::string& path, std::string* error) override;
   void request_exit(int code) override;
 
   // progress::Listener: a long evaluation is running (shown after a quarter second):
@@ -97,7 +98,9 @@ class App : public tcl::Host, public progress::Listener {
   int run_headless();
   int run_windowed();
   int finish(int status);
-  bool write_outputs();
+  bool write_outputs();        // after the last frame (names without a frame pattern)
+  bool write_frame_outputs();  // after each frame: the names with one (-o, --export-scene)
+  bool write_scene_file(const std::string& path, std::string* error);  // frame_ -> path
 
   Options options_;
   SourceFiles files_;

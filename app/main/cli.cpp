@@ -2,7 +2,11 @@
 
 #include <cerrno>
 #include <cstdlib>
+#include <filesystem>
 #include <string_view>
+
+#include "export/scene_export.h"
+#include "util/frame_pattern.h"
 
 namespace slv::app {
 
@@ -14,7 +18,8 @@ scene's Tk panels drive it live; --headless renders offscreen (no X server neede
 
 options:
   --headless              no window; render offscreen
-  -o, --screenshot PNG    write the last frame (of the first window) to PNG; implies --headless
+  -o, --screenshot PNG    write the last frame (of the first window) to PNG; implies --headless;
+                          a name with %d (shot-%04d.png) writes every frame, numbered from 0
   --size WxH              framebuffer size (default: the window statement's, else 800x600)
   --frames N              frames to run before screenshot/stats/export (default 1)
   --dt SECONDS            SLF_TIME step per frame when headless (default 1/30)
@@ -30,6 +35,9 @@ options:
                           geometry_updates, eval_ms; frames, frame_ms, diagnostics)
   --export NODE=FILE      after the last frame, write NODE's evaluated mesh (.obj .ply .off
                           .stl); repeatable
+  --export-scene FILE     after the last frame, write what the first window shows (camera,
+                          lights, surfaces, world transforms): .pov (POV-Ray), .glb (glTF),
+                          .obj (+ .mtl), .stl; a %d pattern writes every frame; repeatable
   --check                 parse, run tclinit, build the scene, print diagnostics; no rendering
   --safe                  run the scene's Tcl in a safe interpreter (no exec/open/socket/load)
   --gl osmesa|egl         headless GL backend (default osmesa)
@@ -86,7 +94,7 @@ bool parse_command_line(int argc, char** argv, Options* o, std::string* error) {
       size_t eq = a.find('=');
       std::string name = a.substr(0, eq), val = a.substr(eq + 1);
       if (name == "--size" || name == "--frames" || name == "--dt" || name == "--gl" || name == "--boundary" ||
-          name == "--stats" || name == "--screenshot" || name == "--script") {
+          name == "--stats" || name == "--screenshot" || name == "--script" || name == "--export-scene") {
         a = name;
         v = val;
       }
@@ -106,7 +114,28 @@ bool parse_command_line(int argc, char** argv, Options* o, std::string* error) {
     else if (a == "--safe") o->safe = true;
     else if (a == "-o" || a == "--screenshot") {
       if (!value(&o->screenshot)) return false;
+      FramePattern p;
+      if (!parse_frame_pattern(o->screenshot, &p, error)) {
+        *error = std::string(a) + ": " + *error;
+        return false;
+      }
       o->headless = true;
+    } else if (a == "--export-scene") {
+      std::string s;
+      if (!value(&s)) return false;
+      FramePattern p;
+      if (!parse_frame_pattern(s, &p, error)) {
+        *error = "--export-scene: " + *error;
+        return false;
+      }
+      if (exporter::scene_format_from_path(s) == exporter::SceneFormat::Unknown) {
+        *error = "--export-scene: '" + s + "': unknown scene format (" + exporter::scene_formats_expected() + ")";
+        return false;
+      }
+      // Relative to where slideview started: the scene then runs in its own folder.
+      std::error_code ec;
+      const std::filesystem::path abs = std::filesystem::absolute(s, ec);
+      o->export_scenes.push_back(ec ? s : abs.lexically_normal().string());
     } else if (a == "--size") {
       std::string s;
       if (!value(&s)) return false;

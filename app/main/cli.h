@@ -20,6 +20,8 @@ struct Options {
   std::vector<std::string> scripts;  // --script FILE
   std::string stats;               // --stats FILE|-
   std::vector<std::pair<std::string, std::string>> exports;  // --export NODE=FILE
+  // --export-scene FILE (.pov .glb .obj .stl), absolute; a %d pattern: one per frame
+  std::vector<std::string> export_scenes;
   bool check = false;
   bool safe = false;
   std::string gl = "osmesa";

@@ -4,7 +4,7 @@
 
 namespace slv::scene {
 
-glm::mat4 projection_matrix(const View& v, float pixel_aspect) {
+FrustumWindow fitted_window(const View& v, float pixel_aspect) {
   float l = v.left, r = v.right, b = v.bottom, t = v.top;
   if (v.keep_ratio && pixel_aspect > 0.0f && r > l && t > b) {
     // Keep the frustum's centre and widen one axis so that the picture is not
@@ -18,6 +18,12 @@ glm::mat4 projection_matrix(const View& v, float pixel_aspect) {
       b = cy - hh; t = cy + hh;
     }
   }
+  return {l, r, b, t};
+}
+
+glm::mat4 projection_matrix(const View& v, float pixel_aspect) {
+  const FrustumWindow fw = fitted_window(v, pixel_aspect);
+  const float l = fw.left, r = fw.right, b = fw.bottom, t = fw.top;
   if (!v.perspective) {
     // Parallel cameras may straddle the eye: znear can be negative.
     float f = v.zfar > v.znear ? v.zfar : v.znear + 1.0f;

@@ -95,6 +95,15 @@ struct View {
   std::vector<Overlay> overlays;
 };
 
+// The frustum's x/y window (left, right, bottom, top) as drawn in a viewport of the
+// given pixel aspect (width / height): with keep_ratio, one axis widened about the
+// centre so the picture is not stretched. The renderer and the scene exporters
+// (core/export) frame the same picture through this.
+struct FrustumWindow {
+  float left, right, bottom, top;
+};
+FrustumWindow fitted_window(const View& v, float pixel_aspect);
+
 // camera -> clip for a viewport of the given pixel aspect (width / height).
 glm::mat4 projection_matrix(const View& v, float pixel_aspect);
 
