@@ -5,6 +5,7 @@
 #include <cmath>
 #include <map>
 
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 

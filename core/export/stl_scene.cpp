@@ -1,5 +1,6 @@
 #include "export/stl_scene.h"
 
+#include <algorithm>
 #include <cstring>
 
 namespace slv::exporter {
