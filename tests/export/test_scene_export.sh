@@ -98,6 +98,7 @@ frame_sequence)
 include "$src/scenes/octahedron.slf"
 group gWorld
   instance oOctahedron translate ({expr \$SLF_TIME} 0 0) endinstance
+  instance oOctahedron translate (-3 0 0) endinstance
 endgroup
 SLF
   (cd "$work" && "$slideview" --frames 3 --dt 0.5 --size 64x48 -o 'shot-%04d.png' --export-scene 'f-%02d.pov' \
