@@ -100,6 +100,21 @@ bool pick_view(const scene::Frame& frame, int width, int height, ExportView* out
   const scene::FrustumWindow fw = scene::fitted_window(v, float(e.width) / float(e.height));
   e.camera.perspective = v.perspective;
   e.camera.to_world = glm::inverse(glm::dmat4(v.view));
+  // A rigid camera's axes are orthonormal only to float precision (the view matrix is
+  // float): made exact, so that writers and readers that test them (POV-Ray) agree. A
+  // scaled camera is left as the renderer draws it.
+  glm::dvec3 cx(e.camera.to_world[0]), cy(e.camera.to_world[1]), cz(e.camera.to_world[2]);
+  const double tol = 1e-5;
+  if (std::abs(glm::dot(cx, cy)) < tol && std::abs(glm::dot(cx, cz)) < tol && std::abs(glm::dot(cy, cz)) < tol &&
+      std::abs(glm::length(cx) - 1.0) < tol && std::abs(glm::length(cy) - 1.0) < tol &&
+      std::abs(glm::length(cz) - 1.0) < tol && glm::dot(glm::cross(cx, cy), cz) > 0.0) {
+    cz = glm::normalize(cz);
+    cx = glm::normalize(cx - glm::dot(cx, cz) * cz);
+    cy = glm::cross(cz, cx);
+    e.camera.to_world[0] = glm::dvec4(cx, 0.0);
+    e.camera.to_world[1] = glm::dvec4(cy, 0.0);
+    e.camera.to_world[2] = glm::dvec4(cz, 0.0);
+  }
   e.camera.left = fw.left;
   e.camera.right = fw.right;
   e.camera.bottom = fw.bottom;
@@ -163,6 +178,13 @@ std::string num(double v) {
   if (f == 0.0f) f = 0.0f;  // no "-0"
   char buf[32];
   auto r = std::to_chars(buf, buf + sizeof buf, f);
+  return std::string(buf, r.ptr);
+}
+
+std::string num_exact(double v) {
+  if (!std::isfinite(v) || v == 0.0) v = 0.0;
+  char buf[32];
+  auto r = std::to_chars(buf, buf + sizeof buf, v);
   return std::string(buf, r.ptr);
 }
 

@@ -80,5 +80,8 @@ glm::dvec3 triangle_normal(const glm::dvec3& a, const glm::dvec3& b, const glm::
 // Shortest text that reads back as the same float ("0.3", "1e-07"): the precision
 // the renderer draws with, for the text formats.
 std::string num(double v);
+// Shortest text that reads back as the same double: for camera vectors, which POV-Ray
+// checks for being perpendicular closer than float rounding keeps them.
+std::string num_exact(double v);
 
 }  // namespace slv::exporter

@@ -10,6 +10,9 @@ namespace slv::exporter {
 namespace {
 
 std::string vec(const glm::dvec3& v) { return "<" + num(v.x) + ", " + num(v.y) + ", " + num(v.z) + ">"; }
+std::string vec_exact(const glm::dvec3& v) {
+  return "<" + num_exact(v.x) + ", " + num_exact(v.y) + ", " + num_exact(v.z) + ">";
+}
 std::string rgb(const glm::vec3& c) { return "rgb " + vec(glm::dvec3(c)); }
 
 std::string camera_text(const ExportCamera& c) {
@@ -18,17 +21,19 @@ std::string camera_text(const ExportCamera& c) {
   std::string o = "camera {\n";
   if (c.perspective) {
     // A ray through the picture's (u, v) in [-1/2, 1/2]^2 goes along direction + u right
-    // + v up: the window on the plane at distance 1, centred where the frustum is.
-    o += "  perspective\n  location " + vec(c.eye()) + "\n";
-    o += "  direction " + vec(-z + cx * x + cy * y) + "\n";
+    // + v up: the window on the plane at distance 1, centred where the frustum is (an
+    // off-centre frustum's direction is not perpendicular to right and up: POV-Ray
+    // warns, and renders it as meant).
+    o += "  perspective\n  location " + vec_exact(c.eye()) + "\n";
+    o += "  direction " + vec_exact(-z + cx * x + cy * y) + "\n";
   } else {
     // Parallel rays start on the plane of `location`: moved back when the near plane
     // lies behind the eye (a parallel camera may straddle it).
     const double back = std::max(0.0, -c.znear);
-    o += "  orthographic\n  location " + vec(c.eye() + cx * x + cy * y + back * z) + "\n";
-    o += "  direction " + vec(-z) + "\n";
+    o += "  orthographic\n  location " + vec_exact(c.eye() + cx * x + cy * y + back * z) + "\n";
+    o += "  direction " + vec_exact(-z) + "\n";
   }
-  o += "  right " + vec((c.right - c.left) * x) + "\n  up " + vec((c.top - c.bottom) * y) + "\n}\n";
+  o += "  right " + vec_exact((c.right - c.left) * x) + "\n  up " + vec_exact((c.top - c.bottom) * y) + "\n}\n";
   return o;
 }
 
@@ -119,7 +124,9 @@ std::string mesh_text(const ExportItem& it) {
 std::string write_pov(const ExportView& v, const std::string& title) {
   std::string o = "// " + title + ", exported by slideview: " + std::to_string(v.items.size()) + " surface(s), " +
                   std::to_string(v.triangle_count()) + " triangles\n// render: povray +W" +
-                  std::to_string(v.width) + " +H" + std::to_string(v.height) + " FILE.pov\n#version 3.7;\n\n";
+                  std::to_string(v.width) + " +H" + std::to_string(v.height) +
+                  " File_Gamma=1 FILE.pov\n// (the colours are the viewer's, which shades without gamma: with POV-Ray's "
+                  "default sRGB file gamma the picture comes out lighter)\n#version 3.7;\n\n";
   o += lights_text(v);
   o += "background { " + rgb(v.background) + " }\n\n" + camera_text(v.camera) + "\n";
   for (size_t i = 0; i < v.materials.size(); ++i) o += material_text(v.materials[i], i);

@@ -1,7 +1,7 @@
 // POV-Ray 3.7 scene text of an exported view (export_view.h): the camera framing the
 // same picture, the lights, one mesh2 per item (its own vertices with the item's
 // matrix), the background. Render with the size it was exported for, e.g.
-//   povray +W800 +H600 scene.pov
+//   povray +W800 +H600 File_Gamma=1 scene.pov
 // (the file's first lines say which).
 //
 // Mapping, and where POV-Ray differs from the viewer:
@@ -17,7 +17,8 @@
 //                the viewer has min(1, (dd/d)^p), alike near the dead distance.
 //   surface      pigment rgb color; finish ambient ka, diffuse kd, specular ks,
 //                roughness 1/exponent (POV-Ray's highlight is the same Blinn lobe),
-//                metallic; colours are linear (assumed_gamma 1).
+//                metallic; colours are linear (assumed_gamma 1) and the viewer writes
+//                them without gamma: File_Gamma=1 gives its colours.
 //   shading      GOURAUD/PHONG items carry their vertex normals (smooth), FLAT ones
 //                none (each triangle its plane).
 // POV-Ray casts shadows, which the viewer does not draw.

@@ -41,7 +41,7 @@ pov_render)
       --export-scene "$base.pov" "$src/scenes/$scene.slf" || fail "slideview failed"
   [ -s "$base.pov" ] || fail "no $base.pov"
   start=$(date +%s%N)
-  povray +W200 +H150 -D -V +O"$base-pov.png" "$base.pov" >"$work/povray.log" 2>&1 ||
+  povray +W200 +H150 -D -V File_Gamma=1 +O"$base-pov.png" "$base.pov" >"$work/povray.log" 2>&1 ||
     { tail -20 "$work/povray.log" >&2; fail "povray could not render $base.pov"; }
   end=$(date +%s%N)
   echo "povray: $(( (end - start) / 1000000 )) ms for $(stat -c %s "$base.pov") bytes of .pov"

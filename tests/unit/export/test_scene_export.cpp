@@ -293,8 +293,8 @@ TEST(Pov, CameraLightsMeshesAndMatrices) {
   EXPECT_EQ(count(pov, "normal_vectors { 4,"), 2u);  // not for the FLAT item
   EXPECT_EQ(count(pov, "face_indices { 4,"), 3u);
   EXPECT_EQ(count(pov, "#declare slv_surface_"), 2u);
-  EXPECT_NE(pov.find("matrix <1, 0, 0, 0, 1, 0, 0, 0, 1, 10, 0, 0>"), std::string::npos);
-  EXPECT_NE(pov.find("matrix <-1, 0, 0, 0, 1, 0, 0, 0, 1, -10, 0, 0>"), std::string::npos);
+  EXPECT_NE(pov.find("\n  matrix <1, 0, 0, 0, 1, 0, 0, 0, 1, 10, 0, 0>"), std::string::npos);
+  EXPECT_NE(pov.find("\n  matrix <-1, 0, 0, 0, 1, 0, 0, 0, 1, -10, 0, 0>"), std::string::npos);
   EXPECT_NE(pov.find("location <0, 0, 30>"), std::string::npos);
   EXPECT_NE(pov.find("right <2, 0, 0>"), std::string::npos);  // the fitted 2:1 window
   EXPECT_NE(pov.find("up <0, 1, 0>"), std::string::npos);
