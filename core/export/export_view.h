@@ -6,7 +6,8 @@
 // Exported: the surfaces of draw items with a mesh (whatever their lod or WIRE
 // shading: a file is about the geometry) and their surfaces, per batch. Not
 // exported: curves and overlays (control meshes, boundaries, Voronoi lines), which
-// are lines with no surface, and texture images (texture coordinates are).
+// are lines with no surface, and texture images except in glTF (texture coordinates
+// are, everywhere but STL).
 #pragma once
 
 #include <cstdint>

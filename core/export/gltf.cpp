@@ -11,6 +11,8 @@
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
 
+#include "io/png_write.h"
+
 namespace slv::exporter {
 
 namespace {
@@ -63,6 +65,15 @@ class Builder {
                          "\"" + extra + "}");
     return static_cast<int>(accessors_.size() - 1);
   }
+  // A buffer view of raw bytes (an embedded image); returns the view's index.
+  int raw_view(const std::string& bytes) {
+    const size_t offset = bin_.size();
+    bin_.insert(bin_.end(), bytes.begin(), bytes.end());
+    while (bin_.size() % 4) bin_.push_back(0);
+    views_.push_back("{\"buffer\":0,\"byteOffset\":" + std::to_string(offset) + ",\"byteLength\":" +
+                     std::to_string(bytes.size()) + "}");
+    return static_cast<int>(views_.size() - 1);
+  }
   std::vector<uint8_t>& bin() { return bin_; }
   const std::vector<std::string>& views() const { return views_; }
   const std::vector<std::string>& accessors() const { return accessors_; }
@@ -72,10 +83,13 @@ class Builder {
   std::vector<std::string> views_, accessors_;
 };
 
-std::string material_json(const scene::Material& m, bool double_sided, size_t i) {
+// texture: the glTF texture of the surface's bitmap, -1 for none. A texture map replaces
+// the surface's colour (as in the viewer), so the factor is then white.
+std::string material_json(const scene::Material& m, bool double_sided, int texture, size_t i) {
   const double roughness = m.ks > 0.0f ? std::pow(2.0 / (std::max(double(m.exponent), 0.0) + 2.0), 0.25) : 1.0;
-  return "{\"name\":\"surface_" + std::to_string(i) + "\",\"pbrMetallicRoughness\":{\"baseColorFactor\":" +
-         floats({m.color.r, m.color.g, m.color.b, 1.0}) +
+  const std::string color = texture >= 0 ? floats({1, 1, 1, 1}) : floats({m.color.r, m.color.g, m.color.b, 1.0});
+  return "{\"name\":\"surface_" + std::to_string(i) + "\",\"pbrMetallicRoughness\":{\"baseColorFactor\":" + color +
+         (texture >= 0 ? ",\"baseColorTexture\":{\"index\":" + std::to_string(texture) + ",\"texCoord\":0}" : "") +
          ",\"metallicFactor\":" + num(std::clamp(double(m.metallic), 0.0, 1.0)) +
          ",\"roughnessFactor\":" + num(std::clamp(roughness, 0.0, 1.0)) + "}" +
          (double_sided ? ",\"doubleSided\":true" : "") + "}";
@@ -120,7 +134,26 @@ std::string write_glb(const ExportView& v) {
   std::vector<std::string> children;
   // Items drawing the same buffers the same way share a glTF mesh.
   std::map<std::tuple<const draw::MeshBuffers*, bool, bool, std::vector<int>>, int> mesh_of;
-  std::map<std::pair<int, bool>, int> material_of;  // (surface, double sided) -> glTF material
+  // (surface, double sided, textured) -> glTF material
+  std::map<std::tuple<int, bool, bool>, int> material_of;
+  // Texture maps: one PNG image and texture per bitmap (environment maps have no glTF
+  // form: those surfaces keep their colour).
+  std::map<const io::Image*, int> texture_of;
+  std::vector<std::string> images, textures;
+  auto texture_index = [&](const scene::Material& m) {
+    if (!m.texture || m.texture_mode != scene::TextureMode::Map) return -1;
+    auto t = texture_of.find(m.texture.get());
+    if (t != texture_of.end()) return t->second;
+    const std::string png = io::encode_png(*m.texture);
+    int index = -1;
+    if (!png.empty()) {
+      images.push_back("{\"bufferView\":" + std::to_string(b.raw_view(png)) + ",\"mimeType\":\"image/png\"}");
+      index = static_cast<int>(textures.size());
+      textures.push_back("{\"sampler\":0,\"source\":" + std::to_string(images.size() - 1) + "}");
+    }
+    texture_of.emplace(m.texture.get(), index);
+    return index;
+  };
   for (const ExportItem& it : v.items) {
     std::vector<int> mats;
     for (const ExportItem::Part& p : it.parts) mats.push_back(p.material);
@@ -147,12 +180,13 @@ std::string write_glb(const ExportView& v) {
       }
       std::vector<std::string> prims;
       for (const ExportItem::Part& p : it.parts) {
-        auto mk = std::make_pair(p.material, !it.solid);
+        const scene::Material& sm = v.materials[static_cast<size_t>(p.material)];
+        const int tex = it.has_texcoords() ? texture_index(sm) : -1;
+        auto mk = std::make_tuple(p.material, !it.solid, tex >= 0);
         auto mf = material_of.find(mk);
         if (mf == material_of.end()) {
           mf = material_of.emplace(mk, static_cast<int>(materials.size())).first;
-          materials.push_back(material_json(v.materials[static_cast<size_t>(p.material)], !it.solid,
-                                            static_cast<size_t>(p.material)));
+          materials.push_back(material_json(sm, !it.solid, tex, static_cast<size_t>(p.material)));
         }
         const int idx = b.accessor(m.triangles.data() + 3 * size_t(p.first_triangle),
                                    3 * size_t(p.triangle_count) * sizeof(uint32_t), kUint, 3 * size_t(p.triangle_count),
@@ -195,8 +229,11 @@ std::string write_glb(const ExportView& v) {
     json += ",\"extensionsUsed\":[\"KHR_lights_punctual\"],\"extensions\":{\"KHR_lights_punctual\":{\"lights\":" +
             list(lights) + "}}";
   json += ",\"scene\":0,\"scenes\":[{\"nodes\":[0]}],\"nodes\":" + list(nodes) + ",\"meshes\":" + list(meshes) +
-          ",\"materials\":" + list(materials) + ",\"cameras\":[" + camera_json(v.camera) + "]" +
-          ",\"accessors\":" + list(b.accessors()) + ",\"bufferViews\":" + list(b.views()) +
+          ",\"materials\":" + list(materials) + ",\"cameras\":[" + camera_json(v.camera) + "]";
+  if (!textures.empty())  // linear filtering with mipmaps, repeating as the viewer's
+    json += ",\"samplers\":[{\"magFilter\":9729,\"minFilter\":9987,\"wrapS\":10497,\"wrapT\":10497}]"
+            ",\"images\":" + list(images) + ",\"textures\":" + list(textures);
+  json += ",\"accessors\":" + list(b.accessors()) + ",\"bufferViews\":" + list(b.views()) +
           ",\"buffers\":[{\"byteLength\":" + std::to_string(b.bin().size()) + "}]}";
   while (json.size() % 4) json += ' ';  // the JSON chunk is padded with spaces
 

@@ -11,7 +11,10 @@
 //   materials  pbrMetallicRoughness: baseColorFactor = color, metallicFactor =
 //              metallic, roughnessFactor from the exponent ((2 / (exponent + 2))^1/4,
 //              the GGX roughness whose lobe is about the Blinn one; 1 with no
-//              specular); doubleSided for SLF_HOLLOW items
+//              specular); doubleSided for SLF_HOLLOW items; an SLF_TEXMAP bitmap on
+//              an item with texture coordinates is embedded as a PNG image and is the
+//              baseColorTexture (the factor then white: the texel replaces the colour,
+//              as in the viewer); environment maps have no glTF form
 //   camera     perspective: yfov and aspectRatio of the fitted window (glTF cannot
 //              shift the centre of an off-centre frustum); parallel: orthographic
 //              xmag/ymag; znear, zfar

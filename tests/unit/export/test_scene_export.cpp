@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <regex>
 #include <sstream>
 
@@ -209,6 +210,33 @@ TEST(Glb, HeaderChunksAndAccessorsAgree) {
   const size_t at = bin_at + 8 + views[idx_view].first;
   EXPECT_EQ(u32_at(glb, at + 4), 1u);
   EXPECT_EQ(u32_at(glb, at + 8), 2u);
+}
+
+TEST(Glb, EmbedsATextureMapAsPng) {
+  Fixture f;
+  auto checker = std::make_shared<io::Image>();
+  checker->width = checker->height = 2;
+  checker->rgba = {255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 255, 255, 0, 255};
+  f.tet.texcoords = {{0, 0}, {1, 0}, {0, 1}, {1, 1}};
+  for (scene::DrawItem& it : f.frame.windows[0].views[0].items) {
+    it.material.texture = checker;
+    it.material.texture_mode = scene::TextureMode::Map;
+  }
+  const std::string glb = write_glb(f.view());
+  const std::string json = glb.substr(20, u32_at(glb, 12));
+  EXPECT_EQ(count(json, "\"mimeType\":\"image/png\""), 1u);  // one bitmap, shared
+  EXPECT_EQ(count(json, "\"baseColorTexture\":{\"index\":0"), 2u);  // clay and blue
+  EXPECT_EQ(count(json, "\"baseColorFactor\":[1,1,1,1]"), 2u);
+  EXPECT_EQ(count(json, "\"TEXCOORD_0\""), 2u);
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(json, m, std::regex("\"images\":\\[\\{\"bufferView\":(\\d+)")));
+  std::regex view_re("\\{\"buffer\":0,\"byteOffset\":(\\d+),\"byteLength\":(\\d+)");
+  std::vector<size_t> offsets;
+  for (std::sregex_iterator i(json.begin(), json.end(), view_re), end; i != end; ++i) offsets.push_back(std::stoul((*i)[1]));
+  const size_t at = 20 + json.size() + 8 + offsets.at(std::stoul(m[1]));
+  EXPECT_EQ(glb.substr(at, 4), "\x89PNG");
+  // v flipped: glTF's (0, 0) is the image's top left, the viewer's its bottom left.
+  EXPECT_NE(json.find("\"type\":\"VEC2\""), std::string::npos);
 }
 
 TEST(ObjScene, WorldCoordinatesMaterialsAndMirroredWinding) {
