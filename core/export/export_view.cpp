@@ -125,7 +125,26 @@ bool pick_view(const scene::Frame& frame, int width, int height, ExportView* out
 
   std::map<std::string, int> seen;  // node id -> how many items had it
   glm::dvec3 lo(1e300), hi(-1e300);
+  auto unique_name = [&](const std::string& id) {
+    const std::string base = id.empty() ? "item" : id;
+    const int n = ++seen[base];
+    return n == 1 ? base : base + "." + std::to_string(n);
+  };
+  auto grow = [&](const glm::dvec3& p) {
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
+  };
   for (const scene::DrawItem& it : v.items) {
+    if (it.lines && it.lod != scene::Lod::Off && it.lines->points.size() >= 2) {
+      ExportCurve c;
+      c.lines = it.lines;
+      c.model = glm::dmat4(it.model);
+      c.color = it.material.color;
+      c.name = unique_name(it.node_id);
+      for (const glm::vec3& p : c.lines->points) grow(glm::dvec3(c.model * glm::dvec4(glm::dvec3(p), 1.0)));
+      e.curves.push_back(std::move(c));
+      continue;
+    }
     if (!it.mesh || it.lod == scene::Lod::Off || it.mesh->positions.empty()) continue;
     ExportItem x;
     x.mesh = it.mesh;
@@ -134,18 +153,12 @@ bool pick_view(const scene::Frame& frame, int width, int height, ExportView* out
     x.solid = it.solid && !it.unlit;
     x.parts = item_parts(it, frame, e.materials);
     if (x.parts.empty()) continue;
-    const std::string base = it.node_id.empty() ? "item" : it.node_id;
-    const int n = ++seen[base];
-    x.name = n == 1 ? base : base + "." + std::to_string(n);
-    for (uint32_t k = 0; k < x.mesh->positions.size(); ++k) {
-      const glm::dvec3 p = world_position(x, k);
-      lo = glm::min(lo, p);
-      hi = glm::max(hi, p);
-    }
+    x.name = unique_name(it.node_id);
+    for (uint32_t k = 0; k < x.mesh->positions.size(); ++k) grow(world_position(x, k));
     e.items.push_back(std::move(x));
   }
-  if (e.items.empty()) {
-    *error = "the first view of window " + w.id + " shows no surface to export";
+  if (e.items.empty() && e.curves.empty()) {
+    *error = "the first view of window " + w.id + " shows no surface or curve to export";
     return false;
   }
   e.bbox_min = lo;

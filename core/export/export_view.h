@@ -4,10 +4,11 @@
 // unique, and every drawn surface as an item with its world matrix.
 //
 // Exported: the surfaces of draw items with a mesh (whatever their lod or WIRE
-// shading: a file is about the geometry) and their surfaces, per batch. Not
-// exported: curves and overlays (control meshes, boundaries, Voronoi lines), which
-// are lines with no surface, and texture images except in glTF (texture coordinates
-// are, everywhere but STL).
+// shading: a file is about the geometry) and their surfaces, per batch; the curves
+// (draw items of lines, in their surface's colour) where the format has lines (glTF,
+// OBJ). Not exported: overlays (control meshes, boundaries, Voronoi lines, sites),
+// which the viewer's toggles show or hide, and texture images except in glTF
+// (texture coordinates are, everywhere but STL).
 #pragma once
 
 #include <cstdint>
@@ -53,6 +54,15 @@ struct ExportItem {
   bool mirrors() const;  // the matrix turns counter-clockwise triangles clockwise
 };
 
+// A curve: segments (pairs of points) in its own frame, drawn unlit in `color`.
+struct ExportCurve {
+  std::string name;
+  const draw::LineSet* lines = nullptr;
+  glm::dmat4 model{1.0};
+  glm::vec3 color{1.0f};
+  size_t segment_count() const { return lines->points.size() / 2; }
+};
+
 struct ExportView {
   int width = 800, height = 600;  // the view's picture in pixels
   glm::vec3 background{0.0f};
@@ -60,7 +70,8 @@ struct ExportView {
   std::vector<scene::Light> lights;
   std::vector<scene::Material> materials;  // unique; ExportItem::Part::material
   std::vector<ExportItem> items;
-  glm::dvec3 bbox_min{0.0}, bbox_max{0.0};  // world box of the items' vertices
+  std::vector<ExportCurve> curves;
+  glm::dvec3 bbox_min{0.0}, bbox_max{0.0};  // world box of the items' and curves' points
   int views_in_window = 1;                   // >1: only the first view was taken
   size_t triangle_count() const;
   size_t vertex_count() const;  // of all items, each item's vertices counted once
@@ -68,7 +79,7 @@ struct ExportView {
 
 // The first view of frame.windows[0] in a picture of width x height pixels (0: the
 // window statement's size, as a headless screenshot). false with *error when the
-// frame has no window or the view shows no surface.
+// frame has no window or the view shows neither a surface nor a curve.
 bool pick_view(const scene::Frame& frame, int width, int height, ExportView* out, std::string* error);
 
 // World position of vertex v of an item; its normal through the item's normal matrix.

@@ -202,6 +202,26 @@ std::string write_glb(const ExportView& v) {
     nodes.push_back("{\"name\":" + json_string(it.name) + ",\"matrix\":" + matrix_json(it.model) +
                     ",\"mesh\":" + std::to_string(mesh_index) + "}");
   }
+  // Curves: LINES primitives (segment pairs, no indices) in an unlit material of their
+  // colour (KHR_materials_unlit), as the viewer draws them.
+  bool unlit_used = false;
+  for (const ExportCurve& c : v.curves) {
+    const std::vector<glm::vec3>& pts = c.lines->points;
+    const size_t n = 2 * c.segment_count();
+    glm::vec3 lo(pts[0]), hi(pts[0]);
+    for (size_t k = 0; k < n; ++k) lo = glm::min(lo, pts[k]), hi = glm::max(hi, pts[k]);
+    const int acc = b.accessor(pts.data(), n * sizeof(glm::vec3), kFloat, n, "VEC3", kArrayBuffer,
+                               ",\"min\":" + floats({lo.x, lo.y, lo.z}) + ",\"max\":" + floats({hi.x, hi.y, hi.z}));
+    materials.push_back("{\"name\":" + json_string(c.name) + ",\"pbrMetallicRoughness\":{\"baseColorFactor\":" +
+                        floats({c.color.r, c.color.g, c.color.b, 1.0}) +
+                        ",\"metallicFactor\":0,\"roughnessFactor\":1},\"extensions\":{\"KHR_materials_unlit\":{}}}");
+    unlit_used = true;
+    meshes.push_back("{\"name\":" + json_string(c.name) + ",\"primitives\":[{\"attributes\":{\"POSITION\":" +
+                     std::to_string(acc) + "},\"material\":" + std::to_string(materials.size() - 1) + ",\"mode\":1}]}");
+    children.push_back(std::to_string(nodes.size() + 1));
+    nodes.push_back("{\"name\":" + json_string(c.name) + ",\"matrix\":" + matrix_json(c.model) +
+                    ",\"mesh\":" + std::to_string(meshes.size() - 1) + "}");
+  }
   children.push_back(std::to_string(nodes.size() + 1));
   nodes.push_back("{\"name\":\"camera\",\"matrix\":" + matrix_json(v.camera.to_world) + ",\"camera\":0}");
   for (const scene::Light& l : v.lights) {
@@ -225,9 +245,12 @@ std::string write_glb(const ExportView& v) {
   nodes.insert(nodes.begin(), "{\"name\":\"slideview\",\"children\":" + list(children) + "}");
 
   std::string json = "{\"asset\":{\"version\":\"2.0\",\"generator\":\"slideview\"}";
+  std::vector<std::string> used;
+  if (!lights.empty()) used.push_back("\"KHR_lights_punctual\"");
+  if (unlit_used) used.push_back("\"KHR_materials_unlit\"");
+  if (!used.empty()) json += ",\"extensionsUsed\":" + list(used);
   if (!lights.empty())
-    json += ",\"extensionsUsed\":[\"KHR_lights_punctual\"],\"extensions\":{\"KHR_lights_punctual\":{\"lights\":" +
-            list(lights) + "}}";
+    json += ",\"extensions\":{\"KHR_lights_punctual\":{\"lights\":" + list(lights) + "}}";
   json += ",\"scene\":0,\"scenes\":[{\"nodes\":[0]}],\"nodes\":" + list(nodes) + ",\"meshes\":" + list(meshes) +
           ",\"materials\":" + list(materials) + ",\"cameras\":[" + camera_json(v.camera) + "]";
   if (!textures.empty())  // linear filtering with mipmaps, repeating as the viewer's

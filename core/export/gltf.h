@@ -15,6 +15,8 @@
 //              an item with texture coordinates is embedded as a PNG image and is the
 //              baseColorTexture (the factor then white: the texel replaces the colour,
 //              as in the viewer); environment maps have no glTF form
+//   curves     a node and mesh each: one LINES primitive over the segments' points,
+//              in an unlit material of the curve's colour (KHR_materials_unlit)
 //   camera     perspective: yfov and aspectRatio of the fitted window (glTF cannot
 //              shift the centre of an off-centre frustum); parallel: orthographic
 //              xmag/ymag; znear, zfar

@@ -65,7 +65,26 @@ ObjText write_obj_scene(const ExportView& v, const std::string& mtl_name) {
     if (uv) base_vt += m.texcoords.size();
     if (vn) base_vn += m.normals.size();
   }
+  // Curves: `l` elements over their points, in a material of their colour.
+  for (size_t i = 0; i < v.curves.size(); ++i) {
+    const ExportCurve& c = v.curves[i];
+    o += "\no " + c.name + "\nusemtl curve_" + std::to_string(i) + "\n";
+    const size_t n = 2 * c.segment_count();
+    for (size_t k = 0; k < n; ++k)
+      o += "v " + triple(glm::dvec3(c.model * glm::dvec4(glm::dvec3(c.lines->points[k]), 1.0))) + "\n";
+    for (size_t k = 0; k < n; k += 2) {
+      o += "l ";
+      o += std::to_string(base_v + k);
+      o += ' ';
+      o += std::to_string(base_v + k + 1);
+      o += '\n';
+    }
+    base_v += n;
+  }
   t.mtl = mtl_text(v.materials);
+  for (size_t i = 0; i < v.curves.size(); ++i)  // lit by nothing: the colour as it is
+    t.mtl += "\nnewmtl curve_" + std::to_string(i) + "\nKa 0 0 0\nKd " + triple(glm::dvec3(v.curves[i].color)) +
+             "\nKs 0 0 0\nd 1\nillum 0\n";
   return t;
 }
 

@@ -4,7 +4,8 @@
 // stay counter-clockwise seen from outside. FLAT items have no `vn` (readers then
 // shade facets flat). The MTL has per surface: Ka = ka * color, Kd = kd * color,
 // Ks = ks (tinted by the colour as far as the surface is metallic), Ns = exponent,
-// d 1 (surfaces are opaque).
+// d 1 (surfaces are opaque). Curves are `l` segments, each in a material curve_N of
+// its colour (illum 0: unlit, as the viewer draws them).
 #pragma once
 
 #include <string>

@@ -21,7 +21,8 @@
 //                them without gamma: File_Gamma=1 gives its colours.
 //   shading      GOURAUD/PHONG items carry their vertex normals (smooth), FLAT ones
 //                none (each triangle its plane).
-// POV-Ray casts shadows, which the viewer does not draw.
+// POV-Ray casts shadows, which the viewer does not draw. Curves are not written: their
+// lines are a pixel width, which no POV-Ray object has.
 #pragma once
 
 #include <string>

@@ -239,6 +239,36 @@ TEST(Glb, EmbedsATextureMapAsPng) {
   EXPECT_NE(json.find("\"type\":\"VEC2\""), std::string::npos);
 }
 
+TEST(Curves, AreLinesInGlbAndObj) {
+  Fixture f;
+  draw::LineSet axis;
+  axis.points = {{0, 0, 0}, {1, 0, 0}, {1, 0, 0}, {1, 2, 0}};  // two segments
+  scene::DrawItem c;
+  c.lines = &axis;
+  c.model = glm::translate(glm::mat4(1.0f), glm::vec3(0, 0, 5));
+  c.material.color = {1, 1, 0};
+  c.unlit = true;
+  c.node_id = "cAxis";
+  f.frame.windows[0].views[0].items.push_back(c);
+  const ExportView e = f.view();
+  ASSERT_EQ(e.curves.size(), 1u);
+  EXPECT_EQ(e.curves[0].segment_count(), 2u);
+  EXPECT_NEAR(e.bbox_max.z, 5.0, 1e-9);
+  const std::string glb = write_glb(e);
+  const std::string json = glb.substr(20, u32_at(glb, 12));
+  EXPECT_EQ(count(json, "\"mode\":1"), 1u);
+  EXPECT_NE(json.find("\"count\":4,\"type\":\"VEC3\",\"min\":[0,0,0],\"max\":[1,2,0]"), std::string::npos) << json;
+  EXPECT_NE(json.find("\"name\":\"cAxis\",\"matrix\":[1,0,0,0,0,1,0,0,0,0,1,0,0,0,5,1]"), std::string::npos);
+  EXPECT_NE(json.find("\"extensionsUsed\":[\"KHR_lights_punctual\",\"KHR_materials_unlit\"]"), std::string::npos);
+  const ObjText t = write_obj_scene(e, "s.mtl");
+  EXPECT_NE(t.obj.find("\no cAxis\nusemtl curve_0\nv 0 0 5\nv 1 0 5\nv 1 0 5\nv 1 2 5\nl 13 14\nl 15 16\n"), std::string::npos)
+      << t.obj.substr(t.obj.size() - 200);
+  EXPECT_NE(t.mtl.find("newmtl curve_0\nKa 0 0 0\nKd 1 1 0"), std::string::npos);
+  // No lines in STL or POV-Ray: the surfaces alone.
+  EXPECT_EQ(write_stl_scene(e).size(), 84u + 50u * 12u);
+  EXPECT_EQ(count(write_pov(e, "t"), "mesh2 {"), 3u);
+}
+
 TEST(ObjScene, WorldCoordinatesMaterialsAndMirroredWinding) {
   Fixture f;
   const ObjText t = write_obj_scene(f.view(), "scene.mtl");
