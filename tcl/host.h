@@ -20,6 +20,12 @@ class Host {
   // `slfwin handleWriteRIB` (the movie panel's WriteRib): writes the current frame as
   // RenderMan RIB to a numbered file and says which.
   virtual bool write_frame_rib(std::string* written, std::string* error) = 0;
+  // `slide export-scene FILE`: writes what the first window shows (.pov .glb .obj .stl).
+  virtual bool export_scene(const std::string& path, std::string* error) {
+    (void)path;
+    *error = "this program cannot export scenes";
+    return false;
+  }
   // `exit` from Tcl: the viewer should stop after the current frame.
   virtual void request_exit(int code) = 0;
 };

@@ -7,12 +7,14 @@
 #include <filesystem>
 #include <fstream>
 
+#include "export/scene_export.h"
 #include "main/display.h"
 #include "main/mesh_scene.h"
-#include "scene/export_rib.h"
+#include "export/rib.h"
 #include "scene/print_check.h"
 #include "scene/stats.h"
 #include "slf/parser.h"
+#include "util/frame_pattern.h"
 
 namespace slv::app {
 
@@ -356,15 +358,37 @@ bool App::write_frame_rib(std::string* written, std::string* error) {
     *error = "cannot write " + path;
     return false;
   }
-  scene::RibOptions o;
+  exporter::RibOptions o;
   o.display = stem + ".tif";
-  if (!scene::write_rib(*scene_, frame_, o, out, error)) return false;
+  if (!exporter::write_rib(*scene_, frame_, o, out, error)) return false;
   out.close();
   if (!out) {
     *error = "cannot write " + path;
     return false;
   }
   *written = path;
+  if (options_.verbose) std::fprintf(stderr, "slideview: wrote %s\n", path.c_str());
+  return true;
+}
+
+bool App::export_scene(const std::string& path, std::string* error) {
+  if (frames_run_ == 0) step();
+  // As the screenshot: up to date with whatever the script changed since the last frame.
+  scene_->evaluate(session_->engine());
+  refresh_watched();
+  scene_->build_frame(frame_, frame_options_);
+  return write_scene_file(absolute(path), error);
+}
+
+bool App::write_scene_file(const std::string& path, std::string* error) {
+  exporter::SceneExportOptions o;
+  o.width = options_.width;  // 0: the window statement's size, as the headless screenshot
+  o.height = options_.height;
+  o.title = fs::path(options_.file).filename().string();
+  o.scene = scene_.get();
+  std::string note;
+  if (!exporter::export_scene(frame_, path, o, error, &note)) return false;
+  if (!note.empty()) std::fprintf(stderr, "slideview: note: %s\n", note.c_str());
   if (options_.verbose) std::fprintf(stderr, "slideview: wrote %s\n", path.c_str());
   return true;
 }
@@ -403,10 +427,36 @@ void App::request_exit(int code) {
   exit_code_ = code;
 }
 
+// The outputs named with a frame pattern (util/frame_pattern.h), for the frame just
+// stepped: numbered by its SLF_FRAME.
+bool App::write_frame_outputs() {
+  bool ok = true;
+  std::string error;
+  FramePattern p;
+  const long n = frame_no_ - 1;
+  if (display_ && !options_.screenshot.empty() && parse_frame_pattern(options_.screenshot, &p, &error) &&
+      p.is_pattern) {
+    const std::string file = frame_file_name(p, options_.screenshot, n);
+    if (!display_->screenshot(frame_, file, &error)) {
+      std::fprintf(stderr, "slideview: screenshot: %s\n", error.c_str());
+      ok = false;
+    }
+  }
+  for (const std::string& name : options_.export_scenes)
+    if (parse_frame_pattern(name, &p, &error) && p.is_pattern &&
+        !write_scene_file(frame_file_name(p, name, n), &error)) {
+      std::fprintf(stderr, "slideview: --export-scene: %s\n", error.c_str());
+      ok = false;
+    }
+  return ok;
+}
+
 bool App::write_outputs() {
   bool ok = true;
   std::string error;
-  if (!options_.screenshot.empty()) {
+  FramePattern pattern;
+  auto patterned = [&](const std::string& name) { return parse_frame_pattern(name, &pattern, &error) && pattern.is_pattern; };
+  if (!options_.screenshot.empty() && !patterned(options_.screenshot)) {
     if (!display_->screenshot(frame_, options_.screenshot, &error)) {
       std::fprintf(stderr, "slideview: screenshot: %s\n", error.c_str());
       ok = false;
@@ -420,6 +470,11 @@ bool App::write_outputs() {
       ok = false;
     }
   }
+  for (const std::string& file : options_.export_scenes)
+    if (!patterned(file) && !write_scene_file(file, &error)) {
+      std::fprintf(stderr, "slideview: --export-scene: %s\n", error.c_str());
+      ok = false;
+    }
   print_new_diagnostics();
   if (!options_.stats.empty()) {
     scene::RunInfo run;
@@ -489,27 +544,36 @@ int App::run_headless() {
       }
       std::fflush(stdout);
     }
-    const bool ok = write_outputs();
-    const int status = finish(ok ? 0 : 1);
+    const bool frame_ok = write_frame_outputs();
+    const int status = finish(write_outputs() && frame_ok ? 0 : 1);
     return status != 0 ? status : (printable ? 0 : 1);
   }
   long n = options_.frames;
   bool progress = n > 50 && isatty(2);
+  bool ok = true;
   for (long i = 0; i < n && !exit_requested_; ++i) {
     step();
     session_->process_events();
+    if (!write_frame_outputs()) {  // stop at the first frame that cannot be written
+      ok = false;
+      break;
+    }
     time_ += options_.dt;
     if (progress && (i % 10 == 0 || i + 1 == n))
       std::fprintf(stderr, "\rslideview: frame %ld/%ld", i + 1, n);
   }
   if (progress) std::fprintf(stderr, "\n");
-  if (frames_run_ == 0) step();
-  bool ok = write_outputs();
+  if (frames_run_ == 0) {
+    step();
+    ok = write_frame_outputs() && ok;
+  }
+  ok = write_outputs() && ok;
   return finish(ok ? 0 : 1);
 }
 
 int App::run() {
-  if (options_.headless || options_.check || !options_.stats.empty() || !options_.exports.empty())
+  if (options_.headless || options_.check || !options_.stats.empty() || !options_.exports.empty() ||
+      !options_.export_scenes.empty())
     return run_headless();
   return run_windowed();
 }

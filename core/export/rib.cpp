@@ -1,4 +1,4 @@
-#include "scene/export_rib.h"
+#include "export/rib.h"
 
 #include <algorithm>
 #include <cmath>
@@ -17,7 +17,9 @@
 #include "scene/nodes/subdivision.h"
 #include "scene/scene.h"
 
-namespace slv::scene {
+namespace slv::exporter {
+
+using namespace scene;
 
 namespace {
 
@@ -338,4 +340,4 @@ bool write_rib(const Scene& scene, const Frame& frame, const RibOptions& options
   return true;
 }
 
-}  // namespace slv::scene
+}  // namespace slv::exporter

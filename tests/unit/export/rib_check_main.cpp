@@ -1,5 +1,5 @@
 // rib_check FILE...: the RIB checker of rib_check.h as a program, for the shell tests
-// that export whole scenes (tests/unit/scene/test_rib_scenes.sh). Prints each file's
+// that export whole scenes (tests/unit/export/test_rib_scenes.sh). Prints each file's
 // problems and request counts ("PointsPolygons 3", "tag:crease 4"); exit 1 on a problem.
 #include <fstream>
 #include <iostream>

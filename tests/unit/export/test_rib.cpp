@@ -1,11 +1,11 @@
-// RIB export (scene/export_rib.h) read back by an independent RIB checker
+// RIB export (export/rib.h) read back by an independent RIB checker
 // (rib_check.h): the syntax, the blocks, the array lengths, and what the scene put where.
 #include <gtest/gtest.h>
 
 #include <sstream>
 
 #include "rib_check.h"
-#include "scene/export_rib.h"
+#include "export/rib.h"
 #include "scene_fixture.h"
 
 using namespace slv;
@@ -59,7 +59,7 @@ std::string export_rib(SceneFixture& fx) {
   scene::Frame f = fx.frame();
   std::ostringstream out;
   std::string err;
-  EXPECT_TRUE(scene::write_rib(*fx.scene, f, {}, out, &err)) << err;
+  EXPECT_TRUE(exporter::write_rib(*fx.scene, f, {}, out, &err)) << err;
   return out.str();
 }
 

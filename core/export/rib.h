@@ -18,7 +18,9 @@
 //     `corner` and `interpolateboundary` tags from the semi-sharp creases (the
 //     renderer subdivides to the limit); other schemes as their refined mesh;
 //     curves as linear Curves.
-// Reads the nodes' outputs as the last refresh left them (call after a frame).
+// Reads the nodes' outputs as the last refresh left them (call after a frame). Unlike the
+// other formats (scene_export.h) it walks the scene graph, not the flattened frame: the
+// hierarchy and the control meshes are what a RenderMan renderer wants.
 #pragma once
 
 #include <ostream>
@@ -27,8 +29,10 @@
 #include "scene/draw_list.h"
 
 namespace slv::scene {
-
 class Scene;
+}
+
+namespace slv::exporter {
 
 struct RibOptions {
   std::string display = "slideview.tif";  // Display name ("file" driver, rgba)
@@ -37,7 +41,7 @@ struct RibOptions {
 };
 
 // Writes the RIB; false (and why) if the frame has no such view.
-bool write_rib(const Scene& scene, const Frame& frame, const RibOptions& options, std::ostream& out,
+bool write_rib(const scene::Scene& scene, const scene::Frame& frame, const RibOptions& options, std::ostream& out,
                std::string* error);
 
-}  // namespace slv::scene
+}  // namespace slv::exporter
