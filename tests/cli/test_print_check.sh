@@ -23,11 +23,12 @@ check 0 '^offset oOffset: printable; 16 facets, volume 1\.2[0-9]*, thinnest wall
 check 0 '^subdivision oDemo: printable; 192 facets' "$src/scenes/demo.slf"
 # Open: the terrain is a sheet.
 check 1 '^terrain oTerrain: NOT printable: [0-9]+ boundary edges \(not closed\)' "$src/scenes/terrain-random.slf"
-# The ribbon's shell: thin but whole at its own height; three units high it folds
-# through itself where the band curls (the offset node warns of 234 pairs too).
+# The ribbon's shell: thin but whole at its own height; two units high it folds through
+# itself where the band curls (the offset node warns of 127 pairs too). Two is the
+# panel slider's maximum: with a display, a real Tk scale clamps larger values.
 check 0 '^offset oRibbonOffset: printable; 592 facets' "$src/scenes/offset-ribbon.slf"
-check 1 '^offset oRibbonOffset: NOT printable: 234 self-intersecting facet pairs' \
-  --set 'oRibbonOffset(height)=3' --set 'oRibbonOffset(width)=0.3' "$src/scenes/offset-ribbon.slf"
+check 1 '^offset oRibbonOffset: NOT printable: 127 self-intersecting facet pairs' \
+  --set 'oRibbonOffset(height)=2' --set 'oRibbonOffset(width)=0.3' "$src/scenes/offset-ribbon.slf"
 # Inside out: a tetrahedron whose four faces all turn inwards (counter-clockwise seen
 # from inside), then the same with every face reversed.
 cat >inside-out.slf <<'SLF'
