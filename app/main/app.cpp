@@ -352,7 +352,9 @@ bool App::write_frame_rib(std::string* written, std::string* error) {
   char num[32];
   std::snprintf(num, sizeof num, "-%04d", ++ribs_written_);
   const std::string stem = fs::path(options_.file).stem().string() + num;
-  const std::string path = output_path(stem + ".rib");
+  std::string path = output_path(stem + ".rib");
+  // --safe: the scene's folder, never over a file this run did not write.
+  if (options_.safe && !session_->allowed_file(stem + ".rib", true, &path, error)) return false;
   std::ofstream out(path, std::ios::binary);
   if (!out) {
     *error = "cannot write " + path;
