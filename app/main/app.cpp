@@ -362,7 +362,9 @@ bool App::write_frame_rib(std::string* written, std::string* error) {
   }
   exporter::RibOptions o;
   o.display = stem + ".tif";
-  if (!exporter::write_rib(*scene_, frame_, o, out, error)) return false;
+  // With the windows' trackball applied: the picture the user is looking at.
+  const scene::Frame seen = display_ ? display_->as_seen(frame_) : frame_;
+  if (!exporter::write_rib(*scene_, seen, o, out, error)) return false;
   out.close();
   if (!out) {
     *error = "cannot write " + path;
@@ -389,7 +391,8 @@ bool App::write_scene_file(const std::string& path, std::string* error) {
   o.title = fs::path(options_.file).filename().string();
   o.scene = scene_.get();
   std::string note;
-  if (!exporter::export_scene(frame_, path, o, error, &note)) return false;
+  const scene::Frame seen = display_ ? display_->as_seen(frame_) : frame_;  // with the trackball
+  if (!exporter::export_scene(seen, path, o, error, &note)) return false;
   if (!note.empty()) std::fprintf(stderr, "slideview: note: %s\n", note.c_str());
   if (options_.verbose) std::fprintf(stderr, "slideview: wrote %s\n", path.c_str());
   return true;

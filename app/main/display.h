@@ -21,6 +21,9 @@ class Display {
   virtual bool screenshot(const scene::Frame& frame, const std::string& path, std::string* error) = 0;
   // What is drawn besides the surfaces (the command line sets the start, keys toggle).
   virtual render::RenderToggles& render_toggles() = 0;
+  // The frame as the windows show it: with each window's interactive camera (the
+  // trackball, the crystal-ball view) applied, for exports of "what I see".
+  virtual scene::Frame as_seen(const scene::Frame& frame) { return frame; }
   // A long evaluation is running (util/progress.h): pump the windows' events and show
   // the last picture with the progress panel, without reading the scene (it is half
   // evaluated). false: the user asked to cancel it (Esc, the panel's button, closing).

@@ -145,6 +145,13 @@ class WindowDisplay : public Display {
     return out;
   }
 
+  scene::Frame as_seen(const scene::Frame& f) override {
+    scene::Frame out = f;
+    for (scene::WindowFrame& wf : out.windows)
+      if (ViewerWindow* vw = find(wf.id)) wf = adjusted(wf, *vw);
+    return out;
+  }
+
   void frame_all(const scene::WindowFrame& wf, ViewerWindow& vw) {
     glm::vec3 lo(1e30f), hi(-1e30f);
     for (const scene::View& v : wf.views)
