@@ -211,6 +211,24 @@ void Session::setup_paths() {
         "}\n";
     if (Tcl_EvalEx(scene_interp_, wrap.c_str(), -1, TCL_EVAL_GLOBAL) != TCL_OK)
       diags_.warning({}, std::string("safe source wrapper: ") + Tcl_GetStringResult(scene_interp_));
+    // Only slideview's own packages load in a safe scene: the safe base would also
+    // find Tcl's (http, for one) on the access path it needs for itself.
+    static const char* kPackages = R"TCL(
+      rename ::package ::slv::safe_package
+      proc ::package {sub args} {
+        if {$sub eq "require"} {
+          set a $args
+          if {[lindex $a 0] eq "-exact"} { set a [lrange $a 1 end] }
+          set name [lindex $a 0]
+          if {$name ni {slideui parselib tkstandin Tcl Tk}} {
+            return -code error "package require $name: a --safe scene loads only slideview's own packages (slideui, parselib)"
+          }
+        }
+        uplevel 1 [list ::slv::safe_package $sub {*}$args]
+      }
+    )TCL";
+    if (Tcl_EvalEx(scene_interp_, kPackages, -1, TCL_EVAL_GLOBAL) != TCL_OK)
+      diags_.warning({}, std::string("safe package wrapper: ") + Tcl_GetStringResult(scene_interp_));
     return;
   }
   for (const std::string& d : dirs)

@@ -633,6 +633,9 @@ tclupdate { set ::updates [expr {[info exists ::updates] ? $::updates + 1 : 1}] 
   EXPECT_EQ(eval("slide import object m mine.obj"), "m");
   // Nothing of a refused file is read, so nothing of it is quoted.
   for (const Diagnostic& d : diags.all()) EXPECT_EQ(d.message.find("root:"), std::string::npos) << d.message;
+  // Only slideview's own packages.
+  EXPECT_NE(eval("package require http").find("a --safe scene loads only slideview's own packages"), std::string::npos);
+  EXPECT_EQ(eval("package require slideui").rfind("ERROR", 0), std::string::npos);
   // exit: the scripts stop, the viewer does not.
   eval("exit 7");
   EXPECT_FALSE(session->exit_requested());
