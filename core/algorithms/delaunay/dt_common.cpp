@@ -9,6 +9,7 @@
 #include <glm/common.hpp>
 
 #include "algorithms/delaunay/dt_internal.h"
+#include "quadedge/checks.h"
 #include "quadedge/mesh_access.h"
 
 namespace slv::algo {
@@ -308,8 +309,20 @@ DelaunayResult delaunay(const std::vector<glm::dvec2>& pts, DelaunayType type,
       Geo<A> g{pts.data()};
       if (!bulk_edges) make_faces(out, g);  // the others wrote their faces
     };
-    if (naive) run(std::integral_constant<geom::Accuracy, geom::Accuracy::FloatNaive>{});
-    else run(std::integral_constant<geom::Accuracy, geom::Accuracy::Float>{});
+    if (naive) {
+      run(std::integral_constant<geom::Accuracy, geom::Accuracy::FloatNaive>{});
+      // Naive signs can make facets that do not tile the plane (the lifted hull of 5
+      // cocircular points gave a vertex with two fans). Spec 11.2: end, say so, and give
+      // the triangulation exact signs give rather than a broken mesh.
+      if (!qe::check_mesh(out, 3).empty()) {
+        job.inconsistent("the result was not a triangulation; built again with filtered exact predicates");
+        out.clear();
+        vertices();
+        run(std::integral_constant<geom::Accuracy, geom::Accuracy::Float>{});
+      }
+    } else {
+      run(std::integral_constant<geom::Accuracy, geom::Accuracy::Float>{});
+    }
     res.stats.hull_points = job.hull_count;
     const size_t expect = 2 * job.distinct.size() - job.hull_count - 2;
     if (out.facet_count() != expect) {

@@ -206,7 +206,17 @@ class alignas(64) DivideConquer {
 
   bool valid(QEdge e, QEdge basel) const { return g_.rightof(m_.dest(e), m_, basel); }
 
+  // A deletion the exact predicates can never ask for: the base edge or a handle the
+  // caller keeps. Contradictory naive signs can (7 cocircular points did), and the
+  // handle would then point at a freed record.
+  bool forbidden(QEdge cand, QEdge basel, QEdge ldo, QEdge rdo, size_t& deletions) const {
+    const QEdge rec = cand >> 2;
+    return rec == (basel >> 2) || rec == (ldo >> 2) || rec == (rdo >> 2) || ++deletions > cap_;
+  }
+
   Handles merge(QEdge ldo, QEdge ldi, QEdge rdi, QEdge rdo) {
+    if (broken) return {ldo, rdo};  // contradictory signs met already: the caller starts over
+    size_t deletions = 0;
     // The lower common tangent. With exact signs both loops below end after O(n)
     // steps; the caps only stop contradictory naive signs from cycling.
     for (size_t k = 0;; ++k) {
@@ -229,6 +239,10 @@ class alignas(64) DivideConquer {
         bool deleted = false;
         while (g_.incircle(m_.dest(basel), m_.org(basel), m_.dest(lcand),
                            m_.dest(m_.onext(lcand)))) {
+          if (forbidden(lcand, basel, ldo, rdo, deletions)) {
+            broken = true;
+            return {ldo, rdo};
+          }
           const QEdge t = m_.onext(lcand);
           m_.delete_edge(lcand);
           lcand = t;
@@ -242,6 +256,10 @@ class alignas(64) DivideConquer {
         bool deleted = false;
         while (g_.incircle(m_.dest(basel), m_.org(basel), m_.dest(rcand),
                            m_.dest(m_.oprev(rcand)))) {
+          if (forbidden(rcand, basel, ldo, rdo, deletions)) {
+            broken = true;
+            return {ldo, rdo};
+          }
           const QEdge t = m_.oprev(rcand);
           m_.delete_edge(rcand);
           rcand = t;
@@ -408,7 +426,16 @@ void divide_and_conquer(Job& job, qe::Mesh& out, bool alternating) {
                        : dc.plain(ids.data(), m);
   }
   broken = broken || dc.broken;
-  if (broken) job.inconsistent("a merge did not end");
+  if (broken) {
+    // Naive signs contradicted each other (a merge that would not end, or one that
+    // would delete its own base): terminate with the triangulation exact signs give,
+    // and say so (spec 11.2: naive arithmetic may be wrong, but must end and tell).
+    job.inconsistent("a merge met contradictory signs; triangulated with filtered exact predicates instead");
+    if constexpr (A == geom::Accuracy::FloatNaive) {
+      divide_and_conquer<geom::Accuracy::Float>(job, out, alternating);
+      return;
+    }
+  }
   // The hull size, from the result: the outer face is the orbit of the handle (a ccw
   // hull edge, outer face on its right). The caller skips its own hull scan for D&C.
   job.hull_count = 0;
