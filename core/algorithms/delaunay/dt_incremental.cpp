@@ -332,6 +332,14 @@ void incremental(Job& job, qe::Mesh& out, bool bounded, bool naive_locate) {
     uint32_t k = 2;
     Geo<A> g{local.data()};
     while (k < m && g.orient(0, 1, k) == 0) ++k;
+    if (k >= m) {
+      // Naive signs call every point collinear where exact ones did not (11 points
+      // near 1e-301: every product underflows to 0): there is no point off the chain
+      // to start from. Triangulate with exact signs, and say so.
+      job.inconsistent("naive signs found every point collinear; triangulated with filtered exact predicates");
+      if constexpr (A == geom::Accuracy::FloatNaive) incremental<geom::Accuracy::Float>(job, out, bounded, naive_locate);
+      return;
+    }
     std::vector<uint32_t> chain(k);
     for (uint32_t i = 0; i < k; ++i) chain[i] = i;
     std::sort(chain.begin(), chain.end(), [&](uint32_t a, uint32_t b) {

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 #include <vector>
 
 #include "algorithms/delaunay/delaunay.h"
@@ -50,4 +51,30 @@ TEST(DelaunayMovingDegenerate, EveryTypeAndAccuracyStaysAMesh) {
         }
   EXPECT_EQ(cases, 3888);
   EXPECT_GT(contradictions, 0);  // the naive cases above do meet contradictions
+}
+
+// Points near 1e-301: every naive product underflows to 0, so naive signs call all of
+// them collinear where exact signs do not (INCREMENTAL_NO_BOUND then read past its
+// points, a heap overflow under ASan). Every type and accuracy ends with a mesh; the
+// robust accuracies with the whole triangulation.
+TEST(DelaunayMovingDegenerate, TinyCoordinatesEndWithAMesh) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(0, 1);
+  for (int trial = 0; trial < 50; ++trial) {
+    std::vector<glm::dvec2> p;
+    for (int i = 0; i < 11; ++i) p.emplace_back(u(rng) * 1e-301, u(rng) * 1e-301);
+    for (auto acc : {geom::Accuracy::FloatNaive, geom::Accuracy::Float, geom::Accuracy::Exact})
+      for (int t = 0; t < 6; ++t) {
+        qe::Mesh m;
+        const algo::DelaunayResult r = algo::delaunay(p, algo::DelaunayType(t), acc, trial % 2 == 1, m);
+        const std::vector<std::string> problems = qe::check_mesh(m, 3);
+        EXPECT_TRUE(problems.empty()) << "trial " << trial << " type " << t << ": " << problems.front();
+        // Naive signs may give a wrong triangulation here (spec 11.2), said so; the
+        // robust accuracies give the whole one.
+        if (acc == geom::Accuracy::FloatNaive) continue;
+        EXPECT_FALSE(r.inconsistent);
+        EXPECT_EQ(r.stats.triangles, 2 * r.stats.distinct_points - r.stats.hull_points - 2)
+            << "trial " << trial << " type " << t << " accuracy " << int(acc);
+      }
+  }
 }
