@@ -10,7 +10,6 @@
 #include "export/scene_export.h"
 #include "main/display.h"
 #include "main/mesh_scene.h"
-#include "export/rib.h"
 #include "scene/print_check.h"
 #include "scene/stats.h"
 #include "slf/parser.h"
@@ -323,11 +322,16 @@ bool App::screenshot(const std::string& path, std::string* error) {
     return false;
   }
   if (frames_run_ == 0) step();
-  // Bring the picture up to date with whatever the script changed since the last frame.
+  catch_up();
+  return display_->screenshot(frame_, output_path(path), error);
+}
+
+void App::catch_up() {
+  // Whatever a script changed since the last frame, evaluated and flattened (no
+  // tclupdate, no frame counted): screenshots and exports of "now".
   scene_->evaluate(session_->engine());
   refresh_watched();
   scene_->build_frame(frame_, frame_options_);
-  return display_->screenshot(frame_, output_path(path), error);
 }
 
 std::string App::output_path(const std::string& path) const {
@@ -341,46 +345,24 @@ std::string App::output_path(const std::string& path) const {
 bool App::write_frame_rib(std::string* written, std::string* error) {
   // The frame as last drawn, not re-evaluated: the movie helper calls this from a
   // tclupdate block, in the update after the one that set the state it records.
-  if (frames_run_ == 0) {  // nothing drawn yet (a script before the first frame): the state as it is
-    scene_->evaluate(session_->engine());
-    refresh_watched();
-    scene_->build_frame(frame_, frame_options_);
-  }
+  if (frames_run_ == 0) catch_up();  // nothing drawn yet (a script before the first frame)
   // <scene>-NNNN.rib in the folder slideview was started from, NNNN counting the RIB
   // files of this run (the movie panel writes one per frame; a renderer then makes
   // <scene>-NNNN.tif).
   char num[32];
   std::snprintf(num, sizeof num, "-%04d", ++ribs_written_);
-  const std::string stem = fs::path(options_.file).stem().string() + num;
-  std::string path = output_path(stem + ".rib");
+  const std::string name = fs::path(options_.file).stem().string() + num + ".rib";
+  std::string path = output_path(name);
   // --safe: the scene's folder, never over a file this run did not write.
-  if (options_.safe && !session_->allowed_file(stem + ".rib", true, &path, error)) return false;
-  std::ofstream out(path, std::ios::binary);
-  if (!out) {
-    *error = "cannot write " + path;
-    return false;
-  }
-  exporter::RibOptions o;
-  o.display = stem + ".tif";
-  // With the windows' trackball applied: the picture the user is looking at.
-  const scene::Frame seen = display_ ? display_->as_seen(frame_) : frame_;
-  if (!exporter::write_rib(*scene_, seen, o, out, error)) return false;
-  out.close();
-  if (!out) {
-    *error = "cannot write " + path;
-    return false;
-  }
+  if (options_.safe && !session_->allowed_file(name, true, &path, error)) return false;
+  if (!write_scene_file(path, error)) return false;
   *written = path;
-  if (options_.verbose) std::fprintf(stderr, "slideview: wrote %s\n", path.c_str());
   return true;
 }
 
 bool App::export_scene(const std::string& path, std::string* error) {
   if (frames_run_ == 0) step();
-  // As the screenshot: up to date with whatever the script changed since the last frame.
-  scene_->evaluate(session_->engine());
-  refresh_watched();
-  scene_->build_frame(frame_, frame_options_);
+  catch_up();  // as the screenshot
   return write_scene_file(absolute(path), error);
 }
 

@@ -100,6 +100,8 @@ class App : public tcl::Host, public progress::Listener {
   std::vector<std::pair<std::string, std::string>> carried_over_;  // for the next start_scene
   // Scene::refresh with this App watching its progress.
   void refresh_watched();
+  // Evaluates and flattens what scripts changed since the last frame.
+  void catch_up();
   int run_headless();
   int run_windowed();
   int finish(int status);

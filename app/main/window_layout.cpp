@@ -32,22 +32,14 @@ Block in_columns(const std::vector<Size>& outs, int limit, int gap) {
   return b;
 }
 
-// Left to right, a new row below when the next panel would pass `limit`.
+// Left to right, a new row below when the next panel would pass `limit`: the columns
+// of the panels with width and height exchanged, exchanged back.
 Block in_rows(const std::vector<Size>& outs, int limit, int gap) {
-  Block b;
-  int x = 0, y = 0, row_h = 0;
-  for (const Size& s : outs) {
-    if (x > 0 && x + s.w > limit) {
-      y += row_h + gap;
-      x = 0;
-      row_h = 0;
-    }
-    b.rel.push_back({x, y, s.w, s.h});
-    row_h = std::max(row_h, s.h);
-    b.w = std::max(b.w, x + s.w);
-    b.h = std::max(b.h, y + row_h);
-    x += s.w + gap;
-  }
+  std::vector<Size> turned;
+  for (const Size& s : outs) turned.push_back({s.h, s.w});
+  Block b = in_columns(turned, limit, gap);
+  for (Rect& r : b.rel) r = {r.y, r.x, r.h, r.w};
+  std::swap(b.w, b.h);
   return b;
 }
 

@@ -12,6 +12,7 @@
 #include <glm/trigonometric.hpp>
 
 #include "io/png_write.h"
+#include "scene/transform.h"
 
 namespace slv::exporter {
 
@@ -100,19 +101,6 @@ std::string matrix_json(const glm::dmat4& m) {
   for (int c = 0; c < 4; ++c)
     for (int r = 0; r < 4; ++r) s.push_back(num(m[c][r]));
   return list(s);
-}
-
-// A rotation taking -z to `dir` (a glTF light shines down its node's -z).
-glm::dmat4 facing(const glm::dvec3& position, const glm::dvec3& dir) {
-  const glm::dvec3 z = -glm::normalize(dir);
-  const glm::dvec3 up = std::abs(z.y) < 0.99 ? glm::dvec3(0, 1, 0) : glm::dvec3(1, 0, 0);
-  const glm::dvec3 x = glm::normalize(glm::cross(up, z)), y = glm::cross(z, x);
-  glm::dmat4 m(1.0);
-  m[0] = glm::dvec4(x, 0);
-  m[1] = glm::dvec4(y, 0);
-  m[2] = glm::dvec4(z, 0);
-  m[3] = glm::dvec4(position, 1);
-  return m;
 }
 
 std::string camera_json(const ExportCamera& c) {
@@ -236,9 +224,10 @@ std::string write_glb(const ExportView& v) {
     j += "}";
     const glm::dvec3 at = l.type == scene::LightType::Directional ? 0.5 * (v.bbox_min + v.bbox_max)
                                                                    : glm::dvec3(l.position);
+    // A glTF light shines down its node's -z: the node looks along the light.
+    const glm::dmat4 pose = scene::lookat_matrix(at, at + dir, glm::dvec3(0, 1, 0));
     children.push_back(std::to_string(nodes.size() + 1));
-    nodes.push_back("{\"name\":\"light_" + std::to_string(lights.size()) + "\",\"matrix\":" +
-                    matrix_json(facing(at, dir)) + ",\"extensions\":{\"KHR_lights_punctual\":{\"light\":" +
+    nodes.push_back("{\"name\":\"light_" + std::to_string(lights.size()) + "\",\"matrix\":" + matrix_json(pose) + ",\"extensions\":{\"KHR_lights_punctual\":{\"light\":" +
                     std::to_string(lights.size()) + "}}}");
     lights.push_back(j);
   }

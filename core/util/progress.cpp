@@ -13,7 +13,7 @@ constexpr int kCheckEvery = 256;  // advance() calls between clock reads
 struct State {
   Listener* listener = nullptr;
   Clock::time_point start, last;
-  std::string subject;
+  const Subject* subject = nullptr;
   const Stage* stage = nullptr;
   bool reporting = false;  // inside the listener (it pumps events): no nested reports
 };
@@ -35,7 +35,7 @@ Watch::Watch(Listener* listener) {
   owner_ = true;
   state.listener = listener;
   state.start = state.last = Clock::now();
-  state.subject.clear();
+  state.subject = nullptr;
   state.stage = nullptr;
 }
 
@@ -43,19 +43,24 @@ Watch::~Watch() {
   if (!owner_) return;
   state.listener = nullptr;
   state.stage = nullptr;
-  state.subject.clear();
+  state.subject = nullptr;
 }
 
-Subject::Subject(const std::string& kind, const std::string& id) {
+Subject::Subject(const std::string& kind, const std::string& id) : kind_(&kind), id_(&id) {
   if (!state.listener) return;
   active_ = true;
-  previous_ = std::move(state.subject);
-  state.subject = kind + " " + id;
+  outer_ = state.subject;
+  state.subject = this;
 }
 
 Subject::~Subject() {
-  if (active_) state.subject = std::move(previous_);
+  if (active_ && state.subject == this) state.subject = outer_;
 }
+
+// Reads a Subject for the report (its fields are private to keep the RAII honest).
+struct Access {
+  static std::string name(const Subject* s) { return s ? *s->kind_ + " " + *s->id_ : std::string(); }
+};
 
 Stage::Stage(const char* what, size_t total) : countdown_(kCheckEvery), total_(total), what_(what) {
   if (!state.listener) return;
@@ -74,7 +79,7 @@ static void maybe_report(const char* what, size_t done, size_t total) {
   const Timing& t = timing();
   if (seconds_since(state.start) < t.first_report_s || seconds_since(state.last) < t.interval_s) return;
   Report r;
-  r.subject = state.subject;
+  r.subject = Access::name(state.subject);
   r.stage = what ? what : "";
   r.done = done;
   r.total = total;

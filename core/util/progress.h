@@ -61,7 +61,9 @@ class Watch {
 };
 
 // What is being evaluated (a node), for the reports made while it lives. Nested
-// subjects (a container refreshing its pieces) report the innermost.
+// subjects (a container refreshing its pieces) report the innermost. The strings are
+// the node's own (they outlive the Subject); the report's text is made only when a
+// report is made, so a node evaluated every frame pays no allocation for it.
 class Subject {
  public:
   Subject(const std::string& kind, const std::string& id);
@@ -70,8 +72,10 @@ class Subject {
   Subject& operator=(const Subject&) = delete;
 
  private:
-  std::string previous_;
+  const Subject* outer_ = nullptr;
+  const std::string *kind_, *id_;
   bool active_ = false;
+  friend struct Access;
 };
 
 // One stage of an algorithm: `total` items (0 when unknown), advanced as they are done.
